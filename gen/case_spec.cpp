@@ -1,0 +1,264 @@
+#include "case_spec.hpp"
+
+#include "equation_of_state.hpp"
+#include "error.hpp"
+#include "yaml_reader.hpp"
+
+#include <cmath>
+
+namespace intusph::gen {
+
+namespace {
+
+const std::vector<std::string> kTopKeys = {
+    "name", "description", "dimension", "spacing", "lattice", "kernel", "h_coefficient",
+    "h_reference", "domain", "periodic", "gravity", "phases", "surface_tension", "boundary",
+    "time", "density_filter", "continuity", "xsph_epsilon", "seed", "fluid", "walls",
+    "initial_velocity"};
+
+std::array<double, 3> read_point(const YamlValue& value, int dimension) {
+  const auto v = value.as_doubles(static_cast<std::size_t>(dimension));
+  if (dimension == 2) return {v[0], 0.0, v[1]};
+  return {v[0], v[1], v[2]};
+}
+
+int axis_index(const YamlValue& value, int dimension) {
+  const std::string name =
+      value.as_choice(dimension == 2 ? std::vector<std::string>{"x", "z"}
+                                     : std::vector<std::string>{"x", "y", "z"});
+  return name == "x" ? 0 : name == "y" ? 1 : 2;
+}
+
+template <class E>
+E choose(const YamlMap& map, const std::string& key, const std::vector<std::pair<std::string, E>>& table,
+         E fallback) {
+  auto value = map.optional(key);
+  if (!value) return fallback;
+  std::vector<std::string> names;
+  for (const auto& entry : table) names.push_back(entry.first);
+  const std::string text = value->as_choice(names);
+  for (const auto& entry : table)
+    if (entry.first == text) return entry.second;
+  return fallback;
+}
+
+Phase read_phase(const YamlValue& item, int dimension) {
+  (void)dimension;
+  const YamlMap m = item.as_map(
+      {"name", "eos", "rho0", "sound_speed", "gamma", "background_pressure", "viscosity"});
+  Phase ph;
+  ph.name = m.required("name").as_string();
+  ph.eos = choose<EosType>(m, "eos",
+                           {{"tait", EosType::Tait}, {"morris", EosType::Morris},
+                            {"ideal_gas", EosType::IdealGas}},
+                           EosType::Tait);
+  ph.rho0 = m.required("rho0").as_positive();
+  const YamlValue c = m.required("sound_speed");
+  if (c.is_map()) {
+    // SPHysics style: c0 = coefficient * sqrt(g * depth)
+    const YamlMap cm = c.as_map({"coefficient", "depth"});
+    ph.sound_speed = cm.required("coefficient").as_positive() *
+                     std::sqrt(9.81 * cm.required("depth").as_positive());
+  } else {
+    ph.sound_speed = c.as_positive();
+  }
+  const double default_gamma = ph.eos == EosType::Tait ? 7.0 : ph.eos == EosType::Morris ? 1.0 : 1.4;
+  ph.gamma = m.optional("gamma") ? m.required("gamma").as_positive() : default_gamma;
+  ph.background_pressure = m.get_double("background_pressure", 0.0);
+  ph.B = phase_B(ph.eos, ph.rho0, ph.sound_speed, ph.gamma);
+  const YamlMap visc = m.required("viscosity").as_map({"model", "alpha", "nu"});
+  const std::string model = visc.required("model").as_choice({"artificial", "laminar"});
+  if (model == "artificial") {
+    ph.viscosity_model = ViscosityModel::Artificial;
+    ph.viscosity = visc.required("alpha").as_non_negative();
+    if (visc.has("nu")) visc.required("nu").fail("'nu' belongs to model: laminar");
+  } else {
+    ph.viscosity_model = ViscosityModel::Laminar;
+    ph.viscosity = visc.required("nu").as_non_negative();
+    if (visc.has("alpha")) visc.required("alpha").fail("'alpha' belongs to model: artificial");
+  }
+  return ph;
+}
+
+} // namespace
+
+CaseSpec read_case(const std::string& file) {
+  const YamlValue root = load_yaml_file(file);
+  if (!root.is_map()) root.fail("expected a case description (a YAML map)");
+  const YamlMap top = root.as_map(kTopKeys);
+  CaseSpec spec;
+  spec.source = file;
+  Params& prm = spec.params;
+  prm.case_name = top.required("name").as_string();
+  spec.description = top.get_string("description", "");
+  {
+    const YamlValue dim = top.required("dimension");
+    prm.dimension = static_cast<int>(dim.as_int());
+    if (prm.dimension != 2 && prm.dimension != 3) dim.fail("expected 2 or 3");
+  }
+  const int d = prm.dimension;
+  prm.spacing = top.required("spacing").as_positive();
+  prm.lattice = choose<LatticeType>(top, "lattice",
+                                    {{"sc", LatticeType::SimpleCubic}, {"bcc", LatticeType::BodyCentredCubic}},
+                                    LatticeType::SimpleCubic);
+  prm.kernel = choose<KernelType>(top, "kernel",
+                                  {{"wendland", KernelType::Wendland}, {"cubic", KernelType::CubicSpline},
+                                   {"quadratic", KernelType::Quadratic}, {"gaussian", KernelType::Gaussian}},
+                                  KernelType::Wendland);
+  prm.h_coefficient = top.optional("h_coefficient") ? top.required("h_coefficient").as_positive() : 1.3;
+  const std::string reference = top.get_choice("h_reference", {"spacing", "diagonal"}, "spacing");
+  prm.h = prm.h_coefficient * prm.spacing * (reference == "diagonal" ? std::sqrt(double(d)) : 1.0);
+  prm.cell_size = 2.0 * prm.h;
+
+  {
+    const YamlMap domain = top.required("domain").as_map({"min", "max"});
+    prm.domain_min = read_point(domain.required("min"), d);
+    prm.domain_max = read_point(domain.required("max"), d);
+    for (int a = 0; a < 3; ++a) {
+      if (d == 2 && a == 1) continue;
+      if (!(prm.domain_max[a] > prm.domain_min[a]))
+        domain.required("max").fail("expected max > min on every axis");
+    }
+  }
+  if (auto periodic = top.optional("periodic"))
+    for (const auto& axis : periodic->as_list()) prm.periodic[axis_index(axis, d)] = true;
+  if (auto gravity = top.optional("gravity")) prm.gravity = read_point(*gravity, d);
+
+  for (const auto& item : top.required("phases").as_list()) {
+    Phase ph = read_phase(item, d);
+    if (prm.phase_id(ph.name) >= 0) item.fail("phase '" + ph.name + "' is defined twice");
+    prm.phases.push_back(ph);
+  }
+  if (prm.phases.empty()) top.required("phases").fail("expected at least one phase");
+
+  auto phase_of = [&](const YamlValue& value) {
+    const std::string name = value.as_string();
+    const int id = prm.phase_id(name);
+    if (id < 0) value.fail("unknown phase '" + name + "'");
+    return id;
+  };
+
+  if (auto st = top.optional("surface_tension")) {
+    for (const auto& item : st->as_list()) {
+      const YamlMap m = item.as_map({"phases", "sigma"});
+      const auto names = m.required("phases").as_list();
+      if (names.size() != 2) m.required("phases").fail("expected two phase names");
+      SurfaceTensionPair pair{phase_of(names[0]), phase_of(names[1]), m.required("sigma").as_non_negative()};
+      if (pair.phase_a == pair.phase_b) m.required("phases").fail("expected two different phases");
+      prm.surface_tension.push_back(pair);
+    }
+  }
+
+  if (auto b = top.optional("boundary")) {
+    const YamlMap m = b->as_map({"phase", "density_update_interval"});
+    if (auto phase = m.optional("phase")) prm.boundary.phase = phase_of(*phase);
+    prm.boundary.density_update_interval = static_cast<int>(m.get_int("density_update_interval", 1));
+    if (prm.boundary.density_update_interval < 1)
+      m.required("density_update_interval").fail("expected an integer >= 1");
+  }
+
+  {
+    const YamlMap t = top.required("time").as_map(
+        {"scheme", "end", "output_interval", "dt_initial", "variable_dt", "cfl", "first_output"});
+    prm.time.scheme = choose<TimeScheme>(t, "scheme",
+                                         {{"predictor_corrector", TimeScheme::PredictorCorrector},
+                                          {"symplectic", TimeScheme::Symplectic}},
+                                         TimeScheme::PredictorCorrector);
+    prm.time.end = t.required("end").as_positive();
+    prm.time.output_interval = t.required("output_interval").as_positive();
+    prm.time.dt_initial = t.optional("dt_initial") ? t.required("dt_initial").as_positive() : 1e-5;
+    prm.time.variable_dt = t.get_bool("variable_dt", true);
+    prm.time.cfl = t.optional("cfl") ? t.required("cfl").as_positive() : 0.2;
+    prm.time.first_output = t.get_double("first_output", 0.0);
+  }
+  if (auto f = top.optional("density_filter")) {
+    const YamlMap m = f->as_map({"type", "interval"});
+    prm.density_filter.type = choose<DensityFilterType>(
+        m, "type",
+        {{"none", DensityFilterType::None}, {"shepard", DensityFilterType::Shepard}, {"mls", DensityFilterType::Mls}},
+        DensityFilterType::None);
+    prm.density_filter.interval = static_cast<int>(m.get_int("interval", 30));
+    if (prm.density_filter.type != DensityFilterType::None && prm.density_filter.interval < 1)
+      m.required("interval").fail("expected an integer >= 1");
+  }
+  prm.continuity = choose<ContinuityForm>(top, "continuity",
+                                          {{"standard", ContinuityForm::Standard},
+                                           {"multiphase", ContinuityForm::Multiphase}},
+                                          ContinuityForm::Standard);
+  prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
+  {
+    const long long seed = top.get_int("seed", 1);
+    if (seed < 0) top.required("seed").fail("expected an integer >= 0");
+    prm.seed = static_cast<std::uint64_t>(seed);
+  }
+
+  for (const auto& item : top.required("fluid").as_list()) {
+    const YamlMap m = item.as_map({"phase", "box", "sphere", "circle", "hydrostatic_surface"});
+    FluidRegion region;
+    region.where = item.where();
+    region.phase = phase_of(m.required("phase"));
+    const int shapes = int(m.has("box")) + int(m.has("sphere")) + int(m.has("circle"));
+    if (shapes != 1) item.fail("expected exactly one of box, sphere, circle");
+    if (auto box = m.optional("box")) {
+      const YamlMap bm = box->as_map({"min", "max"});
+      region.shape = FluidRegion::Shape::Box;
+      region.min = read_point(bm.required("min"), d);
+      region.max = read_point(bm.required("max"), d);
+      for (int a = 0; a < 3; ++a)
+        if (!(d == 2 && a == 1) && !(region.max[a] > region.min[a]))
+          bm.required("max").fail("expected max > min on every axis");
+    } else {
+      const auto shape = m.optional("sphere") ? m.required("sphere") : m.required("circle");
+      const YamlMap sm = shape.as_map({"centre", "radius"});
+      region.shape = FluidRegion::Shape::Sphere;
+      region.centre = read_point(sm.required("centre"), d);
+      region.radius = sm.required("radius").as_positive();
+    }
+    if (auto surface = m.optional("hydrostatic_surface")) region.hydrostatic_surface = surface->as_double();
+    spec.fluid.push_back(region);
+  }
+  if (spec.fluid.empty()) top.required("fluid").fail("expected at least one fluid region");
+
+  if (auto walls = top.optional("walls")) {
+    const YamlMap m = walls->as_map({"container", "plates"});
+    if (auto container = m.optional("container")) {
+      for (const auto& side : container->as_list()) {
+        const std::vector<std::string> sides =
+            d == 2 ? std::vector<std::string>{"x-", "x+", "z-", "z+"}
+                   : std::vector<std::string>{"x-", "x+", "y-", "y+", "z-", "z+"};
+        const std::string text = side.as_choice(sides);
+        const int axis = text[0] == 'x' ? 0 : text[0] == 'y' ? 1 : 2;
+        if (prm.periodic[axis]) side.fail("a wall on a periodic axis");
+        spec.container[axis][text[1] == '+' ? 1 : 0] = true;
+      }
+    }
+    if (auto plates = m.optional("plates")) {
+      for (const auto& item : plates->as_list()) {
+        const YamlMap pm = item.as_map({"normal", "from", "to", "hole"});
+        Plate plate;
+        plate.where = item.where();
+        plate.normal_axis = axis_index(pm.required("normal"), d);
+        plate.from = pm.required("from").as_double();
+        plate.to = pm.required("to").as_double();
+        if (!(plate.to > plate.from)) pm.required("to").fail("expected to > from");
+        if (auto hole = pm.optional("hole")) {
+          const YamlMap hm = hole->as_map({"centre", "radius"});
+          plate.has_hole = true;
+          plate.hole_centre = read_point(hm.required("centre"), d);
+          plate.hole_radius = hm.required("radius").as_positive();
+        }
+        spec.plates.push_back(plate);
+      }
+    }
+  }
+
+  if (auto iv = top.optional("initial_velocity")) {
+    const YamlMap m = iv->as_map({"type", "amplitude"});
+    m.required("type").as_choice({"taylor_green"});
+    spec.initial_velocity.type = InitialVelocity::Type::TaylorGreen;
+    spec.initial_velocity.amplitude = m.required("amplitude").as_positive();
+  }
+  return spec;
+}
+
+} // namespace intusph::gen

@@ -1,0 +1,51 @@
+// The case file (cases/NAME/case.yaml): geometry, materials and run options, the input that
+// SPHysicsGen took as answers on standard input, written as a strict YAML schema.
+#pragma once
+
+#include "params.hpp"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace intusph::gen {
+
+struct FluidRegion {
+  enum class Shape { Box, Sphere } shape = Shape::Box;
+  std::array<double, 3> min{0, 0, 0}, max{0, 0, 0}; // box
+  std::array<double, 3> centre{0, 0, 0};            // sphere (circle in 2-D)
+  double radius = 0.0;
+  int phase = 0;
+  std::optional<double> hydrostatic_surface; // free-surface height for hydrostatic density
+  std::string where;                          // "case.yaml:12: 'fluid[1]'" for messages
+};
+
+struct Plate {
+  int normal_axis = 2; // physical axis index 0 x, 1 y, 2 z
+  double from = 0.0, to = 0.0;
+  bool has_hole = false;
+  std::array<double, 3> hole_centre{0, 0, 0}; // tangential coordinates used
+  double hole_radius = 0.0;
+  std::string where;
+};
+
+struct InitialVelocity {
+  enum class Type { None, TaylorGreen } type = Type::None;
+  double amplitude = 0.0;
+};
+
+struct CaseSpec {
+  std::string source;
+  std::string description;
+  Params params;             // filled except counts and masses
+  std::vector<FluidRegion> fluid;
+  // container[axis][0] = wall on the min face, [1] = on the max face
+  std::array<std::array<bool, 2>, 3> container{};
+  std::vector<Plate> plates;
+  InitialVelocity initial_velocity;
+};
+
+CaseSpec read_case(const std::string& file);
+
+} // namespace intusph::gen

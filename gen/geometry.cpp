@@ -1,0 +1,205 @@
+#include "geometry.hpp"
+
+#include "equation_of_state.hpp"
+#include "error.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace intusph::gen {
+
+namespace {
+
+// A lattice site: the simple-cubic sublattice sits at min + (i + 1/2) dx, the offset
+// sublattice (the BCC centres, and the staggered second wall layer) at min + i dx.
+struct Site {
+  std::array<double, 3> c{0, 0, 0};
+  bool offset = false;
+};
+
+struct Axes {
+  std::vector<int> active; // physical axes in use: {0, 2} in 2-D, {0, 1, 2} in 3-D
+};
+
+bool in_region(const FluidRegion& r, const std::array<double, 3>& c, const Axes& axes, double tol) {
+  if (r.shape == FluidRegion::Shape::Box) {
+    for (int a : axes.active)
+      if (c[a] < r.min[a] - tol || c[a] > r.max[a] + tol) return false;
+    return true;
+  }
+  double d2 = 0;
+  for (int a : axes.active) d2 += (c[a] - r.centre[a]) * (c[a] - r.centre[a]);
+  const double radius = r.radius + tol;
+  return d2 <= radius * radius;
+}
+
+bool in_plate(const Plate& plate, const std::array<double, 3>& c, const Axes& axes, double tol) {
+  const double n = c[plate.normal_axis];
+  if (!(n > plate.from + tol && n <= plate.to + tol)) return false;
+  if (!plate.has_hole) return true;
+  double d2 = 0;
+  for (int a : axes.active)
+    if (a != plate.normal_axis) d2 += (c[a] - plate.hole_centre[a]) * (c[a] - plate.hole_centre[a]);
+  return d2 > plate.hole_radius * plate.hole_radius;
+}
+
+} // namespace
+
+ParticleSet build_particles(CaseSpec& spec) {
+  Params& prm = spec.params;
+  const int d = prm.dimension;
+  const double dx = prm.spacing;
+  const double tol = 1e-9 * dx;
+  Axes axes;
+  axes.active = d == 2 ? std::vector<int>{0, 2} : std::vector<int>{0, 1, 2};
+  const char* axis_name = "xyz";
+
+  std::array<long, 3> n{1, 1, 1};
+  for (int a : axes.active) {
+    const double length = prm.domain_max[a] - prm.domain_min[a];
+    n[a] = std::lround(length / dx);
+    if (n[a] < 1 || std::fabs(n[a] * dx - length) > 1e-6 * dx)
+      throw InputError(spec.source + ": 'domain': length along " + std::string(1, axis_name[a]) + " (" +
+                       std::to_string(length) + ") is not a whole number of spacings (" +
+                       std::to_string(dx) + ")");
+  }
+
+  // Every region and plate must lie inside the domain.
+  for (const auto& r : spec.fluid) {
+    for (int a : axes.active) {
+      const double lo = r.shape == FluidRegion::Shape::Box ? r.min[a] : r.centre[a] - r.radius;
+      const double hi = r.shape == FluidRegion::Shape::Box ? r.max[a] : r.centre[a] + r.radius;
+      if (lo < prm.domain_min[a] - tol || hi > prm.domain_max[a] + tol)
+        throw InputError(r.where + ": region lies partly outside the domain along " +
+                         std::string(1, axis_name[a]) + " (" + std::to_string(lo) + ".." +
+                         std::to_string(hi) + " not within " + std::to_string(prm.domain_min[a]) +
+                         ".." + std::to_string(prm.domain_max[a]) + ")");
+    }
+  }
+  for (const auto& plate : spec.plates) {
+    const int a = plate.normal_axis;
+    if (plate.from < prm.domain_min[a] - tol || plate.to > prm.domain_max[a] + tol)
+      throw InputError(plate.where + ": plate lies outside the domain");
+  }
+
+  // Index ranges per sublattice, extended by one layer where a container wall stands.
+  auto index_range = [&](int a, bool offset) {
+    long lo, hi;
+    if (prm.periodic[a]) {
+      lo = 0, hi = n[a] - 1;
+    } else if (!offset) {
+      lo = spec.container[a][0] ? -1 : 0;
+      hi = spec.container[a][1] ? n[a] : n[a] - 1;
+    } else {
+      lo = spec.container[a][0] ? -1 : 0;
+      hi = spec.container[a][1] ? n[a] + 1 : n[a];
+    }
+    return std::pair<long, long>(lo, hi);
+  };
+
+  std::vector<Site> wall_sites, fluid_sites;
+  for (int sub = 0; sub < 2; ++sub) {
+    const bool offset = sub == 1;
+    std::array<std::pair<long, long>, 3> range{{{0, 0}, {0, 0}, {0, 0}}};
+    for (int a : axes.active) range[a] = index_range(a, offset);
+    for (long i = range[0].first; i <= range[0].second; ++i)
+      for (long j = range[1].first; j <= range[1].second; ++j)
+        for (long k = range[2].first; k <= range[2].second; ++k) {
+          Site s;
+          s.offset = offset;
+          const long idx[3] = {i, j, k};
+          bool outside = false, on_face = false;
+          for (int a : axes.active) {
+            s.c[a] = prm.domain_min[a] + (double(idx[a]) + (offset ? 0.0 : 0.5)) * dx;
+            if (s.c[a] < prm.domain_min[a] - tol || s.c[a] > prm.domain_max[a] + tol) outside = true;
+            else if (!prm.periodic[a] &&
+                     (s.c[a] < prm.domain_min[a] + tol || s.c[a] > prm.domain_max[a] - tol))
+              on_face = true;
+          }
+          if (outside) {
+            wall_sites.push_back(s); // container wall: first layer dx/2 out, staggered second at dx
+            continue;
+          }
+          bool plate = false;
+          for (const auto& p : spec.plates) plate = plate || in_plate(p, s.c, axes, tol);
+          if (plate) {
+            wall_sites.push_back(s);
+            continue;
+          }
+          if (offset && (on_face || prm.lattice != LatticeType::BodyCentredCubic)) continue;
+          fluid_sites.push_back(s);
+        }
+  }
+
+  // Regions are painted in order; a later region may lie inside an earlier one (a drop in
+  // a pool) or apart from it, never partly across it.
+  for (std::size_t j = 0; j < spec.fluid.size(); ++j)
+    for (std::size_t i = 0; i < j; ++i) {
+      if (spec.fluid[i].phase == spec.fluid[j].phase) continue;
+      std::size_t both = 0, only_j = 0;
+      for (const auto& s : fluid_sites) {
+        if (!in_region(spec.fluid[j], s.c, axes, -tol)) continue;
+        (in_region(spec.fluid[i], s.c, axes, -tol) ? both : only_j)++;
+      }
+      if (both > 0 && only_j > 0)
+        throw InputError(spec.fluid[j].where + ": region partly overlaps " + spec.fluid[i].where +
+                         " of another phase; a region must lie wholly inside an earlier one or apart from it");
+    }
+
+  const double cell_volume = std::pow(dx, d);
+  const double lattice_factor = prm.lattice == LatticeType::BodyCentredCubic ? 0.5 : 1.0;
+  int up_axis = 2;
+  double g_magnitude = 0;
+  for (int a : axes.active)
+    if (std::fabs(prm.gravity[a]) > g_magnitude) g_magnitude = std::fabs(prm.gravity[a]), up_axis = a;
+
+  ParticleSet out;
+  out.dimension = d;
+  out.reserve(wall_sites.size() + fluid_sites.size());
+  const Phase& wall_phase = prm.phases.at(static_cast<std::size_t>(prm.boundary.phase));
+  for (const auto& s : wall_sites)
+    out.push_back(s.c[0], s.c[1], s.c[2], 0, 0, 0, wall_phase.rho0, wall_phase.background_pressure,
+                  0.5 * wall_phase.rho0 * cell_volume, prm.boundary.phase, ParticleKind::FixedBoundary);
+
+  for (auto& ph : prm.phases) ph.fluid_particles = 0;
+  for (const auto& s : fluid_sites) {
+    int region = -1;
+    for (std::size_t r = 0; r < spec.fluid.size(); ++r)
+      if (in_region(spec.fluid[r], s.c, axes, tol)) region = static_cast<int>(r);
+    if (region < 0) continue;
+    const FluidRegion& fr = spec.fluid[static_cast<std::size_t>(region)];
+    Phase& ph = prm.phases[static_cast<std::size_t>(fr.phase)];
+    double rho = ph.rho0;
+    double u[3] = {0, 0, 0};
+    if (fr.hydrostatic_surface) {
+      if (g_magnitude == 0)
+        throw InputError(fr.where + ": 'hydrostatic_surface' needs a non-zero gravity");
+      const double depth = *fr.hydrostatic_surface - s.c[up_axis];
+      rho = eos_density(ph, ph.background_pressure + ph.rho0 * g_magnitude * depth);
+    }
+    if (spec.initial_velocity.type == InitialVelocity::Type::TaylorGreen) {
+      if (d != 2) throw InputError(spec.source + ": 'initial_velocity': taylor_green is 2-D only");
+      const double length = prm.domain_max[0] - prm.domain_min[0];
+      const double k = 2.0 * M_PI / length, U = spec.initial_velocity.amplitude;
+      const double x = s.c[0] - prm.domain_min[0], z = s.c[2] - prm.domain_min[2];
+      u[0] = U * std::sin(k * x) * std::cos(k * z);
+      u[2] = -U * std::cos(k * x) * std::sin(k * z);
+      const double p = ph.background_pressure +
+                       0.25 * ph.rho0 * U * U * (std::cos(2 * k * x) + std::cos(2 * k * z));
+      rho = eos_density(ph, p);
+    }
+    out.push_back(s.c[0], s.c[1], s.c[2], u[0], u[1], u[2], rho, eos_pressure(ph, rho),
+                  lattice_factor * rho * cell_volume, fr.phase, ParticleKind::Fluid);
+    ph.fluid_particles++;
+  }
+
+  for (auto& ph : prm.phases) ph.particle_mass = lattice_factor * ph.rho0 * cell_volume;
+  prm.total_particles = out.size();
+  prm.fixed_boundary_particles = wall_sites.size();
+  prm.moving_boundary_particles = 0;
+  prm.fluid_particles = out.size() - wall_sites.size();
+  if (prm.fluid_particles == 0) throw InputError(spec.source + ": 'fluid': no fluid particle lies in any region");
+  return out;
+}
+
+} // namespace intusph::gen

@@ -1,0 +1,99 @@
+// intusph-gen: the SPHysicsGen analogue. Reads a case (native YAML, or an original
+// SPHysicsGen_2D answer file) and writes a run directory: params.yaml (INDAT analogue),
+// particles.vtu (IPART analogue), and with --format sphysics also INDAT, IPART, matlabin.
+#include "case_spec.hpp"
+#include "error.hpp"
+#include "geometry.hpp"
+#include "run_directory.hpp"
+#include "sphysics_answers.hpp"
+#include "sphysics_format.hpp"
+#include "vtu_io.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+using namespace intusph;
+
+namespace {
+
+void print_summary(const Params& prm, double seconds) {
+  std::printf("case %s: %d-D, spacing %g m, h %g m, kernel %s, lattice %s\n", prm.case_name.c_str(),
+              prm.dimension, prm.spacing, prm.h, to_string(prm.kernel).c_str(),
+              to_string(prm.lattice).c_str());
+  for (const auto& ph : prm.phases)
+    std::printf("  phase %-10s %9zu fluid particles  (rho0 %g kg/m^3, c0 %g m/s, particle mass %.6g kg)\n",
+                ph.name.c_str(), ph.fluid_particles, ph.rho0, ph.sound_speed, ph.particle_mass);
+  std::printf("  fixed boundary   %9zu particles\n", prm.fixed_boundary_particles);
+  if (prm.moving_boundary_particles)
+    std::printf("  moving boundary  %9zu particles\n", prm.moving_boundary_particles);
+  std::printf("  total            %9zu particles, generated in %.3f s\n", prm.total_particles, seconds);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"intusph-gen: generate an SPH run directory from a case file (the SPHysicsGen analogue).\n"
+               "Writes RUNDIR/params.yaml (every solver parameter, resolved) and RUNDIR/particles.vtu\n"
+               "(initial particles, ParaView-readable). RUNDIR is replaced only when generation succeeds."};
+  std::string case_file, answers_file, run_dir, format = "native";
+  app.add_option("case", case_file, "case file (cases/NAME/case.yaml)");
+  app.add_option("--from-sphysics", answers_file,
+                 "original SPHysicsGen_2D answer file (e.g. Case1.txt) instead of a case.yaml");
+  app.add_option("-o,--output", run_dir, "run directory to write")->required();
+  app.add_option("--format", format,
+                 "native: params.yaml + particles.vtu; sphysics: also INDAT, IPART, matlabin "
+                 "(single-phase cases)")
+      ->check(CLI::IsMember({"native", "sphysics"}));
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (case_file.empty() == answers_file.empty())
+      throw InputError("give exactly one of CASE.yaml or --from-sphysics ANSWERS (see --help)");
+    const auto start = std::chrono::steady_clock::now();
+    StagedDirectory out(run_dir);
+    Params prm;
+    ParticleSet particles;
+    sphysics::Indat indat;
+    if (!case_file.empty()) {
+      gen::CaseSpec spec = gen::read_case(case_file);
+      particles = gen::build_particles(spec);
+      prm = spec.params;
+      std::filesystem::copy_file(case_file, out.file("case.yaml"));
+      if (format == "sphysics") {
+        if (prm.phases.size() != 1)
+          throw InputError(case_file + ": --format sphysics needs a single-phase case (SPHysics has one fluid)");
+        indat = sphysics::indat_from_params(prm);
+      }
+    } else {
+      gen::SphysicsCase sc = gen::read_sphysics_answers(answers_file);
+      particles = std::move(sc.particles);
+      prm = sc.params;
+      prm.case_name = std::filesystem::path(answers_file).stem().string();
+      indat = sc.indat;
+      std::filesystem::copy_file(answers_file, out.file("answers.txt"));
+    }
+    write_params(prm, out.file("params.yaml"));
+    write_particles_vtu(particles, out.file("particles.vtu"));
+    if (format == "sphysics") {
+      sphysics::write_indat(indat, out.file("INDAT"));
+      sphysics::write_part(particles, prm.dimension, out.file("IPART"));
+      sphysics::write_matlabin(indat, out.file("matlabin"));
+    }
+    out.commit();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    print_summary(prm, seconds);
+    std::printf("  wrote %s\n", run_dir.c_str());
+    return 0;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "intusph-gen: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "intusph-gen: error: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,27 @@
+// Reads an original SPHysicsGen_2D answer file (CaseN.txt, one answer per line) and makes
+// the same particles the original generator makes, value for value.
+//
+// Supported subset: geometry 1 (BOX), floor slope 0, no added walls, obstacles, wavemakers,
+// gates or floating bodies, initial condition 2 (filled rectangular regions, any number),
+// any kernel / algorithm / filter / viscosity / EoS / boundary answers. The arithmetic copies
+// the original's mixed REAL*4 / REAL*8 evaluation (SPHYSICSgen_2D.f, subroutines box,
+// boundaries_left/right/bottom, fill_part, pressure, p_boundaries, correct_p_boundaries), so
+// the INDAT and IPART written from it match the original files to the printed digit.
+#pragma once
+
+#include "particles.hpp"
+#include "sphysics_format.hpp"
+
+#include <string>
+
+namespace intusph::gen {
+
+struct SphysicsCase {
+  sphysics::Indat indat;
+  ParticleSet particles;
+  Params params;
+};
+
+SphysicsCase read_sphysics_answers(const std::string& file);
+
+} // namespace intusph::gen

@@ -1,0 +1,21 @@
+// Input errors for every intusph tool.
+//
+// One exception type carries a complete one-line message (file, line or key, what was
+// expected). Tools catch it in main(), print it and exit with status 2, so bad input never
+// produces a stack trace or a half-written run directory.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace intusph {
+
+class InputError : public std::runtime_error {
+public:
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+// Levenshtein distance, used to suggest the nearest valid key for a misspelt one.
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+} // namespace intusph

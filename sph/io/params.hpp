@@ -1,0 +1,127 @@
+// Run parameters shared by intusph-gen (writer) and intusph-sph (reader): the INDAT analogue.
+//
+// Every value the solver needs is explicit here, derived values included (B, particle mass,
+// counts, cell size), so a run directory is self-describing. Per-phase constants live in a
+// small table indexed by phase id.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace intusph {
+
+enum class KernelType { Gaussian, Quadratic, CubicSpline, Wendland };
+enum class TimeScheme { PredictorCorrector, Symplectic };
+enum class EosType { Tait, Morris, IdealGas };
+enum class ViscosityModel { Artificial, Laminar };
+enum class DensityFilterType { None, Shepard, Mls };
+enum class ContinuityForm { Standard, Multiphase }; // thesis 5.33 / 5.34
+enum class LatticeType { SimpleCubic, BodyCentredCubic };
+
+std::string to_string(KernelType v);
+std::string to_string(TimeScheme v);
+std::string to_string(EosType v);
+std::string to_string(ViscosityModel v);
+std::string to_string(DensityFilterType v);
+std::string to_string(ContinuityForm v);
+std::string to_string(LatticeType v);
+
+struct Phase {
+  std::string name;
+  EosType eos = EosType::Tait;
+  double rho0 = 1000.0;
+  double sound_speed = 10.0;
+  double gamma = 7.0;
+  double B = 0.0; // Tait: rho0 c0^2 / gamma; Morris: c0^2 (used as p = c0^2 (rho - rho0))
+  double background_pressure = 0.0;
+  ViscosityModel viscosity_model = ViscosityModel::Artificial;
+  double viscosity = 0.1; // alpha (artificial) or kinematic viscosity nu (laminar), m^2/s
+  double particle_mass = 0.0;  // reference mass rho0 * dV (hydrostatic rows may differ)
+  std::size_t fluid_particles = 0;
+};
+
+struct SurfaceTensionPair {
+  int phase_a = 0;
+  int phase_b = 0;
+  double sigma = 0.0;
+};
+
+// Values of the original SPHysics INDAT that have no native meaning; kept so that
+// `--format sphysics` can write an INDAT the original solver accepts.
+struct SphysicsExtras {
+  bool present = false;
+  double h_swl = 0.0;
+  double coef = 0.0;
+  int restart = 0;
+  int kernel_correction = 0;
+  int riemann_solver = 0;
+  int tvd = 0;
+  double beta_lim = 0.0;
+  int vorticity = 0;
+  int verlet_interval = 0;
+  double te0 = 0.0;
+  double detail_interval = 0.0, detail_start = 0.0, detail_end = 0.0;
+  double visc_wall = 0.0;
+  int boundary_type = 2; // 1 repulsive, 2 dynamic
+};
+
+struct Params {
+  std::string case_name = "unnamed";
+  int dimension = 3;
+  KernelType kernel = KernelType::Wendland;
+  double h = 0.0;
+  double h_coefficient = 0.0;
+  double spacing = 0.0; // particle spacing dx (equal on every axis)
+  LatticeType lattice = LatticeType::SimpleCubic;
+  std::array<double, 3> domain_min{0, 0, 0};
+  std::array<double, 3> domain_max{0, 0, 0};
+  std::array<bool, 3> periodic{false, false, false};
+  std::array<double, 3> gravity{0, 0, 0};
+  std::vector<Phase> phases;
+  std::vector<SurfaceTensionPair> surface_tension;
+
+  struct Time {
+    TimeScheme scheme = TimeScheme::PredictorCorrector;
+    double dt_initial = 1e-4;
+    bool variable_dt = true;
+    double cfl = 0.2;
+    double end = 1.0;
+    double output_interval = 0.01;
+    double first_output = 0.0;
+  } time;
+
+  struct Filter {
+    DensityFilterType type = DensityFilterType::None;
+    int interval = 0;
+  } density_filter;
+
+  struct Boundary {
+    int phase = 0;                   // phase whose EoS the boundary particles follow
+    int density_update_interval = 1; // SPHysics ndt_DBCPerform
+  } boundary;
+
+  ContinuityForm continuity = ContinuityForm::Standard;
+  double xsph_epsilon = 0.0;
+  std::uint64_t seed = 1;
+
+  // Derived, written for the reader's convenience and checked on load.
+  double cell_size = 0.0;
+  std::size_t total_particles = 0;
+  std::size_t fluid_particles = 0;
+  std::size_t fixed_boundary_particles = 0;
+  std::size_t moving_boundary_particles = 0;
+  std::string particle_file = "particles.vtu";
+
+  SphysicsExtras sphysics;
+
+  int phase_id(const std::string& name) const; // -1 when absent
+};
+
+// params.yaml round trip. read_params throws InputError naming file, line and key.
+void write_params(const Params& params, const std::string& file);
+Params read_params(const std::string& file);
+
+} // namespace intusph

@@ -1,0 +1,56 @@
+#include "run_directory.hpp"
+
+#include "error.hpp"
+
+#include <system_error>
+#include <unistd.h>
+
+namespace intusph {
+
+namespace fs = std::filesystem;
+
+namespace {
+// ".NAME<tag><pid>", a sibling that ls and globbing do not show.
+std::string hidden_name(const fs::path& target, const char* tag) {
+  std::string name(1, '.');
+  name += target.filename().string();
+  name += tag;
+  name += std::to_string(::getpid());
+  return name;
+}
+} // namespace
+
+StagedDirectory::StagedDirectory(const fs::path& target) : target_(fs::absolute(target)) {
+  const fs::path parent = target_.parent_path();
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw InputError(parent.string() + ": cannot create directory (" + ec.message() + ")");
+  staging_ = parent / hidden_name(target_, ".staging-");
+  fs::remove_all(staging_, ec);
+  fs::create_directory(staging_, ec);
+  if (ec) throw InputError(staging_.string() + ": cannot create directory (" + ec.message() + ")");
+}
+
+StagedDirectory::~StagedDirectory() {
+  if (!committed_) {
+    std::error_code ec;
+    fs::remove_all(staging_, ec);
+  }
+}
+
+void StagedDirectory::commit() {
+  std::error_code ec;
+  fs::path old;
+  if (fs::exists(target_)) {
+    old = target_.parent_path() / hidden_name(target_, ".old-");
+    fs::remove_all(old, ec);
+    fs::rename(target_, old, ec);
+    if (ec) throw InputError(target_.string() + ": cannot replace (" + ec.message() + ")");
+  }
+  fs::rename(staging_, target_, ec);
+  if (ec) throw InputError(target_.string() + ": cannot move run into place (" + ec.message() + ")");
+  committed_ = true;
+  if (!old.empty()) fs::remove_all(old, ec);
+}
+
+} // namespace intusph

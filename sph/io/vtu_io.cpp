@@ -1,0 +1,188 @@
+#include "vtu_io.hpp"
+
+#include "error.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkCellType.h>
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkSmartPointer.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+namespace intusph {
+
+namespace {
+
+// Collects VTK error messages instead of letting VTK print them to stderr.
+class ErrorCollector : public vtkCommand {
+public:
+  static ErrorCollector* New() { return new ErrorCollector; }
+  void Execute(vtkObject*, unsigned long, void* data) override {
+    if (message.empty() && data) message = static_cast<const char*>(data);
+  }
+  std::string message;
+};
+
+vtkSmartPointer<vtkDoubleArray> scalar_array(const char* name, const std::vector<double>& values) {
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(1);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i) array->SetValue(static_cast<vtkIdType>(i), values[i]);
+  return array;
+}
+
+std::string first_line(std::string text) {
+  const auto end = text.find_first_of("\r\n");
+  if (end != std::string::npos) text.resize(end);
+  return text;
+}
+
+} // namespace
+
+void write_particles_vtu(const ParticleSet& particles, const std::string& file,
+                         const std::vector<ExtraField>& extra) {
+  const vtkIdType n = static_cast<vtkIdType>(particles.size());
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+    points->SetPoint(i, particles.x[i], particles.y[i], particles.z[i]);
+  grid->SetPoints(points);
+
+  auto offsets = vtkSmartPointer<vtkTypeInt64Array>::New();
+  auto connectivity = vtkSmartPointer<vtkTypeInt64Array>::New();
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i <= n; ++i) offsets->SetValue(i, i);
+  for (vtkIdType i = 0; i < n; ++i) connectivity->SetValue(i, i);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+  grid->SetCells(VTK_VERTEX, cells);
+
+  auto velocity = vtkSmartPointer<vtkDoubleArray>::New();
+  velocity->SetName("velocity");
+  velocity->SetNumberOfComponents(3);
+  velocity->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+    velocity->SetTuple3(i, particles.u[i], particles.v[i], particles.w[i]);
+  vtkPointData* data = grid->GetPointData();
+  data->AddArray(velocity);
+  data->AddArray(scalar_array("density", particles.rho));
+  data->AddArray(scalar_array("pressure", particles.p));
+  data->AddArray(scalar_array("mass", particles.mass));
+  auto phase = vtkSmartPointer<vtkIntArray>::New();
+  phase->SetName("phase");
+  phase->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i) phase->SetValue(i, particles.phase[i]);
+  data->AddArray(phase);
+  auto kind = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  kind->SetName("kind");
+  kind->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i) kind->SetValue(i, particles.kind[i]);
+  data->AddArray(kind);
+  auto id = vtkSmartPointer<vtkTypeInt64Array>::New();
+  id->SetName("id");
+  id->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i) id->SetValue(i, particles.id[i]);
+  data->AddArray(id);
+  for (const auto& field : extra) data->AddArray(scalar_array(field.name.c_str(), *field.values));
+
+  const std::string temporary = file + ".part";
+  auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
+  auto errors = vtkSmartPointer<ErrorCollector>::New();
+  writer->AddObserver(vtkCommand::ErrorEvent, errors);
+  writer->SetFileName(temporary.c_str());
+  writer->SetInputData(grid);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  writer->SetHeaderTypeToUInt64();
+  if (writer->Write() != 1 || !errors->message.empty()) {
+    std::remove(temporary.c_str());
+    throw InputError(file + ": cannot write VTU file (" + first_line(errors->message) + ")");
+  }
+  std::filesystem::rename(temporary, file);
+}
+
+ParticleSet read_particles_vtu(const std::string& file, int dimension) {
+  if (!std::filesystem::exists(file)) throw InputError(file + ": particle file not found");
+  auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+  auto errors = vtkSmartPointer<ErrorCollector>::New();
+  reader->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkUnstructuredGrid* grid = reader->GetOutput();
+  if (!errors->message.empty() || !grid || !grid->GetPoints())
+    throw InputError(file + ": not a readable VTU particle file (" +
+                     first_line(errors->message.empty() ? "no points" : errors->message) + ")");
+  const vtkIdType n = grid->GetNumberOfPoints();
+  vtkPointData* data = grid->GetPointData();
+  auto need = [&](const char* name, int components) {
+    vtkDataArray* array = data->GetArray(name);
+    if (!array) throw InputError(file + ": missing point array '" + std::string(name) + "'");
+    if (array->GetNumberOfComponents() != components || array->GetNumberOfTuples() != n)
+      throw InputError(file + ": point array '" + std::string(name) + "' has the wrong size");
+    return array;
+  };
+  vtkDataArray* velocity = need("velocity", 3);
+  vtkDataArray* density = need("density", 1);
+  vtkDataArray* pressure = need("pressure", 1);
+  vtkDataArray* mass = need("mass", 1);
+  vtkDataArray* phase = need("phase", 1);
+  vtkDataArray* kind = need("kind", 1);
+  vtkDataArray* id = data->GetArray("id");
+
+  ParticleSet out;
+  out.dimension = dimension;
+  out.reserve(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i) {
+    double point[3];
+    grid->GetPoint(i, point);
+    const double* vel = velocity->GetTuple3(i);
+    const double vx = vel[0], vy = vel[1], vz = vel[2];
+    const int k = static_cast<int>(kind->GetTuple1(i));
+    if (k < 0 || k > 2) throw InputError(file + ": particle " + std::to_string(i) + " has kind " +
+                                         std::to_string(k) + " (expected 0 fluid, 1 fixed, 2 moving)");
+    out.push_back(point[0], point[1], point[2], vx, vy, vz, density->GetTuple1(i),
+                  pressure->GetTuple1(i), mass->GetTuple1(i),
+                  static_cast<int>(phase->GetTuple1(i)), static_cast<ParticleKind>(k));
+    if (id) out.id.back() = static_cast<std::int64_t>(id->GetTuple1(i));
+  }
+  return out;
+}
+
+void write_pvd(const std::string& file, const std::vector<std::pair<double, std::string>>& entries) {
+  const std::string temporary = file + ".part";
+  {
+    std::ofstream out(temporary);
+    if (!out) throw InputError(file + ": cannot write");
+    out << "<?xml version=\"1.0\"?>\n"
+           "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+           "  <Collection>\n";
+    out << std::setprecision(17);
+    for (const auto& [time, name] : entries)
+      out << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\"" << name
+          << "\"/>\n";
+    out << "  </Collection>\n</VTKFile>\n";
+    if (!out) throw InputError(file + ": write failed");
+  }
+  std::filesystem::rename(temporary, file);
+}
+
+} // namespace intusph

@@ -1,0 +1,32 @@
+// Particle files in VTK's XML unstructured-grid format (.vtu), the SPHysics PART2VTU
+// analogue: double-precision points with one vertex cell each, so ParaView shows them with
+// any representation, and point arrays velocity, density, pressure, mass, phase, kind, id
+// plus any extra scalar fields the caller names. Appended raw binary, zlib-compressed.
+#pragma once
+
+#include "particles.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace intusph {
+
+struct ExtraField {
+  std::string name;
+  const std::vector<double>* values;
+};
+
+// Writes to a temporary name beside `file` and renames it into place, so a reader never
+// sees a half-written file under the final name.
+void write_particles_vtu(const ParticleSet& particles, const std::string& file,
+                         const std::vector<ExtraField>& extra = {});
+
+// Reads a file written by write_particles_vtu. Missing arrays, a truncated file or a
+// count mismatch throw InputError naming the file.
+ParticleSet read_particles_vtu(const std::string& file, int dimension);
+
+// A ParaView time-series index: (time, file name relative to the .pvd) pairs.
+void write_pvd(const std::string& file, const std::vector<std::pair<double, std::string>>& entries);
+
+} // namespace intusph

@@ -1,0 +1,203 @@
+#include "yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace intusph {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    current[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t substitution = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitution});
+    }
+    std::swap(previous, current);
+  }
+  return previous[b.size()];
+}
+
+namespace {
+std::string mark_text(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.line < 0) return "";
+  std::string text(1, ':');
+  text += std::to_string(mark.line + 1);
+  return text;
+}
+
+std::string join(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+  return out;
+}
+} // namespace
+
+std::string YamlValue::where() const {
+  return file_ + mark_text(node_) + ": '" + path_ + "'";
+}
+
+void YamlValue::fail(const std::string& what) const { throw InputError(where() + ": " + what); }
+
+double YamlValue::as_double() const {
+  if (!node_.IsScalar()) fail("expected a number");
+  const std::string text = node_.Scalar();
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used != text.size() || !std::isfinite(value)) throw std::invalid_argument(text);
+    return value;
+  } catch (const std::exception&) {
+    fail("expected a number, got '" + text + "'");
+  }
+}
+
+double YamlValue::as_positive() const {
+  const double value = as_double();
+  if (!(value > 0)) fail("expected a positive number, got " + node_.Scalar());
+  return value;
+}
+
+double YamlValue::as_non_negative() const {
+  const double value = as_double();
+  if (value < 0) fail("expected a number >= 0, got " + node_.Scalar());
+  return value;
+}
+
+long long YamlValue::as_int() const {
+  if (!node_.IsScalar()) fail("expected an integer");
+  const std::string text = node_.Scalar();
+  try {
+    std::size_t used = 0;
+    const long long value = std::stoll(text, &used);
+    if (used != text.size()) throw std::invalid_argument(text);
+    return value;
+  } catch (const std::exception&) {
+    fail("expected an integer, got '" + text + "'");
+  }
+}
+
+bool YamlValue::as_bool() const {
+  if (!node_.IsScalar()) fail("expected true or false");
+  const std::string text = node_.Scalar();
+  if (text == "true" || text == "yes" || text == "on") return true;
+  if (text == "false" || text == "no" || text == "off") return false;
+  fail("expected true or false, got '" + text + "'");
+}
+
+std::string YamlValue::as_string() const {
+  if (!node_.IsScalar()) fail("expected a string");
+  return node_.Scalar();
+}
+
+std::string YamlValue::as_choice(const std::vector<std::string>& choices) const {
+  const std::string text = as_string();
+  if (std::find(choices.begin(), choices.end(), text) == choices.end())
+    fail("expected one of " + join(choices) + ", got '" + text + "'");
+  return text;
+}
+
+std::vector<double> YamlValue::as_doubles(std::size_t expected_size) const {
+  if (!node_.IsSequence() || node_.size() != expected_size)
+    fail("expected a list of " + std::to_string(expected_size) + " numbers");
+  std::vector<double> values;
+  for (std::size_t i = 0; i < node_.size(); ++i)
+    values.push_back(YamlValue(node_[i], file_, path_ + "[" + std::to_string(i) + "]").as_double());
+  return values;
+}
+
+std::vector<YamlValue> YamlValue::as_list() const {
+  if (!node_.IsSequence()) fail("expected a list");
+  std::vector<YamlValue> items;
+  for (std::size_t i = 0; i < node_.size(); ++i)
+    items.emplace_back(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  return items;
+}
+
+YamlMap YamlValue::as_map(const std::vector<std::string>& allowed_keys) const {
+  if (!node_.IsMap()) fail("expected a map with keys " + join(allowed_keys));
+  YamlMap map(node_, file_, path_, allowed_keys);
+  map.check_keys();
+  return map;
+}
+
+YamlMap::YamlMap(YAML::Node node, std::string file, std::string path,
+                 std::vector<std::string> allowed_keys)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),
+      allowed_(std::move(allowed_keys)) {}
+
+bool YamlMap::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+YamlValue YamlMap::required(const std::string& key) const {
+  const std::string child_path = path_.empty() ? key : path_ + "." + key;
+  if (!node_[key])
+    throw InputError(file_ + mark_text(node_) + ": '" + (path_.empty() ? "(top level)" : path_) +
+                     "': missing required key '" + key + "'");
+  return YamlValue(node_[key], file_, child_path);
+}
+
+std::optional<YamlValue> YamlMap::optional(const std::string& key) const {
+  if (!node_[key]) return std::nullopt;
+  return YamlValue(node_[key], file_, path_.empty() ? key : path_ + "." + key);
+}
+
+double YamlMap::get_double(const std::string& key, double fallback) const {
+  auto value = optional(key);
+  return value ? value->as_double() : fallback;
+}
+
+long long YamlMap::get_int(const std::string& key, long long fallback) const {
+  auto value = optional(key);
+  return value ? value->as_int() : fallback;
+}
+
+bool YamlMap::get_bool(const std::string& key, bool fallback) const {
+  auto value = optional(key);
+  return value ? value->as_bool() : fallback;
+}
+
+std::string YamlMap::get_string(const std::string& key, const std::string& fallback) const {
+  auto value = optional(key);
+  return value ? value->as_string() : fallback;
+}
+
+std::string YamlMap::get_choice(const std::string& key, const std::vector<std::string>& choices,
+                                const std::string& fallback) const {
+  auto value = optional(key);
+  return value ? value->as_choice(choices) : fallback;
+}
+
+void YamlMap::check_keys() const {
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (std::find(allowed_.begin(), allowed_.end(), key) != allowed_.end()) continue;
+    std::string best;
+    std::size_t best_distance = 1000;
+    for (const auto& candidate : allowed_) {
+      const std::size_t d = edit_distance(key, candidate);
+      if (d < best_distance) best_distance = d, best = candidate;
+    }
+    std::string message = file_ + mark_text(it->first) + ": unknown key '" +
+                          (path_.empty() ? key : path_ + "." + key) + "'";
+    if (!best.empty() && best_distance <= std::max<std::size_t>(2, key.size() / 3))
+      message += " (did you mean '" + best + "'?)";
+    else
+      message += " (valid keys: " + join(allowed_) + ")";
+    throw InputError(message);
+  }
+}
+
+YamlValue load_yaml_file(const std::string& file) {
+  try {
+    return YamlValue(YAML::LoadFile(file), file, "");
+  } catch (const YAML::BadFile&) {
+    throw InputError(file + ": cannot open file");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+} // namespace intusph
