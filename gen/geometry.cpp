@@ -40,7 +40,8 @@ bool in_plate(const Plate& plate, const std::array<double, 3>& c, const Axes& ax
   double d2 = 0;
   for (int a : axes.active)
     if (a != plate.normal_axis) d2 += (c[a] - plate.hole_centre[a]) * (c[a] - plate.hole_centre[a]);
-  return d2 > plate.hole_radius * plate.hole_radius;
+  const double radius = plate.hole_radius + tol;
+  return d2 > radius * radius; // sites on the rim (within round-off) belong to the hole
 }
 
 } // namespace

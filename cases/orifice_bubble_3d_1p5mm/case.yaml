@@ -1,0 +1,31 @@
+name: orifice_bubble_3d_1p5mm
+description: >
+  Bubble formed at a submerged orifice, thesis Section 6.3 (after Das and Das 2009), dx = 1.5 mm.
+  Lower chamber of air held at 2.5 atm, upper chamber of water at 1 atm with a free surface,
+  separated by a plate one spacing thick with a 6 mm orifice. Chambers are 45 mm cubes
+  (the thesis's 45 mm rounded to a whole number of spacings).
+dimension: 3
+spacing: 0.0015
+lattice: sc
+kernel: wendland
+h_coefficient: 1.3
+domain: {min: [0, 0, 0], max: [0.045, 0.045, 0.0915]}
+gravity: [0, 0, -9.81]
+phases:
+  - {name: water, eos: tait, rho0: 1000, sound_speed: 50, gamma: 7, background_pressure: 101325,
+     viscosity: {model: artificial, alpha: 0.1}}
+  - {name: air, eos: tait, rho0: 1.225, sound_speed: 200, gamma: 1.4, background_pressure: 253312.5,
+     viscosity: {model: artificial, alpha: 1.0}}
+surface_tension:
+  - {phases: [water, air], sigma: 0.0728}
+boundary: {phase: water, density_update_interval: 1}
+continuity: multiphase
+time: {scheme: predictor_corrector, end: 0.4, output_interval: 0.01, dt_initial: 1.0e-5, cfl: 0.2}
+fluid:
+  - {phase: air, box: {min: [0, 0, 0], max: [0.045, 0.045, 0.0465]}}
+  - {phase: water, box: {min: [0, 0, 0.0465], max: [0.045, 0.045, 0.0915]},
+     hydrostatic_surface: 0.0915}
+walls:
+  container: [x-, x+, y-, y+, z-]
+  plates:
+    - {normal: z, from: 0.045, to: 0.0465, hole: {centre: [0.0225, 0.0225, 0], radius: 0.003}}

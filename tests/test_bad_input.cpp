@@ -1,0 +1,135 @@
+// Bad input to intusph-gen: a one-line error naming file, line and key, exit status 2, and
+// the run directory left untouched.
+#include "test_support.hpp"
+
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+
+#include <algorithm>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+using Catch::Matchers::ContainsSubstring;
+
+namespace {
+const std::string kGoodCase = R"(name: tiny
+dimension: 2
+spacing: 0.1
+domain: {min: [0, 0], max: [1, 1]}
+gravity: [0, -9.81]
+phases:
+  - {name: water, rho0: 1000, sound_speed: 20, viscosity: {model: artificial, alpha: 0.1}}
+  - {name: air, rho0: 1.2, sound_speed: 50, gamma: 1.4, viscosity: {model: artificial, alpha: 1}}
+time: {end: 0.1, output_interval: 0.01}
+fluid:
+  - {phase: water, box: {min: [0, 0], max: [1, 0.5]}}
+walls:
+  container: [x-, x+, z-]
+)";
+
+struct GenRun {
+  test_support::CommandResult result;
+  bool untouched = false;
+};
+
+// Runs intusph-gen on `text` into a run directory that already holds a marker file.
+GenRun run_gen(const std::string& text, const std::string& tag) {
+  const fs::path dir = test_support::temp_dir("bad-" + tag);
+  const fs::path file = dir / "case.yaml";
+  test_support::write_file(file, text);
+  const fs::path run = dir / "run";
+  fs::create_directories(run);
+  test_support::write_file(run / "marker", "previous run");
+  GenRun out;
+  out.result = test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + file.string() + "' -o '" +
+                                 run.string() + "'");
+  out.untouched = fs::exists(run / "marker") && !fs::exists(run / "params.yaml");
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  out.untouched = out.untouched && entries == 2; // no staging directory left behind
+  return out;
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+void expect_error(const GenRun& run, const std::string& fragment) {
+  INFO(run.result.output);
+  CHECK(run.result.status == 2);
+  CHECK_THAT(run.result.output, ContainsSubstring("intusph-gen: error: "));
+  CHECK_THAT(run.result.output, ContainsSubstring(fragment));
+  CHECK(std::count(run.result.output.begin(), run.result.output.end(), '\n') == 1);
+  CHECK(run.untouched);
+}
+} // namespace
+
+TEST_CASE("The good case generates and replaces the run directory", "[gen][bad-input]") {
+  const GenRun run = run_gen(kGoodCase, "good");
+  INFO(run.result.output);
+  CHECK(run.result.status == 0);
+  CHECK_THAT(run.result.output, ContainsSubstring("phase water"));
+}
+
+TEST_CASE("A misspelt key is rejected with the nearest valid key", "[gen][bad-input]") {
+  expect_error(run_gen(replace(kGoodCase, "spacing:", "spacng:"), "key"),
+               "case.yaml:3: unknown key 'spacng' (did you mean 'spacing'?)");
+  expect_error(run_gen(replace(kGoodCase, "output_interval", "output_intervall"), "nested"),
+               "unknown key 'time.output_intervall' (did you mean 'output_interval'?)");
+}
+
+TEST_CASE("A wrong type names file, line and key", "[gen][bad-input]") {
+  expect_error(run_gen(replace(kGoodCase, "spacing: 0.1", "spacing: fine"), "type"),
+               "case.yaml:3: 'spacing': expected a number, got 'fine'");
+}
+
+TEST_CASE("A missing required key is named", "[gen][bad-input]") {
+  expect_error(run_gen(replace(kGoodCase, "time: {end: 0.1, output_interval: 0.01}",
+                               "time: {output_interval: 0.01}"), "missing"),
+               "'time': missing required key 'end'");
+}
+
+TEST_CASE("A non-positive spacing is rejected", "[gen][bad-input]") {
+  expect_error(run_gen(replace(kGoodCase, "spacing: 0.1", "spacing: -0.1"), "spacing"),
+               "'spacing': expected a positive number, got -0.1");
+}
+
+TEST_CASE("A region outside the domain is rejected", "[gen][bad-input]") {
+  expect_error(run_gen(replace(kGoodCase, "max: [1, 0.5]", "max: [1.5, 0.5]"), "outside"),
+               "region lies partly outside the domain along x");
+}
+
+TEST_CASE("Phases that partly overlap are rejected", "[gen][bad-input]") {
+  const std::string text =
+      kGoodCase + "  # second region\n";
+  const std::string overlapping = replace(
+      text, "  - {phase: water, box: {min: [0, 0], max: [1, 0.5]}}",
+      "  - {phase: water, box: {min: [0, 0], max: [1, 0.5]}}\n"
+      "  - {phase: air, circle: {centre: [0.5, 0.5], radius: 0.2}}");
+  expect_error(run_gen(overlapping, "overlap"), "region partly overlaps");
+}
+
+TEST_CASE("An unknown phase in a region is named", "[gen][bad-input]") {
+  expect_error(run_gen(replace(kGoodCase, "{phase: water, box", "{phase: oil, box"), "phase"),
+               "unknown phase 'oil'");
+}
+
+TEST_CASE("A SPHysics answer file that ends early is rejected", "[gen][bad-input]") {
+  const fs::path dir = test_support::temp_dir("bad-answers");
+  const fs::path answers = dir / "Case1.txt";
+  test_support::write_file(answers, "0  start\n5  kernel\n1  algorithm\n");
+  const fs::path run = dir / "run";
+  const auto result = test_support::run(std::string(INTUSPH_GEN_EXE) + " --from-sphysics '" +
+                                        answers.string() + "' -o '" + run.string() + "'");
+  INFO(result.output);
+  CHECK(result.status == 2);
+  CHECK_THAT(result.output, ContainsSubstring("Case1.txt:4: answer file ends early: expected density filter"));
+  CHECK_FALSE(fs::exists(run));
+}
+
+TEST_CASE("A YAML syntax error names the line", "[gen][bad-input]") {
+  expect_error(run_gen(replace(kGoodCase, "dimension: 2", "dimension: [2"), "syntax"),
+               "YAML syntax error");
+}

@@ -1,0 +1,108 @@
+// Round trips of the files gen and sph exchange, and clear errors on damaged files.
+#include "error.hpp"
+#include "params.hpp"
+#include "sphysics_format.hpp"
+#include "test_support.hpp"
+#include "vtu_io.hpp"
+
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+
+using namespace intusph;
+using Catch::Matchers::ContainsSubstring;
+
+namespace {
+ParticleSet sample_particles() {
+  ParticleSet p;
+  p.dimension = 3;
+  p.push_back(0.1, 0.2, 0.3, 1, 2, 3, 1000.5, 12.25, 1e-6, 0, ParticleKind::FixedBoundary);
+  p.push_back(-0.1, 0.0, 1.0 / 3.0, -1, 0, 0.5, 1.25, -3.5, 2e-9, 1, ParticleKind::Fluid);
+  return p;
+}
+} // namespace
+
+TEST_CASE("VTU particle files round-trip every field in double precision", "[io][vtu]") {
+  const auto dir = test_support::temp_dir("vtu");
+  const auto file = (dir / "p.vtu").string();
+  const ParticleSet a = sample_particles();
+  write_particles_vtu(a, file);
+  const ParticleSet b = read_particles_vtu(file, 3);
+  REQUIRE(b.size() == a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(b.x[i] == a.x[i]);
+    CHECK(b.z[i] == a.z[i]);
+    CHECK(b.w[i] == a.w[i]);
+    CHECK(b.rho[i] == a.rho[i]);
+    CHECK(b.p[i] == a.p[i]);
+    CHECK(b.mass[i] == a.mass[i]);
+    CHECK(b.phase[i] == a.phase[i]);
+    CHECK(b.kind[i] == a.kind[i]);
+    CHECK(b.id[i] == a.id[i]);
+  }
+  CHECK_FALSE(std::filesystem::exists(file + ".part"));
+}
+
+TEST_CASE("A truncated VTU file is rejected with its name", "[io][vtu][bad-input]") {
+  const auto dir = test_support::temp_dir("vtu-trunc");
+  const auto file = (dir / "p.vtu").string();
+  write_particles_vtu(sample_particles(), file);
+  const std::string text = test_support::read_file(file);
+  test_support::write_file(file, text.substr(0, text.size() * 2 / 3));
+  CHECK_THROWS_WITH(read_particles_vtu(file, 3), ContainsSubstring("p.vtu"));
+  CHECK_THROWS_AS(read_particles_vtu((dir / "missing.vtu").string(), 3), InputError);
+}
+
+TEST_CASE("params.yaml round-trips", "[io][params]") {
+  Params prm;
+  prm.case_name = "roundtrip";
+  prm.dimension = 2;
+  prm.h = 0.013;
+  prm.spacing = 0.01;
+  prm.cell_size = 0.026;
+  prm.domain_max = {1, 0, 2};
+  prm.periodic = {true, false, false};
+  prm.gravity = {0, 0, -9.81};
+  Phase water;
+  water.name = "water";
+  water.B = 14285.7;
+  water.particle_mass = 0.1;
+  Phase air = water;
+  air.name = "air";
+  air.rho0 = 1.25;
+  air.gamma = 1.4;
+  air.viscosity_model = ViscosityModel::Laminar;
+  air.viscosity = 1.5e-5;
+  prm.phases = {water, air};
+  prm.surface_tension = {{0, 1, 0.07}};
+  prm.time.scheme = TimeScheme::Symplectic;
+  prm.density_filter = {DensityFilterType::Shepard, 20};
+  prm.total_particles = 10;
+  const auto dir = test_support::temp_dir("params");
+  const auto file = (dir / "params.yaml").string();
+  write_params(prm, file);
+  const Params back = read_params(file);
+  CHECK(back.case_name == "roundtrip");
+  CHECK(back.dimension == 2);
+  CHECK(back.h == prm.h);
+  CHECK(back.periodic[0]);
+  CHECK_FALSE(back.periodic[2]);
+  CHECK(back.gravity[2] == -9.81);
+  REQUIRE(back.phases.size() == 2);
+  CHECK(back.phases[1].viscosity_model == ViscosityModel::Laminar);
+  CHECK(back.phases[1].viscosity == 1.5e-5);
+  CHECK(back.phases[1].gamma == 1.4);
+  REQUIRE(back.surface_tension.size() == 1);
+  CHECK(back.surface_tension[0].sigma == 0.07);
+  CHECK(back.time.scheme == TimeScheme::Symplectic);
+  CHECK(back.density_filter.type == DensityFilterType::Shepard);
+  CHECK(back.density_filter.interval == 20);
+}
+
+TEST_CASE("A truncated IPART is reported with the row count", "[io][sphysics][bad-input]") {
+  const auto dir = test_support::temp_dir("ipart");
+  const auto file = (dir / "IPART").string();
+  test_support::write_file(file, "  0.1E+00  0.2E+00  0.0E+00  0.0E+00  0.1E+04  0.0E+00  0.45E+00\n");
+  CHECK_THROWS_WITH(sphysics::read_part(file, 2, 3, 0, 0), ContainsSubstring("ends after 1 particle rows"));
+  test_support::write_file(file, "  0.1E+00  0.2E+00  0.0E+00\n");
+  CHECK_THROWS_WITH(sphysics::read_part(file, 2, 1, 0, 0), ContainsSubstring("IPART:1: expected 7 columns"));
+}
