@@ -11,10 +11,11 @@ namespace intusph::gen {
 namespace {
 
 const std::vector<std::string> kTopKeys = {
-    "name", "description", "dimension", "spacing", "lattice", "kernel", "h_coefficient",
-    "h_reference", "domain", "periodic", "gravity", "phases", "surface_tension", "boundary",
-    "time", "density_filter", "continuity", "xsph_epsilon", "seed", "fluid", "walls",
-    "initial_velocity"};
+    "name",           "description",     "dimension",       "spacing",  "lattice",
+    "kernel",         "h_coefficient",   "h_reference",     "domain",   "periodic",
+    "gravity",        "phases",          "surface_tension", "boundary", "time",
+    "density_filter", "continuity",      "xsph_epsilon",    "seed",     "fluid",
+    "walls",          "initial_velocity"};
 
 std::array<double, 3> read_point(const YamlValue& value, int dimension) {
   const auto v = value.as_doubles(static_cast<std::size_t>(dimension));
@@ -30,12 +31,13 @@ int axis_index(const YamlValue& value, int dimension) {
 }
 
 template <class E>
-E choose(const YamlMap& map, const std::string& key, const std::vector<std::pair<std::string, E>>& table,
-         E fallback) {
+E choose(const YamlMap& map, const std::string& key,
+         const std::vector<std::pair<std::string, E>>& table, E fallback) {
   auto value = map.optional(key);
   if (!value) return fallback;
   std::vector<std::string> names;
-  for (const auto& entry : table) names.push_back(entry.first);
+  for (const auto& entry : table)
+    names.push_back(entry.first);
   const std::string text = value->as_choice(names);
   for (const auto& entry : table)
     if (entry.first == text) return entry.second;
@@ -48,10 +50,10 @@ Phase read_phase(const YamlValue& item, int dimension) {
       {"name", "eos", "rho0", "sound_speed", "gamma", "background_pressure", "viscosity"});
   Phase ph;
   ph.name = m.required("name").as_string();
-  ph.eos = choose<EosType>(m, "eos",
-                           {{"tait", EosType::Tait}, {"morris", EosType::Morris},
-                            {"ideal_gas", EosType::IdealGas}},
-                           EosType::Tait);
+  ph.eos = choose<EosType>(
+      m, "eos",
+      {{"tait", EosType::Tait}, {"morris", EosType::Morris}, {"ideal_gas", EosType::IdealGas}},
+      EosType::Tait);
   ph.rho0 = m.required("rho0").as_positive();
   const YamlValue c = m.required("sound_speed");
   if (c.is_map()) {
@@ -62,7 +64,9 @@ Phase read_phase(const YamlValue& item, int dimension) {
   } else {
     ph.sound_speed = c.as_positive();
   }
-  const double default_gamma = ph.eos == EosType::Tait ? 7.0 : ph.eos == EosType::Morris ? 1.0 : 1.4;
+  const double default_gamma = ph.eos == EosType::Tait     ? 7.0
+                               : ph.eos == EosType::Morris ? 1.0
+                                                           : 1.4;
   ph.gamma = m.optional("gamma") ? m.required("gamma").as_positive() : default_gamma;
   ph.background_pressure = m.get_double("background_pressure", 0.0);
   ph.B = phase_B(ph.eos, ph.rho0, ph.sound_speed, ph.gamma);
@@ -98,14 +102,17 @@ CaseSpec read_case(const std::string& file) {
   }
   const int d = prm.dimension;
   prm.spacing = top.required("spacing").as_positive();
-  prm.lattice = choose<LatticeType>(top, "lattice",
-                                    {{"sc", LatticeType::SimpleCubic}, {"bcc", LatticeType::BodyCentredCubic}},
-                                    LatticeType::SimpleCubic);
+  prm.lattice = choose<LatticeType>(
+      top, "lattice", {{"sc", LatticeType::SimpleCubic}, {"bcc", LatticeType::BodyCentredCubic}},
+      LatticeType::SimpleCubic);
   prm.kernel = choose<KernelType>(top, "kernel",
-                                  {{"wendland", KernelType::Wendland}, {"cubic", KernelType::CubicSpline},
-                                   {"quadratic", KernelType::Quadratic}, {"gaussian", KernelType::Gaussian}},
+                                  {{"wendland", KernelType::Wendland},
+                                   {"cubic", KernelType::CubicSpline},
+                                   {"quadratic", KernelType::Quadratic},
+                                   {"gaussian", KernelType::Gaussian}},
                                   KernelType::Wendland);
-  prm.h_coefficient = top.optional("h_coefficient") ? top.required("h_coefficient").as_positive() : 1.3;
+  prm.h_coefficient =
+      top.optional("h_coefficient") ? top.required("h_coefficient").as_positive() : 1.3;
   const std::string reference = top.get_choice("h_reference", {"spacing", "diagonal"}, "spacing");
   prm.h = prm.h_coefficient * prm.spacing * (reference == "diagonal" ? std::sqrt(double(d)) : 1.0);
   prm.cell_size = 2.0 * prm.h;
@@ -121,7 +128,8 @@ CaseSpec read_case(const std::string& file) {
     }
   }
   if (auto periodic = top.optional("periodic"))
-    for (const auto& axis : periodic->as_list()) prm.periodic[axis_index(axis, d)] = true;
+    for (const auto& axis : periodic->as_list())
+      prm.periodic[axis_index(axis, d)] = true;
   if (auto gravity = top.optional("gravity")) prm.gravity = read_point(*gravity, d);
 
   for (const auto& item : top.required("phases").as_list()) {
@@ -143,7 +151,8 @@ CaseSpec read_case(const std::string& file) {
       const YamlMap m = item.as_map({"phases", "sigma"});
       const auto names = m.required("phases").as_list();
       if (names.size() != 2) m.required("phases").fail("expected two phase names");
-      SurfaceTensionPair pair{phase_of(names[0]), phase_of(names[1]), m.required("sigma").as_non_negative()};
+      SurfaceTensionPair pair{phase_of(names[0]), phase_of(names[1]),
+                              m.required("sigma").as_non_negative()};
       if (pair.phase_a == pair.phase_b) m.required("phases").fail("expected two different phases");
       prm.surface_tension.push_back(pair);
     }
@@ -152,7 +161,8 @@ CaseSpec read_case(const std::string& file) {
   if (auto b = top.optional("boundary")) {
     const YamlMap m = b->as_map({"phase", "density_update_interval"});
     if (auto phase = m.optional("phase")) prm.boundary.phase = phase_of(*phase);
-    prm.boundary.density_update_interval = static_cast<int>(m.get_int("density_update_interval", 1));
+    prm.boundary.density_update_interval =
+        static_cast<int>(m.get_int("density_update_interval", 1));
     if (prm.boundary.density_update_interval < 1)
       m.required("density_update_interval").fail("expected an integer >= 1");
   }
@@ -173,18 +183,19 @@ CaseSpec read_case(const std::string& file) {
   }
   if (auto f = top.optional("density_filter")) {
     const YamlMap m = f->as_map({"type", "interval"});
-    prm.density_filter.type = choose<DensityFilterType>(
-        m, "type",
-        {{"none", DensityFilterType::None}, {"shepard", DensityFilterType::Shepard}, {"mls", DensityFilterType::Mls}},
-        DensityFilterType::None);
+    prm.density_filter.type = choose<DensityFilterType>(m, "type",
+                                                        {{"none", DensityFilterType::None},
+                                                         {"shepard", DensityFilterType::Shepard},
+                                                         {"mls", DensityFilterType::Mls}},
+                                                        DensityFilterType::None);
     prm.density_filter.interval = static_cast<int>(m.get_int("interval", 30));
     if (prm.density_filter.type != DensityFilterType::None && prm.density_filter.interval < 1)
       m.required("interval").fail("expected an integer >= 1");
   }
-  prm.continuity = choose<ContinuityForm>(top, "continuity",
-                                          {{"standard", ContinuityForm::Standard},
-                                           {"multiphase", ContinuityForm::Multiphase}},
-                                          ContinuityForm::Standard);
+  prm.continuity = choose<ContinuityForm>(
+      top, "continuity",
+      {{"standard", ContinuityForm::Standard}, {"multiphase", ContinuityForm::Multiphase}},
+      ContinuityForm::Standard);
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   {
     const long long seed = top.get_int("seed", 1);
@@ -214,7 +225,8 @@ CaseSpec read_case(const std::string& file) {
       region.centre = read_point(sm.required("centre"), d);
       region.radius = sm.required("radius").as_positive();
     }
-    if (auto surface = m.optional("hydrostatic_surface")) region.hydrostatic_surface = surface->as_double();
+    if (auto surface = m.optional("hydrostatic_surface"))
+      region.hydrostatic_surface = surface->as_double();
     spec.fluid.push_back(region);
   }
   if (spec.fluid.empty()) top.required("fluid").fail("expected at least one fluid region");

@@ -18,7 +18,7 @@ struct FluidRegion {
   double radius = 0.0;
   int phase = 0;
   std::optional<double> hydrostatic_surface; // free-surface height for hydrostatic density
-  std::string where;                          // "case.yaml:12: 'fluid[1]'" for messages
+  std::string where;                         // "case.yaml:12: 'fluid[1]'" for messages
 };
 
 struct Plate {
@@ -38,7 +38,7 @@ struct InitialVelocity {
 struct CaseSpec {
   std::string source;
   std::string description;
-  Params params;             // filled except counts and masses
+  Params params; // filled except counts and masses
   std::vector<FluidRegion> fluid;
   // container[axis][0] = wall on the min face, [1] = on the max face
   std::array<std::array<bool, 2>, 3> container{};

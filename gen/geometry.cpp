@@ -28,7 +28,8 @@ bool in_region(const FluidRegion& r, const std::array<double, 3>& c, const Axes&
     return true;
   }
   double d2 = 0;
-  for (int a : axes.active) d2 += (c[a] - r.centre[a]) * (c[a] - r.centre[a]);
+  for (int a : axes.active)
+    d2 += (c[a] - r.centre[a]) * (c[a] - r.centre[a]);
   const double radius = r.radius + tol;
   return d2 <= radius * radius;
 }
@@ -60,8 +61,8 @@ ParticleSet build_particles(CaseSpec& spec) {
     const double length = prm.domain_max[a] - prm.domain_min[a];
     n[a] = std::lround(length / dx);
     if (n[a] < 1 || std::fabs(n[a] * dx - length) > 1e-6 * dx)
-      throw InputError(spec.source + ": 'domain': length along " + std::string(1, axis_name[a]) + " (" +
-                       std::to_string(length) + ") is not a whole number of spacings (" +
+      throw InputError(spec.source + ": 'domain': length along " + std::string(1, axis_name[a]) +
+                       " (" + std::to_string(length) + ") is not a whole number of spacings (" +
                        std::to_string(dx) + ")");
   }
 
@@ -102,7 +103,8 @@ ParticleSet build_particles(CaseSpec& spec) {
   for (int sub = 0; sub < 2; ++sub) {
     const bool offset = sub == 1;
     std::array<std::pair<long, long>, 3> range{{{0, 0}, {0, 0}, {0, 0}}};
-    for (int a : axes.active) range[a] = index_range(a, offset);
+    for (int a : axes.active)
+      range[a] = index_range(a, offset);
     for (long i = range[0].first; i <= range[0].second; ++i)
       for (long j = range[1].first; j <= range[1].second; ++j)
         for (long k = range[2].first; k <= range[2].second; ++k) {
@@ -112,7 +114,8 @@ ParticleSet build_particles(CaseSpec& spec) {
           bool outside = false, on_face = false;
           for (int a : axes.active) {
             s.c[a] = prm.domain_min[a] + (double(idx[a]) + (offset ? 0.0 : 0.5)) * dx;
-            if (s.c[a] < prm.domain_min[a] - tol || s.c[a] > prm.domain_max[a] + tol) outside = true;
+            if (s.c[a] < prm.domain_min[a] - tol || s.c[a] > prm.domain_max[a] + tol)
+              outside = true;
             else if (!prm.periodic[a] &&
                      (s.c[a] < prm.domain_min[a] + tol || s.c[a] > prm.domain_max[a] - tol))
               on_face = true;
@@ -122,7 +125,8 @@ ParticleSet build_particles(CaseSpec& spec) {
             continue;
           }
           bool plate = false;
-          for (const auto& p : spec.plates) plate = plate || in_plate(p, s.c, axes, tol);
+          for (const auto& p : spec.plates)
+            plate = plate || in_plate(p, s.c, axes, tol);
           if (plate) {
             wall_sites.push_back(s);
             continue;
@@ -143,8 +147,9 @@ ParticleSet build_particles(CaseSpec& spec) {
         (in_region(spec.fluid[i], s.c, axes, -tol) ? both : only_j)++;
       }
       if (both > 0 && only_j > 0)
-        throw InputError(spec.fluid[j].where + ": region partly overlaps " + spec.fluid[i].where +
-                         " of another phase; a region must lie wholly inside an earlier one or apart from it");
+        throw InputError(
+            spec.fluid[j].where + ": region partly overlaps " + spec.fluid[i].where +
+            " of another phase; a region must lie wholly inside an earlier one or apart from it");
     }
 
   const double cell_volume = std::pow(dx, d);
@@ -152,7 +157,8 @@ ParticleSet build_particles(CaseSpec& spec) {
   int up_axis = 2;
   double g_magnitude = 0;
   for (int a : axes.active)
-    if (std::fabs(prm.gravity[a]) > g_magnitude) g_magnitude = std::fabs(prm.gravity[a]), up_axis = a;
+    if (std::fabs(prm.gravity[a]) > g_magnitude)
+      g_magnitude = std::fabs(prm.gravity[a]), up_axis = a;
 
   ParticleSet out;
   out.dimension = d;
@@ -160,9 +166,11 @@ ParticleSet build_particles(CaseSpec& spec) {
   const Phase& wall_phase = prm.phases.at(static_cast<std::size_t>(prm.boundary.phase));
   for (const auto& s : wall_sites)
     out.push_back(s.c[0], s.c[1], s.c[2], 0, 0, 0, wall_phase.rho0, wall_phase.background_pressure,
-                  0.5 * wall_phase.rho0 * cell_volume, prm.boundary.phase, ParticleKind::FixedBoundary);
+                  0.5 * wall_phase.rho0 * cell_volume, prm.boundary.phase,
+                  ParticleKind::FixedBoundary);
 
-  for (auto& ph : prm.phases) ph.fluid_particles = 0;
+  for (auto& ph : prm.phases)
+    ph.fluid_particles = 0;
   for (const auto& s : fluid_sites) {
     int region = -1;
     for (std::size_t r = 0; r < spec.fluid.size(); ++r)
@@ -194,12 +202,14 @@ ParticleSet build_particles(CaseSpec& spec) {
     ph.fluid_particles++;
   }
 
-  for (auto& ph : prm.phases) ph.particle_mass = lattice_factor * ph.rho0 * cell_volume;
+  for (auto& ph : prm.phases)
+    ph.particle_mass = lattice_factor * ph.rho0 * cell_volume;
   prm.total_particles = out.size();
   prm.fixed_boundary_particles = wall_sites.size();
   prm.moving_boundary_particles = 0;
   prm.fluid_particles = out.size() - wall_sites.size();
-  if (prm.fluid_particles == 0) throw InputError(spec.source + ": 'fluid': no fluid particle lies in any region");
+  if (prm.fluid_particles == 0)
+    throw InputError(spec.source + ": 'fluid': no fluid particle lies in any region");
   return out;
 }
 

@@ -25,20 +25,23 @@ void print_summary(const Params& prm, double seconds) {
               prm.dimension, prm.spacing, prm.h, to_string(prm.kernel).c_str(),
               to_string(prm.lattice).c_str());
   for (const auto& ph : prm.phases)
-    std::printf("  phase %-10s %9zu fluid particles  (rho0 %g kg/m^3, c0 %g m/s, particle mass %.6g kg)\n",
-                ph.name.c_str(), ph.fluid_particles, ph.rho0, ph.sound_speed, ph.particle_mass);
+    std::printf(
+        "  phase %-10s %9zu fluid particles  (rho0 %g kg/m^3, c0 %g m/s, particle mass %.6g kg)\n",
+        ph.name.c_str(), ph.fluid_particles, ph.rho0, ph.sound_speed, ph.particle_mass);
   std::printf("  fixed boundary   %9zu particles\n", prm.fixed_boundary_particles);
   if (prm.moving_boundary_particles)
     std::printf("  moving boundary  %9zu particles\n", prm.moving_boundary_particles);
-  std::printf("  total            %9zu particles, generated in %.3f s\n", prm.total_particles, seconds);
+  std::printf("  total            %9zu particles, generated in %.3f s\n", prm.total_particles,
+              seconds);
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"intusph-gen: generate an SPH run directory from a case file (the SPHysicsGen analogue).\n"
-               "Writes RUNDIR/params.yaml (every solver parameter, resolved) and RUNDIR/particles.vtu\n"
-               "(initial particles, ParaView-readable). RUNDIR is replaced only when generation succeeds."};
+  CLI::App app{
+      "intusph-gen: generate an SPH run directory from a case file (the SPHysicsGen analogue).\n"
+      "Writes RUNDIR/params.yaml (every solver parameter, resolved) and RUNDIR/particles.vtu\n"
+      "(initial particles, ParaView-readable). RUNDIR is replaced only when generation succeeds."};
   std::string case_file, answers_file, run_dir, format = "native";
   app.add_option("case", case_file, "case file (cases/NAME/case.yaml)");
   app.add_option("--from-sphysics", answers_file,
@@ -65,7 +68,8 @@ int main(int argc, char** argv) {
       std::filesystem::copy_file(case_file, out.file("case.yaml"));
       if (format == "sphysics") {
         if (prm.phases.size() != 1)
-          throw InputError(case_file + ": --format sphysics needs a single-phase case (SPHysics has one fluid)");
+          throw InputError(
+              case_file + ": --format sphysics needs a single-phase case (SPHysics has one fluid)");
         indat = sphysics::indat_from_params(prm);
       }
     } else {

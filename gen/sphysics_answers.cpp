@@ -33,9 +33,11 @@ public:
     std::vector<double> values;
     std::size_t pos = 0;
     while (values.size() < count) {
-      while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t' || text[pos] == ',')) ++pos;
+      while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t' || text[pos] == ','))
+        ++pos;
       std::size_t end = pos;
-      while (end < text.size() && text[end] != ' ' && text[end] != '\t' && text[end] != ',') ++end;
+      while (end < text.size() && text[end] != ' ' && text[end] != '\t' && text[end] != ',')
+        ++end;
       if (end == pos) break;
       std::string token = text.substr(pos, end - pos);
       for (char& c : token)
@@ -55,7 +57,8 @@ public:
   int next_int(const std::string& what) {
     const double v = next(1, what)[0];
     if (v != std::floor(v))
-      throw InputError(file_ + ":" + std::to_string(line_) + ": expected an integer (" + what + ")");
+      throw InputError(file_ + ":" + std::to_string(line_) + ": expected an integer (" + what +
+                       ")");
     return static_cast<int>(v);
   }
   float next_real4(const std::string& what) { return static_cast<float>(next(1, what)[0]); }
@@ -73,7 +76,9 @@ private:
   std::size_t line_ = 0;
 };
 
-long fortran_nint(double x) { return std::lround(x); } // NINT rounds halves away from zero
+long fortran_nint(double x) {
+  return std::lround(x);
+} // NINT rounds halves away from zero
 
 // REAL*4 state of the original generator (implicitly typed variables) next to its
 // DOUBLE PRECISION ones (xp, zp, dx, dz, XXmin, XXmax, ZZmin, ZZmax, x1, z1, XXmin_initial).
@@ -93,8 +98,10 @@ struct Generator {
 
   // SUBROUTINE PRESSURE: hydrostatic density below ZZmax, Tait pressure, mass.
   void pressure(std::size_t n, double ZZmax) {
-    const double base = 1.0 + static_cast<double>(rho0 * g) * (ZZmax - zp[n]) / static_cast<double>(B);
-    rhop[n] = static_cast<float>(static_cast<double>(rho0) * std::pow(base, static_cast<double>(expont)));
+    const double base =
+        1.0 + static_cast<double>(rho0 * g) * (ZZmax - zp[n]) / static_cast<double>(B);
+    rhop[n] =
+        static_cast<float>(static_cast<double>(rho0) * std::pow(base, static_cast<double>(expont)));
     p[n] = B * (::powf(rhop[n] / rho0, gamma) - 1.0f);
     pm[n] = static_cast<float>(static_cast<double>(vnorm_mass * rhop[n]) * dx * dz);
   }
@@ -153,7 +160,8 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   const int geometry = in.next_int("geometry of the zone");
   if (geometry != 1) in.unsupported("geometry " + std::to_string(geometry) + " (only 1, BOX)");
   gen.lattice = in.next_int("lattice structure");
-  if (gen.lattice != 1 && gen.lattice != 2) in.unsupported("lattice " + std::to_string(gen.lattice));
+  if (gen.lattice != 1 && gen.lattice != 2)
+    in.unsupported("lattice " + std::to_string(gen.lattice));
   gen.vnorm_mass = gen.lattice == 1 ? 1.0f : 0.5f;
   d[ix::lattice] = gen.lattice;
 
@@ -173,7 +181,8 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   for (int a = 0; a < 3; ++a) {
     periodic_flags[a] = static_cast<int>(periodic[a]);
     if (periodic_flags[a] != 0 && periodic_flags[a] != 1)
-      throw InputError(file + ":" + std::to_string(in.line()) + ": periodicity flags must be 0 or 1");
+      throw InputError(file + ":" + std::to_string(in.line()) +
+                       ": periodicity flags must be 0 or 1");
   }
   d[ix::periodic_x] = periodic_flags[0], d[ix::periodic_y] = periodic_flags[1],
   d[ix::periodic_z] = periodic_flags[2];
@@ -181,21 +190,27 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   const double dx = gen.dx, dz = gen.dz;
   if (periodic_flags[0] != 1) {
     // boundaries_left, N0 = 0: inner column at x = 0, outer at -dx/2 shifted down dz/2.
-    for (long k = 0; k <= L; ++k) gen.add(0 * dx, k * dz);
-    for (long k = 0; k <= L; ++k) gen.add(static_cast<double>(0 - 0.5f) * dx, static_cast<double>(k - 0.5f) * dz);
-    // boundaries_right
-    for (long k = 0; k <= L; ++k) gen.add(N * dx, k * dz);
     for (long k = 0; k <= L; ++k)
-      gen.add(static_cast<double>(static_cast<float>(N) + 0.5f) * dx, static_cast<double>(k - 0.5f) * dz);
+      gen.add(0 * dx, k * dz);
+    for (long k = 0; k <= L; ++k)
+      gen.add(static_cast<double>(0 - 0.5f) * dx, static_cast<double>(k - 0.5f) * dz);
+    // boundaries_right
+    for (long k = 0; k <= L; ++k)
+      gen.add(N * dx, k * dz);
+    for (long k = 0; k <= L; ++k)
+      gen.add(static_cast<double>(static_cast<float>(N) + 0.5f) * dx,
+              static_cast<double>(k - 0.5f) * dz);
   }
   if (periodic_flags[2] != 1) {
     // boundaries_bottom
     long finish = N - 1;
     if (periodic_flags[0] == 1) finish += 1;
-    for (long i = 1; i <= finish; ++i) gen.add(i * dx, 0.0);
+    for (long i = 1; i <= finish; ++i)
+      gen.add(i * dx, 0.0);
     if (periodic_flags[0] == 1) finish -= 1;
     for (long i = 0; i <= finish; ++i)
-      gen.add(static_cast<double>(static_cast<float>(i) + 0.5f) * dx, 0.0 - static_cast<double>(0.5f) * dz);
+      gen.add(static_cast<double>(static_cast<float>(i) + 0.5f) * dx,
+              0.0 - static_cast<double>(0.5f) * dz);
   }
   if (in.next_int("add wall") != 0) in.unsupported("an added wall");
   if (in.next_int("add obstacle") != 0) in.unsupported("an obstacle");
@@ -208,7 +223,8 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
 
   // ---- SUBROUTINE FLUID_PARTICLES / FILL_PART
   const int initial = in.next_int("initial conditions");
-  if (initial != 2) in.unsupported("initial condition " + std::to_string(initial) + " (only 2, filled regions)");
+  if (initial != 2)
+    in.unsupported("initial condition " + std::to_string(initial) + " (only 2, filled regions)");
   const int correct_pb = in.next_int("correct pressure at boundaries");
   double XXmin = 0, XXmax = 0, ZZmin = 0, ZZmax = 0;
   int fill = 1;
@@ -217,7 +233,8 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
     const auto zr = in.next(2, "region ZMin, Zmax");
     XXmin = xr[0], XXmax = xr[1], ZZmin = zr[0], ZZmax = zr[1];
     if (!(XXmax > XXmin) || !(ZZmax > ZZmin))
-      throw InputError(file + ":" + std::to_string(in.line()) + ": expected Xmax > XMin and Zmax > ZMin");
+      throw InputError(file + ":" + std::to_string(in.line()) +
+                       ": expected Xmax > XMin and Zmax > ZMin");
     const long N_end = fortran_nint(XXmax / dx);
     const long N_ini = fortran_nint(XXmin / dx);
     const double XXmin_initial = XXmin;
@@ -257,8 +274,10 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
         }
         if (gen.lattice == 2) {
           x1 = XXmin + static_cast<double>(static_cast<float>(i - N_ini) + 0.5f) * dx;
-          z1 = static_cast<double>(ZZinf) + static_cast<double>(static_cast<float>(k - L_ini) + 0.5f) * dz;
-          if (x1 <= static_cast<double>(1.001f) * XXmax && z1 <= static_cast<double>(1.001f) * ZZmax) {
+          z1 = static_cast<double>(ZZinf) +
+               static_cast<double>(static_cast<float>(k - L_ini) + 0.5f) * dz;
+          if (x1 <= static_cast<double>(1.001f) * XXmax &&
+              z1 <= static_cast<double>(1.001f) * ZZmax) {
             gen.add(x1, z1);
             gen.pressure(gen.xp.size() - 1, ZZmax);
           }
@@ -328,10 +347,11 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   out.particles.dimension = 2;
   out.particles.reserve(np);
   for (std::size_t n = 0; n < np; ++n)
-    out.particles.push_back(gen.xp[n], 0.0, gen.zp[n], 0.0, 0.0, 0.0, gen.rhop[n], gen.p[n], gen.pm[n], 0,
-                            n < nbf ? ParticleKind::FixedBoundary
-                                    : n < nb ? ParticleKind::MovingBoundary
-                                             : ParticleKind::Fluid);
+    out.particles.push_back(gen.xp[n], 0.0, gen.zp[n], 0.0, 0.0, 0.0, gen.rhop[n], gen.p[n],
+                            gen.pm[n], 0,
+                            n < nbf  ? ParticleKind::FixedBoundary
+                            : n < nb ? ParticleKind::MovingBoundary
+                                     : ParticleKind::Fluid);
   out.params = sphysics::params_from_indat(d, 2, file);
   out.params.phases[0].fluid_particles = np - nb;
   return out;

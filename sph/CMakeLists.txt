@@ -10,3 +10,11 @@ add_library(intusph_io STATIC
 target_include_directories(intusph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(intusph_io PUBLIC ${INTUSPH_YAML} ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS intusph_io MODULES ${VTK_LIBRARIES})
+
+# intusph_solver: the SPH solver (physics modules in physics/, driver in solver/).
+add_library(intusph_solver STATIC solver/solver.cpp solver/run_input.cpp)
+target_include_directories(intusph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/physics ${CMAKE_CURRENT_SOURCE_DIR}/solver)
+target_link_libraries(intusph_solver PUBLIC intusph_io Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+add_executable(intusph-sph solver/main.cpp solver/benchmark.cpp)
+target_link_libraries(intusph-sph PRIVATE intusph_solver intusph_gen CLI11::CLI11)

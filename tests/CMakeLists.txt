@@ -5,11 +5,13 @@ add_executable(intusph_tests
   test_io.cpp
   test_generator.cpp
   test_sphysics_reference.cpp
-  test_bad_input.cpp)
-target_link_libraries(intusph_tests PRIVATE intusph_gen Catch2::Catch2WithMain)
+  test_bad_input.cpp
+  test_solver.cpp)
+target_link_libraries(intusph_tests PRIVATE intusph_gen intusph_solver Catch2::Catch2WithMain)
 target_compile_definitions(intusph_tests PRIVATE
   INTUSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   INTUSPH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
-  INTUSPH_GEN_EXE="$<TARGET_FILE:intusph-gen>")
-add_dependencies(intusph_tests intusph-gen)
+  INTUSPH_GEN_EXE="$<TARGET_FILE:intusph-gen>"
+  INTUSPH_SPH_EXE="$<TARGET_FILE:intusph-sph>")
+add_dependencies(intusph_tests intusph-gen intusph-sph)
 catch_discover_tests(intusph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -45,7 +45,8 @@ GenRun run_gen(const std::string& text, const std::string& tag) {
                                  run.string() + "'");
   out.untouched = fs::exists(run / "marker") && !fs::exists(run / "params.yaml");
   std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir))
+    ++entries;
   out.untouched = out.untouched && entries == 2; // no staging directory left behind
   return out;
 }
@@ -87,7 +88,8 @@ TEST_CASE("A wrong type names file, line and key", "[gen][bad-input]") {
 
 TEST_CASE("A missing required key is named", "[gen][bad-input]") {
   expect_error(run_gen(replace(kGoodCase, "time: {end: 0.1, output_interval: 0.01}",
-                               "time: {output_interval: 0.01}"), "missing"),
+                               "time: {output_interval: 0.01}"),
+                       "missing"),
                "'time': missing required key 'end'");
 }
 
@@ -102,12 +104,11 @@ TEST_CASE("A region outside the domain is rejected", "[gen][bad-input]") {
 }
 
 TEST_CASE("Phases that partly overlap are rejected", "[gen][bad-input]") {
-  const std::string text =
-      kGoodCase + "  # second region\n";
-  const std::string overlapping = replace(
-      text, "  - {phase: water, box: {min: [0, 0], max: [1, 0.5]}}",
-      "  - {phase: water, box: {min: [0, 0], max: [1, 0.5]}}\n"
-      "  - {phase: air, circle: {centre: [0.5, 0.5], radius: 0.2}}");
+  const std::string text = kGoodCase + "  # second region\n";
+  const std::string overlapping =
+      replace(text, "  - {phase: water, box: {min: [0, 0], max: [1, 0.5]}}",
+              "  - {phase: water, box: {min: [0, 0], max: [1, 0.5]}}\n"
+              "  - {phase: air, circle: {centre: [0.5, 0.5], radius: 0.2}}");
   expect_error(run_gen(overlapping, "overlap"), "region partly overlaps");
 }
 
@@ -125,7 +126,8 @@ TEST_CASE("A SPHysics answer file that ends early is rejected", "[gen][bad-input
                                         answers.string() + "' -o '" + run.string() + "'");
   INFO(result.output);
   CHECK(result.status == 2);
-  CHECK_THAT(result.output, ContainsSubstring("Case1.txt:4: answer file ends early: expected density filter"));
+  CHECK_THAT(result.output,
+             ContainsSubstring("Case1.txt:4: answer file ends early: expected density filter"));
   CHECK_FALSE(fs::exists(run));
 }
 

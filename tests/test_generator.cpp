@@ -99,7 +99,8 @@ TEST_CASE("No two particles closer than half a spacing; phases stay in their reg
       double min_d2 = 1e30;
       for (std::size_t i = 0; i < p.size(); ++i)
         for (std::size_t j = i + 1; j < p.size(); ++j) {
-          const double d2 = (p.x[i] - p.x[j]) * (p.x[i] - p.x[j]) + (p.y[i] - p.y[j]) * (p.y[i] - p.y[j]) +
+          const double d2 = (p.x[i] - p.x[j]) * (p.x[i] - p.x[j]) +
+                            (p.y[i] - p.y[j]) * (p.y[i] - p.y[j]) +
                             (p.z[i] - p.z[j]) * (p.z[i] - p.z[j]);
           min_d2 = std::min(min_d2, d2);
         }
@@ -114,15 +115,18 @@ TEST_CASE("No two particles closer than half a spacing; phases stay in their reg
           const double d = std::sqrt((p.x[i] - r.centre[0]) * (p.x[i] - r.centre[0]) +
                                      (p.y[i] - r.centre[1]) * (p.y[i] - r.centre[1]) +
                                      (p.z[i] - r.centre[2]) * (p.z[i] - r.centre[2]));
-          if (p.phase[i] == r.phase) CHECK(d <= r.radius * (1 + 1e-12));
-          else CHECK(d > r.radius);
+          if (p.phase[i] == r.phase)
+            CHECK(d <= r.radius * (1 + 1e-12));
+          else
+            CHECK(d > r.radius);
         }
       }
     }
   }
 }
 
-TEST_CASE("Hydrostatic initial state: p = rho0 g (H - z) exactly through the EoS", "[gen][physics]") {
+TEST_CASE("Hydrostatic initial state: p = rho0 g (H - z) exactly through the EoS",
+          "[gen][physics]") {
   gen::CaseSpec spec = gen::read_case(case_path("hydrostatic_tank_2d").string());
   const ParticleSet p = gen::build_particles(spec);
   const Phase& water = spec.params.phases[0];

@@ -101,8 +101,11 @@ TEST_CASE("params.yaml round-trips", "[io][params]") {
 TEST_CASE("A truncated IPART is reported with the row count", "[io][sphysics][bad-input]") {
   const auto dir = test_support::temp_dir("ipart");
   const auto file = (dir / "IPART").string();
-  test_support::write_file(file, "  0.1E+00  0.2E+00  0.0E+00  0.0E+00  0.1E+04  0.0E+00  0.45E+00\n");
-  CHECK_THROWS_WITH(sphysics::read_part(file, 2, 3, 0, 0), ContainsSubstring("ends after 1 particle rows"));
+  test_support::write_file(file,
+                           "  0.1E+00  0.2E+00  0.0E+00  0.0E+00  0.1E+04  0.0E+00  0.45E+00\n");
+  CHECK_THROWS_WITH(sphysics::read_part(file, 2, 3, 0, 0),
+                    ContainsSubstring("ends after 1 particle rows"));
   test_support::write_file(file, "  0.1E+00  0.2E+00  0.0E+00\n");
-  CHECK_THROWS_WITH(sphysics::read_part(file, 2, 1, 0, 0), ContainsSubstring("IPART:1: expected 7 columns"));
+  CHECK_THROWS_WITH(sphysics::read_part(file, 2, 1, 0, 0),
+                    ContainsSubstring("IPART:1: expected 7 columns"));
 }

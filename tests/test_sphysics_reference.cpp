@@ -22,7 +22,8 @@ std::vector<std::vector<std::string>> fields_by_line(const std::string& text) {
     std::istringstream f(line);
     std::vector<std::string> row;
     std::string token;
-    while (f >> token) row.push_back(token);
+    while (f >> token)
+      row.push_back(token);
     out.push_back(row);
   }
   return out;
@@ -35,17 +36,20 @@ void compare_files(const fs::path& ours, const fs::path& reference) {
   std::size_t mismatches = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
     if (a[i] != b[i]) {
-      if (mismatches++ < 5) UNSCOPED_INFO(reference.filename().string() << " line " << i + 1 << " differs");
+      if (mismatches++ < 5)
+        UNSCOPED_INFO(reference.filename().string() << " line " << i + 1 << " differs");
     }
   CHECK(mismatches == 0);
 }
 } // namespace
 
-TEST_CASE("SPHysicsGen_2D reference datasets are reproduced value by value", "[sphysics][reference]") {
+TEST_CASE("SPHysicsGen_2D reference datasets are reproduced value by value",
+          "[sphysics][reference]") {
   const fs::path root = fs::path(INTUSPH_SHARED_DIR) / "reference" / "sphysics2d";
   if (!fs::exists(root)) SKIP("reference data not found at " << root.string());
   const auto dir = test_support::temp_dir("sphysics-ref");
-  for (const char* dataset : {"case1_dambreak", "case1_cubic_shepard", "case1_symplectic_laminar"}) {
+  for (const char* dataset :
+       {"case1_dambreak", "case1_cubic_shepard", "case1_symplectic_laminar"}) {
     SECTION(dataset) {
       const fs::path ref = root / dataset;
       gen::SphysicsCase sc = gen::read_sphysics_answers((ref / "Case1.txt").string());
@@ -87,8 +91,12 @@ TEST_CASE("The SPHysics 3-D Case 5 input loads", "[sphysics][reference]") {
   const fs::path ref = fs::path(INTUSPH_SHARED_DIR) / "reference" / "sphysics3d" / "case5_input";
   if (!fs::exists(ref)) SKIP("reference data not found");
   const auto dir = test_support::temp_dir("case5");
-  REQUIRE(test_support::run("gzip -dc '" + (ref / "INDAT.gz").string() + "' > '" + (dir / "INDAT").string() + "'").status == 0);
-  REQUIRE(test_support::run("gzip -dc '" + (ref / "IPART.gz").string() + "' > '" + (dir / "IPART").string() + "'").status == 0);
+  REQUIRE(test_support::run("gzip -dc '" + (ref / "INDAT.gz").string() + "' > '" +
+                            (dir / "INDAT").string() + "'")
+              .status == 0);
+  REQUIRE(test_support::run("gzip -dc '" + (ref / "IPART.gz").string() + "' > '" +
+                            (dir / "IPART").string() + "'")
+              .status == 0);
   const sphysics::Indat d = sphysics::read_indat((dir / "INDAT").string());
   CHECK(sphysics::indat_dimension(d) == 3);
   CHECK(d.extra_3d.size() == 6);

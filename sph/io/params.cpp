@@ -57,7 +57,8 @@ template <class E> std::string name_of(E value) {
 
 template <class E> std::vector<std::string> names_of() {
   std::vector<std::string> out;
-  for (const auto& item : EnumNames<E>::items) out.push_back(item.second);
+  for (const auto& item : EnumNames<E>::items)
+    out.push_back(item.second);
   return out;
 }
 
@@ -84,13 +85,27 @@ std::array<double, 3> read_vector(const YamlValue& value, int dimension) {
 }
 } // namespace
 
-std::string to_string(KernelType v) { return name_of(v); }
-std::string to_string(TimeScheme v) { return name_of(v); }
-std::string to_string(EosType v) { return name_of(v); }
-std::string to_string(ViscosityModel v) { return name_of(v); }
-std::string to_string(DensityFilterType v) { return name_of(v); }
-std::string to_string(ContinuityForm v) { return name_of(v); }
-std::string to_string(LatticeType v) { return name_of(v); }
+std::string to_string(KernelType v) {
+  return name_of(v);
+}
+std::string to_string(TimeScheme v) {
+  return name_of(v);
+}
+std::string to_string(EosType v) {
+  return name_of(v);
+}
+std::string to_string(ViscosityModel v) {
+  return name_of(v);
+}
+std::string to_string(DensityFilterType v) {
+  return name_of(v);
+}
+std::string to_string(ContinuityForm v) {
+  return name_of(v);
+}
+std::string to_string(LatticeType v) {
+  return name_of(v);
+}
 
 int Params::phase_id(const std::string& name) const {
   for (std::size_t i = 0; i < phases.size(); ++i)
@@ -224,11 +239,12 @@ void write_params(const Params& prm, const std::string& file) {
 
 Params read_params(const std::string& file) {
   const YamlValue root = load_yaml_file(file);
-  const YamlMap top = root.as_map({"format", "case", "dimension", "kernel", "smoothing_length",
-                                   "h_coefficient", "spacing", "lattice", "cell_size", "domain",
-                                   "periodic", "gravity", "phases", "surface_tension", "boundary",
-                                   "time", "density_filter", "continuity", "xsph_epsilon", "seed",
-                                   "particles", "sphysics"});
+  const YamlMap top = root.as_map(
+      {"format",        "case",           "dimension",  "kernel",          "smoothing_length",
+       "h_coefficient", "spacing",        "lattice",    "cell_size",       "domain",
+       "periodic",      "gravity",        "phases",     "surface_tension", "boundary",
+       "time",          "density_filter", "continuity", "xsph_epsilon",    "seed",
+       "particles",     "sphysics"});
   Params prm;
   const std::string format = top.required("format").as_string();
   if (format != "intusph-params-1")
@@ -251,16 +267,17 @@ Params read_params(const std::string& file) {
     prm.domain_max = read_vector(domain.required("max"), prm.dimension);
   }
   for (const auto& axis : top.required("periodic").as_list()) {
-    const std::string name = axis.as_choice(prm.dimension == 2 ? std::vector<std::string>{"x", "z"}
-                                                               : std::vector<std::string>{"x", "y", "z"});
+    const std::string name =
+        axis.as_choice(prm.dimension == 2 ? std::vector<std::string>{"x", "z"}
+                                          : std::vector<std::string>{"x", "y", "z"});
     prm.periodic[name == "x" ? 0 : name == "y" ? 1 : 2] = true;
   }
   prm.gravity = read_vector(top.required("gravity"), prm.dimension);
 
   for (const auto& item : top.required("phases").as_list()) {
-    const YamlMap m = item.as_map({"name", "id", "eos", "rho0", "sound_speed", "gamma", "B",
-                                   "background_pressure", "viscosity", "particle_mass",
-                                   "fluid_particles"});
+    const YamlMap m =
+        item.as_map({"name", "id", "eos", "rho0", "sound_speed", "gamma", "B",
+                     "background_pressure", "viscosity", "particle_mass", "fluid_particles"});
     Phase ph;
     ph.name = m.required("name").as_string();
     const YamlValue id = m.required("id");
@@ -324,8 +341,8 @@ Params read_params(const std::string& file) {
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   prm.seed = static_cast<std::uint64_t>(top.get_int("seed", 1));
   {
-    const YamlMap p =
-        top.required("particles").as_map({"file", "total", "fluid", "fixed_boundary", "moving_boundary"});
+    const YamlMap p = top.required("particles")
+                          .as_map({"file", "total", "fluid", "fixed_boundary", "moving_boundary"});
     prm.particle_file = p.required("file").as_string();
     prm.total_particles = static_cast<std::size_t>(p.required("total").as_int());
     prm.fluid_particles = static_cast<std::size_t>(p.required("fluid").as_int());
@@ -333,10 +350,10 @@ Params read_params(const std::string& file) {
     prm.moving_boundary_particles = static_cast<std::size_t>(p.get_int("moving_boundary", 0));
   }
   if (auto s = top.optional("sphysics")) {
-    const YamlMap m = s->as_map({"h_swl", "coef", "restart", "kernel_correction", "riemann_solver",
-                                 "tvd", "beta_lim", "vorticity", "verlet_interval", "te0",
-                                 "detail_interval", "detail_start", "detail_end", "visc_wall",
-                                 "boundary_type"});
+    const YamlMap m =
+        s->as_map({"h_swl", "coef", "restart", "kernel_correction", "riemann_solver", "tvd",
+                   "beta_lim", "vorticity", "verlet_interval", "te0", "detail_interval",
+                   "detail_start", "detail_end", "visc_wall", "boundary_type"});
     SphysicsExtras& x = prm.sphysics;
     x.present = true;
     x.h_swl = m.get_double("h_swl", 0);

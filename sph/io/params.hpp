@@ -38,8 +38,8 @@ struct Phase {
   double B = 0.0; // Tait: rho0 c0^2 / gamma; Morris: c0^2 (used as p = c0^2 (rho - rho0))
   double background_pressure = 0.0;
   ViscosityModel viscosity_model = ViscosityModel::Artificial;
-  double viscosity = 0.1; // alpha (artificial) or kinematic viscosity nu (laminar), m^2/s
-  double particle_mass = 0.0;  // reference mass rho0 * dV (hydrostatic rows may differ)
+  double viscosity = 0.1;     // alpha (artificial) or kinematic viscosity nu (laminar), m^2/s
+  double particle_mass = 0.0; // reference mass rho0 * dV (hydrostatic rows may differ)
   std::size_t fluid_particles = 0;
 };
 

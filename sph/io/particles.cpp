@@ -5,7 +5,8 @@
 namespace intusph {
 
 void ParticleSet::reserve(std::size_t n) {
-  for (auto* field : {&x, &y, &z, &u, &v, &w, &rho, &p, &mass}) field->reserve(n);
+  for (auto* field : {&x, &y, &z, &u, &v, &w, &rho, &p, &mass})
+    field->reserve(n);
   phase.reserve(n);
   kind.reserve(n);
   id.reserve(n);
@@ -23,7 +24,8 @@ void ParticleSet::push_back(double px, double py, double pz, double vx, double v
 }
 
 std::size_t ParticleSet::count(ParticleKind k) const {
-  return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), static_cast<std::uint8_t>(k)));
+  return static_cast<std::size_t>(
+      std::count(kind.begin(), kind.end(), static_cast<std::uint8_t>(k)));
 }
 
 std::size_t ParticleSet::count_phase(int phase_id, ParticleKind k) const {

@@ -48,7 +48,8 @@ void StagedDirectory::commit() {
     if (ec) throw InputError(target_.string() + ": cannot replace (" + ec.message() + ")");
   }
   fs::rename(staging_, target_, ec);
-  if (ec) throw InputError(target_.string() + ": cannot move run into place (" + ec.message() + ")");
+  if (ec)
+    throw InputError(target_.string() + ": cannot move run into place (" + ec.message() + ")");
   committed_ = true;
   if (!old.empty()) fs::remove_all(old, ec);
 }

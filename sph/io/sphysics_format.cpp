@@ -157,7 +157,8 @@ Indat read_indat(const std::string& file) {
     if (!(fields >> token)) continue;
     double value = 0;
     if (!parse_number(token, value))
-      throw InputError(file + ":" + std::to_string(k + 1) + ": expected a number, got '" + token + "'");
+      throw InputError(file + ":" + std::to_string(k + 1) + ": expected a number, got '" + token +
+                       "'");
     ++k;
     if (k <= Indat::entries)
       data[k] = value;
@@ -179,9 +180,9 @@ void write_part(const ParticleSet& particles, int dimension, const std::string& 
                            particles.rho[i], particles.p[i], particles.mass[i]})
         text += e16_8(value);
     } else {
-      for (double value : {particles.x[i], particles.y[i], particles.z[i], particles.u[i],
-                           particles.v[i], particles.w[i], particles.rho[i], particles.p[i],
-                           particles.mass[i]})
+      for (double value :
+           {particles.x[i], particles.y[i], particles.z[i], particles.u[i], particles.v[i],
+            particles.w[i], particles.rho[i], particles.p[i], particles.mass[i]})
         text += e16_8(value);
     }
     text += "\n";
@@ -206,8 +207,8 @@ ParticleSet read_part(const std::string& file, int dimension, std::size_t np, st
     std::size_t c = 0;
     while (c < columns && fields >> token) {
       if (!parse_number(token, v[c]))
-        throw InputError(file + ":" + std::to_string(row + 1) + ": column " + std::to_string(c + 1) +
-                         ": expected a number, got '" + token + "'");
+        throw InputError(file + ":" + std::to_string(row + 1) + ": column " +
+                         std::to_string(c + 1) + ": expected a number, got '" + token + "'");
       ++c;
     }
     if (c == 0) continue;
@@ -226,8 +227,8 @@ ParticleSet read_part(const std::string& file, int dimension, std::size_t np, st
     ++row;
   }
   if (row < np)
-    throw InputError(file + ": ends after " + std::to_string(row) + " particle rows, INDAT says np = " +
-                     std::to_string(np));
+    throw InputError(file + ": ends after " + std::to_string(row) +
+                     " particle rows, INDAT says np = " + std::to_string(np));
   return out;
 }
 
@@ -256,43 +257,81 @@ Params params_from_indat(const Indat& d, int dimension, const std::string& sourc
   prm.case_name = "sphysics";
   prm.dimension = dimension;
   switch (d.integer(indat::kernel)) {
-  case 1: prm.kernel = KernelType::Gaussian; break;
-  case 2: prm.kernel = KernelType::Quadratic; break;
-  case 3: prm.kernel = KernelType::CubicSpline; break;
-  case 5: prm.kernel = KernelType::Wendland; break;
-  default: unsupported(indat::kernel, "kernel " + std::to_string(d.integer(indat::kernel)));
+  case 1:
+    prm.kernel = KernelType::Gaussian;
+    break;
+  case 2:
+    prm.kernel = KernelType::Quadratic;
+    break;
+  case 3:
+    prm.kernel = KernelType::CubicSpline;
+    break;
+  case 5:
+    prm.kernel = KernelType::Wendland;
+    break;
+  default:
+    unsupported(indat::kernel, "kernel " + std::to_string(d.integer(indat::kernel)));
   }
   switch (d.integer(indat::algorithm)) {
-  case 1: prm.time.scheme = TimeScheme::PredictorCorrector; break;
-  case 3: prm.time.scheme = TimeScheme::Symplectic; break;
-  default: unsupported(indat::algorithm, "time-stepping algorithm " + std::to_string(d.integer(indat::algorithm)));
+  case 1:
+    prm.time.scheme = TimeScheme::PredictorCorrector;
+    break;
+  case 3:
+    prm.time.scheme = TimeScheme::Symplectic;
+    break;
+  default:
+    unsupported(indat::algorithm,
+                "time-stepping algorithm " + std::to_string(d.integer(indat::algorithm)));
   }
   switch (d.integer(indat::density_filter)) {
-  case 0: prm.density_filter.type = DensityFilterType::None; break;
-  case 1: prm.density_filter.type = DensityFilterType::Shepard; break;
-  case 2: prm.density_filter.type = DensityFilterType::Mls; break;
-  default: unsupported(indat::density_filter, "density filter " + std::to_string(d.integer(indat::density_filter)));
+  case 0:
+    prm.density_filter.type = DensityFilterType::None;
+    break;
+  case 1:
+    prm.density_filter.type = DensityFilterType::Shepard;
+    break;
+  case 2:
+    prm.density_filter.type = DensityFilterType::Mls;
+    break;
+  default:
+    unsupported(indat::density_filter,
+                "density filter " + std::to_string(d.integer(indat::density_filter)));
   }
   prm.density_filter.interval = d.integer(indat::filter_interval);
   Phase water;
   water.name = "water";
   switch (d.integer(indat::viscosity)) {
-  case 1: water.viscosity_model = ViscosityModel::Artificial; break;
-  case 2: water.viscosity_model = ViscosityModel::Laminar; break;
-  default: unsupported(indat::viscosity, "viscosity treatment " + std::to_string(d.integer(indat::viscosity)));
+  case 1:
+    water.viscosity_model = ViscosityModel::Artificial;
+    break;
+  case 2:
+    water.viscosity_model = ViscosityModel::Laminar;
+    break;
+  default:
+    unsupported(indat::viscosity,
+                "viscosity treatment " + std::to_string(d.integer(indat::viscosity)));
   }
   water.viscosity = d[indat::viscosity_value];
   if (d.integer(indat::boundary_type) != 2)
-    unsupported(indat::boundary_type, "boundary type " + std::to_string(d.integer(indat::boundary_type)) +
+    unsupported(indat::boundary_type, "boundary type " +
+                                          std::to_string(d.integer(indat::boundary_type)) +
                                           " (only 2, dynamic boundary particles)");
   prm.periodic = {d.integer(indat::periodic_x) == 1, d.integer(indat::periodic_y) == 1,
                   d.integer(indat::periodic_z) == 1};
-  prm.lattice = d.integer(indat::lattice) == 2 ? LatticeType::BodyCentredCubic : LatticeType::SimpleCubic;
+  prm.lattice =
+      d.integer(indat::lattice) == 2 ? LatticeType::BodyCentredCubic : LatticeType::SimpleCubic;
   switch (d.integer(indat::eos)) {
-  case 1: water.eos = EosType::Tait; break;
-  case 2: water.eos = EosType::IdealGas; break;
-  case 3: water.eos = EosType::Morris; break;
-  default: unsupported(indat::eos, "equation of state " + std::to_string(d.integer(indat::eos)));
+  case 1:
+    water.eos = EosType::Tait;
+    break;
+  case 2:
+    water.eos = EosType::IdealGas;
+    break;
+  case 3:
+    water.eos = EosType::Morris;
+    break;
+  default:
+    unsupported(indat::eos, "equation of state " + std::to_string(d.integer(indat::eos)));
   }
   water.rho0 = d[indat::rho0];
   water.gamma = d[indat::gamma];
@@ -300,7 +339,8 @@ Params params_from_indat(const Indat& d, int dimension, const std::string& sourc
   water.sound_speed = std::sqrt(water.gamma * water.B / water.rho0);
   const double cell_volume =
       dimension == 2 ? d[indat::dx] * d[indat::dz] : d[indat::dx] * d[indat::dy] * d[indat::dz];
-  water.particle_mass = water.rho0 * cell_volume * (prm.lattice == LatticeType::BodyCentredCubic ? 0.5 : 1.0);
+  water.particle_mass =
+      water.rho0 * cell_volume * (prm.lattice == LatticeType::BodyCentredCubic ? 0.5 : 1.0);
   const auto np = static_cast<std::size_t>(d.integer(indat::np));
   const auto nb = static_cast<std::size_t>(d.integer(indat::nb));
   const auto nbf = static_cast<std::size_t>(d.integer(indat::nbf));
@@ -370,7 +410,8 @@ Indat indat_from_params(const Params& prm) {
   d[indat::h_swl] = h_swl;
   d[indat::B] = water.B;
   d[indat::gamma] = water.gamma;
-  d[indat::coef] = prm.sphysics.present ? prm.sphysics.coef : water.sound_speed / std::sqrt(g * h_swl);
+  d[indat::coef] =
+      prm.sphysics.present ? prm.sphysics.coef : water.sound_speed / std::sqrt(g * h_swl);
   d[indat::eps] = prm.xsph_epsilon;
   d[indat::rho0] = water.rho0;
   d[indat::viscosity_value] = water.viscosity;

@@ -29,18 +29,62 @@ struct Indat {
   std::vector<double> extra_3d; // lines 48.. of a 3-D INDAT (meaning not confirmed)
 
   double& operator[](int one_based) { return value.at(static_cast<std::size_t>(one_based - 1)); }
-  double operator[](int one_based) const { return value.at(static_cast<std::size_t>(one_based - 1)); }
+  double operator[](int one_based) const {
+    return value.at(static_cast<std::size_t>(one_based - 1));
+  }
   int integer(int one_based) const { return static_cast<int>((*this)[one_based]); }
 };
 
 // 1-based line numbers of INDAT entries.
 namespace indat {
 enum : int {
-  kernel = 1, algorithm, density_filter, viscosity, boundary_type, periodic_x, periodic_y,
-  periodic_z, lattice, eos, h_swl, B, gamma, coef, eps, rho0, viscosity_value, visc_wall, vlx,
-  vly, vlz, dx, dy, dz, h, np, nb, nbf, variable_dt, dt, tmax, out, trec_ini, dtrec_det,
-  t_sta_det, t_end_det, restart, cfl, te0, kernel_correction, riemann, tvd, beta_lim,
-  vorticity, verlet_interval, filter_interval, dbc_interval
+  kernel = 1,
+  algorithm,
+  density_filter,
+  viscosity,
+  boundary_type,
+  periodic_x,
+  periodic_y,
+  periodic_z,
+  lattice,
+  eos,
+  h_swl,
+  B,
+  gamma,
+  coef,
+  eps,
+  rho0,
+  viscosity_value,
+  visc_wall,
+  vlx,
+  vly,
+  vlz,
+  dx,
+  dy,
+  dz,
+  h,
+  np,
+  nb,
+  nbf,
+  variable_dt,
+  dt,
+  tmax,
+  out,
+  trec_ini,
+  dtrec_det,
+  t_sta_det,
+  t_end_det,
+  restart,
+  cfl,
+  te0,
+  kernel_correction,
+  riemann,
+  tvd,
+  beta_lim,
+  vorticity,
+  verlet_interval,
+  filter_interval,
+  dbc_interval
 };
 bool is_integer_entry(int one_based);
 } // namespace indat

@@ -5,8 +5,8 @@
 #include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkCommand.h>
-#include <vtkExecutive.h>
 #include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -41,7 +41,8 @@ vtkSmartPointer<vtkDoubleArray> scalar_array(const char* name, const std::vector
   array->SetName(name);
   array->SetNumberOfComponents(1);
   array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  for (std::size_t i = 0; i < values.size(); ++i) array->SetValue(static_cast<vtkIdType>(i), values[i]);
+  for (std::size_t i = 0; i < values.size(); ++i)
+    array->SetValue(static_cast<vtkIdType>(i), values[i]);
   return array;
 }
 
@@ -68,8 +69,10 @@ void write_particles_vtu(const ParticleSet& particles, const std::string& file,
   auto connectivity = vtkSmartPointer<vtkTypeInt64Array>::New();
   offsets->SetNumberOfValues(n + 1);
   connectivity->SetNumberOfValues(n);
-  for (vtkIdType i = 0; i <= n; ++i) offsets->SetValue(i, i);
-  for (vtkIdType i = 0; i < n; ++i) connectivity->SetValue(i, i);
+  for (vtkIdType i = 0; i <= n; ++i)
+    offsets->SetValue(i, i);
+  for (vtkIdType i = 0; i < n; ++i)
+    connectivity->SetValue(i, i);
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   cells->SetData(offsets, connectivity);
   grid->SetCells(VTK_VERTEX, cells);
@@ -88,19 +91,23 @@ void write_particles_vtu(const ParticleSet& particles, const std::string& file,
   auto phase = vtkSmartPointer<vtkIntArray>::New();
   phase->SetName("phase");
   phase->SetNumberOfValues(n);
-  for (vtkIdType i = 0; i < n; ++i) phase->SetValue(i, particles.phase[i]);
+  for (vtkIdType i = 0; i < n; ++i)
+    phase->SetValue(i, particles.phase[i]);
   data->AddArray(phase);
   auto kind = vtkSmartPointer<vtkUnsignedCharArray>::New();
   kind->SetName("kind");
   kind->SetNumberOfValues(n);
-  for (vtkIdType i = 0; i < n; ++i) kind->SetValue(i, particles.kind[i]);
+  for (vtkIdType i = 0; i < n; ++i)
+    kind->SetValue(i, particles.kind[i]);
   data->AddArray(kind);
   auto id = vtkSmartPointer<vtkTypeInt64Array>::New();
   id->SetName("id");
   id->SetNumberOfValues(n);
-  for (vtkIdType i = 0; i < n; ++i) id->SetValue(i, particles.id[i]);
+  for (vtkIdType i = 0; i < n; ++i)
+    id->SetValue(i, particles.id[i]);
   data->AddArray(id);
-  for (const auto& field : extra) data->AddArray(scalar_array(field.name.c_str(), *field.values));
+  for (const auto& field : extra)
+    data->AddArray(scalar_array(field.name.c_str(), *field.values));
 
   const std::string temporary = file + ".part";
   auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
@@ -157,17 +164,19 @@ ParticleSet read_particles_vtu(const std::string& file, int dimension) {
     const double* vel = velocity->GetTuple3(i);
     const double vx = vel[0], vy = vel[1], vz = vel[2];
     const int k = static_cast<int>(kind->GetTuple1(i));
-    if (k < 0 || k > 2) throw InputError(file + ": particle " + std::to_string(i) + " has kind " +
-                                         std::to_string(k) + " (expected 0 fluid, 1 fixed, 2 moving)");
+    if (k < 0 || k > 2)
+      throw InputError(file + ": particle " + std::to_string(i) + " has kind " + std::to_string(k) +
+                       " (expected 0 fluid, 1 fixed, 2 moving)");
     out.push_back(point[0], point[1], point[2], vx, vy, vz, density->GetTuple1(i),
-                  pressure->GetTuple1(i), mass->GetTuple1(i),
-                  static_cast<int>(phase->GetTuple1(i)), static_cast<ParticleKind>(k));
+                  pressure->GetTuple1(i), mass->GetTuple1(i), static_cast<int>(phase->GetTuple1(i)),
+                  static_cast<ParticleKind>(k));
     if (id) out.id.back() = static_cast<std::int64_t>(id->GetTuple1(i));
   }
   return out;
 }
 
-void write_pvd(const std::string& file, const std::vector<std::pair<double, std::string>>& entries) {
+void write_pvd(const std::string& file,
+               const std::vector<std::pair<double, std::string>>& entries) {
   const std::string temporary = file + ".part";
   {
     std::ofstream out(temporary);

@@ -8,7 +8,8 @@ namespace intusph {
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    previous[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
     current[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
@@ -31,7 +32,8 @@ std::string mark_text(const YAML::Node& node) {
 
 std::string join(const std::vector<std::string>& items) {
   std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out += (i ? ", " : "") + items[i];
   return out;
 }
 } // namespace
@@ -40,7 +42,9 @@ std::string YamlValue::where() const {
   return file_ + mark_text(node_) + ": '" + path_ + "'";
 }
 
-void YamlValue::fail(const std::string& what) const { throw InputError(where() + ": " + what); }
+void YamlValue::fail(const std::string& what) const {
+  throw InputError(where() + ": " + what);
+}
 
 double YamlValue::as_double() const {
   if (!node_.IsScalar()) fail("expected a number");
@@ -129,7 +133,9 @@ YamlMap::YamlMap(YAML::Node node, std::string file, std::string path,
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)),
       allowed_(std::move(allowed_keys)) {}
 
-bool YamlMap::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+bool YamlMap::has(const std::string& key) const {
+  return static_cast<bool>(node_[key]);
+}
 
 YamlValue YamlMap::required(const std::string& key) const {
   const std::string child_path = path_.empty() ? key : path_ + "." + key;
@@ -196,7 +202,8 @@ YamlValue load_yaml_file(const std::string& file) {
   } catch (const YAML::BadFile&) {
     throw InputError(file + ": cannot open file");
   } catch (const YAML::ParserException& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) +
+                     ": YAML syntax error: " + e.msg);
   }
 }
 

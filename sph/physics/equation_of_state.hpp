@@ -18,15 +18,19 @@ inline double tait_B(double rho0, double sound_speed, double gamma) {
 }
 
 inline double phase_B(EosType eos, double rho0, double sound_speed, double gamma) {
-  return eos == EosType::Morris ? rho0 * sound_speed * sound_speed : tait_B(rho0, sound_speed, gamma);
+  return eos == EosType::Morris ? rho0 * sound_speed * sound_speed
+                                : tait_B(rho0, sound_speed, gamma);
 }
 
 inline double eos_pressure(const Phase& phase, double rho) {
   const double ratio = rho / phase.rho0;
   switch (phase.eos) {
-  case EosType::Tait: return phase.B * (std::pow(ratio, phase.gamma) - 1.0) + phase.background_pressure;
-  case EosType::Morris: return phase.B * (ratio - 1.0) + phase.background_pressure;
-  case EosType::IdealGas: return phase.B * ratio + phase.background_pressure;
+  case EosType::Tait:
+    return phase.B * (std::pow(ratio, phase.gamma) - 1.0) + phase.background_pressure;
+  case EosType::Morris:
+    return phase.B * (ratio - 1.0) + phase.background_pressure;
+  case EosType::IdealGas:
+    return phase.B * ratio + phase.background_pressure;
   }
   return 0.0;
 }
@@ -35,9 +39,12 @@ inline double eos_pressure(const Phase& phase, double rho) {
 inline double eos_density(const Phase& phase, double p) {
   const double excess = (p - phase.background_pressure) / phase.B;
   switch (phase.eos) {
-  case EosType::Tait: return phase.rho0 * std::pow(1.0 + excess, 1.0 / phase.gamma);
-  case EosType::Morris: return phase.rho0 * (1.0 + excess);
-  case EosType::IdealGas: return phase.rho0 * excess;
+  case EosType::Tait:
+    return phase.rho0 * std::pow(1.0 + excess, 1.0 / phase.gamma);
+  case EosType::Morris:
+    return phase.rho0 * (1.0 + excess);
+  case EosType::IdealGas:
+    return phase.rho0 * excess;
   }
   return phase.rho0;
 }
@@ -48,7 +55,8 @@ inline double eos_sound_speed(const Phase& phase, double rho) {
   case EosType::Tait:
     return phase.sound_speed * std::pow(rho / phase.rho0, 0.5 * (phase.gamma - 1.0));
   case EosType::Morris:
-  case EosType::IdealGas: return phase.sound_speed;
+  case EosType::IdealGas:
+    return phase.sound_speed;
   }
   return phase.sound_speed;
 }

@@ -1,0 +1,163 @@
+// Cell-linked list with cells of at least 2h (replaces SPHysics ini_divide, divide and
+// keep_list). Particles are reordered by cell after every rebuild, so a cell's particles
+// are contiguous and the interaction loop streams memory (the ordered cells of
+// DualSPHysics). The sort is a stable counting sort: O(N), deterministic.
+//
+// Periodic axes wrap: the domain length is split into whole cells (at least 3) and
+// neighbour cells across the seam carry a shift of one period.
+#pragma once
+
+#include "particle_state.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace intusph {
+
+template <int Dim> class CellList {
+public:
+  struct NeighbourRange {
+    std::uint32_t begin, end;
+    std::array<double, Dim> shift; // added to x_j
+  };
+
+  // lower/upper bound the particle positions; periodic axes use exactly [lower, upper).
+  void configure(double support, const std::array<bool, Dim>& periodic,
+                 const std::array<double, Dim>& period_min,
+                 const std::array<double, Dim>& period_max) {
+    support_ = support;
+    periodic_ = periodic;
+    period_min_ = period_min;
+    period_max_ = period_max;
+  }
+
+  // Rebuilds the grid over the active particles and returns the permutation that sorts
+  // them by cell (inactive particles go last); applies it to `state`.
+  void rebuild(ParticleState<Dim>& state) {
+    const std::size_t n = state.size();
+    std::array<double, Dim> lo, hi;
+    for (int d = 0; d < Dim; ++d)
+      lo[d] = 1e300, hi[d] = -1e300;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (state.kind[i] == kInactive) continue;
+      for (int d = 0; d < Dim; ++d)
+        lo[d] = std::min(lo[d], state.x[d][i]), hi[d] = std::max(hi[d], state.x[d][i]);
+    }
+    total_cells_ = 1;
+    for (int d = 0; d < Dim; ++d) {
+      if (periodic_[d]) {
+        origin_[d] = period_min_[d];
+        const double length = period_max_[d] - period_min_[d];
+        count_[d] = static_cast<long>(std::floor(length / support_));
+        if (count_[d] < 3)
+          throw std::runtime_error("periodic length " + std::to_string(length) +
+                                   " is shorter than three cells of 2h (" +
+                                   std::to_string(3 * support_) + ")");
+        size_[d] = length / static_cast<double>(count_[d]);
+      } else {
+        origin_[d] = lo[d] - 0.1 * support_;
+        size_[d] = support_;
+        count_[d] = static_cast<long>((hi[d] - origin_[d]) / support_) + 1;
+      }
+      stride_[d] = total_cells_;
+      total_cells_ *= count_[d];
+    }
+    if (total_cells_ > 400'000'000L)
+      throw std::runtime_error("cell grid too large (particles far outside the domain)");
+
+    cell_of_.resize(n);
+    cell_start_.assign(static_cast<std::size_t>(total_cells_) + 2, 0);
+    const auto inactive_cell = static_cast<std::uint32_t>(total_cells_);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t c = inactive_cell;
+      if (state.kind[i] != kInactive) {
+        long index = 0;
+        for (int d = 0; d < Dim; ++d) {
+          long k = static_cast<long>((state.x[d][i] - origin_[d]) / size_[d]);
+          k = std::clamp(k, 0L, count_[d] - 1);
+          index += k * stride_[d];
+        }
+        c = static_cast<std::uint32_t>(index);
+      }
+      cell_of_[i] = c;
+      cell_start_[c + 1]++;
+    }
+    for (std::size_t c = 1; c < cell_start_.size(); ++c)
+      cell_start_[c] += cell_start_[c - 1];
+    order_.resize(n);
+    std::vector<std::uint32_t> cursor(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      order_[cursor[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    state.for_each_array([this](auto& a) { permute(a); });
+    active_ = cell_start_[static_cast<std::size_t>(total_cells_)];
+  }
+
+  long total_cells() const { return total_cells_; }
+  std::size_t active_count() const { return active_; }
+  std::uint32_t cell_begin(long c) const { return cell_start_[static_cast<std::size_t>(c)]; }
+  std::uint32_t cell_end(long c) const { return cell_start_[static_cast<std::size_t>(c) + 1]; }
+
+  // The (up to 3^Dim) neighbour ranges of cell c, in a fixed order.
+  int neighbours(long c, NeighbourRange* out) const {
+    std::array<long, Dim> k;
+    long rest = c;
+    for (int d = Dim - 1; d >= 0; --d)
+      k[d] = rest / stride_[d], rest -= k[d] * stride_[d];
+    int count = 0;
+    constexpr int total = Dim == 2 ? 9 : 27;
+    for (int m = 0; m < total; ++m) {
+      int offset[3] = {m % 3 - 1, (m / 3) % 3 - 1, (m / 9) % 3 - 1};
+      long index = 0;
+      std::array<double, Dim> shift{};
+      bool valid = true;
+      for (int d = 0; d < Dim; ++d) {
+        long kk = k[d] + offset[d];
+        if (kk < 0 || kk >= count_[d]) {
+          if (!periodic_[d]) {
+            valid = false;
+            break;
+          }
+          const double period = period_max_[d] - period_min_[d];
+          shift[d] = kk < 0 ? -period : period;
+          kk = kk < 0 ? kk + count_[d] : kk - count_[d];
+        }
+        index += kk * stride_[d];
+      }
+      if (!valid) continue;
+      const std::uint32_t b = cell_start_[static_cast<std::size_t>(index)];
+      const std::uint32_t e = cell_start_[static_cast<std::size_t>(index) + 1];
+      if (b == e) continue;
+      out[count++] = NeighbourRange{b, e, shift};
+    }
+    return count;
+  }
+
+private:
+  template <class T> void permute(std::vector<T>& a) {
+    scratch<T>().resize(a.size());
+    auto& tmp = scratch<T>();
+    for (std::size_t i = 0; i < a.size(); ++i)
+      tmp[i] = a[order_[i]];
+    a.swap(tmp);
+  }
+  template <class T> std::vector<T>& scratch() {
+    static thread_local std::vector<T> buffer;
+    return buffer;
+  }
+
+  double support_ = 1.0;
+  std::array<bool, Dim> periodic_{};
+  std::array<double, Dim> period_min_{}, period_max_{};
+  std::array<double, Dim> origin_{}, size_{};
+  std::array<long, Dim> count_{}, stride_{};
+  long total_cells_ = 0;
+  std::size_t active_ = 0;
+  std::vector<std::uint32_t> cell_of_, cell_start_, order_;
+};
+
+} // namespace intusph

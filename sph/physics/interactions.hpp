@@ -1,0 +1,136 @@
+// The interaction pass: continuity, momentum, viscosity and XSPH in one neighbour loop
+// (replaces SPHysics ac, celij, self, viscosity_artificial, viscosity_laminar and the
+// XSPH part of correct).
+//
+// Thesis equations: continuity 5.33 (standard) or 5.34 (multiphase, Colagrossi & Landrini);
+// momentum 5.43 with Monaghan's artificial viscosity 5.50-5.53, alpha averaged across
+// phases 5.54 and eta^2 = 0.01 h^2 (the thesis's "0.01h" is SPHysics's eta = 0.1 h);
+// laminar viscosity 5.55-5.57 in the Lo & Shao form SPHysics uses,
+//   a_i += sum_j m_j 4 nu_ij / (rho_i + rho_j) (r_ij . grad W) / (r^2 + eta^2) v_ij,
+// with nu_ij = 2 nu_i nu_j / (nu_i + nu_j) (5.57 with its missing factor 2 restored);
+// Monaghan's (2000) tensile correction with the cubic spline, as SPHysics applies it.
+//
+// Gather form: each particle sums over its neighbours and writes only its own rates, so
+// threads never contend and every sum runs in the same (cell) order for any thread count.
+// Boundary particles gain density from fluid neighbours only, as in SPHysics.
+#pragma once
+
+#include "cell_list.hpp"
+#include "kernels.hpp"
+#include "particle_state.hpp"
+#include "phase_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace intusph {
+
+struct RateSummary {
+  double max_visc_rate = 0.0; // max over pairs of v_ij . r_ij / (r^2 + eta^2), time-step 5.83
+  std::size_t pair_count = 0; // interacting pairs counted from both sides
+};
+
+template <int Dim, class Kernel, ViscosityModel Visc, ContinuityForm Cont>
+RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
+                          const PhaseTable& phases) {
+  const double h = kernel.h;
+  const double support2 = 4.0 * h * h;
+  const double eta2 = 0.01 * h * h;
+  const double inv_w_delta_p = 1.0 / kernel.w_delta_p();
+  const long total_cells = cells.total_cells();
+  double max_visc_rate = 0.0;
+  std::size_t pairs = 0;
+
+#pragma omp parallel for schedule(dynamic, 16) reduction(max : max_visc_rate) reduction(+ : pairs)
+  for (long c = 0; c < total_cells; ++c) {
+    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
+    if (begin == end) continue;
+    typename CellList<Dim>::NeighbourRange ranges[27];
+    const int nranges = cells.neighbours(c, ranges);
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const bool fluid_i = s.kind[i] == kFluid;
+      const double rho_i = s.rho[i];
+      const double pr_i = s.p[i] / (rho_i * rho_i);
+      const int phase_i = s.phase[i];
+      const double alpha_i = phases.alpha[static_cast<std::size_t>(phase_i)];
+      const double nu_i = phases.nu[static_cast<std::size_t>(phase_i)];
+      const double cs_i = s.cs[i];
+      double xi[Dim], vi[Dim], acc[Dim] = {}, xsph[Dim] = {};
+      for (int d = 0; d < Dim; ++d)
+        xi[d] = s.x[d][i], vi[d] = s.v[d][i];
+      double drho = 0.0, visc_rate = 0.0;
+      const double tensile_i = s.p[i] > 0 ? 0.01 * pr_i : 0.2 * std::fabs(pr_i);
+
+      for (int r = 0; r < nranges; ++r) {
+        const auto& range = ranges[r];
+        for (std::uint32_t j = range.begin; j < range.end; ++j) {
+          if (j == i) continue;
+          const bool fluid_j = s.kind[j] == kFluid;
+          if (!fluid_i && !fluid_j) continue;
+          double dx[Dim], r2 = 0.0;
+          for (int d = 0; d < Dim; ++d) {
+            dx[d] = xi[d] - (s.x[d][j] + range.shift[d]);
+            r2 += dx[d] * dx[d];
+          }
+          if (r2 >= support2 || r2 < 1e-18) continue;
+          ++pairs;
+          const double rad = std::sqrt(r2);
+          const double F = kernel.grad_factor(rad); // grad_i W_ij = F dx
+          double dv[Dim], dot_vr = 0.0;
+          for (int d = 0; d < Dim; ++d) {
+            dv[d] = vi[d] - s.v[d][j];
+            dot_vr += dv[d] * dx[d];
+          }
+          visc_rate = std::max(visc_rate, dot_vr / (r2 + eta2));
+          const double m_j = s.mass[j];
+          const double rho_j = s.rho[j];
+          if constexpr (Cont == ContinuityForm::Standard)
+            drho += m_j * F * dot_vr;
+          else
+            drho += (m_j / rho_j) * F * dot_vr;
+          if (!fluid_i) continue;
+
+          const double pr_j = s.p[j] / (rho_j * rho_j);
+          double p_v = pr_i + pr_j;
+          if constexpr (Kernel::tensile_correction) {
+            double fab = kernel.w(rad) * inv_w_delta_p;
+            fab *= fab;
+            fab *= fab;
+            const double tensile_j = s.p[j] > 0 ? 0.01 * pr_j : 0.2 * std::fabs(pr_j);
+            p_v += (tensile_i + tensile_j) * fab;
+          }
+          const double inv_rho_bar = 2.0 / (rho_i + rho_j);
+          if constexpr (Visc == ViscosityModel::Artificial) {
+            if (dot_vr <= 0.0) {
+              const double mu = h * dot_vr / (r2 + eta2);
+              const double alpha =
+                  0.5 * (alpha_i + phases.alpha[static_cast<std::size_t>(s.phase[j])]);
+              const double c_bar = 0.5 * (cs_i + s.cs[j]);
+              p_v += -alpha * c_bar * mu * inv_rho_bar;
+            }
+          }
+          for (int d = 0; d < Dim; ++d)
+            acc[d] -= m_j * p_v * F * dx[d];
+          if constexpr (Visc == ViscosityModel::Laminar) {
+            const double nu_j = phases.nu[static_cast<std::size_t>(s.phase[j])];
+            const double nu_ij = nu_i + nu_j > 0 ? 2.0 * nu_i * nu_j / (nu_i + nu_j) : 0.0;
+            const double lam = m_j * 2.0 * nu_ij * inv_rho_bar * F * r2 / (r2 + eta2);
+            for (int d = 0; d < Dim; ++d)
+              acc[d] += lam * dv[d];
+          }
+          const double wx = m_j * kernel.w(rad) * inv_rho_bar;
+          for (int d = 0; d < Dim; ++d)
+            xsph[d] -= wx * dv[d];
+        }
+      }
+      s.drho[i] = Cont == ContinuityForm::Standard ? drho : rho_i * drho;
+      s.visc_rate[i] = visc_rate;
+      for (int d = 0; d < Dim; ++d)
+        s.acc[d][i] = acc[d], s.xsph[d][i] = xsph[d];
+      max_visc_rate = std::max(max_visc_rate, visc_rate);
+    }
+  }
+  return RateSummary{max_visc_rate, pairs};
+}
+
+} // namespace intusph

@@ -1,0 +1,53 @@
+// Particle state of the solver, structure-of-arrays (the SPHysics common-block arrays
+// xp, zp, up, wp, rhop, p, pm, cs and the predictor copies xo, uo, rhoo, made legible).
+//
+// Dim is 2 (axes x, z as in SPHysics 2-D) or 3. Boundary and fluid particles share the
+// arrays and are told apart by `kind`, so every loop has one shape. All per-particle
+// arrays are listed in for_each_array(), which is how the cell-list reorder keeps them in
+// step: a new field must be added there.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace intusph {
+
+enum : std::uint8_t { kFluid = 0, kFixedBoundary = 1, kMovingBoundary = 2, kInactive = 3 };
+
+template <int Dim> struct ParticleState {
+  using Vec = std::array<std::vector<double>, Dim>;
+  Vec x, v;                // position, velocity
+  std::vector<double> rho; // density
+  std::vector<double> p;   // pressure (from the EoS)
+  std::vector<double> cs;  // local sound speed
+  std::vector<double> mass;
+  std::vector<std::int32_t> phase;
+  std::vector<std::uint8_t> kind;
+  std::vector<std::int64_t> id; // original row, fixed for the particle's life
+
+  // Start-of-step copies for the two-stage integrators.
+  Vec x_old, v_old;
+  std::vector<double> rho_old;
+
+  // Rates from the interaction pass.
+  Vec acc;                       // dv/dt without gravity
+  Vec xsph;                      // XSPH velocity correction (epsilon applied later)
+  std::vector<double> drho;      // d(rho)/dt
+  std::vector<double> visc_rate; // max_j v_ij . r_ij / (r^2 + eta^2) (time-step limit 5.83)
+
+  std::size_t size() const { return rho.size(); }
+
+  void resize(std::size_t n) {
+    for_each_array([n](auto& a) { a.resize(n); });
+  }
+
+  template <class F> void for_each_array(F&& f) {
+    for (int d = 0; d < Dim; ++d) {
+      f(x[d]), f(v[d]), f(x_old[d]), f(v_old[d]), f(acc[d]), f(xsph[d]);
+    }
+    f(rho), f(p), f(cs), f(mass), f(phase), f(kind), f(id), f(rho_old), f(drho), f(visc_rate);
+  }
+};
+
+} // namespace intusph

@@ -1,0 +1,31 @@
+// Per-phase constants in small arrays indexed by phase id, read by the inner loops
+// (rho0, B, gamma, background pressure X, c0, alpha, nu; thesis 5.44-5.46, 5.50-5.57).
+#pragma once
+
+#include "equation_of_state.hpp"
+#include "params.hpp"
+
+#include <vector>
+
+namespace intusph {
+
+struct PhaseTable {
+  std::vector<Phase> phase;
+  std::vector<double> alpha; // artificial viscosity coefficient (0 when laminar)
+  std::vector<double> nu;    // kinematic viscosity (0 when artificial)
+
+  explicit PhaseTable(const std::vector<Phase>& phases) : phase(phases) {
+    for (const auto& ph : phases) {
+      alpha.push_back(ph.viscosity_model == ViscosityModel::Artificial ? ph.viscosity : 0.0);
+      nu.push_back(ph.viscosity_model == ViscosityModel::Laminar ? ph.viscosity : 0.0);
+    }
+  }
+  double pressure(int id, double rho) const {
+    return eos_pressure(phase[static_cast<std::size_t>(id)], rho);
+  }
+  double sound_speed(int id, double rho) const {
+    return eos_sound_speed(phase[static_cast<std::size_t>(id)], rho);
+  }
+};
+
+} // namespace intusph

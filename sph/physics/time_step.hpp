@@ -1,0 +1,83 @@
+// Variable time step (replaces SPHysics variable_time_step).
+//
+// Thesis 5.81 (force), 5.82-5.83 (sound speed and viscous term), 5.84 (surface tension,
+// Brackbill et al., with the mean reference density of the pair), 5.85 (CFL factor), plus
+// the explicit laminar-viscosity limit 0.125 h^2 / nu. As in SPHysics the force criterion
+// takes the fluid particle with the largest |a| (without gravity) and uses |a + g| there;
+// the sound-speed criterion uses the largest fluid sound speed.
+#pragma once
+
+#include "particle_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace intusph {
+
+enum class DtLimit { Initial, Force, SoundViscous, SurfaceTension, LaminarViscosity, Fixed };
+
+inline const char* to_string(DtLimit limit) {
+  switch (limit) {
+  case DtLimit::Initial:
+    return "initial";
+  case DtLimit::Force:
+    return "force";
+  case DtLimit::SoundViscous:
+    return "sound_viscous";
+  case DtLimit::SurfaceTension:
+    return "surface_tension";
+  case DtLimit::LaminarViscosity:
+    return "laminar_viscosity";
+  case DtLimit::Fixed:
+    return "fixed";
+  }
+  return "?";
+}
+
+struct DtEstimate {
+  double dt_force = 0, dt_sound_viscous = 0, dt_new = 0;
+  DtLimit limit = DtLimit::Initial;
+};
+
+struct DtLimits {
+  double h = 0, cfl = 0.2;
+  double surface_tension_dt = 0; // 5.84 before the CFL factor, 0 when there is none
+  double laminar_dt = 0;         // 0.125 h^2 / nu_max, 0 when there is none
+};
+
+template <int Dim>
+DtEstimate variable_time_step(const ParticleState<Dim>& s, const std::array<double, Dim>& gravity,
+                              double max_visc_rate, const DtLimits& limits) {
+  double fa_max = -1.0, cs_max = 0.0;
+  std::size_t i_fa = s.size();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] != kFluid) continue;
+    double a2 = 0;
+    for (int d = 0; d < Dim; ++d)
+      a2 += s.acc[d][i] * s.acc[d][i];
+    const double fa = std::sqrt(a2);
+    if (fa >= fa_max) fa_max = fa, i_fa = i;
+    cs_max = std::max(cs_max, s.cs[i]);
+  }
+  double a_plus_g2 = 0;
+  for (int d = 0; d < Dim; ++d) {
+    const double a = (i_fa < s.size() ? s.acc[d][i_fa] : 0.0) + gravity[d];
+    a_plus_g2 += a * a;
+  }
+  DtEstimate e;
+  const double h = limits.h;
+  e.dt_force = a_plus_g2 > 0 ? std::sqrt(h) / std::pow(a_plus_g2, 0.25) : 1e300;
+  e.dt_sound_viscous = cs_max > 0 ? h / (cs_max + h * max_visc_rate) : e.dt_force;
+  double best = e.dt_force;
+  e.limit = DtLimit::Force;
+  if (e.dt_sound_viscous < best) best = e.dt_sound_viscous, e.limit = DtLimit::SoundViscous;
+  if (limits.surface_tension_dt > 0 && limits.surface_tension_dt < best)
+    best = limits.surface_tension_dt, e.limit = DtLimit::SurfaceTension;
+  e.dt_new = limits.cfl * best;
+  if (limits.laminar_dt > 0 && limits.laminar_dt < e.dt_new)
+    e.dt_new = limits.laminar_dt, e.limit = DtLimit::LaminarViscosity;
+  return e;
+}
+
+} // namespace intusph

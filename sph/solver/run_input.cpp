@@ -1,0 +1,68 @@
+#include "run_input.hpp"
+
+#include "error.hpp"
+#include "sphysics_format.hpp"
+#include "vtu_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+namespace intusph {
+
+namespace fs = std::filesystem;
+
+RunInput load_run(const std::string& run_dir) {
+  RunInput in;
+  const fs::path dir(run_dir);
+  if (!fs::is_directory(dir)) throw InputError(run_dir + ": run directory not found");
+  if (fs::exists(dir / "params.yaml")) {
+    in.source = (dir / "params.yaml").string();
+    in.params = read_params(in.source);
+    const std::string particle_file = (dir / in.params.particle_file).string();
+    in.particles = read_particles_vtu(particle_file, in.params.dimension);
+    in.sphysics_clock = in.params.sphysics.present;
+    if (in.particles.size() != in.params.total_particles)
+      throw InputError(
+          particle_file + ": holds " + std::to_string(in.particles.size()) +
+          " particles, params.yaml says total = " + std::to_string(in.params.total_particles));
+  } else if (fs::exists(dir / "INDAT")) {
+    in.source = (dir / "INDAT").string();
+    const sphysics::Indat indat = sphysics::read_indat(in.source);
+    const int dimension = sphysics::indat_dimension(indat);
+    in.params = sphysics::params_from_indat(indat, dimension, in.source);
+    in.particles = sphysics::read_part(
+        (dir / "IPART").string(), dimension, in.params.total_particles,
+        in.params.fixed_boundary_particles + in.params.moving_boundary_particles,
+        in.params.fixed_boundary_particles);
+    in.sphysics_clock = true;
+  } else {
+    throw InputError(run_dir + ": neither params.yaml (intusph-gen) nor INDAT (SPHysics) found");
+  }
+  if (in.params.moving_boundary_particles > 0)
+    throw InputError(in.source + ": moving boundary particles are not supported yet (" +
+                     std::to_string(in.params.moving_boundary_particles) + " given)");
+  const auto nphases = static_cast<int>(in.params.phases.size());
+  for (std::size_t i = 0; i < in.particles.size(); ++i) {
+    const int ph = in.particles.phase[i];
+    if (ph < 0 || ph >= nphases)
+      throw InputError(in.source + ": particle " + std::to_string(i) + " has phase id " +
+                       std::to_string(ph) + ", but only phases 0.." + std::to_string(nphases - 1) +
+                       " are defined");
+    for (double value : {in.particles.x[i], in.particles.y[i], in.particles.z[i],
+                         in.particles.rho[i], in.particles.mass[i]})
+      if (!std::isfinite(value))
+        throw InputError(in.source + ": particle " + std::to_string(i) + " has a non-finite field");
+    if (!(in.particles.rho[i] > 0) || !(in.particles.mass[i] > 0))
+      throw InputError(in.source + ": particle " + std::to_string(i) +
+                       " has non-positive density or mass");
+  }
+  const ViscosityModel model = in.params.phases.front().viscosity_model;
+  for (const auto& ph : in.params.phases)
+    if (ph.viscosity_model != model)
+      throw InputError(
+          in.source + ": phase '" + ph.name +
+          "' uses another viscosity model; all phases must share one (artificial or laminar)");
+  return in;
+}
+
+} // namespace intusph

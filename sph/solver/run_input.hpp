@@ -1,0 +1,22 @@
+// What a run directory holds: native (params.yaml + particles.vtu from intusph-gen) or an
+// original SPHysics run (INDAT + IPART). Loading validates counts and phase ids before the
+// first step, so bad input fails with one line naming the file.
+#pragma once
+
+#include "params.hpp"
+#include "particles.hpp"
+
+#include <string>
+
+namespace intusph {
+
+struct RunInput {
+  Params params;
+  ParticleSet particles;
+  bool sphysics_clock = false; // follow SPHysics's clock and output quirks (see README)
+  std::string source;          // file the parameters came from
+};
+
+RunInput load_run(const std::string& run_dir);
+
+} // namespace intusph

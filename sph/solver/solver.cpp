@@ -1,0 +1,807 @@
+#include "solver.hpp"
+
+#include "density_filter.hpp"
+#include "error.hpp"
+#include "interactions.hpp"
+#include "kernels.hpp"
+#include "phase_table.hpp"
+#include "sphysics_format.hpp"
+#include "time_step.hpp"
+#include "vtu_io.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+#include <unistd.h>
+
+namespace intusph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+extern "C" void request_stop(int) {
+  g_stop_requested = true;
+}
+
+// Physical axis of each solver axis: 2-D runs in the x-z plane, as SPHysics 2-D does.
+template <int Dim> constexpr std::array<int, Dim> physical_axes() {
+  if constexpr (Dim == 2)
+    return {0, 2};
+  else
+    return {0, 1, 2};
+}
+
+std::string format_seconds(double s) {
+  const long total = static_cast<long>(s + 0.5);
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%02ld:%02ld:%02ld", total / 3600, (total / 60) % 60,
+                total % 60);
+  return buffer;
+}
+
+constexpr std::uint64_t kCheckpointMagic = 0x31504b4348505349ULL; // "ISPHCKP1"
+
+template <int Dim> class Simulation {
+public:
+  Simulation(RunInput in, const RunOptions& options)
+      : prm_(std::move(in.params)), opt_(options), phases_(prm_.phases) {
+    sphysics_clock_ = options.clock >= 0 ? options.clock == 1 : in.sphysics_clock;
+    if (opt_.end_time > 0) prm_.time.end = opt_.end_time;
+    init_state(in.particles);
+    setup_limits();
+  }
+
+  RunSummary run();
+
+private:
+  using Vec = std::array<double, Dim>;
+
+  // ---- set-up --------------------------------------------------------------------------
+  void init_state(const ParticleSet& p) {
+    const auto ax = physical_axes<Dim>();
+    const std::size_t n = p.size();
+    s_.resize(n);
+    const std::vector<const std::vector<double>*> pos = {&p.x, &p.y, &p.z},
+                                                  vel = {&p.u, &p.v, &p.w};
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int d = 0; d < Dim; ++d) {
+        s_.x[d][i] = (*pos[static_cast<std::size_t>(ax[d])])[i];
+        s_.v[d][i] = (*vel[static_cast<std::size_t>(ax[d])])[i];
+      }
+      s_.rho[i] = p.rho[i];
+      s_.mass[i] = p.mass[i];
+      s_.phase[i] = p.phase[i];
+      s_.kind[i] = p.kind[i];
+      s_.id[i] = p.id[i];
+      // Pressure and sound speed always follow the EoS, as SPHysics's getdata does.
+      s_.p[i] = phases_.pressure(s_.phase[i], s_.rho[i]);
+      s_.cs[i] = phases_.sound_speed(s_.phase[i], s_.rho[i]);
+    }
+    for (int d = 0; d < Dim; ++d)
+      gravity_[d] = prm_.gravity[static_cast<std::size_t>(ax[d])];
+    std::array<bool, Dim> periodic{};
+    Vec pmin{}, pmax{};
+    for (int d = 0; d < Dim; ++d) {
+      periodic[d] = prm_.periodic[static_cast<std::size_t>(ax[d])];
+      pmin[d] = prm_.domain_min[static_cast<std::size_t>(ax[d])];
+      pmax[d] = prm_.domain_max[static_cast<std::size_t>(ax[d])];
+    }
+    periodic_ = periodic;
+    period_min_ = pmin;
+    period_max_ = pmax;
+    cells_.configure(2.0 * prm_.h, periodic, pmin, pmax);
+
+    limits_.h = prm_.h;
+    limits_.cfl = prm_.time.cfl;
+    for (const auto& pair : prm_.surface_tension) {
+      if (pair.sigma <= 0) continue;
+      const double rho = 0.5 * (prm_.phases[pair.phase_a].rho0 + prm_.phases[pair.phase_b].rho0);
+      const double dt =
+          std::sqrt(rho * prm_.h * prm_.h * prm_.h / (2.0 * kernels::pi * pair.sigma));
+      limits_.surface_tension_dt =
+          limits_.surface_tension_dt > 0 ? std::min(limits_.surface_tension_dt, dt) : dt;
+    }
+    double nu_max = 0;
+    for (double nu : phases_.nu)
+      nu_max = std::max(nu_max, nu);
+    if (nu_max > 0) limits_.laminar_dt = 0.125 * prm_.h * prm_.h / nu_max;
+    double c_max = 0;
+    for (const auto& ph : prm_.phases)
+      c_max = std::max(c_max, ph.sound_speed);
+    dt_floor_ = 1e-6 * prm_.time.cfl * prm_.h / c_max;
+    dt_ = prm_.time.dt_initial;
+    dbc_interval_ = std::max(1, prm_.boundary.density_update_interval);
+  }
+
+  // Fluid particles beyond these limits have left the domain. Where walls stand the limit
+  // is the outermost wall layer (SPHysics's container limits); on an open side it is the
+  // domain plus one domain length of headroom.
+  void setup_limits() {
+    const auto ax = physical_axes<Dim>();
+    for (int d = 0; d < Dim; ++d) {
+      const double dmin = prm_.domain_min[static_cast<std::size_t>(ax[d])];
+      const double dmax = prm_.domain_max[static_cast<std::size_t>(ax[d])];
+      double bmin = 1e300, bmax = -1e300;
+      for (std::size_t i = 0; i < s_.size(); ++i)
+        if (s_.kind[i] != kFluid)
+          bmin = std::min(bmin, s_.x[d][i]), bmax = std::max(bmax, s_.x[d][i]);
+      const double extent = std::max(dmax - dmin, 1e-12);
+      const double margin = 0.25 * prm_.spacing;
+      lower_limit_[d] = bmin < dmin - margin ? bmin : dmin - extent;
+      upper_limit_[d] = bmax > dmax + margin ? bmax : dmax + extent;
+      if (sphysics_clock_ && d == Dim - 1) upper_limit_[d] = dmax + 100.0 * extent; // no lid check
+    }
+  }
+
+  // ---- physics -------------------------------------------------------------------------
+  RateSummary compute_all_rates() {
+    cells_.rebuild(s_);
+    RateSummary rates;
+    const ViscosityModel visc = prm_.phases.front().viscosity_model;
+    const ContinuityForm cont = prm_.continuity;
+    kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
+      using K = std::decay_t<decltype(kernel)>;
+      if (visc == ViscosityModel::Artificial) {
+        rates = cont == ContinuityForm::Standard
+                    ? compute_rates<Dim, K, ViscosityModel::Artificial, ContinuityForm::Standard>(
+                          s_, cells_, kernel, phases_)
+                    : compute_rates<Dim, K, ViscosityModel::Artificial, ContinuityForm::Multiphase>(
+                          s_, cells_, kernel, phases_);
+      } else {
+        rates = cont == ContinuityForm::Standard
+                    ? compute_rates<Dim, K, ViscosityModel::Laminar, ContinuityForm::Standard>(
+                          s_, cells_, kernel, phases_)
+                    : compute_rates<Dim, K, ViscosityModel::Laminar, ContinuityForm::Multiphase>(
+                          s_, cells_, kernel, phases_);
+      }
+      return 0;
+    });
+    pairs_total_ += rates.pair_count;
+    evaluations_++;
+    return rates;
+  }
+
+  DtEstimate estimate_dt(const RateSummary& rates) const {
+    DtEstimate e = variable_time_step<Dim>(s_, gravity_, rates.max_visc_rate, limits_);
+    if (!prm_.time.variable_dt) e.dt_new = dt_, e.limit = DtLimit::Fixed;
+    return e;
+  }
+
+  void eos_update(std::size_t i) {
+    s_.p[i] = phases_.pressure(s_.phase[i], s_.rho[i]);
+    s_.cs[i] = phases_.sound_speed(s_.phase[i], s_.rho[i]);
+  }
+
+  double clamp_boundary(std::size_t i, double rho) const {
+    const double rho0 = prm_.phases[static_cast<std::size_t>(s_.phase[i])].rho0;
+    return rho < rho0 ? rho0 : rho;
+  }
+
+  void save_old_state() {
+    const std::size_t n = s_.size();
+    for (int d = 0; d < Dim; ++d)
+      std::copy(s_.x[d].begin(), s_.x[d].end(), s_.x_old[d].begin()),
+          std::copy(s_.v[d].begin(), s_.v[d].end(), s_.v_old[d].begin());
+    std::copy(s_.rho.begin(), s_.rho.begin() + static_cast<long>(n), s_.rho_old.begin());
+  }
+
+  // First half of both schemes: rho, x, v to t + dt/2 (boundary rho on DBC steps only).
+  void half_step(double half) {
+    const double eps = prm_.xsph_epsilon;
+    const std::size_t n = s_.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s_.kind[i] == kFluid) {
+        s_.rho[i] = s_.rho_old[i] + half * s_.drho[i];
+        eos_update(i);
+        for (int d = 0; d < Dim; ++d) {
+          s_.x[d][i] = s_.x_old[d][i] + half * (s_.v[d][i] + eps * s_.xsph[d][i]);
+          s_.v[d][i] = s_.v_old[d][i] + half * (s_.acc[d][i] + gravity_[d]);
+        }
+      } else if (dbc_now_ && s_.kind[i] != kInactive) {
+        s_.rho[i] = clamp_boundary(i, s_.rho_old[i] + half * s_.drho[i]);
+        eos_update(i);
+      }
+    }
+  }
+
+  // SPHysics calls check_limits before every interaction pass, so a particle that crosses
+  // the container limits during the first half step is taken out there and left at its
+  // start-of-step position with zero velocity (what the original's arrays then hold).
+  void deactivate_escaped_mid_step() {
+    if (!sphysics_clock_) return;
+    for (std::size_t i = 0; i < s_.size(); ++i) {
+      if (s_.kind[i] != kFluid) continue;
+      for (int d = 0; d < Dim; ++d) {
+        if (periodic_[d] || (s_.x[d][i] >= lower_limit_[d] && s_.x[d][i] <= upper_limit_[d]))
+          continue;
+        report_deactivation(i, d);
+        s_.kind[i] = kInactive;
+        for (int e = 0; e < Dim; ++e)
+          s_.x[e][i] = s_.x_old[e][i], s_.v[e][i] = 0.0, s_.v_old[e][i] = 0.0;
+        break;
+      }
+    }
+  }
+
+  void report_deactivation(std::size_t i, int d) const {
+    static const char* axis_names = Dim == 2 ? "xz" : "xyz";
+    std::printf(
+        "particle %lld out of limits at t = %.9g s (%c = %.7g): deactivated, as SPHysics does\n",
+        static_cast<long long>(s_.id[i]), time_, axis_names[d], s_.x[d][i]);
+  }
+
+  void advance_dbc_counter() {
+    // Hughes & Graham (2009): boundary density is updated every ndt_DBCPerform steps.
+    ++nstep_dbc_;
+    dbc_now_ = nstep_dbc_ % dbc_interval_ == 0;
+    if (dbc_now_) nstep_dbc_ = 0;
+  }
+
+  // SPHysics step_predictor_corrector, thesis 5.75-5.80.
+  void step_predictor_corrector() {
+    const double half = 0.5 * dt_;
+    const DtEstimate predicted = estimate_dt(compute_all_rates());
+    save_old_state();
+    advance_dbc_counter();
+    half_step(half);
+    wrap_periodic();
+    deactivate_escaped_mid_step();
+    const DtEstimate corrected = estimate_dt(compute_all_rates());
+    finish_estimate(predicted, corrected);
+    const double eps = prm_.xsph_epsilon;
+    const std::size_t n = s_.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s_.kind[i] == kFluid) {
+        s_.rho[i] = s_.rho_old[i] + half * s_.drho[i];
+        s_.rho[i] = 2.0 * s_.rho[i] - s_.rho_old[i];
+        eos_update(i);
+        for (int d = 0; d < Dim; ++d) {
+          const double x_half = s_.x_old[d][i] + half * (s_.v[d][i] + eps * s_.xsph[d][i]);
+          const double v_half = s_.v_old[d][i] + half * (s_.acc[d][i] + gravity_[d]);
+          s_.x[d][i] = 2.0 * x_half - s_.x_old[d][i];
+          s_.v[d][i] = 2.0 * v_half - s_.v_old[d][i];
+        }
+      } else if (dbc_now_ && s_.kind[i] != kInactive) {
+        const double rho_half = clamp_boundary(i, s_.rho_old[i] + half * s_.drho[i]);
+        s_.rho[i] = clamp_boundary(i, 2.0 * rho_half - s_.rho_old[i]);
+        eos_update(i);
+      }
+    }
+    wrap_periodic();
+  }
+
+  // SPHysics step_symplectic (Leimkuhler's position Verlet with the density update of
+  // Monaghan 2005), thesis 5.78-5.80.
+  void step_symplectic() {
+    const double half = 0.5 * dt_;
+    const DtEstimate predicted = estimate_dt(compute_all_rates());
+    save_old_state();
+    advance_dbc_counter();
+    half_step(half);
+    wrap_periodic();
+    deactivate_escaped_mid_step();
+    compute_all_rates();
+    const std::size_t n = s_.size();
+    const double dt = dt_;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool fluid = s_.kind[i] == kFluid;
+      if (fluid || (dbc_now_ && s_.kind[i] != kInactive)) {
+        const double eps_rdot = -s_.drho[i] / s_.rho[i];
+        double rho = s_.rho_old[i] * (2.0 - eps_rdot * dt) / (2.0 + eps_rdot * dt);
+        s_.rho[i] = fluid ? rho : clamp_boundary(i, rho);
+        eos_update(i);
+      }
+      if (fluid) {
+        for (int d = 0; d < Dim; ++d) {
+          s_.v[d][i] = s_.v_old[d][i] + dt * (s_.acc[d][i] + gravity_[d]);
+          s_.x[d][i] = s_.x_old[d][i] + half * (s_.v_old[d][i] + s_.v[d][i]);
+        }
+      }
+    }
+    wrap_periodic();
+    finish_estimate(predicted, estimate_dt_after_symplectic());
+  }
+
+  DtEstimate estimate_dt_after_symplectic() {
+    // SPHysics evaluates the corrector-stage criteria after the final update: the
+    // accelerations are those of the corrector pass, the sound speeds the new ones.
+    double max_visc = 0;
+    for (std::size_t i = 0; i < s_.size(); ++i)
+      max_visc = std::max(max_visc, s_.visc_rate[i]);
+    RateSummary r;
+    r.max_visc_rate = max_visc;
+    return estimate_dt(r);
+  }
+
+  void finish_estimate(const DtEstimate& predicted, const DtEstimate& corrected) {
+    last_estimate_ = corrected;
+    if (!prm_.time.variable_dt) {
+      next_dt_ = dt_;
+      next_limit_ = DtLimit::Fixed;
+      return;
+    }
+    if (predicted.dt_new <= corrected.dt_new)
+      next_dt_ = predicted.dt_new, next_limit_ = predicted.limit;
+    else
+      next_dt_ = corrected.dt_new, next_limit_ = corrected.limit;
+  }
+
+  void wrap_periodic() {
+    for (int d = 0; d < Dim; ++d) {
+      if (!periodic_[d]) continue;
+      const double lo = period_min_[d], length = period_max_[d] - period_min_[d];
+      for (std::size_t i = 0; i < s_.size(); ++i) {
+        double& x = s_.x[d][i];
+        if (x < lo)
+          x += length;
+        else if (x >= lo + length)
+          x -= length;
+      }
+    }
+  }
+
+  void apply_density_filter() {
+    cells_.rebuild(s_);
+    kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
+      density_filter<Dim>(s_, cells_, kernel, phases_, prm_.density_filter.type, scratch_);
+      return 0;
+    });
+  }
+
+  // ---- checks ---------------------------------------------------------------------------
+  void restore_old_state() {
+    for (int d = 0; d < Dim; ++d)
+      s_.x[d] = s_.x_old[d], s_.v[d] = s_.v_old[d];
+    s_.rho = s_.rho_old;
+    for (std::size_t i = 0; i < s_.size(); ++i)
+      eos_update(i);
+  }
+
+  [[noreturn]] void fail(const std::string& message) {
+    restore_old_state();
+    std::string where;
+    try {
+      if (opt_.write_vtu) {
+        fs::create_directories(output_dir());
+        write_particles_vtu(to_particle_set(), (output_dir() / "last_good.vtu").string());
+        where = "; last good state (t = " + std::to_string(time_) + " s) written to " +
+                (output_dir() / "last_good.vtu").string();
+      }
+    } catch (const std::exception&) {
+    }
+    flush_diagnostics();
+    throw SimulationError(message + where);
+  }
+
+  void check_state() {
+    static const char* axis_names = Dim == 2 ? "xz" : "xyz";
+    for (std::size_t i = 0; i < s_.size(); ++i) {
+      if (s_.kind[i] == kInactive) continue;
+      const auto name = [&](const char* field, int d) {
+        return std::string(field) + (d >= 0 ? std::string(" ") + axis_names[d] : std::string());
+      };
+      for (int d = 0; d < Dim; ++d) {
+        if (!std::isfinite(s_.x[d][i])) nan_failure(i, name("position", d), s_.x[d][i]);
+        if (!std::isfinite(s_.v[d][i])) nan_failure(i, name("velocity", d), s_.v[d][i]);
+      }
+      if (!std::isfinite(s_.rho[i])) nan_failure(i, "density", s_.rho[i]);
+      if (!std::isfinite(s_.p[i])) nan_failure(i, "pressure", s_.p[i]);
+      if (s_.kind[i] != kFluid) continue;
+      for (int d = 0; d < Dim; ++d) {
+        if (periodic_[d]) continue;
+        if (s_.x[d][i] < lower_limit_[d] || s_.x[d][i] > upper_limit_[d]) {
+          if (sphysics_clock_) {
+            // As SPHysics's check_limits: the particle is taken out of the run and frozen.
+            report_deactivation(i, d);
+            s_.kind[i] = kInactive;
+            for (int e = 0; e < Dim; ++e)
+              s_.v[e][i] = 0.0;
+            break;
+          }
+          char text[256];
+          std::snprintf(
+              text, sizeof text,
+              "step %ld: particle %lld left the domain (position %c = %.6g, limits %.6g..%.6g)",
+              step_, static_cast<long long>(s_.id[i]), axis_names[d], s_.x[d][i], lower_limit_[d],
+              upper_limit_[d]);
+          fail(text);
+        }
+      }
+    }
+    if (next_dt_ < dt_floor_) {
+      char text[256];
+      std::snprintf(text, sizeof text,
+                    "step %ld: time step %.3g s fell below the floor %.3g s (limited by %s)", step_,
+                    next_dt_, dt_floor_, to_string(next_limit_));
+      fail(text);
+    }
+  }
+
+  [[noreturn]] void nan_failure(std::size_t i, const std::string& field, double value) {
+    char text[256];
+    std::snprintf(text, sizeof text, "step %ld: particle %lld has a non-finite %s (%g)", step_,
+                  static_cast<long long>(s_.id[i]), field.c_str(), value);
+    fail(text);
+  }
+
+  // ---- output ---------------------------------------------------------------------------
+  fs::path run_path() const {
+    return fs::path(opt_.run_dir);
+  }
+  fs::path output_dir() const {
+    return run_path() / "output";
+  }
+  fs::path sphysics_dir() const {
+    return run_path() / "sphysics";
+  }
+
+  ParticleSet to_particle_set() const {
+    const auto ax = physical_axes<Dim>();
+    const std::size_t n = s_.size();
+    std::vector<std::size_t> by_id(n);
+    for (std::size_t i = 0; i < n; ++i)
+      by_id[static_cast<std::size_t>(s_.id[i])] = i;
+    ParticleSet out;
+    out.dimension = Dim;
+    out.reserve(n);
+    for (std::size_t row = 0; row < n; ++row) {
+      const std::size_t i = by_id[row];
+      double pos[3] = {0, 0, 0}, vel[3] = {0, 0, 0};
+      for (int d = 0; d < Dim; ++d)
+        pos[ax[d]] = s_.x[d][i], vel[ax[d]] = s_.v[d][i];
+      const std::uint8_t kind = s_.kind[i] == kInactive ? std::uint8_t{kFluid} : s_.kind[i];
+      out.push_back(pos[0], pos[1], pos[2], vel[0], vel[1], vel[2], s_.rho[i], s_.p[i], s_.mass[i],
+                    s_.phase[i], static_cast<ParticleKind>(kind));
+      out.id.back() = s_.id[i];
+    }
+    return out;
+  }
+
+  void write_snapshot(int index) {
+    if (!opt_.write_vtu) return;
+    char name[32];
+    std::snprintf(name, sizeof name, "PART_%04d.vtu", index);
+    write_particles_vtu(to_particle_set(), (output_dir() / name).string());
+    pvd_.emplace_back(time_, name);
+    write_pvd((output_dir() / "particles.pvd").string(), pvd_);
+  }
+
+  void write_sphysics_part(const std::string& name) {
+    sphysics::write_part(to_particle_set(), Dim, (sphysics_dir() / name).string());
+    std::ofstream dt_file(sphysics_dir() / "DT", std::ios::app);
+    dt_file << sphysics::list_real4(static_cast<float>(time_))
+            << sphysics::list_real4(static_cast<float>(last_estimate_.dt_force))
+            << sphysics::list_real4(static_cast<float>(last_estimate_.dt_sound_viscous))
+            << sphysics::list_real4(static_cast<float>(last_estimate_.dt_new)) << "\n";
+  }
+
+  void write_energy_row() {
+    const double g =
+        std::sqrt(std::inner_product(gravity_.begin(), gravity_.end(), gravity_.begin(), 0.0));
+    double ek_f = 0, ep_f = 0, ek_b = 0, ep_b = 0;
+    for (std::size_t i = 0; i < s_.size(); ++i) {
+      double v2 = 0;
+      for (int d = 0; d < Dim; ++d)
+        v2 += s_.v[d][i] * s_.v[d][i];
+      const double ek = 0.5 * s_.mass[i] * v2, ep = g * s_.mass[i] * s_.x[Dim - 1][i];
+      if (s_.kind[i] == kFluid)
+        ek_f += ek, ep_f += ep;
+      else if (s_.kind[i] != kInactive)
+        ek_b += ek, ep_b += ep;
+    }
+    std::ofstream out(sphysics_dir() / "ENERGY", std::ios::app);
+    for (double value : {time_, ek_f, ep_f, 0.0, ek_b, ep_b, 0.0})
+      out << sphysics::e16_8(value);
+    out << "\n";
+  }
+
+  void open_diagnostics(bool append) {
+    const fs::path file = run_path() / "diagnostics.csv";
+    diagnostics_.open(file, append ? std::ios::app : std::ios::trunc);
+    if (!diagnostics_) throw InputError(file.string() + ": cannot write");
+    if (!append)
+      diagnostics_ << "step,time,dt,dt_limit,dt_force,dt_sound_viscous,total_mass,kinetic_energy,"
+                      "potential_energy,"
+                      "max_speed,rho_min,rho_max,p_min,p_max,fluid,boundary,inactive\n";
+  }
+
+  void write_diagnostics_row() {
+    double mass = 0, ek = 0, ep = 0, vmax = 0, rmin = 1e300, rmax = -1e300, pmin = 1e300,
+           pmax = -1e300;
+    std::size_t fluid = 0, boundary = 0, inactive = 0;
+    for (std::size_t i = 0; i < s_.size(); ++i) {
+      if (s_.kind[i] == kInactive) {
+        ++inactive;
+        continue;
+      }
+      if (s_.kind[i] != kFluid) {
+        ++boundary;
+        continue;
+      }
+      ++fluid;
+      double v2 = 0, gz = 0;
+      for (int d = 0; d < Dim; ++d)
+        v2 += s_.v[d][i] * s_.v[d][i], gz -= gravity_[d] * s_.x[d][i];
+      mass += s_.mass[i];
+      ek += 0.5 * s_.mass[i] * v2;
+      ep += s_.mass[i] * gz;
+      vmax = std::max(vmax, std::sqrt(v2));
+      rmin = std::min(rmin, s_.rho[i]), rmax = std::max(rmax, s_.rho[i]);
+      pmin = std::min(pmin, s_.p[i]), pmax = std::max(pmax, s_.p[i]);
+    }
+    char line[512];
+    std::snprintf(
+        line, sizeof line,
+        "%ld,%.12g,%.6g,%s,%.6g,%.6g,%.12g,%.9g,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%zu\n", step_,
+        time_, dt_used_, to_string(used_limit_), last_estimate_.dt_force,
+        last_estimate_.dt_sound_viscous, mass, ek, ep, vmax, rmin, rmax, pmin, pmax, fluid,
+        boundary, inactive);
+    diagnostics_ << line;
+  }
+
+  void flush_diagnostics() {
+    if (diagnostics_.is_open()) diagnostics_.flush();
+  }
+
+  // ---- checkpoint -------------------------------------------------------------------------
+  template <class T> static void put(std::ofstream& out, const T& value) {
+    out.write(reinterpret_cast<const char*>(&value), sizeof value);
+  }
+  template <class T> static void get(std::ifstream& in, T& value) {
+    in.read(reinterpret_cast<char*>(&value), sizeof value);
+  }
+
+  void write_checkpoint() {
+    flush_diagnostics();
+    const fs::path dir = run_path() / "checkpoint";
+    fs::create_directories(dir);
+    const fs::path file = dir / "state.bin", temporary = dir / "state.bin.part";
+    {
+      std::ofstream out(temporary, std::ios::binary);
+      put(out, kCheckpointMagic);
+      put(out, static_cast<std::int32_t>(Dim));
+      put(out, static_cast<std::uint64_t>(s_.size()));
+      put(out, time_), put(out, dt_), put(out, step_), put(out, nstep_dbc_), put(out, ngrab_),
+          put(out, grab_energy_);
+      put(out, next_dt_), put(out, static_cast<std::int32_t>(next_limit_));
+      const std::uint64_t diag_size = fs::exists(run_path() / "diagnostics.csv")
+                                          ? fs::file_size(run_path() / "diagnostics.csv")
+                                          : 0;
+      put(out, diag_size);
+      std::uint64_t dt_size = 0, energy_size = 0;
+      if (opt_.sphysics_output) {
+        dt_size = fs::file_size(sphysics_dir() / "DT");
+        energy_size = fs::file_size(sphysics_dir() / "ENERGY");
+      }
+      put(out, dt_size), put(out, energy_size);
+      put(out, static_cast<std::uint64_t>(pvd_.size()));
+      for (const auto& [t, name] : pvd_) {
+        put(out, t);
+        put(out, static_cast<std::uint32_t>(name.size()));
+        out.write(name.data(), static_cast<std::streamsize>(name.size()));
+      }
+      s_.for_each_array([&](auto& a) {
+        out.write(reinterpret_cast<const char*>(a.data()),
+                  static_cast<std::streamsize>(a.size() * sizeof(a[0])));
+      });
+      if (!out) throw SimulationError(temporary.string() + ": checkpoint write failed");
+    }
+    fs::rename(temporary, file);
+  }
+
+  void read_checkpoint() {
+    const fs::path file = run_path() / "checkpoint" / "state.bin";
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(file.string() + ": no checkpoint to restart from");
+    std::uint64_t magic = 0, n = 0;
+    std::int32_t dim = 0, limit = 0;
+    get(in, magic), get(in, dim), get(in, n);
+    if (magic != kCheckpointMagic || dim != Dim || n != s_.size())
+      throw InputError(
+          file.string() +
+          ": checkpoint does not belong to this run (dimension or particle count differ)");
+    get(in, time_), get(in, dt_), get(in, step_), get(in, nstep_dbc_), get(in, ngrab_),
+        get(in, grab_energy_);
+    get(in, next_dt_), get(in, limit);
+    next_limit_ = static_cast<DtLimit>(limit);
+    std::uint64_t diag_size = 0, dt_size = 0, energy_size = 0, entries = 0;
+    get(in, diag_size), get(in, dt_size), get(in, energy_size), get(in, entries);
+    pvd_.clear();
+    for (std::uint64_t k = 0; k < entries; ++k) {
+      double t = 0;
+      std::uint32_t length = 0;
+      get(in, t), get(in, length);
+      std::string name(length, ' ');
+      in.read(name.data(), length);
+      pvd_.emplace_back(t, name);
+    }
+    s_.for_each_array([&](auto& a) {
+      in.read(reinterpret_cast<char*>(a.data()),
+              static_cast<std::streamsize>(a.size() * sizeof(a[0])));
+    });
+    if (!in) throw InputError(file.string() + ": checkpoint is truncated");
+    // Later rows belong to the interrupted continuation; drop them.
+    if (fs::exists(run_path() / "diagnostics.csv"))
+      fs::resize_file(run_path() / "diagnostics.csv", diag_size);
+    if (opt_.sphysics_output && fs::exists(sphysics_dir() / "DT")) {
+      fs::resize_file(sphysics_dir() / "DT", dt_size);
+      fs::resize_file(sphysics_dir() / "ENERGY", energy_size);
+    }
+    if (opt_.write_vtu) write_pvd((output_dir() / "particles.pvd").string(), pvd_);
+  }
+
+  // ---- members ----------------------------------------------------------------------------
+  Params prm_;
+  RunOptions opt_;
+  bool sphysics_clock_ = false;
+  PhaseTable phases_;
+  ParticleState<Dim> s_;
+  CellList<Dim> cells_;
+  Vec gravity_{};
+  std::array<bool, Dim> periodic_{};
+  Vec period_min_{}, period_max_{};
+  Vec lower_limit_{}, upper_limit_{};
+  DtLimits limits_;
+  double dt_floor_ = 0;
+  int dbc_interval_ = 1;
+
+  double time_ = 0, dt_ = 0, dt_used_ = 0, next_dt_ = 0;
+  DtLimit next_limit_ = DtLimit::Initial, used_limit_ = DtLimit::Initial;
+  DtEstimate last_estimate_;
+  long step_ = 0;
+  int nstep_dbc_ = 0;
+  bool dbc_now_ = false;
+  int ngrab_ = 0;
+  double grab_energy_ = 0;
+  std::vector<std::pair<double, std::string>> pvd_;
+  std::ofstream diagnostics_;
+  std::vector<double> scratch_;
+  std::size_t pairs_total_ = 0;
+  long evaluations_ = 0;
+};
+
+template <int Dim> RunSummary Simulation<Dim>::run() {
+  const bool tty = opt_.progress && ::isatty(STDERR_FILENO);
+  if (opt_.write_vtu) fs::create_directories(output_dir());
+  if (opt_.sphysics_output) fs::create_directories(sphysics_dir());
+
+  if (opt_.restart) {
+    read_checkpoint();
+    open_diagnostics(true);
+    std::printf("restarting at step %ld, t = %.9g s\n", step_, time_);
+  } else {
+    open_diagnostics(false);
+    if (opt_.sphysics_output) {
+      std::ofstream(sphysics_dir() / "DT") << " time dt1 dt2 dt_new\n";
+      std::ofstream(sphysics_dir() / "ENERGY", std::ios::trunc);
+      write_energy_row();
+    }
+    write_snapshot(0);
+    used_limit_ = DtLimit::Initial;
+    dt_used_ = dt_;
+    write_diagnostics_row();
+  }
+
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  const auto start = std::chrono::steady_clock::now();
+  auto last_progress = start;
+  const long start_step = step_;
+  const double start_time = time_;
+  const double end = prm_.time.end, out = prm_.time.output_interval, first = prm_.time.first_output;
+  RunSummary summary;
+  summary.particles = s_.size();
+
+  while (time_ < end && !(opt_.max_steps >= 0 && step_ - start_step >= opt_.max_steps)) {
+    // SPHysics decides at the start of a step whether the state after it is written.
+    const bool sphysics_output_due = (time_ - first) - out * ngrab_ >= out;
+    dt_used_ = dt_;
+    used_limit_ = step_ == 0 && !opt_.restart ? DtLimit::Initial : next_limit_;
+    if (prm_.time.scheme == TimeScheme::PredictorCorrector)
+      step_predictor_corrector();
+    else
+      step_symplectic();
+    ++step_;
+    check_state();
+    if (sphysics_clock_) {
+      dt_ = next_dt_;
+      time_ += dt_; // SPHysics advances the clock by the new step
+    } else {
+      time_ += dt_used_;
+      dt_ = next_dt_;
+    }
+
+    const bool output_due =
+        sphysics_clock_ ? sphysics_output_due : time_ >= first + (ngrab_ + 1) * out - 1e-9 * out;
+    if (output_due) {
+      ++ngrab_;
+      if (!sphysics_clock_)
+        while (time_ >= first + (ngrab_ + 1) * out - 1e-9 * out)
+          ++ngrab_;
+      write_snapshot(ngrab_);
+      if (opt_.sphysics_output) {
+        char name[16];
+        std::snprintf(name, sizeof name, "PART_%04d", ngrab_);
+        write_sphysics_part(name);
+      }
+    }
+    if (prm_.density_filter.type != DensityFilterType::None && prm_.density_filter.interval > 0 &&
+        step_ % prm_.density_filter.interval == 0)
+      apply_density_filter();
+    if (opt_.sphysics_output) {
+      if (grab_energy_ > out || time_ == first) {
+        write_energy_row();
+        grab_energy_ = 0;
+      } else {
+        grab_energy_ += dt_;
+      }
+    }
+    if (opt_.diagnostics_every > 0 && step_ % opt_.diagnostics_every == 0) write_diagnostics_row();
+    if (output_due && opt_.checkpoint_every > 0 && ngrab_ % opt_.checkpoint_every == 0)
+      write_checkpoint();
+
+    if (tty) {
+      const auto now = std::chrono::steady_clock::now();
+      if (std::chrono::duration<double>(now - last_progress).count() > 0.5) {
+        last_progress = now;
+        const double wall = std::chrono::duration<double>(now - start).count();
+        const double rate = double(step_ - start_step) * double(s_.size()) / std::max(wall, 1e-9);
+        const double eta = wall * (end - time_) / std::max(time_ - start_time, 1e-30);
+        std::fprintf(
+            stderr, "\r  step %ld  t = %.5g s  dt = %.3g s (%s)  %.3g particle-steps/s  ETA %s   ",
+            step_, time_, dt_used_, to_string(used_limit_), rate, format_seconds(eta).c_str());
+        std::fflush(stderr);
+      }
+    }
+    if (g_stop_requested) {
+      summary.interrupted = true;
+      break;
+    }
+  }
+  if (tty) std::fprintf(stderr, "\n");
+
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // The checkpoint comes first, so that a continuation is the same as an uninterrupted run.
+  write_checkpoint();
+  const bool finished = time_ >= end;
+  if (finished && (pvd_.empty() || pvd_.back().first != time_)) write_snapshot(ngrab_ + 1);
+  if (opt_.sphysics_output && finished) {
+    sphysics::write_part(to_particle_set(), Dim, (sphysics_dir() / "EPART").string());
+    std::ofstream dt_file(sphysics_dir() / "DT", std::ios::app);
+    dt_file << sphysics::list_real4(static_cast<float>(time_))
+            << sphysics::list_real4(static_cast<float>(last_estimate_.dt_force))
+            << sphysics::list_real4(static_cast<float>(last_estimate_.dt_sound_viscous))
+            << sphysics::list_real4(static_cast<float>(last_estimate_.dt_new)) << "\n";
+  }
+  flush_diagnostics();
+
+  summary.steps = step_ - start_step;
+  summary.time = time_;
+  summary.wall_seconds = wall;
+  summary.particle_steps_per_second =
+      double(summary.steps) * double(s_.size()) / std::max(wall, 1e-9);
+  summary.pairs_per_second = double(pairs_total_) / std::max(wall, 1e-9);
+  summary.neighbours_per_particle =
+      evaluations_ > 0 ? double(pairs_total_) / double(evaluations_) / double(s_.size()) : 0.0;
+  return summary;
+}
+
+} // namespace
+
+RunSummary run_simulation(RunInput input, const RunOptions& options) {
+  g_stop_requested = false;
+  if (input.params.dimension == 2) return Simulation<2>(std::move(input), options).run();
+  return Simulation<3>(std::move(input), options).run();
+}
+
+} // namespace intusph

@@ -1,0 +1,329 @@
+// intusph-sph physics and behaviour: side by side with the original SPHysics 2-D, the
+// hydrostatic tank (2-D and coarse 3-D), the dam-break front against Koshizuka & Oka,
+// conservation in a periodic box, bit-for-bit restart, and failures that name their cause.
+#include "case_spec.hpp"
+#include "geometry.hpp"
+#include "params.hpp"
+#include "run_input.hpp"
+#include "solver.hpp"
+#include "sphysics_format.hpp"
+#include "test_support.hpp"
+#include "vtu_io.hpp"
+
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace intusph;
+using Catch::Matchers::ContainsSubstring;
+
+namespace {
+
+const std::string kSph = std::string(INTUSPH_SPH_EXE);
+const std::string kGen = std::string(INTUSPH_GEN_EXE);
+
+fs::path source(const std::string& relative) {
+  return fs::path(INTUSPH_SOURCE_DIR) / relative;
+}
+
+std::string read_text(const fs::path& file) {
+  return test_support::read_file(file);
+}
+
+// A case file with some of its text replaced (coarser spacing for the test suite).
+fs::path variant(const std::string& case_name,
+                 const std::vector<std::pair<std::string, std::string>>& edits,
+                 const fs::path& dir) {
+  std::string text = read_text(source("cases/" + case_name + "/case.yaml"));
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  }
+  const fs::path file = dir / (case_name + ".yaml");
+  test_support::write_file(file, text);
+  return file;
+}
+
+void generate(const fs::path& case_file, const fs::path& run, const std::string& extra = "") {
+  const auto r =
+      test_support::run(kGen + " '" + case_file.string() + "' -o '" + run.string() + "' " + extra);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+}
+
+test_support::CommandResult solve(const fs::path& run, const std::string& options) {
+  return test_support::run(kSph + " '" + run.string() + "' --quiet " + options);
+}
+
+// PVD entries (time, file) of a run.
+std::vector<std::pair<double, fs::path>> snapshots(const fs::path& run) {
+  std::vector<std::pair<double, fs::path>> out;
+  const std::string text = read_text(run / "output" / "particles.pvd");
+  const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), entry);
+       it != std::sregex_iterator(); ++it)
+    out.emplace_back(std::stod((*it)[1]), run / "output" / (*it)[2].str());
+  return out;
+}
+
+std::vector<std::vector<double>> read_columns(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::vector<double> row;
+    double v;
+    while (f >> v)
+      row.push_back(v);
+    if (!row.empty()) rows.push_back(row);
+  }
+  return rows;
+}
+
+// Largest fluid position difference (2-D rows x z ...) between two SPHysics PART files.
+double max_position_difference(const fs::path& a, const fs::path& b, std::size_t first_fluid) {
+  const auto ra = read_columns(a), rb = read_columns(b);
+  REQUIRE(ra.size() == rb.size());
+  double worst = 0;
+  for (std::size_t i = first_fluid; i < ra.size(); ++i)
+    worst = std::max(worst, std::hypot(ra[i][0] - rb[i][0], ra[i][1] - rb[i][1]));
+  return worst;
+}
+
+// Time-averaged pressure error against rho0 g (H - z), in layers of the water column, as a
+// fraction of rho0 g H. The kernel support 2h next to the floor (dynamic boundary layer) and
+// below the free surface (truncated kernel) is left out: SPH does not claim the hydrostatic
+// pressure there.
+double hydrostatic_error(const fs::path& run, int dimension, double H, double h, double t_from) {
+  const int layers = 8;
+  const double lo = 2 * h, hi = H - 2 * h;
+  std::vector<double> sum(layers, 0.0), count(layers, 0.0);
+  const double g = 9.81, rho0 = 1000.0;
+  for (const auto& [t, file] : snapshots(run)) {
+    if (t < t_from) continue;
+    const ParticleSet p = read_particles_vtu(file.string(), dimension);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != 0 || p.z[i] < lo || p.z[i] > hi) continue;
+      const int k = std::min(layers - 1, static_cast<int>((p.z[i] - lo) / (hi - lo) * layers));
+      sum[k] += p.p[i] - rho0 * g * (H - p.z[i]);
+      count[k] += 1;
+    }
+  }
+  double worst = 0;
+  for (int k = 0; k < layers; ++k) {
+    REQUIRE(count[k] > 0);
+    worst = std::max(worst, std::fabs(sum[k] / count[k]) / (rho0 * g * H));
+  }
+  return worst;
+}
+
+} // namespace
+
+TEST_CASE("Side by side with the original SPHysics 2-D (Case 1 variants)", "[sph][reference]") {
+  const fs::path root = fs::path(INTUSPH_SHARED_DIR) / "reference" / "sphysics2d";
+  if (!fs::exists(root)) SKIP("reference data not found");
+  const auto dir = test_support::temp_dir("sph-ref");
+  for (const char* dataset :
+       {"case1_dambreak", "case1_cubic_shepard", "case1_symplectic_laminar"}) {
+    SECTION(dataset) {
+      const fs::path run = dir / dataset;
+      const auto g =
+          test_support::run(kGen + " --from-sphysics '" + (root / dataset / "Case1.txt").string() +
+                            "' -o '" + run.string() + "' --format sphysics");
+      REQUIRE(g.status == 0);
+      const auto r = solve(run, "--sphysics-output --no-vtu");
+      INFO(r.output);
+      REQUIRE(r.status == 0);
+      // The original is single precision; the first output agrees to round-off growth
+      // (measured 1e-6..3e-6 m) and t = 0.1 s to 1e-4 of the 4 m box (measured 2e-6..6e-5).
+      CHECK(max_position_difference(run / "sphysics" / "PART_0001", root / dataset / "PART_0001",
+                                    801) < 1.0e-5);
+      CHECK(max_position_difference(run / "sphysics" / "EPART", root / dataset / "EPART", 801) <
+            1.0e-4 * 4.0);
+      // Same clock: PART times and the final time as the original's DT file.
+      const auto ours = read_columns(run / "sphysics" / "DT"),
+                 theirs = read_columns(root / dataset / "DT");
+      REQUIRE(ours.size() >= 2);
+      CHECK(std::fabs(ours[0][0] - theirs[0][0]) < 1e-6);
+      CHECK(std::fabs(ours.back()[0] - theirs.back()[0]) < 2e-4);
+    }
+  }
+}
+
+TEST_CASE("Hydrostatic tank 2-D: p = rho0 g (H - z) within 2 % after settling", "[sph][physics]") {
+  const auto dir = test_support::temp_dir("hydro2d");
+  const fs::path file = variant("hydrostatic_tank_2d", {{"spacing: 0.01", "spacing: 0.02"}}, dir);
+  generate(file, dir / "run");
+  const auto r = solve(dir / "run", "");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const double error = hydrostatic_error(dir / "run", 2, 0.5, 1.3 * 0.02, 1.5);
+  UNSCOPED_INFO("worst layer error " << error);
+  CHECK(error < 0.02);
+}
+
+TEST_CASE("Hydrostatic tank 3-D (coarse): p = rho0 g (H - z) within 2 % after settling",
+          "[sph][physics]") {
+  const auto dir = test_support::temp_dir("hydro3d");
+  const fs::path file = variant("hydrostatic_tank_3d", {{"spacing: 0.01", "spacing: 0.0125"}}, dir);
+  generate(file, dir / "run");
+  const auto r = solve(dir / "run", "");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const double error = hydrostatic_error(dir / "run", 3, 0.2, 1.3 * 0.0125, 1.0);
+  UNSCOPED_INFO("worst layer error " << error);
+  CHECK(error < 0.02);
+}
+
+TEST_CASE("Dam-break front against Koshizuka & Oka (1996)", "[sph][physics]") {
+  const fs::path data = fs::path(INTUSPH_SHARED_DIR) / "reference" / "experimental" /
+                        "dambreak_front_koshizuka_oka_1996.csv";
+  if (!fs::exists(data)) SKIP("experimental data not found");
+  const auto dir = test_support::temp_dir("dambreak");
+  const auto g = test_support::run(kGen + " --from-sphysics '" +
+                                   source("cases/dambreak_2d/Case1.txt").string() + "' -o '" +
+                                   (dir / "run").string() + "'");
+  REQUIRE(g.status == 0);
+  const auto r = solve(dir / "run", "--end 0.72");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::vector<double> times, fronts;
+  for (const auto& [t, file] : snapshots(dir / "run")) {
+    const ParticleSet p = read_particles_vtu(file.string(), 2);
+    std::vector<double> x;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == 0) x.push_back(p.x[i]);
+    std::sort(x.begin(), x.end());
+    times.push_back(t);
+    fronts.push_back((x[x.size() - 1] + x[x.size() - 2] + x[x.size() - 3]) / 3.0); // leading three
+  }
+  double worst = 0;
+  std::ifstream in(data);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const double t = std::stod(line.substr(0, line.find(',')));
+    const double front = std::stod(line.substr(line.find(',') + 1));
+    if (t > 0.7) continue;
+    std::size_t k = 1;
+    while (k + 1 < times.size() && times[k] < t)
+      ++k;
+    const double ours = fronts[k - 1] + (fronts[k] - fronts[k - 1]) * (t - times[k - 1]) /
+                                            (times[k] - times[k - 1]);
+    worst = std::max(worst, std::fabs(ours - front));
+  }
+  UNSCOPED_INFO("worst front difference " << worst << " m");
+  // Published SPH runs stay within about 0.1-0.2 m of these read-off-a-plot data.
+  CHECK(worst < 0.15);
+}
+
+TEST_CASE("Periodic box conserves mass exactly and momentum to round-off", "[sph][conservation]") {
+  const auto dir = test_support::temp_dir("periodic");
+  generate(source("cases/taylor_green_2d/case.yaml"), dir / "run");
+  const auto r = solve(dir / "run", "--steps 60 --no-vtu");
+  REQUIRE(r.status == 0);
+  std::ifstream in(dir / "run" / "diagnostics.csv");
+  std::string header, first, line, last;
+  std::getline(in, header);
+  std::getline(in, first);
+  while (std::getline(in, line))
+    last = line;
+  auto field = [](const std::string& row, int k) {
+    std::stringstream s(row);
+    std::string cell;
+    for (int i = 0; i <= k; ++i)
+      std::getline(s, cell, ',');
+    return cell;
+  };
+  CHECK(field(first, 6) == field(last, 6)); // total_mass, printed to 12 digits
+  RunInput input = load_run((dir / "run").string());
+  double px = 0, pz = 0, scale = 0;
+  for (std::size_t i = 0; i < input.particles.size(); ++i) {
+    px += input.particles.mass[i] * input.particles.u[i];
+    pz += input.particles.mass[i] * input.particles.w[i];
+    scale += input.particles.mass[i] * std::hypot(input.particles.u[i], input.particles.w[i]);
+  }
+  CHECK(std::fabs(px) < 1e-12 * scale); // initial state: symmetric field
+  const auto r2 = solve(dir / "run", "--steps 60");
+  REQUIRE(r2.status == 0);
+  const auto snaps = snapshots(dir / "run");
+  REQUIRE_FALSE(snaps.empty());
+  const ParticleSet q = read_particles_vtu(snaps.back().second.string(), 2);
+  double qx = 0, qz = 0, qscale = 0;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    qx += q.mass[i] * q.u[i];
+    qz += q.mass[i] * q.w[i];
+    qscale += q.mass[i] * std::hypot(q.u[i], q.w[i]);
+  }
+  CHECK(std::fabs(qx) < 1e-12 * qscale);
+  CHECK(std::fabs(qz) < 1e-12 * qscale);
+}
+
+TEST_CASE("A restarted run is bit-for-bit the uninterrupted run", "[sph][restart]") {
+  const auto dir = test_support::temp_dir("restart");
+  generate(source("cases/taylor_green_2d/case.yaml"), dir / "a");
+  generate(source("cases/taylor_green_2d/case.yaml"), dir / "b");
+  REQUIRE(solve(dir / "a", "--end 0.03 --checkpoint-every 1").status == 0);
+  REQUIRE(solve(dir / "b", "--end 0.03 --steps 25 --checkpoint-every 1").status == 0);
+  const auto r = solve(dir / "b", "--end 0.03 --restart --checkpoint-every 1");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(read_text(dir / "a" / "checkpoint" / "state.bin") ==
+        read_text(dir / "b" / "checkpoint" / "state.bin"));
+  CHECK(read_text(dir / "a" / "diagnostics.csv") == read_text(dir / "b" / "diagnostics.csv"));
+  CHECK(read_text(dir / "a" / "output" / "particles.pvd") ==
+        read_text(dir / "b" / "output" / "particles.pvd"));
+}
+
+TEST_CASE("Bad run input gives one line and exit status 2", "[sph][bad-input]") {
+  const auto dir = test_support::temp_dir("sph-bad");
+  auto r = solve(dir / "missing", "");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, ContainsSubstring("run directory not found"));
+  generate(source("cases/hydrostatic_tank_2d/case.yaml"), dir / "run");
+  const std::string vtu = read_text(dir / "run" / "particles.vtu");
+  test_support::write_file(dir / "run" / "particles.vtu", vtu.substr(0, vtu.size() / 2));
+  r = solve(dir / "run", "--steps 1");
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, ContainsSubstring("particles.vtu"));
+  // A phase id the parameters do not define.
+  generate(source("cases/static_bubble_water_air_2d_dxR025/case.yaml"), dir / "two");
+  std::string params = read_text(dir / "two" / "params.yaml");
+  const auto air = params.find("  - name: air");
+  REQUIRE(air != std::string::npos);
+  const auto next = params.find("surface_tension:");
+  params.erase(air, next - air);
+  params = std::regex_replace(params, std::regex("surface_tension:\n(  - [^\n]*\n)+"),
+                              "surface_tension: []\n");
+  test_support::write_file(dir / "two" / "params.yaml", params);
+  r = solve(dir / "two", "--steps 1");
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, ContainsSubstring("has phase id 1"));
+}
+
+TEST_CASE("A run that blows up names particle, step and field and keeps the last good state",
+          "[sph][bad-input]") {
+  const auto dir = test_support::temp_dir("sph-blowup");
+  const fs::path file = variant(
+      "hydrostatic_tank_2d",
+      {{"spacing: 0.01", "spacing: 0.02"},
+       {"dt_initial: 1.0e-5, cfl: 0.2", "dt_initial: 2.0e-2, variable_dt: false, cfl: 0.2"}},
+      dir);
+  generate(file, dir / "run");
+  const auto r = solve(dir / "run", "");
+  INFO(r.output);
+  CHECK(r.status == 3);
+  CHECK_THAT(r.output, ContainsSubstring("intusph-sph: run stopped: step "));
+  CHECK_THAT(r.output, ContainsSubstring("particle "));
+  CHECK(fs::exists(dir / "run" / "output" / "last_good.vtu"));
+}
