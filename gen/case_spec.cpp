@@ -192,10 +192,11 @@ CaseSpec read_case(const std::string& file) {
     if (prm.density_filter.type != DensityFilterType::None && prm.density_filter.interval < 1)
       m.required("interval").fail("expected an integer >= 1");
   }
-  prm.continuity = choose<ContinuityForm>(
-      top, "continuity",
-      {{"standard", ContinuityForm::Standard}, {"multiphase", ContinuityForm::Multiphase}},
-      ContinuityForm::Standard);
+  prm.continuity = choose<ContinuityForm>(top, "continuity",
+                                          {{"standard", ContinuityForm::Standard},
+                                           {"multiphase", ContinuityForm::Multiphase},
+                                           {"summation", ContinuityForm::Summation}},
+                                          ContinuityForm::Standard);
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   {
     const long long seed = top.get_int("seed", 1);

@@ -327,3 +327,34 @@ TEST_CASE("A run that blows up names particle, step and field and keeps the last
   CHECK_THAT(r.output, ContainsSubstring("particle "));
   CHECK(fs::exists(dir / "run" / "output" / "last_good.vtu"));
 }
+
+TEST_CASE("Density summation (thesis 5.30) recovers rho0 on a periodic lattice", "[sph][physics]") {
+  const auto dir = test_support::temp_dir("summation");
+  const fs::path file = variant("taylor_green_2d",
+                                {{"initial_velocity: {type: taylor_green, amplitude: 1.0}\n", ""},
+                                 {"time:", "continuity: summation\ntime:"}},
+                                dir);
+  generate(file, dir / "run");
+  REQUIRE(solve(dir / "run", "--steps 2 --no-vtu").status == 0);
+  std::ifstream in(dir / "run" / "diagnostics.csv");
+  std::string line, last;
+  while (std::getline(in, line))
+    last = line;
+  std::stringstream row(last);
+  std::vector<std::string> cells;
+  for (std::string cell; std::getline(row, cell, ',');)
+    cells.push_back(cell);
+  REQUIRE(cells.size() > 11);
+  // Expected: rho0 times the lattice sum of the 2-D Wendland kernel, W dx^2 summed over the
+  // square lattice, h = 1.3 dx (1.0105; the kernel's discrete sum is not exactly 1).
+  const double h = 1.3, pi = 3.14159265358979323846;
+  double lattice_sum = 0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j) {
+      const double q = std::hypot(i, j) / h;
+      if (q < 2) lattice_sum += 7.0 / (4.0 * pi * h * h) * std::pow(1 - q / 2, 4) * (2 * q + 1);
+    }
+  UNSCOPED_INFO("lattice sum " << lattice_sum);
+  CHECK(std::fabs(std::stod(cells[10]) - 1000.0 * lattice_sum) < 1e-4);
+  CHECK(std::fabs(std::stod(cells[11]) - 1000.0 * lattice_sum) < 1e-4);
+}

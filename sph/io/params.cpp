@@ -42,7 +42,9 @@ template <> struct EnumNames<DensityFilterType> {
 };
 template <> struct EnumNames<ContinuityForm> {
   static inline const std::vector<std::pair<ContinuityForm, std::string>> items = {
-      {ContinuityForm::Standard, "standard"}, {ContinuityForm::Multiphase, "multiphase"}};
+      {ContinuityForm::Standard, "standard"},
+      {ContinuityForm::Multiphase, "multiphase"},
+      {ContinuityForm::Summation, "summation"}};
 };
 template <> struct EnumNames<LatticeType> {
   static inline const std::vector<std::pair<LatticeType, std::string>> items = {

@@ -18,7 +18,7 @@ enum class TimeScheme { PredictorCorrector, Symplectic };
 enum class EosType { Tait, Morris, IdealGas };
 enum class ViscosityModel { Artificial, Laminar };
 enum class DensityFilterType { None, Shepard, Mls };
-enum class ContinuityForm { Standard, Multiphase }; // thesis 5.33 / 5.34
+enum class ContinuityForm { Standard, Multiphase, Summation }; // thesis 5.33 / 5.34 / 5.30
 enum class LatticeType { SimpleCubic, BodyCentredCubic };
 
 std::string to_string(KernelType v);

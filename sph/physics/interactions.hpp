@@ -134,3 +134,47 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
 }
 
 } // namespace intusph
+
+namespace intusph {
+
+// Density by summation, thesis 5.30: rho_i = sum_j m_j W_ij over all neighbours (boundary
+// particles included, so wall-adjacent fluid has full support) plus the self term. For
+// flows without a free surface (periodic boxes), where the kernel support is complete;
+// boundary particles keep their continuity density.
+template <int Dim, class Kernel>
+void density_summation(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
+                       const PhaseTable& phases) {
+  const double support2 = 4.0 * kernel.h * kernel.h;
+  const double w0 = kernel.w(0.0);
+  const long total_cells = cells.total_cells();
+#pragma omp parallel for schedule(dynamic, 16)
+  for (long c = 0; c < total_cells; ++c) {
+    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
+    if (begin == end) continue;
+    typename CellList<Dim>::NeighbourRange ranges[27];
+    const int nranges = cells.neighbours(c, ranges);
+    for (std::uint32_t i = begin; i < end; ++i) {
+      if (s.kind[i] != kFluid) continue;
+      double sum = s.mass[i] * w0;
+      for (int r = 0; r < nranges; ++r)
+        for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
+          if (j == i) continue;
+          double r2 = 0.0;
+          for (int d = 0; d < Dim; ++d) {
+            const double dx = s.x[d][i] - (s.x[d][j] + ranges[r].shift[d]);
+            r2 += dx * dx;
+          }
+          if (r2 < support2) sum += s.mass[j] * kernel.w(std::sqrt(r2));
+        }
+      s.drho[i] = sum; // staged: rho is read by neighbours until every sum is done
+    }
+  }
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] != kFluid) continue;
+    s.rho[i] = s.drho[i];
+    s.p[i] = phases.pressure(s.phase[i], s.rho[i]);
+    s.cs[i] = phases.sound_speed(s.phase[i], s.rho[i]);
+  }
+}
+
+} // namespace intusph

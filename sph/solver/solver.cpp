@@ -147,6 +147,7 @@ private:
     const ContinuityForm cont = prm_.continuity;
     kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
       using K = std::decay_t<decltype(kernel)>;
+      if (cont == ContinuityForm::Summation) density_summation<Dim>(s_, cells_, kernel, phases_);
       if (visc == ViscosityModel::Artificial) {
         rates = cont == ContinuityForm::Standard
                     ? compute_rates<Dim, K, ViscosityModel::Artificial, ContinuityForm::Standard>(
@@ -162,6 +163,9 @@ private:
       }
       return 0;
     });
+    if (cont == ContinuityForm::Summation)
+      for (std::size_t i = 0; i < s_.size(); ++i)
+        if (s_.kind[i] == kFluid) s_.drho[i] = 0.0; // density is summed, not integrated
     pairs_total_ += rates.pair_count;
     evaluations_++;
     return rates;
