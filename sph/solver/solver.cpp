@@ -779,14 +779,8 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
   write_checkpoint();
   const bool finished = time_ >= end;
   if (finished && (pvd_.empty() || pvd_.back().first != time_)) write_snapshot(ngrab_ + 1);
-  if (opt_.sphysics_output && finished) {
-    sphysics::write_part(to_particle_set(), Dim, (sphysics_dir() / "EPART").string());
-    std::ofstream dt_file(sphysics_dir() / "DT", std::ios::app);
-    dt_file << sphysics::list_real4(static_cast<float>(time_))
-            << sphysics::list_real4(static_cast<float>(last_estimate_.dt_force))
-            << sphysics::list_real4(static_cast<float>(last_estimate_.dt_sound_viscous))
-            << sphysics::list_real4(static_cast<float>(last_estimate_.dt_new)) << "\n";
-  }
+  // EPART: the final state, written like a snapshot (with its DT row).
+  if (opt_.sphysics_output && finished) write_sphysics_part("EPART");
   flush_diagnostics();
 
   summary.steps = step_ - start_step;
