@@ -358,3 +358,35 @@ TEST_CASE("Density summation (thesis 5.30) recovers rho0 on a periodic lattice",
   CHECK(std::fabs(std::stod(cells[10]) - 1000.0 * lattice_sum) < 1e-4);
   CHECK(std::fabs(std::stod(cells[11]) - 1000.0 * lattice_sum) < 1e-4);
 }
+
+TEST_CASE("The SPHysics 3-D Case 5 input runs from its INDAT and IPART", "[sph][reference]") {
+  const fs::path ref = fs::path(INTUSPH_SHARED_DIR) / "reference" / "sphysics3d" / "case5_input";
+  if (!fs::exists(ref)) SKIP("reference data not found");
+  const auto dir = test_support::temp_dir("case5-run");
+  for (const char* name : {"INDAT", "IPART"})
+    REQUIRE(test_support::run("gzip -dc '" + (ref / (std::string(name) + ".gz")).string() +
+                              "' > '" + (dir / name).string() + "'")
+                .status == 0);
+  const auto r = solve(dir, "--steps 5 --no-vtu");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, ContainsSubstring("3-D, 29814 particles"));
+  CHECK_THAT(r.output, ContainsSubstring("finished: 5 steps"));
+}
+
+TEST_CASE("A native case written with --format sphysics runs as an SPHysics directory",
+          "[sph][sphysics]") {
+  const auto dir = test_support::temp_dir("native-sphysics");
+  const fs::path file = variant("hydrostatic_tank_2d", {{"spacing: 0.01", "spacing: 0.02"}}, dir);
+  generate(file, dir / "run", "--format sphysics");
+  fs::create_directories(dir / "original");
+  fs::copy_file(dir / "run" / "INDAT", dir / "original" / "INDAT");
+  fs::copy_file(dir / "run" / "IPART", dir / "original" / "IPART");
+  const auto r = solve(dir / "original", "--steps 3 --no-vtu");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, ContainsSubstring("2-D, 802 particles"));
+  const sphysics::Indat d = sphysics::read_indat((dir / "run" / "INDAT").string());
+  CHECK(d.integer(sphysics::indat::np) == 802);
+  CHECK(d.integer(sphysics::indat::nbf) == 177);
+}
