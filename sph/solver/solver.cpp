@@ -248,15 +248,22 @@ private:
     if (dbc_now_) nstep_dbc_ = 0;
   }
 
-  // SPHysics step_predictor_corrector, thesis 5.75-5.80.
-  void step_predictor_corrector() {
-    const double half = 0.5 * dt_;
+  // The stage both schemes share: rates at t, then rho, x, v to t + dt/2. Returns the
+  // predictor-stage time-step estimate.
+  DtEstimate predictor_stage(double half) {
     const DtEstimate predicted = estimate_dt(compute_all_rates());
     save_old_state();
     advance_dbc_counter();
     half_step(half);
     wrap_periodic();
     deactivate_escaped_mid_step();
+    return predicted;
+  }
+
+  // SPHysics step_predictor_corrector, thesis 5.75-5.80.
+  void step_predictor_corrector() {
+    const double half = 0.5 * dt_;
+    const DtEstimate predicted = predictor_stage(half);
     const DtEstimate corrected = estimate_dt(compute_all_rates());
     finish_estimate(predicted, corrected);
     const double eps = prm_.xsph_epsilon;
@@ -286,12 +293,7 @@ private:
   // Monaghan 2005), thesis 5.78-5.80.
   void step_symplectic() {
     const double half = 0.5 * dt_;
-    const DtEstimate predicted = estimate_dt(compute_all_rates());
-    save_old_state();
-    advance_dbc_counter();
-    half_step(half);
-    wrap_periodic();
-    deactivate_escaped_mid_step();
+    const DtEstimate predicted = predictor_stage(half);
     compute_all_rates();
     const std::size_t n = s_.size();
     const double dt = dt_;
