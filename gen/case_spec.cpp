@@ -11,11 +11,11 @@ namespace intusph::gen {
 namespace {
 
 const std::vector<std::string> kTopKeys = {
-    "name",           "description",     "dimension",       "spacing",  "lattice",
-    "kernel",         "h_coefficient",   "h_reference",     "domain",   "periodic",
-    "gravity",        "phases",          "surface_tension", "boundary", "time",
-    "density_filter", "continuity",      "xsph_epsilon",    "seed",     "fluid",
-    "walls",          "initial_velocity"};
+    "name",           "description",   "dimension",         "spacing",      "lattice",
+    "kernel",         "h_coefficient", "h_reference",       "domain",       "periodic",
+    "gravity",        "phases",        "surface_tension",   "boundary",     "time",
+    "density_filter", "continuity",    "kernel_correction", "xsph_epsilon", "seed",
+    "fluid",          "walls",         "initial_velocity"};
 
 std::array<double, 3> read_point(const YamlValue& value, int dimension) {
   const auto v = value.as_doubles(static_cast<std::size_t>(dimension));
@@ -197,6 +197,8 @@ CaseSpec read_case(const std::string& file) {
                                            {"multiphase", ContinuityForm::Multiphase},
                                            {"summation", ContinuityForm::Summation}},
                                           ContinuityForm::Standard);
+  prm.kernel_gradient_correction =
+      top.get_choice("kernel_correction", {"none", "gradient"}, "none") == "gradient";
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   {
     const long long seed = top.get_int("seed", 1);

@@ -6,7 +6,8 @@ add_executable(intusph_tests
   test_generator.cpp
   test_sphysics_reference.cpp
   test_bad_input.cpp
-  test_solver.cpp)
+  test_solver.cpp
+  test_kernels.cpp)
 target_link_libraries(intusph_tests PRIVATE intusph_gen intusph_solver Catch2::Catch2WithMain)
 target_compile_definitions(intusph_tests PRIVATE
   INTUSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -200,6 +200,8 @@ void write_params(const Params& prm, const std::string& file) {
   out << YAML::Key << "interval" << YAML::Value << prm.density_filter.interval;
   out << YAML::EndMap;
   out << YAML::Key << "continuity" << YAML::Value << to_string(prm.continuity);
+  out << YAML::Key << "kernel_correction" << YAML::Value
+      << (prm.kernel_gradient_correction ? "gradient" : "none");
   out << YAML::Key << "xsph_epsilon" << YAML::Value << prm.xsph_epsilon;
   out << YAML::Key << "seed" << YAML::Value << prm.seed;
 
@@ -241,12 +243,29 @@ void write_params(const Params& prm, const std::string& file) {
 
 Params read_params(const std::string& file) {
   const YamlValue root = load_yaml_file(file);
-  const YamlMap top = root.as_map(
-      {"format",        "case",           "dimension",  "kernel",          "smoothing_length",
-       "h_coefficient", "spacing",        "lattice",    "cell_size",       "domain",
-       "periodic",      "gravity",        "phases",     "surface_tension", "boundary",
-       "time",          "density_filter", "continuity", "xsph_epsilon",    "seed",
-       "particles",     "sphysics"});
+  const YamlMap top = root.as_map({"format",
+                                   "case",
+                                   "dimension",
+                                   "kernel",
+                                   "smoothing_length",
+                                   "h_coefficient",
+                                   "spacing",
+                                   "lattice",
+                                   "cell_size",
+                                   "domain",
+                                   "periodic",
+                                   "gravity",
+                                   "phases",
+                                   "surface_tension",
+                                   "boundary",
+                                   "time",
+                                   "density_filter",
+                                   "continuity",
+                                   "kernel_correction",
+                                   "xsph_epsilon",
+                                   "seed",
+                                   "particles",
+                                   "sphysics"});
   Params prm;
   const std::string format = top.required("format").as_string();
   if (format != "intusph-params-1")
@@ -340,6 +359,8 @@ Params read_params(const std::string& file) {
     prm.density_filter.interval = static_cast<int>(f.get_int("interval", 0));
   }
   prm.continuity = parse_enum<ContinuityForm>(top.required("continuity"));
+  prm.kernel_gradient_correction =
+      top.get_choice("kernel_correction", {"none", "gradient"}, "none") == "gradient";
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   prm.seed = static_cast<std::uint64_t>(top.get_int("seed", 1));
   {

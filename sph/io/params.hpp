@@ -104,6 +104,7 @@ struct Params {
   } boundary;
 
   ContinuityForm continuity = ContinuityForm::Standard;
+  bool kernel_gradient_correction = false; // Bonet & Lok (SPHysics i_kernelcorrection = 2)
   double xsph_epsilon = 0.0;
   std::uint64_t seed = 1;
 

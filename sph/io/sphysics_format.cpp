@@ -385,7 +385,9 @@ Params params_from_indat(const Indat& d, int dimension, const std::string& sourc
   x.detail_end = d[indat::t_end_det];
   x.visc_wall = d[indat::visc_wall];
   x.boundary_type = d.integer(indat::boundary_type);
-  if (x.kernel_correction != 0) unsupported(indat::kernel_correction, "kernel correction");
+  if (x.kernel_correction == 1)
+    unsupported(indat::kernel_correction, "kernel correction 1 (kernel, not gradient, correction)");
+  prm.kernel_gradient_correction = x.kernel_correction == 2;
   if (x.riemann_solver != 0) unsupported(indat::riemann, "Riemann solver");
   return prm;
 }
@@ -437,7 +439,7 @@ Indat indat_from_params(const Params& prm) {
   d[indat::restart] = prm.sphysics.restart;
   d[indat::cfl] = prm.time.cfl;
   d[indat::te0] = prm.sphysics.te0;
-  d[indat::kernel_correction] = prm.sphysics.kernel_correction;
+  d[indat::kernel_correction] = prm.kernel_gradient_correction ? 2 : 0;
   d[indat::riemann] = prm.sphysics.riemann_solver;
   d[indat::tvd] = prm.sphysics.tvd;
   d[indat::beta_lim] = prm.sphysics.beta_lim;

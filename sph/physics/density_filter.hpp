@@ -15,6 +15,8 @@
 
 #include <Eigen/Dense>
 
+#include <cmath>
+
 #include <vector>
 
 namespace intusph {
@@ -73,9 +75,9 @@ void density_filter(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ker
         }
         if (type == DensityFilterType::Mls && sweep == 0) {
           A(0, 0) += w0 * s.mass[i] / s.rho[i];
-          Eigen::FullPivLU<Matrix> lu(A);
-          if (lu.isInvertible()) {
-            beta = lu.inverse().col(0);
+          const double scale = A.cwiseAbs().maxCoeff();
+          if (scale > 0 && std::fabs(A.determinant()) > 1e-12 * std::pow(scale, Dim + 1)) {
+            beta = A.inverse().col(0);
           } else {
             beta.setZero();
             beta[0] = 1.0 / A(0, 0);

@@ -12,7 +12,8 @@
 //
 // Gather form: each particle sums over its neighbours and writes only its own rates, so
 // threads never contend and every sum runs in the same (cell) order for any thread count.
-// Boundary particles gain density from fluid neighbours only, as in SPHysics.
+// Boundary particles gain density from fluid neighbours only, as in SPHysics. With
+// Corrected, grad W is replaced by L_i grad W throughout (kernel_correction.hpp).
 #pragma once
 
 #include "cell_list.hpp"
@@ -30,7 +31,7 @@ struct RateSummary {
   std::size_t pair_count = 0; // interacting pairs counted from both sides
 };
 
-template <int Dim, class Kernel, ViscosityModel Visc, ContinuityForm Cont>
+template <int Dim, class Kernel, ViscosityModel Visc, ContinuityForm Cont, bool Corrected>
 RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
                           const PhaseTable& phases) {
   const double h = kernel.h;
@@ -60,6 +61,10 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
         xi[d] = s.x[d][i], vi[d] = s.v[d][i];
       double drho = 0.0, visc_rate = 0.0;
       const double tensile_i = s.p[i] > 0 ? 0.01 * pr_i : 0.2 * std::fabs(pr_i);
+      double L[Dim * Dim];
+      if constexpr (Corrected)
+        for (int k = 0; k < Dim * Dim; ++k)
+          L[k] = s.correction[k][i];
 
       for (int r = 0; r < nranges; ++r) {
         const auto& range = ranges[r];
@@ -76,18 +81,31 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
           ++pairs;
           const double rad = std::sqrt(r2);
           const double F = kernel.grad_factor(rad); // grad_i W_ij = F dx
-          double dv[Dim], dot_vr = 0.0;
+          double grad[Dim];
+          if constexpr (Corrected) {
+            for (int a = 0; a < Dim; ++a) {
+              grad[a] = 0.0;
+              for (int b = 0; b < Dim; ++b)
+                grad[a] += L[a * Dim + b] * F * dx[b];
+            }
+          } else {
+            for (int d = 0; d < Dim; ++d)
+              grad[d] = F * dx[d];
+          }
+          double dv[Dim], dot_vr = 0.0, dot_v_grad = 0.0, dot_r_grad = 0.0;
           for (int d = 0; d < Dim; ++d) {
             dv[d] = vi[d] - s.v[d][j];
             dot_vr += dv[d] * dx[d];
+            dot_v_grad += dv[d] * grad[d];
+            dot_r_grad += dx[d] * grad[d];
           }
           visc_rate = std::max(visc_rate, dot_vr / (r2 + eta2));
           const double m_j = s.mass[j];
           const double rho_j = s.rho[j];
           if constexpr (Cont == ContinuityForm::Standard)
-            drho += m_j * F * dot_vr;
+            drho += m_j * dot_v_grad;
           else
-            drho += (m_j / rho_j) * F * dot_vr;
+            drho += (m_j / rho_j) * dot_v_grad;
           if (!fluid_i) continue;
 
           const double pr_j = s.p[j] / (rho_j * rho_j);
@@ -110,11 +128,11 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
             }
           }
           for (int d = 0; d < Dim; ++d)
-            acc[d] -= m_j * p_v * F * dx[d];
+            acc[d] -= m_j * p_v * grad[d];
           if constexpr (Visc == ViscosityModel::Laminar) {
             const double nu_j = phases.nu[static_cast<std::size_t>(s.phase[j])];
             const double nu_ij = nu_i + nu_j > 0 ? 2.0 * nu_i * nu_j / (nu_i + nu_j) : 0.0;
-            const double lam = m_j * 2.0 * nu_ij * inv_rho_bar * F * r2 / (r2 + eta2);
+            const double lam = m_j * 2.0 * nu_ij * inv_rho_bar * dot_r_grad / (r2 + eta2);
             for (int d = 0; d < Dim; ++d)
               acc[d] += lam * dv[d];
           }

@@ -3,6 +3,7 @@
 #include "density_filter.hpp"
 #include "error.hpp"
 #include "interactions.hpp"
+#include "kernel_correction.hpp"
 #include "kernels.hpp"
 #include "phase_table.hpp"
 #include "sphysics_format.hpp"
@@ -140,6 +141,14 @@ private:
   }
 
   // ---- physics -------------------------------------------------------------------------
+  // The run's options reach the interaction loop as template arguments, chosen here once
+  // per evaluation, never per pair.
+  template <class K, ViscosityModel V, ContinuityForm C> RateSummary rates_for(const K& kernel) {
+    return prm_.kernel_gradient_correction
+               ? compute_rates<Dim, K, V, C, true>(s_, cells_, kernel, phases_)
+               : compute_rates<Dim, K, V, C, false>(s_, cells_, kernel, phases_);
+  }
+
   RateSummary compute_all_rates() {
     cells_.rebuild(s_);
     RateSummary rates;
@@ -148,19 +157,16 @@ private:
     kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
       using K = std::decay_t<decltype(kernel)>;
       if (cont == ContinuityForm::Summation) density_summation<Dim>(s_, cells_, kernel, phases_);
-      if (visc == ViscosityModel::Artificial) {
-        rates = cont == ContinuityForm::Standard
-                    ? compute_rates<Dim, K, ViscosityModel::Artificial, ContinuityForm::Standard>(
-                          s_, cells_, kernel, phases_)
-                    : compute_rates<Dim, K, ViscosityModel::Artificial, ContinuityForm::Multiphase>(
-                          s_, cells_, kernel, phases_);
-      } else {
-        rates = cont == ContinuityForm::Standard
-                    ? compute_rates<Dim, K, ViscosityModel::Laminar, ContinuityForm::Standard>(
-                          s_, cells_, kernel, phases_)
-                    : compute_rates<Dim, K, ViscosityModel::Laminar, ContinuityForm::Multiphase>(
-                          s_, cells_, kernel, phases_);
-      }
+      if (prm_.kernel_gradient_correction) compute_gradient_correction<Dim>(s_, cells_, kernel);
+      const bool standard = cont == ContinuityForm::Standard;
+      if (visc == ViscosityModel::Artificial)
+        rates = standard
+                    ? rates_for<K, ViscosityModel::Artificial, ContinuityForm::Standard>(kernel)
+                    : rates_for<K, ViscosityModel::Artificial, ContinuityForm::Multiphase>(kernel);
+      else
+        rates = standard
+                    ? rates_for<K, ViscosityModel::Laminar, ContinuityForm::Standard>(kernel)
+                    : rates_for<K, ViscosityModel::Laminar, ContinuityForm::Multiphase>(kernel);
       return 0;
     });
     if (cont == ContinuityForm::Summation)

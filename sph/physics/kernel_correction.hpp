@@ -1,0 +1,58 @@
+// Kernel gradient correction (replaces SPHysics kernel_correction_KGC, pre_celij_KGC,
+// pre_self_KGC; Bonet & Lok 1999): grad W_ij is replaced by L_i grad W_ij with
+//   L_i = M_i^-1,  M_i = - sum_j V_j grad_i W_ij (x) x_ij,   V_j = m_j / rho_j,
+// so that gradients of linear fields are exact on any particle arrangement. Without it the
+// SPH divergence of a smooth velocity field is biased on a strained lattice, by an amount set
+// by the strain rather than the spacing. Fluid particles are corrected over all their
+// neighbours; boundary particles keep L = I. A singular M leaves L = I.
+#pragma once
+
+#include "cell_list.hpp"
+#include "particle_state.hpp"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+
+namespace intusph {
+
+template <int Dim, class Kernel>
+void compute_gradient_correction(ParticleState<Dim>& s, const CellList<Dim>& cells,
+                                 const Kernel& kernel) {
+  using Matrix = Eigen::Matrix<double, Dim, Dim>;
+  const double support2 = 4.0 * kernel.h * kernel.h;
+  const long total_cells = cells.total_cells();
+#pragma omp parallel for schedule(dynamic, 16)
+  for (long c = 0; c < total_cells; ++c) {
+    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
+    if (begin == end) continue;
+    typename CellList<Dim>::NeighbourRange ranges[27];
+    const int nranges = cells.neighbours(c, ranges);
+    for (std::uint32_t i = begin; i < end; ++i) {
+      Matrix L = Matrix::Identity();
+      if (s.kind[i] == kFluid) {
+        Matrix M = Matrix::Zero();
+        for (int r = 0; r < nranges; ++r)
+          for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
+            if (j == i) continue;
+            Eigen::Matrix<double, Dim, 1> dx;
+            for (int d = 0; d < Dim; ++d)
+              dx[d] = s.x[d][i] - (s.x[d][j] + ranges[r].shift[d]);
+            const double r2 = dx.squaredNorm();
+            if (r2 >= support2 || r2 < 1e-18) continue;
+            const double F = kernel.grad_factor(std::sqrt(r2));
+            M.noalias() -= (s.mass[j] / s.rho[j] * F) * dx * dx.transpose();
+          }
+        // Closed-form inverse of the small matrix; near-singular (a particle with too few
+        // neighbours, e.g. isolated in a splash) keeps L = I.
+        const double scale = M.cwiseAbs().maxCoeff();
+        if (scale > 0 && std::fabs(M.determinant()) > 1e-6 * std::pow(scale, Dim)) L = M.inverse();
+      }
+      for (int a = 0; a < Dim; ++a)
+        for (int b = 0; b < Dim; ++b)
+          s.correction[a * Dim + b][i] = L(a, b);
+    }
+  }
+}
+
+} // namespace intusph

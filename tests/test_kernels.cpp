@@ -1,0 +1,139 @@
+// Kernels and the interaction pass on particle arrangements built in the test: partition of
+// unity and normalisation of every kernel, the SPH pressure gradient of a linear field, and
+// the Bonet & Lok correction making it exact on a disordered lattice.
+#include "cell_list.hpp"
+#include "interactions.hpp"
+#include "kernel_correction.hpp"
+#include "kernels.hpp"
+#include "particle_state.hpp"
+#include "phase_table.hpp"
+
+#include <catch2/catch_approx.hpp>
+#include <catch2/catch_test_macros.hpp>
+
+#include <cmath>
+#include <random>
+
+using namespace intusph;
+
+namespace {
+
+// Integral of W over the plane / space by a fine midpoint rule.
+template <int Dim, class K> double kernel_integral(const K& k) {
+  const double h = k.h, step = h / (Dim == 2 ? 200.0 : 40.0);
+  double sum = 0;
+  const int n = static_cast<int>(2.0 * h / step) + 1;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j) {
+      if constexpr (Dim == 2) {
+        sum += k.w(std::hypot(i * step, j * step)) * step * step;
+      } else {
+        for (int l = -n; l <= n; ++l)
+          sum += k.w(std::sqrt(double(i * i + j * j + l * l)) * step) * step * step * step;
+      }
+    }
+  return sum;
+}
+
+template <class K> void check_gradient_matches_derivative(const K& k) {
+  for (double r : {0.3, 0.9, 1.4, 1.9}) {
+    const double e = 1e-6, rr = r * k.h;
+    const double derivative = (k.w(rr + e) - k.w(rr - e)) / (2 * e);
+    CHECK(k.grad_factor(rr) * rr == Catch::Approx(derivative).epsilon(1e-5));
+  }
+}
+
+// A square lattice in [0,1]^2 (x, z) with every site moved by up to `jitter` dx.
+ParticleState<2> lattice(int n, double jitter, unsigned seed) {
+  ParticleState<2> s;
+  s.resize(static_cast<std::size_t>(n * n));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  const double dx = 1.0 / n;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const std::size_t k = static_cast<std::size_t>(i * n + j);
+      s.x[0][k] = (i + 0.5 + u(rng)) * dx;
+      s.x[1][k] = (j + 0.5 + u(rng)) * dx;
+      s.v[0][k] = s.v[1][k] = 0.0;
+      s.rho[k] = 1000.0;
+      s.mass[k] = 1000.0 * dx * dx;
+      s.phase[k] = 0;
+      s.kind[k] = kFluid;
+      s.id[k] = static_cast<std::int64_t>(k);
+    }
+  return s;
+}
+
+// Largest relative error of the SPH velocity divergence, through the continuity equation
+// 5.34, for the linear field v = (x, 2 z): d(rho)/dt = -3 rho exactly.
+template <bool Corrected> double linear_divergence_error(double jitter) {
+  const int n = 40;
+  const double dx = 1.0 / n, h = 1.3 * dx;
+  ParticleState<2> s = lattice(n, jitter, 7);
+  Phase water;
+  water.B = 1e5;
+  water.viscosity = 0.0;
+  PhaseTable phases({water});
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.v[0][i] = s.x[0][i];
+    s.v[1][i] = 2.0 * s.x[1][i];
+    s.p[i] = 0.0;
+    s.cs[i] = 10.0;
+  }
+  CellList<2> cells;
+  cells.configure(2 * h, {false, false}, {0, 0}, {1, 1});
+  cells.rebuild(s);
+  const kernels::Wendland<2> kernel(h);
+  if constexpr (Corrected) compute_gradient_correction<2>(s, cells, kernel);
+  compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Multiphase,
+                Corrected>(s, cells, kernel, phases);
+  double worst = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.x[0][i] < 0.2 || s.x[0][i] > 0.8 || s.x[1][i] < 0.2 || s.x[1][i] > 0.8) continue;
+    worst = std::max(worst, std::fabs(s.drho[i] + 3.0 * s.rho[i]) / (3.0 * s.rho[i]));
+  }
+  return worst;
+}
+
+} // namespace
+
+TEST_CASE("Every kernel integrates to one in 2-D and 3-D and its gradient is dW/dr", "[kernels]") {
+  const double h = 0.013;
+  CHECK(kernel_integral<2>(kernels::Wendland<2>(h)) == Catch::Approx(1.0).epsilon(1e-4));
+  CHECK(kernel_integral<2>(kernels::CubicSpline<2>(h)) == Catch::Approx(1.0).epsilon(1e-4));
+  CHECK(kernel_integral<2>(kernels::Quadratic<2>(h)) == Catch::Approx(1.0).epsilon(1e-4));
+  // The Gaussian is truncated at 2h: 1 - exp(-4) of its mass remains in 2-D.
+  CHECK(kernel_integral<2>(kernels::Gaussian<2>(h)) ==
+        Catch::Approx(1.0 - std::exp(-4.0)).epsilon(1e-4));
+  CHECK(kernel_integral<3>(kernels::Wendland<3>(h)) == Catch::Approx(1.0).epsilon(2e-3));
+  CHECK(kernel_integral<3>(kernels::CubicSpline<3>(h)) == Catch::Approx(1.0).epsilon(2e-3));
+  CHECK(kernel_integral<3>(kernels::Quadratic<3>(h)) == Catch::Approx(1.0).epsilon(2e-3));
+  check_gradient_matches_derivative(kernels::Wendland<2>(h));
+  check_gradient_matches_derivative(kernels::CubicSpline<3>(h));
+  check_gradient_matches_derivative(kernels::Quadratic<2>(h));
+  check_gradient_matches_derivative(kernels::Gaussian<3>(h));
+}
+
+TEST_CASE(
+    "Divergence of a linear velocity field: close on a lattice, exact with gradient correction",
+    "[kernels][interactions]") {
+  const double regular = linear_divergence_error<false>(0.0);
+  const double disordered = linear_divergence_error<false>(0.25);
+  const double corrected = linear_divergence_error<true>(0.25);
+  UNSCOPED_INFO("relative errors: lattice " << regular << ", disordered " << disordered
+                                            << ", corrected " << corrected);
+  // On the square lattice the error is the kernel's discrete second moment against the
+  // continuum's: -sum_j V_j F(r) r_x^2 (the same for z) differs from 1.
+  const double dx = 1.0 / 40, h = 1.3 * dx;
+  const kernels::Wendland<2> kernel(h);
+  double moment = 0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j) {
+      const double r = std::hypot(i, j) * dx;
+      if (r > 0 && r < 2 * h) moment -= dx * dx * kernel.grad_factor(r) * (i * dx) * (i * dx);
+    }
+  CHECK(regular == Catch::Approx(std::fabs(1.0 - moment)).margin(1e-9));
+  CHECK(disordered > 0.05); // SPH's inconsistency on a disordered arrangement
+  CHECK(corrected < 1e-9);  // Bonet & Lok: exact for linear fields
+}
