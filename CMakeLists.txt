@@ -31,6 +31,7 @@ endif()
 
 add_subdirectory(sph)
 add_subdirectory(gen)
+add_subdirectory(analytic)
 
 enable_testing()
 add_subdirectory(tests)

@@ -7,12 +7,14 @@ add_executable(intusph_tests
   test_sphysics_reference.cpp
   test_bad_input.cpp
   test_solver.cpp
-  test_kernels.cpp)
-target_link_libraries(intusph_tests PRIVATE intusph_gen intusph_solver Catch2::Catch2WithMain)
+  test_kernels.cpp
+  test_analytic.cpp)
+target_link_libraries(intusph_tests PRIVATE intusph_gen intusph_solver intusph_analytic Catch2::Catch2WithMain)
 target_compile_definitions(intusph_tests PRIVATE
   INTUSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   INTUSPH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   INTUSPH_GEN_EXE="$<TARGET_FILE:intusph-gen>"
-  INTUSPH_SPH_EXE="$<TARGET_FILE:intusph-sph>")
-add_dependencies(intusph_tests intusph-gen intusph-sph)
+  INTUSPH_SPH_EXE="$<TARGET_FILE:intusph-sph>"
+  INTUSPH_ANALYTIC_EXE="$<TARGET_FILE:intusph-analytic>")
+add_dependencies(intusph_tests intusph-gen intusph-sph intusph-analytic)
 catch_discover_tests(intusph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,85 @@
+#include "bubble_growth.hpp"
+
+#include "error.hpp"
+
+#include <boost/numeric/odeint.hpp>
+
+#include <array>
+#include <cmath>
+
+namespace intusph::analytic {
+
+namespace {
+constexpr double kGasConstant = 8.314462618; // J/(mol K)
+constexpr double kPi = 3.14159265358979323846;
+
+using State = std::array<double, 2>; // R, Pg
+
+struct Rhs {
+  const BubbleParameters& p;
+  double pressure(const State& y) const {
+    if (p.closure == GasClosure::Closed) return p.Pg0 * std::pow(p.R0 / y[0], 3);
+    if (p.closure == GasClosure::ConstantPressure) return p.Pg0;
+    return y[1];
+  }
+  void operator()(const State& y, State& dydt, double t) const {
+    const double R = y[0], Pg = pressure(y);
+    const double dR = R * (Pg - p.Pa - 2.0 * p.sigma / R) / (4.0 * p.eta);
+    dydt[0] = dR;
+    dydt[1] = 0.0;
+    if (p.closure == GasClosure::MassSupply) {
+      const double mdot =
+          (p.supply_time > 0 && t < p.supply_time) ? p.supply_mass / p.supply_time : 0.0;
+      const double V = 4.0 / 3.0 * kPi * R * R * R;
+      dydt[1] = kGasConstant * p.gas_temperature / p.molar_mass * mdot / V - 3.0 * Pg * dR / R;
+    }
+  }
+};
+} // namespace
+
+GasClosure parse_closure(const std::string& name) {
+  if (name == "closed") return GasClosure::Closed;
+  if (name == "constant_pressure") return GasClosure::ConstantPressure;
+  if (name == "mass_supply") return GasClosure::MassSupply;
+  throw InputError("--gas: expected closed, constant_pressure or mass_supply, got '" + name + "'");
+}
+
+BubbleRun integrate_bubble(const BubbleParameters& p, double end_time, double output_interval,
+                           Integrator integrator, double fixed_step, double tolerance) {
+  if (!(p.R0 > 0)) throw InputError("--R0: expected a positive radius");
+  if (!(p.eta > 0)) throw InputError("--eta: expected a positive viscosity");
+  if (p.sigma < 0) throw InputError("--sigma: expected a surface tension >= 0");
+  if (!(end_time > 0) || !(output_interval > 0))
+    throw InputError("--end and --every must be positive");
+  namespace odeint = boost::numeric::odeint;
+  Rhs rhs{p};
+  State y{p.R0, p.Pg0};
+  BubbleRun run;
+  auto record = [&](double t) {
+    State dydt{};
+    rhs(y, dydt, t);
+    run.samples.push_back({t, y[0], rhs.pressure(y), dydt[0]});
+  };
+  record(0.0);
+  const long outputs = std::lround(end_time / output_interval);
+  double t = 0.0;
+  for (long k = 1; k <= outputs; ++k) {
+    const double t_next = std::min(end_time, k * output_interval);
+    if (integrator == Integrator::FixedRk4) {
+      odeint::runge_kutta4<State> stepper;
+      const long steps = std::lround((t_next - t) / fixed_step);
+      for (long s = 0; s < steps; ++s, t += fixed_step)
+        stepper.do_step(rhs, y, t, fixed_step);
+      t = t_next;
+    } else {
+      auto stepper =
+          odeint::make_controlled(tolerance, tolerance, odeint::runge_kutta_dopri5<State>());
+      odeint::integrate_adaptive(stepper, rhs, y, t, t_next, 1e-7);
+      t = t_next;
+    }
+    record(t);
+  }
+  return run;
+}
+
+} // namespace intusph::analytic

@@ -1,0 +1,51 @@
+// Single-bubble growth (Patel 1980, thesis 2.8 and Appendix B).
+//
+//   dR/dt = R (Pg - Pa - 2 sigma / R) / (4 eta)                                  (2.8, B.3)
+//
+// with the gas pressure closed in one of three ways:
+//   closed            the bubble's gas mass is fixed, isothermal: Pg R^3 = Pg0 R0^3;
+//   constant_pressure Pg = Pg0 throughout (an unlimited gas supply);
+//   mass_supply       a prescribed mass rate into an ideal-gas bubble (DESIGN.md: B.4 as
+//                     printed lost terms):  dPg/dt = (Rg T / M) mdot / V - 3 Pg (dR/dt) / R.
+// Integrated with Boost.Odeint's adaptive Dormand-Prince 5(4) (error-controlled) or, as the
+// thesis did, fixed-step fourth-order Runge-Kutta at 1e-6 s.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace intusph::analytic {
+
+enum class GasClosure { Closed, ConstantPressure, MassSupply };
+enum class Integrator { Adaptive, FixedRk4 };
+
+struct BubbleParameters {
+  double R0 = 0.01;             // initial radius, m
+  double Pg0 = 1.35 * 101325.0; // initial gas pressure, Pa
+  double Pa = 101325.0;         // ambient pressure, Pa
+  double eta = 4000.0;          // melt viscosity, Pa s
+  double sigma = 0.028;         // surface tension, N/m
+  GasClosure closure = GasClosure::Closed;
+  // mass_supply: total mass added over [0, supply_time] at a constant rate
+  double supply_mass = 0.0;        // kg
+  double supply_time = 0.0;        // s
+  double gas_temperature = 293.15; // K
+  double molar_mass = 0.029;       // kg/mol (air; 0.044 for CO2)
+};
+
+struct BubbleSample {
+  double t, R, Pg, dRdt;
+};
+
+struct BubbleRun {
+  std::vector<BubbleSample> samples;
+};
+
+// Samples at every output_interval from 0 to end_time (inclusive).
+BubbleRun integrate_bubble(const BubbleParameters& p, double end_time, double output_interval,
+                           Integrator integrator, double fixed_step = 1e-6,
+                           double tolerance = 1e-10);
+
+GasClosure parse_closure(const std::string& name); // throws InputError
+
+} // namespace intusph::analytic

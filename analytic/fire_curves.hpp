@@ -1,0 +1,28 @@
+// Fire and furnace curves, gas temperature in degrees C against time in s.
+//
+// ISO 834 / EN 1991-1-2 standard fire: T = 20 + 345 log10(8 t/60 + 1) (t in s here).
+// EN 1991-1-2 hydrocarbon: T = 20 + 1080 (1 - 0.325 exp(-0.167 t_min) - 0.675 exp(-2.5 t_min)).
+// Smouldering (EN 13381-8, thesis 4.20-4.21): T = 154 t_min^0.25 + 20 up to 21 min, then
+// 345 log10(8 (t_min - 20) + 1) + 20.
+// A tabulated curve (CSV time_s,temperature_C, strictly increasing time) for the slow and
+// fast furnace curves of the thesis, which it gives only as figures.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace intusph::analytic {
+
+class FireCurve {
+public:
+  static FireCurve named(const std::string& name); // iso834 | hydrocarbon | smouldering
+  static FireCurve from_csv(const std::string& file);
+  double temperature(double t_seconds) const;
+  const std::string& name() const { return name_; }
+
+private:
+  std::string name_;
+  std::vector<double> times_, temperatures_; // tabulated curves only
+};
+
+} // namespace intusph::analytic
