@@ -10,12 +10,30 @@ namespace intusph::gen {
 
 namespace {
 
-const std::vector<std::string> kTopKeys = {
-    "name",           "description",   "dimension",         "spacing",      "lattice",
-    "kernel",         "h_coefficient", "h_reference",       "domain",       "periodic",
-    "gravity",        "phases",        "surface_tension",   "boundary",     "time",
-    "density_filter", "continuity",    "kernel_correction", "xsph_epsilon", "seed",
-    "fluid",          "walls",         "initial_velocity"};
+const std::vector<std::string> kTopKeys = {"name",
+                                           "description",
+                                           "dimension",
+                                           "spacing",
+                                           "lattice",
+                                           "kernel",
+                                           "h_coefficient",
+                                           "h_reference",
+                                           "domain",
+                                           "periodic",
+                                           "gravity",
+                                           "phases",
+                                           "surface_tension",
+                                           "surface_tension_model",
+                                           "boundary",
+                                           "time",
+                                           "density_filter",
+                                           "continuity",
+                                           "kernel_correction",
+                                           "xsph_epsilon",
+                                           "seed",
+                                           "fluid",
+                                           "walls",
+                                           "initial_velocity"};
 
 std::array<double, 3> read_point(const YamlValue& value, int dimension) {
   const auto v = value.as_doubles(static_cast<std::size_t>(dimension));
@@ -158,6 +176,8 @@ CaseSpec read_case(const std::string& file) {
     }
   }
 
+  prm.surface_tension_wu =
+      top.get_choice("surface_tension_model", {"hu_adams", "wu"}, "hu_adams") == "wu";
   if (auto b = top.optional("boundary")) {
     const YamlMap m = b->as_map({"phase", "density_update_interval"});
     if (auto phase = m.optional("phase")) prm.boundary.phase = phase_of(*phase);

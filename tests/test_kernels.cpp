@@ -87,7 +87,7 @@ template <bool Corrected> double linear_divergence_error(double jitter) {
   const kernels::Wendland<2> kernel(h);
   if constexpr (Corrected) compute_gradient_correction<2>(s, cells, kernel);
   compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Multiphase,
-                Corrected>(s, cells, kernel, phases);
+                Corrected, false>(s, cells, kernel, phases);
   double worst = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.x[0][i] < 0.2 || s.x[0][i] > 0.8 || s.x[1][i] < 0.2 || s.x[1][i] > 0.8) continue;

@@ -177,6 +177,8 @@ void write_params(const Params& prm, const std::string& file) {
   }
   out << YAML::EndSeq;
 
+  out << YAML::Key << "surface_tension_model" << YAML::Value
+      << (prm.surface_tension_wu ? "wu" : "hu_adams");
   out << YAML::Key << "boundary" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "type" << YAML::Value << "dynamic";
   out << YAML::Key << "phase" << YAML::Value
@@ -243,29 +245,12 @@ void write_params(const Params& prm, const std::string& file) {
 
 Params read_params(const std::string& file) {
   const YamlValue root = load_yaml_file(file);
-  const YamlMap top = root.as_map({"format",
-                                   "case",
-                                   "dimension",
-                                   "kernel",
-                                   "smoothing_length",
-                                   "h_coefficient",
-                                   "spacing",
-                                   "lattice",
-                                   "cell_size",
-                                   "domain",
-                                   "periodic",
-                                   "gravity",
-                                   "phases",
-                                   "surface_tension",
-                                   "boundary",
-                                   "time",
-                                   "density_filter",
-                                   "continuity",
-                                   "kernel_correction",
-                                   "xsph_epsilon",
-                                   "seed",
-                                   "particles",
-                                   "sphysics"});
+  const YamlMap top = root.as_map(
+      {"format",        "case",    "dimension",      "kernel",          "smoothing_length",
+       "h_coefficient", "spacing", "lattice",        "cell_size",       "domain",
+       "periodic",      "gravity", "phases",         "surface_tension", "surface_tension_model",
+       "boundary",      "time",    "density_filter", "continuity",      "kernel_correction",
+       "xsph_epsilon",  "seed",    "particles",      "sphysics"});
   Params prm;
   const std::string format = top.required("format").as_string();
   if (format != "intusph-params-1")
@@ -333,6 +318,8 @@ Params read_params(const std::string& file) {
     prm.surface_tension.push_back(pair);
   }
 
+  prm.surface_tension_wu =
+      top.get_choice("surface_tension_model", {"hu_adams", "wu"}, "hu_adams") == "wu";
   {
     const YamlMap b = top.required("boundary").as_map({"type", "phase", "density_update_interval"});
     b.required("type").as_choice({"dynamic"});

@@ -82,6 +82,7 @@ struct Params {
   std::array<double, 3> gravity{0, 0, 0};
   std::vector<Phase> phases;
   std::vector<SurfaceTensionPair> surface_tension;
+  bool surface_tension_wu = false; // stress with d = 1 (Wu et al.) instead of the dimension
 
   struct Time {
     TimeScheme scheme = TimeScheme::PredictorCorrector;

@@ -31,7 +31,8 @@ struct RateSummary {
   std::size_t pair_count = 0; // interacting pairs counted from both sides
 };
 
-template <int Dim, class Kernel, ViscosityModel Visc, ContinuityForm Cont, bool Corrected>
+template <int Dim, class Kernel, ViscosityModel Visc, ContinuityForm Cont, bool Corrected,
+          bool SurfaceTension>
 RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
                           const PhaseTable& phases) {
   const double h = kernel.h;
@@ -109,7 +110,10 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
           if (!fluid_i) continue;
 
           const double pr_j = s.p[j] / (rho_j * rho_j);
-          double p_v = pr_i + pr_j;
+          // 5.43 (SPHysics) for one fluid; the multiphase form 5.39/5.65 uses
+          // (P_i + P_j) / (rho_i rho_j), which stays smooth across a density jump.
+          double p_v =
+              Cont == ContinuityForm::Standard ? pr_i + pr_j : (s.p[i] + s.p[j]) / (rho_i * rho_j);
           if constexpr (Kernel::tensile_correction) {
             double fab = kernel.w(rad) * inv_w_delta_p;
             fab *= fab;
@@ -129,6 +133,17 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
           }
           for (int d = 0; d < Dim; ++d)
             acc[d] -= m_j * p_v * grad[d];
+          if constexpr (SurfaceTension) {
+            // 5.64: + sum_j m_j (Phi_i + Phi_j) / (rho_i rho_j) . grad_i W_ij
+            const double w = m_j / (rho_i * rho_j);
+            for (int a = 0; a < Dim; ++a) {
+              double sum = 0.0;
+              for (int b = 0; b < Dim; ++b)
+                sum +=
+                    (s.surface_stress[a * Dim + b][i] + s.surface_stress[a * Dim + b][j]) * grad[b];
+              acc[a] += w * sum;
+            }
+          }
           if constexpr (Visc == ViscosityModel::Laminar) {
             const double nu_j = phases.nu[static_cast<std::size_t>(s.phase[j])];
             const double nu_ij = nu_i + nu_j > 0 ? 2.0 * nu_i * nu_j / (nu_i + nu_j) : 0.0;

@@ -7,6 +7,7 @@
 #include "kernels.hpp"
 #include "phase_table.hpp"
 #include "sphysics_format.hpp"
+#include "surface_tension.hpp"
 #include "time_step.hpp"
 #include "vtu_io.hpp"
 
@@ -98,6 +99,8 @@ private:
     period_max_ = pmax;
     cells_.configure(2.0 * prm_.h, periodic, pmin, pmax);
 
+    for (const auto& pair : prm_.surface_tension)
+      if (pair.sigma > 0) tension_.push_back({pair.phase_a, pair.phase_b, pair.sigma});
     limits_.h = prm_.h;
     limits_.cfl = prm_.time.cfl;
     for (const auto& pair : prm_.surface_tension) {
@@ -144,9 +147,12 @@ private:
   // The run's options reach the interaction loop as template arguments, chosen here once
   // per evaluation, never per pair.
   template <class K, ViscosityModel V, ContinuityForm C> RateSummary rates_for(const K& kernel) {
-    return prm_.kernel_gradient_correction
-               ? compute_rates<Dim, K, V, C, true>(s_, cells_, kernel, phases_)
-               : compute_rates<Dim, K, V, C, false>(s_, cells_, kernel, phases_);
+    const bool corrected = prm_.kernel_gradient_correction, tension = !tension_.empty();
+    if (corrected)
+      return tension ? compute_rates<Dim, K, V, C, true, true>(s_, cells_, kernel, phases_)
+                     : compute_rates<Dim, K, V, C, true, false>(s_, cells_, kernel, phases_);
+    return tension ? compute_rates<Dim, K, V, C, false, true>(s_, cells_, kernel, phases_)
+                   : compute_rates<Dim, K, V, C, false, false>(s_, cells_, kernel, phases_);
   }
 
   RateSummary compute_all_rates() {
@@ -158,6 +164,8 @@ private:
       using K = std::decay_t<decltype(kernel)>;
       if (cont == ContinuityForm::Summation) density_summation<Dim>(s_, cells_, kernel, phases_);
       if (prm_.kernel_gradient_correction) compute_gradient_correction<Dim>(s_, cells_, kernel);
+      if (!tension_.empty())
+        compute_surface_stress<Dim>(s_, cells_, kernel, tension_, prm_.surface_tension_wu);
       const bool standard = cont == ContinuityForm::Standard;
       if (visc == ViscosityModel::Artificial)
         rates = standard
@@ -663,6 +671,7 @@ private:
   Vec period_min_{}, period_max_{};
   Vec lower_limit_{}, upper_limit_{};
   DtLimits limits_;
+  std::vector<SurfaceTensionTerm> tension_;
   double dt_floor_ = 0;
   int dbc_interval_ = 1;
 

@@ -1,0 +1,87 @@
+// Surface tension (thesis addition to SPHysics; thesis 5.58-5.65), after Hu & Adams (2006),
+// "A multi-phase SPH method for macroscopic and mesoscopic flows", J. Comput. Phys. 213,
+// and its form in Adami et al. (2010) as PySPH implements it (AdamiColorGradient).
+//
+// For each surface-tension pair (a, b) the colour function is C = 1 on phase b and 0 on
+// phase a (5.61); particles of other phases see neither. Its gradient (5.60) uses the
+// density-weighted interparticle colour of Hu & Adams,
+//   grad C_i = (1/V_i) sum_j (V_i^2 + V_j^2) c_ij grad_i W_ij,
+//   c_ij = rho_j/(rho_i+rho_j) C_i + rho_i/(rho_i+rho_j) C_j,   V = m / rho,
+// and the surface stress is Hu & Adams's (the thesis's 5.63 is garbled in print):
+//   Phi_i = sigma / |grad C| (|grad C|^2 I / d - grad C grad C),
+// with d the dimension, or d = 1 (Wu et al.'s sigma (I - n n) |grad C|) as the option
+// `surface_tension_model: wu`. The two differ by an isotropic term that leaves the pressure
+// jump unchanged. The momentum term 5.64 is added in the interaction pass:
+//   dv_i/dt += sum_j m_j (Phi_i + Phi_j) / (rho_i rho_j) . grad_i W_ij.
+#pragma once
+
+#include "cell_list.hpp"
+#include "particle_state.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace intusph {
+
+struct SurfaceTensionTerm {
+  int phase_a, phase_b;
+  double sigma;
+};
+
+template <int Dim, class Kernel>
+void compute_surface_stress(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
+                            const std::vector<SurfaceTensionTerm>& pairs, bool wu_form) {
+  const double support2 = 4.0 * kernel.h * kernel.h;
+  const double tiny = 1e-6 / kernel.h; // |grad C| below this is no interface
+  const double d_inv = wu_form ? 1.0 : 1.0 / Dim;
+  const long total_cells = cells.total_cells();
+#pragma omp parallel for schedule(dynamic, 16)
+  for (long c = 0; c < total_cells; ++c) {
+    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
+    if (begin == end) continue;
+    typename CellList<Dim>::NeighbourRange ranges[27];
+    const int nranges = cells.neighbours(c, ranges);
+    for (std::uint32_t i = begin; i < end; ++i) {
+      double phi[Dim * Dim] = {};
+      for (const auto& pair : pairs) {
+        const int pi = s.phase[i];
+        if (pi != pair.phase_a && pi != pair.phase_b) continue;
+        const double colour_i = pi == pair.phase_b ? 1.0 : 0.0;
+        const double rho_i = s.rho[i], V_i = s.mass[i] / rho_i;
+        double grad[Dim] = {};
+        for (int r = 0; r < nranges; ++r)
+          for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
+            if (j == i) continue;
+            const int pj = s.phase[j];
+            if (pj != pair.phase_a && pj != pair.phase_b) continue;
+            double dx[Dim], r2 = 0.0;
+            for (int d = 0; d < Dim; ++d) {
+              dx[d] = s.x[d][i] - (s.x[d][j] + ranges[r].shift[d]);
+              r2 += dx[d] * dx[d];
+            }
+            if (r2 >= support2 || r2 < 1e-18) continue;
+            const double rho_j = s.rho[j], V_j = s.mass[j] / rho_j;
+            const double colour_j = pj == pair.phase_b ? 1.0 : 0.0;
+            const double c_ij = (rho_j * colour_i + rho_i * colour_j) / (rho_i + rho_j);
+            const double f =
+                (V_i * V_i + V_j * V_j) / V_i * c_ij * kernel.grad_factor(std::sqrt(r2));
+            for (int d = 0; d < Dim; ++d)
+              grad[d] += f * dx[d];
+          }
+        double norm2 = 0.0;
+        for (int d = 0; d < Dim; ++d)
+          norm2 += grad[d] * grad[d];
+        const double norm = std::sqrt(norm2);
+        if (norm < tiny) continue;
+        for (int a = 0; a < Dim; ++a)
+          for (int b = 0; b < Dim; ++b)
+            phi[a * Dim + b] +=
+                pair.sigma / norm * ((a == b ? norm2 * d_inv : 0.0) - grad[a] * grad[b]);
+      }
+      for (int k = 0; k < Dim * Dim; ++k)
+        s.surface_stress[k][i] = phi[k];
+    }
+  }
+}
+
+} // namespace intusph
