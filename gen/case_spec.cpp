@@ -29,6 +29,7 @@ const std::vector<std::string> kTopKeys = {"name",
                                            "density_filter",
                                            "continuity",
                                            "kernel_correction",
+                                           "shifting",
                                            "xsph_epsilon",
                                            "seed",
                                            "fluid",
@@ -219,6 +220,15 @@ CaseSpec read_case(const std::string& file) {
                                           ContinuityForm::Standard);
   prm.kernel_gradient_correction =
       top.get_choice("kernel_correction", {"none", "gradient"}, "none") == "gradient";
+  if (auto sh = top.optional("shifting")) {
+    const YamlMap m = sh->as_map({"coefficient", "taylor_correction"});
+    prm.shifting.enabled = true;
+    prm.shifting.coefficient = m.get_double("coefficient", 2.0);
+    prm.shifting.taylor_correction = m.get_bool("taylor_correction", true);
+    if (prm.shifting.coefficient < 1.0 || prm.shifting.coefficient > 6.0)
+      m.required("coefficient")
+          .fail("expected a shifting coefficient A between 1 and 6 (thesis 5.67)");
+  }
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   {
     const long long seed = top.get_int("seed", 1);

@@ -5,6 +5,7 @@
 #include "interactions.hpp"
 #include "kernel_correction.hpp"
 #include "kernels.hpp"
+#include "particle_shifting.hpp"
 #include "particle_state.hpp"
 #include "phase_table.hpp"
 
@@ -136,4 +137,47 @@ TEST_CASE(
   CHECK(regular == Catch::Approx(std::fabs(1.0 - moment)).margin(1e-9));
   CHECK(disordered > 0.05); // SPH's inconsistency on a disordered arrangement
   CHECK(corrected < 1e-9);  // Bonet & Lok: exact for linear fields
+}
+
+TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice", "[shifting]") {
+  const int n = 30;
+  const double dx = 1.0 / n, h = 1.3 * dx;
+  ParticleState<2> s = lattice(n, 0.25, 11);
+  Phase water;
+  water.B = 1e5;
+  PhaseTable phases({water});
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    s.v[0][i] = 1.0; // uniform translation: |u| sets the diffusion coefficient, and the
+    s.v[1][i] = 0.0; // Taylor correction of a uniform field is zero
+    s.p[i] = 0.0;
+    s.cs[i] = 10.0;
+  }
+  CellList<2> cells;
+  cells.configure(2 * h, {true, true}, {0, 0}, {1, 1});
+  const kernels::Wendland<2> kernel(h);
+  ShiftingScratch scratch;
+  auto spread = [&]() {
+    cells.rebuild(s);
+    shift_particles<2>(s, cells, kernel, phases, 2.0, 0.0, true, scratch); // dt 0: measure only
+    double mean = 0, var = 0;
+    for (double c : scratch.concentration)
+      mean += c;
+    mean /= double(s.size());
+    for (double c : scratch.concentration)
+      var += (c - mean) * (c - mean);
+    return std::sqrt(var / double(s.size())) / mean;
+  };
+  const double before = spread();
+  for (int step = 0; step < 40; ++step) {
+    cells.rebuild(s);
+    shift_particles<2>(s, cells, kernel, phases, 2.0, 2e-3, true, scratch);
+    for (int d = 0; d < 2; ++d)
+      for (auto& x : s.x[d])
+        x = x - std::floor(x); // periodic wrap
+  }
+  const double after = spread();
+  UNSCOPED_INFO("relative spread of the concentration: " << before << " -> " << after);
+  CHECK(after < 0.5 * before);
+  for (std::size_t i = 0; i < s.size(); ++i)
+    CHECK(s.v[0][i] == Catch::Approx(1.0).margin(1e-12));
 }

@@ -204,6 +204,11 @@ void write_params(const Params& prm, const std::string& file) {
   out << YAML::Key << "continuity" << YAML::Value << to_string(prm.continuity);
   out << YAML::Key << "kernel_correction" << YAML::Value
       << (prm.kernel_gradient_correction ? "gradient" : "none");
+  out << YAML::Key << "shifting" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "enabled" << YAML::Value << prm.shifting.enabled;
+  out << YAML::Key << "coefficient" << YAML::Value << prm.shifting.coefficient;
+  out << YAML::Key << "taylor_correction" << YAML::Value << prm.shifting.taylor_correction;
+  out << YAML::EndMap;
   out << YAML::Key << "xsph_epsilon" << YAML::Value << prm.xsph_epsilon;
   out << YAML::Key << "seed" << YAML::Value << prm.seed;
 
@@ -245,12 +250,31 @@ void write_params(const Params& prm, const std::string& file) {
 
 Params read_params(const std::string& file) {
   const YamlValue root = load_yaml_file(file);
-  const YamlMap top = root.as_map(
-      {"format",        "case",    "dimension",      "kernel",          "smoothing_length",
-       "h_coefficient", "spacing", "lattice",        "cell_size",       "domain",
-       "periodic",      "gravity", "phases",         "surface_tension", "surface_tension_model",
-       "boundary",      "time",    "density_filter", "continuity",      "kernel_correction",
-       "xsph_epsilon",  "seed",    "particles",      "sphysics"});
+  const YamlMap top = root.as_map({"format",
+                                   "case",
+                                   "dimension",
+                                   "kernel",
+                                   "smoothing_length",
+                                   "h_coefficient",
+                                   "spacing",
+                                   "lattice",
+                                   "cell_size",
+                                   "domain",
+                                   "periodic",
+                                   "gravity",
+                                   "phases",
+                                   "surface_tension",
+                                   "surface_tension_model",
+                                   "boundary",
+                                   "time",
+                                   "density_filter",
+                                   "continuity",
+                                   "kernel_correction",
+                                   "shifting",
+                                   "xsph_epsilon",
+                                   "seed",
+                                   "particles",
+                                   "sphysics"});
   Params prm;
   const std::string format = top.required("format").as_string();
   if (format != "intusph-params-1")
@@ -348,6 +372,15 @@ Params read_params(const std::string& file) {
   prm.continuity = parse_enum<ContinuityForm>(top.required("continuity"));
   prm.kernel_gradient_correction =
       top.get_choice("kernel_correction", {"none", "gradient"}, "none") == "gradient";
+  if (auto sh = top.optional("shifting")) {
+    const YamlMap m = sh->as_map({"enabled", "coefficient", "taylor_correction"});
+    prm.shifting.enabled = m.get_bool("enabled", false);
+    prm.shifting.coefficient = m.get_double("coefficient", 2.0);
+    prm.shifting.taylor_correction = m.get_bool("taylor_correction", true);
+    if (prm.shifting.coefficient < 1.0 || prm.shifting.coefficient > 6.0)
+      m.required("coefficient")
+          .fail("expected a shifting coefficient A between 1 and 6 (thesis 5.67)");
+  }
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   prm.seed = static_cast<std::uint64_t>(top.get_int("seed", 1));
   {

@@ -106,6 +106,12 @@ struct Params {
 
   ContinuityForm continuity = ContinuityForm::Standard;
   bool kernel_gradient_correction = false; // Bonet & Lok (SPHysics i_kernelcorrection = 2)
+
+  struct Shifting {
+    bool enabled = false;
+    double coefficient = 2.0;     // A of 5.67, 1..6
+    bool taylor_correction = true; // correct v and rho to first order after the shift
+  } shifting;
   double xsph_epsilon = 0.0;
   std::uint64_t seed = 1;
 

@@ -5,6 +5,7 @@
 #include "interactions.hpp"
 #include "kernel_correction.hpp"
 #include "kernels.hpp"
+#include "particle_shifting.hpp"
 #include "phase_table.hpp"
 #include "sphysics_format.hpp"
 #include "surface_tension.hpp"
@@ -369,6 +370,17 @@ private:
     }
   }
 
+  // Particle shifting acts between steps, on the state the step produced.
+  void apply_shifting() {
+    cells_.rebuild(s_);
+    kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
+      shift_particles<Dim>(s_, cells_, kernel, phases_, prm_.shifting.coefficient, dt_used_,
+                           prm_.shifting.taylor_correction, shifting_scratch_);
+      return 0;
+    });
+    wrap_periodic();
+  }
+
   void apply_density_filter() {
     cells_.rebuild(s_);
     kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
@@ -672,6 +684,7 @@ private:
   Vec lower_limit_{}, upper_limit_{};
   DtLimits limits_;
   std::vector<SurfaceTensionTerm> tension_;
+  ShiftingScratch shifting_scratch_;
   double dt_floor_ = 0;
   int dbc_interval_ = 1;
 
@@ -731,6 +744,7 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
       step_predictor_corrector();
     else
       step_symplectic();
+    if (prm_.shifting.enabled) apply_shifting();
     ++step_;
     check_state();
     if (sphysics_clock_) {

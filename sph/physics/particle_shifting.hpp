@@ -1,0 +1,136 @@
+// Particle shifting (SPHysics particle_shifting / ac_Shifting / pre_*_Shifting as the thesis
+// modified them; thesis 5.66-5.69, after Xu et al. 2009, Lind et al. 2012, Skillen 2013).
+//
+//   C_i = sum_j V_j W_ij                                   (5.68, self term included)
+//   grad C_i = sum_j (C_j - C_i) V_j grad_i W_ij            (5.69, Mokos 2013)
+//   delta r_i = - D grad C_i,   D = A h |u_i| dt,  A in [1, 6] (5.66-5.67; the thesis's
+//                                                  printed minus sign in D would reverse it)
+// Boundary particles are neighbours with C = 1, so wall-adjacent fluid keeps full support
+// (Section 5.3.4.5). The fields carried by a shifted particle are corrected to first order,
+//   v_i += (grad v)_i . delta r_i,   rho_i += (grad rho)_i . delta r_i,
+// with the same difference-form gradients, so shifting moves particles through the flow
+// rather than dragging the flow along. The shift is limited to 0.2 h per step.
+// This is the bulk form; the interface and free-surface forms (5.70-5.71) come with the
+// bubble-growth work.
+#pragma once
+
+#include "cell_list.hpp"
+#include "particle_state.hpp"
+#include "phase_table.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace intusph {
+
+struct ShiftingScratch {
+  std::vector<double> concentration;
+  std::vector<double> shift; // Dim per particle
+  std::vector<double> dv;    // Dim per particle
+  std::vector<double> drho;
+};
+
+template <int Dim, class Kernel>
+void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
+                     const PhaseTable& phases, double coefficient, double dt, bool taylor,
+                     ShiftingScratch& scratch) {
+  const double h = kernel.h, support2 = 4.0 * h * h, w0 = kernel.w(0.0), max_shift = 0.2 * h;
+  const long total_cells = cells.total_cells();
+  const std::size_t n = s.size();
+  scratch.concentration.assign(n, 1.0);
+  scratch.shift.assign(n * Dim, 0.0);
+  scratch.dv.assign(n * Dim, 0.0);
+  scratch.drho.assign(n, 0.0);
+
+  // Pass 1: concentration of fluid particles (boundary particles count as C = 1).
+#pragma omp parallel for schedule(dynamic, 16)
+  for (long c = 0; c < total_cells; ++c) {
+    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
+    if (begin == end) continue;
+    typename CellList<Dim>::NeighbourRange ranges[27];
+    const int nranges = cells.neighbours(c, ranges);
+    for (std::uint32_t i = begin; i < end; ++i) {
+      if (s.kind[i] != kFluid) continue;
+      double sum = s.mass[i] / s.rho[i] * w0;
+      for (int r = 0; r < nranges; ++r)
+        for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
+          if (j == i) continue;
+          double r2 = 0;
+          for (int d = 0; d < Dim; ++d) {
+            const double dx = s.x[d][i] - (s.x[d][j] + ranges[r].shift[d]);
+            r2 += dx * dx;
+          }
+          if (r2 < support2) sum += s.mass[j] / s.rho[j] * kernel.w(std::sqrt(r2));
+        }
+      scratch.concentration[i] = sum;
+    }
+  }
+
+  // Pass 2: gradients of C (and of v, rho for the Taylor correction), then the shift.
+#pragma omp parallel for schedule(dynamic, 16)
+  for (long c = 0; c < total_cells; ++c) {
+    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
+    if (begin == end) continue;
+    typename CellList<Dim>::NeighbourRange ranges[27];
+    const int nranges = cells.neighbours(c, ranges);
+    for (std::uint32_t i = begin; i < end; ++i) {
+      if (s.kind[i] != kFluid) continue;
+      double grad_c[Dim] = {}, grad_rho[Dim] = {}, grad_v[Dim][Dim] = {};
+      for (int r = 0; r < nranges; ++r)
+        for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
+          if (j == i) continue;
+          double dx[Dim], r2 = 0;
+          for (int d = 0; d < Dim; ++d) {
+            dx[d] = s.x[d][i] - (s.x[d][j] + ranges[r].shift[d]);
+            r2 += dx[d] * dx[d];
+          }
+          if (r2 >= support2 || r2 < 1e-18) continue;
+          const double f = s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2));
+          const double dc = scratch.concentration[j] - scratch.concentration[i];
+          const bool fluid_j = s.kind[j] == kFluid;
+          for (int a = 0; a < Dim; ++a) {
+            grad_c[a] += dc * f * dx[a];
+            if (taylor && fluid_j) {
+              grad_rho[a] += (s.rho[j] - s.rho[i]) * f * dx[a];
+              for (int b = 0; b < Dim; ++b)
+                grad_v[b][a] += (s.v[b][j] - s.v[b][i]) * f * dx[a];
+            }
+          }
+        }
+      double speed2 = 0;
+      for (int d = 0; d < Dim; ++d)
+        speed2 += s.v[d][i] * s.v[d][i];
+      const double D = coefficient * h * std::sqrt(speed2) * dt;
+      double shift[Dim], length2 = 0;
+      for (int d = 0; d < Dim; ++d)
+        shift[d] = -D * grad_c[d], length2 += shift[d] * shift[d];
+      const double length = std::sqrt(length2);
+      if (length > max_shift)
+        for (int d = 0; d < Dim; ++d)
+          shift[d] *= max_shift / length;
+      for (int a = 0; a < Dim; ++a) {
+        scratch.shift[i * Dim + a] = shift[a];
+        if (taylor) {
+          scratch.drho[i] += grad_rho[a] * shift[a];
+          for (int b = 0; b < Dim; ++b)
+            scratch.dv[i * Dim + b] += grad_v[b][a] * shift[a];
+        }
+      }
+    }
+  }
+
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.kind[i] != kFluid) continue;
+    for (int d = 0; d < Dim; ++d) {
+      s.x[d][i] += scratch.shift[i * Dim + d];
+      s.v[d][i] += scratch.dv[i * Dim + d];
+    }
+    if (taylor) {
+      s.rho[i] += scratch.drho[i];
+      s.p[i] = phases.pressure(s.phase[i], s.rho[i]);
+      s.cs[i] = phases.sound_speed(s.phase[i], s.rho[i]);
+    }
+  }
+}
+
+} // namespace intusph
