@@ -158,7 +158,8 @@ TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice
   ShiftingScratch scratch;
   auto spread = [&]() {
     cells.rebuild(s);
-    shift_particles<2>(s, cells, kernel, phases, 2.0, 0.0, true, scratch); // dt 0: measure only
+    shift_particles<2>(s, cells, kernel, phases, 2.0, 0.001, 0.0, true,
+                       scratch); // measure (tiny D)
     double mean = 0, var = 0;
     for (double c : scratch.concentration)
       mean += c;
@@ -170,7 +171,7 @@ TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice
   const double before = spread();
   for (int step = 0; step < 40; ++step) {
     cells.rebuild(s);
-    shift_particles<2>(s, cells, kernel, phases, 2.0, 2e-3, true, scratch);
+    shift_particles<2>(s, cells, kernel, phases, 2.0, 0.001, 2e-3, true, scratch);
     for (int d = 0; d < 2; ++d)
       for (auto& x : s.x[d])
         x = x - std::floor(x); // periodic wrap

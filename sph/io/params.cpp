@@ -207,6 +207,7 @@ void write_params(const Params& prm, const std::string& file) {
   out << YAML::Key << "shifting" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "enabled" << YAML::Value << prm.shifting.enabled;
   out << YAML::Key << "coefficient" << YAML::Value << prm.shifting.coefficient;
+  out << YAML::Key << "low_velocity_floor" << YAML::Value << prm.shifting.low_velocity_floor;
   out << YAML::Key << "taylor_correction" << YAML::Value << prm.shifting.taylor_correction;
   out << YAML::EndMap;
   out << YAML::Key << "xsph_epsilon" << YAML::Value << prm.xsph_epsilon;
@@ -373,10 +374,14 @@ Params read_params(const std::string& file) {
   prm.kernel_gradient_correction =
       top.get_choice("kernel_correction", {"none", "gradient"}, "none") == "gradient";
   if (auto sh = top.optional("shifting")) {
-    const YamlMap m = sh->as_map({"enabled", "coefficient", "taylor_correction"});
+    const YamlMap m =
+        sh->as_map({"enabled", "coefficient", "low_velocity_floor", "taylor_correction"});
     prm.shifting.enabled = m.get_bool("enabled", false);
     prm.shifting.coefficient = m.get_double("coefficient", 2.0);
     prm.shifting.taylor_correction = m.get_bool("taylor_correction", true);
+    prm.shifting.low_velocity_floor = m.get_double("low_velocity_floor", 0.01);
+    if (prm.shifting.low_velocity_floor < 0.001)
+      m.required("low_velocity_floor").fail("expected D0 / h^2 >= 0.001 (the thesis's Dmin, 6.7)");
     if (prm.shifting.coefficient < 1.0 || prm.shifting.coefficient > 6.0)
       m.required("coefficient")
           .fail("expected a shifting coefficient A between 1 and 6 (thesis 5.67)");

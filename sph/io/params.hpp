@@ -110,6 +110,7 @@ struct Params {
   struct Shifting {
     bool enabled = false;
     double coefficient = 2.0;     // A of 5.67, 1..6
+    double low_velocity_floor = 0.01; // D0 / h^2 of 6.7 (at least Dmin = 0.001)
     bool taylor_correction = true; // correct v and rho to first order after the shift
   } shifting;
   double xsph_epsilon = 0.0;

@@ -3,8 +3,12 @@
 //
 //   C_i = sum_j V_j W_ij                                   (5.68, self term included)
 //   grad C_i = sum_j (C_j - C_i) V_j grad_i W_ij            (5.69, Mokos 2013)
-//   delta r_i = - D grad C_i,   D = A h |u_i| dt,  A in [1, 6] (5.66-5.67; the thesis's
-//                                                  printed minus sign in D would reverse it)
+//   delta r_i = - D grad C_i,   D = max(A h |u_i| dt, D0)   (5.66-5.67 with 6.7)
+// A in [1, 6]; the thesis's printed minus sign in D would reverse the shift. 6.7's three
+// branches overlap; we read them as a floor: D never falls below D0 (default 0.01 h^2, the
+// thesis's value), which keeps shifting alive where the flow is slow (stagnation points,
+// a bubble at rest), as Xenakis et al. (2015) proposed; D0 itself may not be set below
+// the thesis's Dmin = 0.001 h^2.
 // Boundary particles are neighbours with C = 1, so wall-adjacent fluid keeps full support
 // (Section 5.3.4.5). The fields carried by a shifted particle are corrected to first order,
 //   v_i += (grad v)_i . delta r_i,   rho_i += (grad rho)_i . delta r_i,
@@ -18,6 +22,7 @@
 #include "particle_state.hpp"
 #include "phase_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -32,8 +37,8 @@ struct ShiftingScratch {
 
 template <int Dim, class Kernel>
 void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
-                     const PhaseTable& phases, double coefficient, double dt, bool taylor,
-                     ShiftingScratch& scratch) {
+                     const PhaseTable& phases, double coefficient, double floor_h2, double dt,
+                     bool taylor, ShiftingScratch& scratch) {
   const double h = kernel.h, support2 = 4.0 * h * h, w0 = kernel.w(0.0), max_shift = 0.2 * h;
   const long total_cells = cells.total_cells();
   const std::size_t n = s.size();
@@ -100,7 +105,7 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
       double speed2 = 0;
       for (int d = 0; d < Dim; ++d)
         speed2 += s.v[d][i] * s.v[d][i];
-      const double D = coefficient * h * std::sqrt(speed2) * dt;
+      const double D = std::max(coefficient * h * std::sqrt(speed2) * dt, floor_h2 * h * h);
       double shift[Dim], length2 = 0;
       for (int d = 0; d < Dim; ++d)
         shift[d] = -D * grad_c[d], length2 += shift[d] * shift[d];
