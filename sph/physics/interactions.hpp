@@ -18,6 +18,7 @@
 
 #include "cell_list.hpp"
 #include "kernels.hpp"
+#include "neighbour_loop.hpp"
 #include "particle_state.hpp"
 #include "phase_table.hpp"
 
@@ -39,47 +40,30 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
   const double support2 = 4.0 * h * h;
   const double eta2 = 0.01 * h * h;
   const double inv_w_delta_p = 1.0 / kernel.w_delta_p();
-  const long total_cells = cells.total_cells();
-  double max_visc_rate = 0.0;
-  std::size_t pairs = 0;
+  for_each_particle<Dim>(
+      cells, s, support2, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
+        const bool fluid_i = s.kind[i] == kFluid;
+        const double rho_i = s.rho[i];
+        const double pr_i = s.p[i] / (rho_i * rho_i);
+        const int phase_i = s.phase[i];
+        const double alpha_i = phases.alpha[static_cast<std::size_t>(phase_i)];
+        const double nu_i = phases.nu[static_cast<std::size_t>(phase_i)];
+        const double cs_i = s.cs[i];
+        double vi[Dim], acc[Dim] = {}, xsph[Dim] = {};
+        for (int d = 0; d < Dim; ++d)
+          vi[d] = s.v[d][i];
+        std::uint32_t count = 0;
+        double drho = 0.0, visc_rate = 0.0;
+        const double tensile_i = s.p[i] > 0 ? 0.01 * pr_i : 0.2 * std::fabs(pr_i);
+        double L[Dim * Dim];
+        if constexpr (Corrected)
+          for (int k = 0; k < Dim * Dim; ++k)
+            L[k] = s.correction[k][i];
 
-#pragma omp parallel for schedule(dynamic, 16) reduction(max : max_visc_rate) reduction(+ : pairs)
-  for (long c = 0; c < total_cells; ++c) {
-    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
-    if (begin == end) continue;
-    typename CellList<Dim>::NeighbourRange ranges[27];
-    const int nranges = cells.neighbours(c, ranges);
-    for (std::uint32_t i = begin; i < end; ++i) {
-      const bool fluid_i = s.kind[i] == kFluid;
-      const double rho_i = s.rho[i];
-      const double pr_i = s.p[i] / (rho_i * rho_i);
-      const int phase_i = s.phase[i];
-      const double alpha_i = phases.alpha[static_cast<std::size_t>(phase_i)];
-      const double nu_i = phases.nu[static_cast<std::size_t>(phase_i)];
-      const double cs_i = s.cs[i];
-      double xi[Dim], vi[Dim], acc[Dim] = {}, xsph[Dim] = {};
-      for (int d = 0; d < Dim; ++d)
-        xi[d] = s.x[d][i], vi[d] = s.v[d][i];
-      double drho = 0.0, visc_rate = 0.0;
-      const double tensile_i = s.p[i] > 0 ? 0.01 * pr_i : 0.2 * std::fabs(pr_i);
-      double L[Dim * Dim];
-      if constexpr (Corrected)
-        for (int k = 0; k < Dim * Dim; ++k)
-          L[k] = s.correction[k][i];
-
-      for (int r = 0; r < nranges; ++r) {
-        const auto& range = ranges[r];
-        for (std::uint32_t j = range.begin; j < range.end; ++j) {
-          if (j == i) continue;
-          const bool fluid_j = s.kind[j] == kFluid;
-          if (!fluid_i && !fluid_j) continue;
-          double dx[Dim], r2 = 0.0;
-          for (int d = 0; d < Dim; ++d) {
-            dx[d] = xi[d] - (s.x[d][j] + range.shift[d]);
-            r2 += dx[d] * dx[d];
-          }
-          if (r2 >= support2 || r2 < 1e-18) continue;
-          ++pairs;
+        // Boundary particles gain density from fluid neighbours only.
+        const auto wanted = [&](std::uint32_t j) { return fluid_i || s.kind[j] == kFluid; };
+        neighbours.for_each_if(wanted, [&](std::uint32_t j, const double* dx, double r2) {
+          ++count;
           const double rad = std::sqrt(r2);
           const double F = kernel.grad_factor(rad); // grad_i W_ij = F dx
           double grad[Dim];
@@ -107,7 +91,7 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
             drho += m_j * dot_v_grad;
           else
             drho += (m_j / rho_j) * dot_v_grad;
-          if (!fluid_i) continue;
+          if (!fluid_i) return;
 
           const double pr_j = s.p[j] / (rho_j * rho_j);
           // 5.43 (SPHysics) for one fluid; the multiphase form 5.39/5.65 uses
@@ -154,16 +138,20 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
           const double wx = m_j * kernel.w(rad) * inv_rho_bar;
           for (int d = 0; d < Dim; ++d)
             xsph[d] -= wx * dv[d];
-        }
-      }
-      s.drho[i] = Cont == ContinuityForm::Standard ? drho : rho_i * drho;
-      s.visc_rate[i] = visc_rate;
-      for (int d = 0; d < Dim; ++d)
-        s.acc[d][i] = acc[d], s.xsph[d][i] = xsph[d];
-      max_visc_rate = std::max(max_visc_rate, visc_rate);
-    }
+        });
+        s.drho[i] = Cont == ContinuityForm::Standard ? drho : rho_i * drho;
+        s.visc_rate[i] = visc_rate;
+        s.neighbour_count[i] = count;
+        for (int d = 0; d < Dim; ++d)
+          s.acc[d][i] = acc[d], s.xsph[d][i] = xsph[d];
+      });
+  // Reductions in a fixed order after the loop: the same result for any thread count.
+  RateSummary summary;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    summary.max_visc_rate = std::max(summary.max_visc_rate, s.visc_rate[i]);
+    summary.pair_count += s.neighbour_count[i];
   }
-  return RateSummary{max_visc_rate, pairs};
+  return summary;
 }
 
 } // namespace intusph
@@ -177,31 +165,16 @@ namespace intusph {
 template <int Dim, class Kernel>
 void density_summation(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
                        const PhaseTable& phases) {
-  const double support2 = 4.0 * kernel.h * kernel.h;
   const double w0 = kernel.w(0.0);
-  const long total_cells = cells.total_cells();
-#pragma omp parallel for schedule(dynamic, 16)
-  for (long c = 0; c < total_cells; ++c) {
-    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
-    if (begin == end) continue;
-    typename CellList<Dim>::NeighbourRange ranges[27];
-    const int nranges = cells.neighbours(c, ranges);
-    for (std::uint32_t i = begin; i < end; ++i) {
-      if (s.kind[i] != kFluid) continue;
-      double sum = s.mass[i] * w0;
-      for (int r = 0; r < nranges; ++r)
-        for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
-          if (j == i) continue;
-          double r2 = 0.0;
-          for (int d = 0; d < Dim; ++d) {
-            const double dx = s.x[d][i] - (s.x[d][j] + ranges[r].shift[d]);
-            r2 += dx * dx;
-          }
-          if (r2 < support2) sum += s.mass[j] * kernel.w(std::sqrt(r2));
-        }
-      s.drho[i] = sum; // staged: rho is read by neighbours until every sum is done
-    }
-  }
+  for_each_particle<Dim>(
+      cells, s, 4.0 * kernel.h * kernel.h, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
+        if (s.kind[i] != kFluid) return;
+        double sum = s.mass[i] * w0;
+        neighbours.for_each([&](std::uint32_t j, const double*, double r2) {
+          sum += s.mass[j] * kernel.w(std::sqrt(r2));
+        });
+        s.drho[i] = sum; // staged: rho is read by neighbours until every sum is done
+      });
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.kind[i] != kFluid) continue;
     s.rho[i] = s.drho[i];

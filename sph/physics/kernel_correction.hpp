@@ -8,6 +8,7 @@
 #pragma once
 
 #include "cell_list.hpp"
+#include "neighbour_loop.hpp"
 #include "particle_state.hpp"
 
 #include <Eigen/Dense>
@@ -21,38 +22,26 @@ void compute_gradient_correction(ParticleState<Dim>& s, const CellList<Dim>& cel
                                  const Kernel& kernel) {
   using Matrix = Eigen::Matrix<double, Dim, Dim>;
   const double support2 = 4.0 * kernel.h * kernel.h;
-  const long total_cells = cells.total_cells();
-#pragma omp parallel for schedule(dynamic, 16)
-  for (long c = 0; c < total_cells; ++c) {
-    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
-    if (begin == end) continue;
-    typename CellList<Dim>::NeighbourRange ranges[27];
-    const int nranges = cells.neighbours(c, ranges);
-    for (std::uint32_t i = begin; i < end; ++i) {
-      Matrix L = Matrix::Identity();
-      if (s.kind[i] == kFluid) {
-        Matrix M = Matrix::Zero();
-        for (int r = 0; r < nranges; ++r)
-          for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
-            if (j == i) continue;
-            Eigen::Matrix<double, Dim, 1> dx;
-            for (int d = 0; d < Dim; ++d)
-              dx[d] = s.x[d][i] - (s.x[d][j] + ranges[r].shift[d]);
-            const double r2 = dx.squaredNorm();
-            if (r2 >= support2 || r2 < 1e-18) continue;
-            const double F = kernel.grad_factor(std::sqrt(r2));
-            M.noalias() -= (s.mass[j] / s.rho[j] * F) * dx * dx.transpose();
-          }
-        // Closed-form inverse of the small matrix; near-singular (a particle with too few
-        // neighbours, e.g. isolated in a splash) keeps L = I.
-        const double scale = M.cwiseAbs().maxCoeff();
-        if (scale > 0 && std::fabs(M.determinant()) > 1e-6 * std::pow(scale, Dim)) L = M.inverse();
-      }
-      for (int a = 0; a < Dim; ++a)
-        for (int b = 0; b < Dim; ++b)
-          s.correction[a * Dim + b][i] = L(a, b);
-    }
-  }
+  for_each_particle<Dim>(
+      cells, s, support2, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
+        Matrix L = Matrix::Identity();
+        if (s.kind[i] == kFluid) {
+          Matrix M = Matrix::Zero();
+          neighbours.for_each([&](std::uint32_t j, const double* dx, double r2) {
+            const Eigen::Map<const Eigen::Matrix<double, Dim, 1>> r(dx);
+            M.noalias() -=
+                (s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2))) * r * r.transpose();
+          });
+          // Closed-form inverse of the small matrix; near-singular (a particle with too few
+          // neighbours, e.g. isolated in a splash) keeps L = I.
+          const double scale = M.cwiseAbs().maxCoeff();
+          if (scale > 0 && std::fabs(M.determinant()) > 1e-6 * std::pow(scale, Dim))
+            L = M.inverse();
+        }
+        for (int a = 0; a < Dim; ++a)
+          for (int b = 0; b < Dim; ++b)
+            s.correction[a * Dim + b][i] = L(a, b);
+      });
 }
 
 } // namespace intusph

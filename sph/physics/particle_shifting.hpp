@@ -19,6 +19,7 @@
 #pragma once
 
 #include "cell_list.hpp"
+#include "neighbour_loop.hpp"
 #include "particle_state.hpp"
 #include "phase_table.hpp"
 
@@ -40,7 +41,6 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
                      const PhaseTable& phases, double coefficient, double floor_h2, double dt,
                      bool taylor, ShiftingScratch& scratch) {
   const double h = kernel.h, support2 = 4.0 * h * h, w0 = kernel.w(0.0), max_shift = 0.2 * h;
-  const long total_cells = cells.total_cells();
   const std::size_t n = s.size();
   scratch.concentration.assign(n, 1.0);
   scratch.shift.assign(n * Dim, 0.0);
@@ -48,48 +48,22 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
   scratch.drho.assign(n, 0.0);
 
   // Pass 1: concentration of fluid particles (boundary particles count as C = 1).
-#pragma omp parallel for schedule(dynamic, 16)
-  for (long c = 0; c < total_cells; ++c) {
-    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
-    if (begin == end) continue;
-    typename CellList<Dim>::NeighbourRange ranges[27];
-    const int nranges = cells.neighbours(c, ranges);
-    for (std::uint32_t i = begin; i < end; ++i) {
-      if (s.kind[i] != kFluid) continue;
-      double sum = s.mass[i] / s.rho[i] * w0;
-      for (int r = 0; r < nranges; ++r)
-        for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
-          if (j == i) continue;
-          double r2 = 0;
-          for (int d = 0; d < Dim; ++d) {
-            const double dx = s.x[d][i] - (s.x[d][j] + ranges[r].shift[d]);
-            r2 += dx * dx;
-          }
-          if (r2 < support2) sum += s.mass[j] / s.rho[j] * kernel.w(std::sqrt(r2));
-        }
-      scratch.concentration[i] = sum;
-    }
-  }
+  for_each_particle<Dim>(cells, s, support2,
+                         [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
+                           if (s.kind[i] != kFluid) return;
+                           double sum = s.mass[i] / s.rho[i] * w0;
+                           neighbours.for_each([&](std::uint32_t j, const double*, double r2) {
+                             sum += s.mass[j] / s.rho[j] * kernel.w(std::sqrt(r2));
+                           });
+                           scratch.concentration[i] = sum;
+                         });
 
   // Pass 2: gradients of C (and of v, rho for the Taylor correction), then the shift.
-#pragma omp parallel for schedule(dynamic, 16)
-  for (long c = 0; c < total_cells; ++c) {
-    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
-    if (begin == end) continue;
-    typename CellList<Dim>::NeighbourRange ranges[27];
-    const int nranges = cells.neighbours(c, ranges);
-    for (std::uint32_t i = begin; i < end; ++i) {
-      if (s.kind[i] != kFluid) continue;
-      double grad_c[Dim] = {}, grad_rho[Dim] = {}, grad_v[Dim][Dim] = {};
-      for (int r = 0; r < nranges; ++r)
-        for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
-          if (j == i) continue;
-          double dx[Dim], r2 = 0;
-          for (int d = 0; d < Dim; ++d) {
-            dx[d] = s.x[d][i] - (s.x[d][j] + ranges[r].shift[d]);
-            r2 += dx[d] * dx[d];
-          }
-          if (r2 >= support2 || r2 < 1e-18) continue;
+  for_each_particle<Dim>(
+      cells, s, support2, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
+        if (s.kind[i] != kFluid) return;
+        double grad_c[Dim] = {}, grad_rho[Dim] = {}, grad_v[Dim][Dim] = {};
+        neighbours.for_each([&](std::uint32_t j, const double* dx, double r2) {
           const double f = s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2));
           const double dc = scratch.concentration[j] - scratch.concentration[i];
           const bool fluid_j = s.kind[j] == kFluid;
@@ -101,28 +75,27 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
                 grad_v[b][a] += (s.v[b][j] - s.v[b][i]) * f * dx[a];
             }
           }
-        }
-      double speed2 = 0;
-      for (int d = 0; d < Dim; ++d)
-        speed2 += s.v[d][i] * s.v[d][i];
-      const double D = std::max(coefficient * h * std::sqrt(speed2) * dt, floor_h2 * h * h);
-      double shift[Dim], length2 = 0;
-      for (int d = 0; d < Dim; ++d)
-        shift[d] = -D * grad_c[d], length2 += shift[d] * shift[d];
-      const double length = std::sqrt(length2);
-      if (length > max_shift)
+        });
+        double speed2 = 0;
         for (int d = 0; d < Dim; ++d)
-          shift[d] *= max_shift / length;
-      for (int a = 0; a < Dim; ++a) {
-        scratch.shift[i * Dim + a] = shift[a];
-        if (taylor) {
-          scratch.drho[i] += grad_rho[a] * shift[a];
-          for (int b = 0; b < Dim; ++b)
-            scratch.dv[i * Dim + b] += grad_v[b][a] * shift[a];
+          speed2 += s.v[d][i] * s.v[d][i];
+        const double D = std::max(coefficient * h * std::sqrt(speed2) * dt, floor_h2 * h * h);
+        double shift[Dim], length2 = 0;
+        for (int d = 0; d < Dim; ++d)
+          shift[d] = -D * grad_c[d], length2 += shift[d] * shift[d];
+        const double length = std::sqrt(length2);
+        if (length > max_shift)
+          for (int d = 0; d < Dim; ++d)
+            shift[d] *= max_shift / length;
+        for (int a = 0; a < Dim; ++a) {
+          scratch.shift[i * Dim + a] = shift[a];
+          if (taylor) {
+            scratch.drho[i] += grad_rho[a] * shift[a];
+            for (int b = 0; b < Dim; ++b)
+              scratch.dv[i * Dim + b] += grad_v[b][a] * shift[a];
+          }
         }
-      }
-    }
-  }
+      });
 
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != kFluid) continue;

@@ -35,7 +35,8 @@ template <int Dim> struct ParticleState {
   Vec xsph;                      // XSPH velocity correction (epsilon applied later)
   std::vector<double> drho;      // d(rho)/dt
   std::vector<double> visc_rate; // max_j v_ij . r_ij / (r^2 + eta^2) (time-step limit 5.83)
-  std::array<std::vector<double>, Dim * Dim> correction;     // kernel gradient correction L_i
+  std::vector<std::uint32_t> neighbour_count;            // interacting neighbours in the last pass
+  std::array<std::vector<double>, Dim * Dim> correction; // kernel gradient correction L_i
   std::array<std::vector<double>, Dim * Dim> surface_stress; // Hu & Adams stress Phi_i
 
   std::size_t size() const { return rho.size(); }
@@ -52,7 +53,8 @@ template <int Dim> struct ParticleState {
       f(component);
     for (auto& component : surface_stress)
       f(component);
-    f(rho), f(p), f(cs), f(mass), f(phase), f(kind), f(id), f(rho_old), f(drho), f(visc_rate);
+    f(rho), f(p), f(cs), f(mass), f(phase), f(kind), f(id), f(rho_old), f(drho), f(visc_rate),
+        f(neighbour_count);
   }
 };
 

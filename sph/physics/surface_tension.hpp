@@ -16,6 +16,7 @@
 #pragma once
 
 #include "cell_list.hpp"
+#include "neighbour_loop.hpp"
 #include "particle_state.hpp"
 
 #include <cmath>
@@ -34,32 +35,18 @@ void compute_surface_stress(ParticleState<Dim>& s, const CellList<Dim>& cells, c
   const double support2 = 4.0 * kernel.h * kernel.h;
   const double tiny = 1e-6 / kernel.h; // |grad C| below this is no interface
   const double d_inv = wu_form ? 1.0 : 1.0 / Dim;
-  const long total_cells = cells.total_cells();
-#pragma omp parallel for schedule(dynamic, 16)
-  for (long c = 0; c < total_cells; ++c) {
-    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
-    if (begin == end) continue;
-    typename CellList<Dim>::NeighbourRange ranges[27];
-    const int nranges = cells.neighbours(c, ranges);
-    for (std::uint32_t i = begin; i < end; ++i) {
-      double phi[Dim * Dim] = {};
-      for (const auto& pair : pairs) {
-        const int pi = s.phase[i];
-        if (pi != pair.phase_a && pi != pair.phase_b) continue;
-        const double colour_i = pi == pair.phase_b ? 1.0 : 0.0;
-        const double rho_i = s.rho[i], V_i = s.mass[i] / rho_i;
-        double grad[Dim] = {};
-        for (int r = 0; r < nranges; ++r)
-          for (std::uint32_t j = ranges[r].begin; j < ranges[r].end; ++j) {
-            if (j == i) continue;
+  for_each_particle<Dim>(
+      cells, s, support2, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
+        double phi[Dim * Dim] = {};
+        for (const auto& pair : pairs) {
+          const int pi = s.phase[i];
+          if (pi != pair.phase_a && pi != pair.phase_b) continue;
+          const double colour_i = pi == pair.phase_b ? 1.0 : 0.0;
+          const double rho_i = s.rho[i], V_i = s.mass[i] / rho_i;
+          double grad[Dim] = {};
+          neighbours.for_each([&](std::uint32_t j, const double* dx, double r2) {
             const int pj = s.phase[j];
-            if (pj != pair.phase_a && pj != pair.phase_b) continue;
-            double dx[Dim], r2 = 0.0;
-            for (int d = 0; d < Dim; ++d) {
-              dx[d] = s.x[d][i] - (s.x[d][j] + ranges[r].shift[d]);
-              r2 += dx[d] * dx[d];
-            }
-            if (r2 >= support2 || r2 < 1e-18) continue;
+            if (pj != pair.phase_a && pj != pair.phase_b) return;
             const double rho_j = s.rho[j], V_j = s.mass[j] / rho_j;
             const double colour_j = pj == pair.phase_b ? 1.0 : 0.0;
             const double c_ij = (rho_j * colour_i + rho_i * colour_j) / (rho_i + rho_j);
@@ -67,21 +54,20 @@ void compute_surface_stress(ParticleState<Dim>& s, const CellList<Dim>& cells, c
                 (V_i * V_i + V_j * V_j) / V_i * c_ij * kernel.grad_factor(std::sqrt(r2));
             for (int d = 0; d < Dim; ++d)
               grad[d] += f * dx[d];
-          }
-        double norm2 = 0.0;
-        for (int d = 0; d < Dim; ++d)
-          norm2 += grad[d] * grad[d];
-        const double norm = std::sqrt(norm2);
-        if (norm < tiny) continue;
-        for (int a = 0; a < Dim; ++a)
-          for (int b = 0; b < Dim; ++b)
-            phi[a * Dim + b] +=
-                pair.sigma / norm * ((a == b ? norm2 * d_inv : 0.0) - grad[a] * grad[b]);
-      }
-      for (int k = 0; k < Dim * Dim; ++k)
-        s.surface_stress[k][i] = phi[k];
-    }
-  }
+          });
+          double norm2 = 0.0;
+          for (int d = 0; d < Dim; ++d)
+            norm2 += grad[d] * grad[d];
+          const double norm = std::sqrt(norm2);
+          if (norm < tiny) continue;
+          for (int a = 0; a < Dim; ++a)
+            for (int b = 0; b < Dim; ++b)
+              phi[a * Dim + b] +=
+                  pair.sigma / norm * ((a == b ? norm2 * d_inv : 0.0) - grad[a] * grad[b]);
+        }
+        for (int k = 0; k < Dim * Dim; ++k)
+          s.surface_stress[k][i] = phi[k];
+      });
 }
 
 } // namespace intusph

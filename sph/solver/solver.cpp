@@ -102,6 +102,13 @@ private:
 
     for (const auto& pair : prm_.surface_tension)
       if (pair.sigma > 0) tension_.push_back({pair.phase_a, pair.phase_b, pair.sigma});
+    // Fields of options not in use stay empty, so the per-rebuild reorder does not move them.
+    if (!prm_.kernel_gradient_correction)
+      for (auto& component : s_.correction)
+        std::vector<double>().swap(component);
+    if (tension_.empty())
+      for (auto& component : s_.surface_stress)
+        std::vector<double>().swap(component);
     limits_.h = prm_.h;
     limits_.cfl = prm_.time.cfl;
     for (const auto& pair : prm_.surface_tension) {

@@ -1,0 +1,70 @@
+// The one neighbour loop every pass shares (the cell sweep of SPHysics ac / celij / self).
+//
+// for_each_particle(cells, state, support2, body) calls body(i, neighbours) for every
+// particle in cell order, in parallel over cells; neighbours.for_each(f) then calls
+// f(j, dx, r2) for every other particle j with 0 < r2 < support2, where dx = x_i - x_j
+// (periodic images included) and r2 = |dx|^2; for_each_if(wanted, f) filters j first.
+// Neighbours are visited in a fixed order, so
+// every per-particle sum is the same for any number of threads.
+#pragma once
+
+#include "cell_list.hpp"
+#include "particle_state.hpp"
+
+namespace intusph {
+
+template <int Dim> class Neighbours {
+public:
+  Neighbours(const ParticleState<Dim>& s, const typename CellList<Dim>::NeighbourRange* ranges,
+             int count, std::uint32_t i, double support2)
+      : s_(s), ranges_(ranges), count_(count), i_(i), support2_(support2) {}
+
+  template <class F> void for_each(F&& f) const {
+    for_each_if([](std::uint32_t) { return true; }, f);
+  }
+
+  // As for_each, visiting only the j for which wanted(j) holds; the test runs before the
+  // distance is computed (boundary particles skip their boundary neighbours this way).
+  template <class P, class F> void for_each_if(P&& wanted, F&& f) const {
+    double xi[Dim];
+    for (int d = 0; d < Dim; ++d)
+      xi[d] = s_.x[d][i_];
+    for (int r = 0; r < count_; ++r) {
+      const auto& range = ranges_[r];
+      for (std::uint32_t j = range.begin; j < range.end; ++j) {
+        if (j == i_ || !wanted(j)) continue;
+        double dx[Dim], r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          dx[d] = xi[d] - (s_.x[d][j] + range.shift[d]);
+          r2 += dx[d] * dx[d];
+        }
+        if (r2 >= support2_ || r2 < 1e-18) continue;
+        f(j, dx, r2);
+      }
+    }
+  }
+
+private:
+  const ParticleState<Dim>& s_;
+  const typename CellList<Dim>::NeighbourRange* ranges_;
+  int count_;
+  std::uint32_t i_;
+  double support2_;
+};
+
+template <int Dim, class Body>
+void for_each_particle(const CellList<Dim>& cells, const ParticleState<Dim>& s, double support2,
+                       Body&& body) {
+  const long total_cells = cells.total_cells();
+#pragma omp parallel for schedule(dynamic, 16)
+  for (long c = 0; c < total_cells; ++c) {
+    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
+    if (begin == end) continue;
+    typename CellList<Dim>::NeighbourRange ranges[27];
+    const int nranges = cells.neighbours(c, ranges);
+    for (std::uint32_t i = begin; i < end; ++i)
+      body(i, Neighbours<Dim>(s, ranges, nranges, i, support2));
+  }
+}
+
+} // namespace intusph
