@@ -1,5 +1,5 @@
 # intusph-analytic: Chapters 2-4 and Appendix B of the thesis.
-add_library(intusph_analytic STATIC bubble_growth.cpp fire_curves.cpp steel.cpp)
+add_library(intusph_analytic STATIC bubble_growth.cpp fire_curves.cpp steel.cpp xy_table.cpp)
 target_include_directories(intusph_analytic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(intusph_analytic PUBLIC intusph_io)
 

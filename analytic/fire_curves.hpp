@@ -8,6 +8,8 @@
 // fast furnace curves of the thesis, which it gives only as figures.
 #pragma once
 
+#include "xy_table.hpp"
+
 #include <string>
 #include <vector>
 
@@ -22,7 +24,7 @@ public:
 
 private:
   std::string name_;
-  std::vector<double> times_, temperatures_; // tabulated curves only
+  XyTable table_; // tabulated curves only
 };
 
 } // namespace intusph::analytic

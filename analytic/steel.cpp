@@ -17,49 +17,13 @@ double steel_specific_heat(double T) {
 }
 
 double Conductivity::at(double temperature) const {
-  if (T.empty()) return constant;
-  if (temperature <= T.front()) return lambda.front();
-  if (temperature >= T.back()) return lambda.back();
-  std::size_t k = 1;
-  while (T[k] < temperature)
-    ++k;
-  const double f = (temperature - T[k - 1]) / (T[k] - T[k - 1]);
-  return lambda[k - 1] + f * (lambda[k] - lambda[k - 1]);
+  return table.x.empty() ? constant : table.at(temperature);
 }
 
 Conductivity Conductivity::from_csv(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open conductivity table");
   Conductivity c;
-  std::string line;
-  int row = 0;
-  while (std::getline(in, line)) {
-    ++row;
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream s(line);
-    std::string a, b;
-    std::getline(s, a, ',');
-    std::getline(s, b, ',');
-    char* end = nullptr;
-    const double T = std::strtod(a.c_str(), &end);
-    if (end == a.c_str()) {
-      if (c.T.empty()) continue; // header
-      throw InputError(file + ":" + std::to_string(row) +
-                       ": column 1 (T_C): expected a number, got '" + a + "'");
-    }
-    const double lambda = std::strtod(b.c_str(), &end);
-    if (end == b.c_str())
-      throw InputError(file + ":" + std::to_string(row) + ": column 2 (lambda): expected a number");
-    if (!(lambda > 0))
-      throw InputError(file + ":" + std::to_string(row) +
-                       ": column 2 (lambda): expected a positive conductivity");
-    if (!c.T.empty() && !(T > c.T.back()))
-      throw InputError(file + ":" + std::to_string(row) +
-                       ": column 1 (T_C): temperatures must increase");
-    c.T.push_back(T);
-    c.lambda.push_back(lambda);
-  }
-  if (c.T.empty()) throw InputError(file + ": empty conductivity table");
+  c.table = XyTable::read_csv(file, "T_C", "lambda");
+  c.table.require_y_within(1e-6, 100.0, "lambda");
   return c;
 }
 

@@ -21,7 +21,7 @@ double steel_specific_heat(double T_celsius); // EN 1993-1-2, J/(kg K), 20..1200
 // Coating conductivity: constant, or linear interpolation in a (T_C, lambda) table.
 struct Conductivity {
   double constant = 0.1;
-  std::vector<double> T, lambda;
+  XyTable table; // T_C -> lambda, W/(m K); empty: the constant
   double at(double T_celsius) const;
   static Conductivity from_csv(const std::string& file);
 };

@@ -118,7 +118,7 @@ TEST_CASE("Analytic bad input: non-monotonic fire curve, zero DFT, negative visc
   const auto dir = test_support::temp_dir("analytic-bad");
   test_support::write_file(dir / "fire.csv", "time_s,temperature_C\n0,20\n60,300\n30,400\n");
   CHECK_THROWS_WITH(FireCurve::from_csv((dir / "fire.csv").string()),
-                    ContainsSubstring("fire.csv:4: column 1 (time_s): times must increase"));
+                    ContainsSubstring("fire.csv:4: column 1 (time_s): values must increase"));
   SteelProblem p;
   p.thickness = 0;
   CHECK_THROWS_WITH(protected_steel(p, FireCurve::named("iso834")), ContainsSubstring("--dft"));

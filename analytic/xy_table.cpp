@@ -1,0 +1,69 @@
+#include "xy_table.hpp"
+
+#include "error.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace intusph::analytic {
+
+XyTable XyTable::read_csv(const std::string& file, const std::string& x_name,
+                          const std::string& y_name) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open table");
+  XyTable table;
+  table.file = file;
+  std::string line;
+  int row = 0;
+  bool header_seen = false;
+  std::vector<int> rows;
+  while (std::getline(in, line)) {
+    ++row;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream s(line);
+    std::string a, b;
+    std::getline(s, a, ',');
+    std::getline(s, b, ',');
+    char* end = nullptr;
+    const double x = std::strtod(a.c_str(), &end);
+    const bool x_ok = end != a.c_str() && std::isfinite(x);
+    if (!x_ok && table.x.empty() && !header_seen) {
+      header_seen = true;
+      continue;
+    }
+    const std::string where = file + ":" + std::to_string(row) + ": column ";
+    if (!x_ok) throw InputError(where + "1 (" + x_name + "): expected a number, got '" + a + "'");
+    const double y = std::strtod(b.c_str(), &end);
+    if (end == b.c_str() || !std::isfinite(y))
+      throw InputError(where + "2 (" + y_name + "): expected a number, got '" + b + "'");
+    if (!table.x.empty() && !(x > table.x.back()))
+      throw InputError(where + "1 (" + x_name + "): values must increase (non-monotonic column)");
+    table.x.push_back(x);
+    table.y.push_back(y);
+  }
+  if (table.x.size() < 2) throw InputError(file + ": a table needs at least two rows");
+  return table;
+}
+
+double XyTable::at(double value) const {
+  if (value <= x.front()) return y.front();
+  if (value >= x.back()) return y.back();
+  std::size_t k = 1;
+  while (x[k] < value)
+    ++k;
+  const double f = (value - x[k - 1]) / (x[k] - x[k - 1]);
+  return y[k - 1] + f * (y[k] - y[k - 1]);
+}
+
+void XyTable::require_y_within(double lo, double hi, const std::string& y_name) const {
+  for (std::size_t k = 0; k < y.size(); ++k)
+    if (y[k] < lo || y[k] > hi)
+      throw InputError(file + ": row with " + std::to_string(x[k]) + ": column 2 (" + y_name +
+                       "): " + std::to_string(y[k]) + " is outside [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "]");
+}
+
+} // namespace intusph::analytic

@@ -1,0 +1,25 @@
+// Two-column numeric tables (CSV) for user-supplied material and fire data, with one-line
+// errors naming file, row and column. Lines starting with '#' are comments (the data files
+// say there where their values come from); a first non-numeric line is the header. The
+// first column must increase strictly. Values between rows are interpolated linearly and
+// held constant beyond the ends.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace intusph::analytic {
+
+struct XyTable {
+  std::string file;
+  std::vector<double> x, y;
+
+  // x_name / y_name name the columns in messages ("time_s", "temperature_C").
+  static XyTable read_csv(const std::string& file, const std::string& x_name,
+                          const std::string& y_name);
+  double at(double value) const;
+  // Throws naming the row and column unless every y lies in [lo, hi].
+  void require_y_within(double lo, double hi, const std::string& y_name) const;
+};
+
+} // namespace intusph::analytic
