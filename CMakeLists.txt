@@ -32,6 +32,7 @@ endif()
 add_subdirectory(sph)
 add_subdirectory(gen)
 add_subdirectory(analytic)
+add_subdirectory(postprocess)
 
 enable_testing()
 add_subdirectory(tests)

@@ -19,3 +19,7 @@ target_compile_definitions(intusph_tests PRIVATE
   INTUSPH_ANALYTIC_EXE="$<TARGET_FILE:intusph-analytic>")
 add_dependencies(intusph_tests intusph-gen intusph-sph intusph-analytic)
 catch_discover_tests(intusph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# intusph-post (Python) on small runs; needs the interpreter with numpy, matplotlib and vtk.
+add_test(NAME intusph_post_subcommands
+         COMMAND ${INTUSPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_post.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,9 @@
+# intusph-post: a Python tool; build/bin/intusph-post runs it under the interpreter that has
+# Debian's numpy, matplotlib and vtk (/usr/bin/python3 unless INTUSPH_PYTHON says otherwise).
+find_program(INTUSPH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT INTUSPH_PYTHON)
+  find_program(INTUSPH_PYTHON NAMES python3)
+endif()
+set(INTUSPH_POST_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/intusph_post.py)
+configure_file(intusph-post.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/intusph-post @ONLY
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)

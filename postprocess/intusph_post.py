@@ -1,0 +1,347 @@
+#!/usr/bin/python3
+"""intusph-post: pictures and numbers from intusph runs.
+
+Subcommands (each writes CSV and PNG into --output, default RUNDIR/post):
+  compare-sphysics RUNDIR REFDIR   field-by-field differences against an original SPHysics run
+  laplace RUNDIR...                pressure jump of static drops / bubbles against Young-Laplace
+  profile RUNDIR --line z --at X   a field along a line, with the hydrostatic curve
+  front RUNDIR --data CSV          dam-break front against experimental data
+  slice RUNDIR --plane y=0.023     particle images of a slice, coloured by phase or a field
+
+Runs under Debian's /usr/bin/python3 (numpy, matplotlib, vtk).
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import vtk  # noqa: E402
+from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
+
+
+class PostError(Exception):
+    pass
+
+
+# ---------------------------------------------------------------- reading runs
+def snapshots(run):
+    """(time, path) of every VTU in RUNDIR/output/particles.pvd."""
+    pvd = os.path.join(run, "output", "particles.pvd")
+    if not os.path.exists(pvd):
+        raise PostError(f"{pvd}: not found (run intusph-sph on {run} first)")
+    root = ET.parse(pvd).getroot()
+    return [(float(d.get("timestep")), os.path.join(run, "output", d.get("file"))) for d in root.iter("DataSet")]
+
+
+def read_vtu(path):
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    if grid is None or grid.GetPoints() is None:
+        raise PostError(f"{path}: not a readable particle file")
+    data = grid.GetPointData()
+    out = {"x": vtk_to_numpy(grid.GetPoints().GetData())}
+    for name in ("velocity", "density", "pressure", "mass", "phase", "kind"):
+        array = data.GetArray(name)
+        if array is None:
+            raise PostError(f"{path}: missing point array '{name}'")
+        out[name] = vtk_to_numpy(array)
+    return out
+
+
+def read_params(run):
+    """The few params.yaml values post-processing needs (flat keys), without a YAML library."""
+    path = os.path.join(run, "params.yaml")
+    values = {}
+    if os.path.exists(path):
+        for line in open(path):
+            if ":" in line and not line.startswith(" "):
+                key, _, value = line.partition(":")
+                values[key.strip()] = value.strip()
+    return values
+
+
+def out_dir(args, run):
+    path = args.output or os.path.join(run, "post")
+    os.makedirs(path, exist_ok=True)
+    return path
+
+
+def write_csv(path, header, rows):
+    tmp = path + ".part"
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+    os.replace(tmp, path)
+
+
+def save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path + ".part.png", dpi=120)
+    plt.close(fig)
+    os.replace(path + ".part.png", path)
+
+
+# ---------------------------------------------------------------- compare-sphysics
+def read_part(path, columns):
+    rows = np.loadtxt(path, ndmin=2)
+    if rows.shape[1] != columns:
+        raise PostError(f"{path}: expected {columns} columns, found {rows.shape[1]}")
+    return rows
+
+
+def compare_sphysics(args):
+    ours_dir = os.path.join(args.run, "sphysics")
+    if not os.path.isdir(ours_dir):
+        raise PostError(f"{ours_dir}: not found (run intusph-sph with --sphysics-output)")
+    names = sorted(n for n in os.listdir(args.reference) if n.startswith("PART_")) + ["EPART"]
+    names = [n for n in names if os.path.exists(os.path.join(ours_dir, n)) and os.path.exists(os.path.join(args.reference, n))]
+    if not names:
+        raise PostError(f"no PART files in common between {ours_dir} and {args.reference}")
+    ref_dt = np.loadtxt(os.path.join(args.reference, "DT"), skiprows=1, ndmin=2)[:, 0]
+    nb = int(open(os.path.join(args.reference, "INDAT")).read().split()[26]) if os.path.exists(os.path.join(args.reference, "INDAT")) else 0
+    rows = []
+    for k, name in enumerate(names):
+        a = read_part(os.path.join(ours_dir, name), 7)
+        b = read_part(os.path.join(args.reference, name), 7)
+        fl = slice(nb, None)
+        dpos = np.hypot(a[fl, 0] - b[fl, 0], a[fl, 1] - b[fl, 1])
+        dvel = np.hypot(a[fl, 2] - b[fl, 2], a[fl, 3] - b[fl, 3])
+        drho = np.abs(a[:, 4] - b[:, 4])
+        dp = np.abs(a[:, 5] - b[:, 5])
+        t = ref_dt[k] if k < len(ref_dt) else float("nan")
+        rows.append([name, t, dpos.max(), math.sqrt(np.mean(dpos ** 2)), dvel.max(), math.sqrt(np.mean(dvel ** 2)),
+                     drho.max(), dp.max()])
+    d = out_dir(args, args.run)
+    write_csv(os.path.join(d, "compare_sphysics.csv"),
+              ["file", "time_s", "max_dx_m", "rms_dx_m", "max_du_m_s", "rms_du_m_s", "max_drho", "max_dp_Pa"], rows)
+    t = [r[1] for r in rows]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.semilogy(t, [r[2] for r in rows], "o-", label="max |position difference|")
+    ax.semilogy(t, [r[3] for r in rows], "s--", label="rms position difference")
+    ax.axhline(1e-4 * args.box, color="k", lw=0.8, ls=":", label=f"1e-4 of the {args.box:g} m box")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("fluid particle position difference (m)")
+    ax.set_title("intusph-sph against the original SPHysics 2-D")
+    ax.legend()
+    save(fig, os.path.join(d, "compare_sphysics.png"))
+    for r in rows:
+        print(f"{r[0]:>10}  t = {r[1]:.6f} s  max|dx| {r[2]:.3e} m  rms {r[3]:.3e} m  max|du| {r[4]:.3e} m/s  "
+              f"max|drho| {r[6]:.3e}  max|dp| {r[7]:.3e} Pa")
+
+
+# ---------------------------------------------------------------- laplace
+def pressure_jump(run, centre, radius, h, fraction):
+    snaps = snapshots(run)
+    snaps = snaps[int(len(snaps) * (1 - fraction)):] or snaps[-1:]
+    jumps, l2s, speeds = [], [], []
+    for t, path in snaps:
+        p = read_vtu(path)
+        fluid = p["kind"] == 0
+        x = p["x"]
+        dim3 = np.ptp(x[:, 1]) > 0
+        c = np.array(centre if dim3 else [centre[0], 0.0, centre[-1]])
+        d = np.linalg.norm(x - c, axis=1)
+        inside = fluid & (d < radius - 2 * h)
+        outside = fluid & (d > radius + 2 * h) & np.all(np.abs(x - c) < np.array([centre[0] - 2 * h] * 3), axis=1)
+        if not inside.any() or not outside.any():
+            raise PostError(f"{path}: no particles inside or outside the drop away from the interface")
+        p_in, p_out = p["pressure"][inside].mean(), p["pressure"][outside].mean()
+        jumps.append(p_in - p_out)
+        # L2 norm along the central line (6.2): pressure against the step p_out + jump_theory inside.
+        line = fluid & (np.abs(x[:, 2 if not dim3 else 1] - (c[2] if not dim3 else c[1])) < 0.6 * h)
+        if dim3:
+            line &= np.abs(x[:, 2] - c[2]) < 0.6 * h
+        line &= np.abs(x[:, 0] - c[0]) < c[0] - 2 * h  # away from the walls' boundary layer
+        speeds.append(np.abs(p["velocity"][fluid]).max())
+        l2s.append((line, p, d, p_out))
+    return np.mean(jumps), jumps, l2s, max(speeds), dim3
+
+
+def laplace(args):
+    rows = []
+    for run in args.runs:
+        prm = read_params(run)
+        h = float(prm.get("smoothing_length", "nan"))
+        dx = float(prm.get("spacing", "nan"))
+        jump, _, l2data, speed, dim3 = pressure_jump(run, args.centre, args.radius, h, args.fraction)
+        theory = (2.0 if dim3 else 1.0) * args.sigma / args.radius
+        line, p, d, p_out = l2data[-1]
+        exact = np.where(d[line] < args.radius, p_out + theory, p_out)
+        # Thesis 6.2: L2 = sqrt(mean(((P_i - P_i,theory) / P_max)^2)) along the horizontal
+        # line through the centre; the ambient level is the measured one.
+        p_max = np.abs(exact).max() if line.any() else float("nan")
+        l2 = math.sqrt(np.mean(((p["pressure"][line] - exact) / p_max) ** 2)) if line.any() else float("nan")
+        rows.append([run, dx / args.radius, jump, theory, (jump - theory) / theory, l2, speed])
+        print(f"{run}: dx/R {dx / args.radius:.3g}  jump {jump:.4g} Pa  theory {theory:.4g} Pa  "
+              f"error {100 * (jump - theory) / theory:+.1f} %  L2 {l2:.3g}  max|u| {speed:.3g} m/s")
+    d = out_dir(args, args.runs[0])
+    write_csv(os.path.join(d, "laplace.csv"),
+              ["run", "dx_over_R", "jump_Pa", "young_laplace_Pa", "relative_error", "L2_norm", "max_speed_m_s"], rows)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    r = np.array([row[1] for row in rows])
+    a1.plot(r, [row[2] for row in rows], "o", label="SPH")
+    a1.axhline(rows[0][3], color="k", ls="--", label="Young-Laplace")
+    a1.set_xlabel("dx / R")
+    a1.set_ylabel("pressure jump (Pa)")
+    a1.legend()
+    a2.loglog(r, [row[5] for row in rows], "o-", label="L2 norm (6.2)")
+    if len(r):
+        ref = rows[0][5]
+        a2.loglog(r, ref * (r / r[0]), "k:", label="first order")
+        a2.loglog(r, ref * (r / r[0]) ** 2, "k--", label="second order")
+    a2.set_xticks(r)
+    a2.set_xticklabels([f"{v:g}" for v in r])
+    a2.minorticks_off()
+    a2.set_xlabel("dx / R")
+    a2.set_ylabel("L2 norm of pressure, central line")
+    a2.legend()
+    save(fig, os.path.join(d, "laplace.png"))
+
+
+# ---------------------------------------------------------------- profile
+def profile(args):
+    snaps = snapshots(args.run)
+    t, path = min(snaps, key=lambda s: abs(s[0] - args.time)) if args.time is not None else snaps[-1]
+    p = read_vtu(path)
+    axis = "xyz".index(args.line)
+    others = [a for a in range(3) if a != axis and (a != 1 or np.ptp(p["x"][:, 1]) > 0)]  # 2-D: x-z
+    prm = read_params(args.run)
+    h = float(prm.get("smoothing_length", "0.01"))
+    sel = p["kind"] == 0
+    at = [float(v) for v in args.at.split(",")]
+    for k, a in enumerate(others[: len(at)]):
+        sel &= np.abs(p["x"][:, a] - at[k]) < args.width * h
+    if not sel.any():
+        raise PostError(f"{path}: no fluid particles within {args.width} h of the line {args.line} at {args.at}")
+    s = p["x"][sel, axis]
+    order = np.argsort(s)
+    values = p[args.field][sel][order] if args.field != "speed" else np.linalg.norm(p["velocity"][sel], axis=1)[order]
+    d = out_dir(args, args.run)
+    rows = [[a, b] for a, b in zip(s[order], values)]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(s[order], values, ".", ms=4, label=f"SPH, t = {t:.3g} s")
+    if args.hydrostatic is not None:
+        H = args.hydrostatic
+        ax.plot(s[order], 1000.0 * 9.81 * np.clip(H - s[order], 0, None), "k-", label="rho0 g (H - z)")
+        rows = [[a, b, 1000.0 * 9.81 * max(H - a, 0)] for a, b in zip(s[order], values)]
+    write_csv(os.path.join(d, f"profile_{args.field}_{args.line}.csv"),
+              [args.line + "_m", args.field] + (["hydrostatic_Pa"] if args.hydrostatic is not None else []), rows)
+    ax.set_xlabel(f"{args.line} (m)")
+    ax.set_ylabel(args.field + (" (Pa)" if args.field == "pressure" else ""))
+    ax.legend()
+    save(fig, os.path.join(d, f"profile_{args.field}_{args.line}.png"))
+    print(f"profile of {args.field} along {args.line} at {args.at}: {len(rows)} particles, t = {t:.4g} s")
+
+
+# ---------------------------------------------------------------- front
+def front(args):
+    times, fronts = [], []
+    for t, path in snapshots(args.run):
+        p = read_vtu(path)
+        x = np.sort(p["x"][p["kind"] == 0, 0])
+        times.append(t)
+        fronts.append(x[-3:].mean())
+    data = np.loadtxt(args.data, delimiter=",", skiprows=1, ndmin=2)
+    d = out_dir(args, args.run)
+    ours = np.interp(data[:, 0], times, fronts)
+    write_csv(os.path.join(d, "front.csv"), ["time_s", "front_m", "experiment_m"], [[a, b, c] for a, b, c in zip(data[:, 0], ours, data[:, 1])])
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(times, fronts, "-", label="intusph-sph")
+    ax.plot(data[:, 0], data[:, 1], "o", label=os.path.basename(args.data))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("front position (m)")
+    ax.legend()
+    save(fig, os.path.join(d, "front.png"))
+    mask = data[:, 0] <= times[-1]
+    print(f"largest front difference {np.abs(ours[mask] - data[mask, 1]).max():.3f} m up to t = {times[-1]:.3g} s")
+
+
+# ---------------------------------------------------------------- slice
+def slice_images(args):
+    axis_name, _, value = args.plane.partition("=")
+    axis = "xyz".index(axis_name)
+    value = float(value)
+    prm = read_params(args.run)
+    h = float(prm.get("smoothing_length", "0.01"))
+    snaps = snapshots(args.run)
+    wanted = [float(t) for t in args.times.split(",")] if args.times else [s[0] for s in snaps[-1:]]
+    chosen = [min(snaps, key=lambda s: abs(s[0] - t)) for t in wanted]
+    plane = [a for a in range(3) if a != axis]
+    fig, axes = plt.subplots(1, len(chosen), figsize=(3.2 * len(chosen), 3.6), squeeze=False)
+    d = out_dir(args, args.run)
+    for ax, (t, path) in zip(axes[0], chosen):
+        p = read_vtu(path)
+        sel = np.abs(p["x"][:, axis] - value) < 0.5 * h if np.ptp(p["x"][:, axis]) > 0 else np.ones(len(p["kind"]), bool)
+        colour = p["phase"][sel] + 2 * (p["kind"][sel] > 0) if args.field == "phase" else p[args.field][sel]
+        sc = ax.scatter(p["x"][sel, plane[0]], p["x"][sel, plane[1]], c=colour, s=2, cmap="viridis")
+        ax.set_aspect("equal")
+        ax.set_title(f"t = {t:.3g} s")
+        ax.set_xlabel(f"{'xyz'[plane[0]]} (m)")
+        ax.set_ylabel(f"{'xyz'[plane[1]]} (m)")
+    fig.colorbar(sc, ax=axes[0].tolist(), label=args.field if args.field != "phase" else "phase (walls +2)")
+    fig.savefig(os.path.join(d, "slice.png.part.png"), dpi=120)
+    plt.close(fig)
+    os.replace(os.path.join(d, "slice.png.part.png"), os.path.join(d, "slice.png"))
+    print(f"slice {args.plane} at t = {', '.join(f'{t:.3g}' for t, _ in chosen)} s -> {os.path.join(d, 'slice.png')}")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="intusph-post", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    c = sub.add_parser("compare-sphysics", help="differences against an original SPHysics run, per output time")
+    c.add_argument("run")
+    c.add_argument("reference")
+    c.add_argument("--box", type=float, default=4.0, help="box size for the 1e-4 reference line (m)")
+    c.set_defaults(func=compare_sphysics)
+    l = sub.add_parser("laplace", help="pressure jump and L2 norm for static drops / bubbles")
+    l.add_argument("runs", nargs="+")
+    l.add_argument("--sigma", type=float, required=True, help="surface tension (N/m)")
+    l.add_argument("--radius", type=float, default=0.02)
+    l.add_argument("--centre", type=lambda s: [float(v) for v in s.split(",")], default=[0.05, 0.05, 0.05])
+    l.add_argument("--fraction", type=float, default=0.25, help="average over this last fraction of the snapshots")
+    l.set_defaults(func=laplace)
+    p = sub.add_parser("profile", help="a field along a line through the domain")
+    p.add_argument("run")
+    p.add_argument("--line", choices=list("xyz"), default="z")
+    p.add_argument("--at", required=True, help="the other coordinates of the line, e.g. 0.25 (2-D) or 0.1,0.1")
+    p.add_argument("--field", default="pressure", choices=["pressure", "density", "speed"])
+    p.add_argument("--time", type=float)
+    p.add_argument("--width", type=float, default=0.5, help="half-width of the line, in h")
+    p.add_argument("--hydrostatic", type=float, help="water depth H: draw rho0 g (H - z)")
+    p.set_defaults(func=profile)
+    f = sub.add_parser("front", help="dam-break front against experimental data")
+    f.add_argument("run")
+    f.add_argument("--data", required=True, help="CSV time_s,front_x_m")
+    f.set_defaults(func=front)
+    s = sub.add_parser("slice", help="particle images of a slice")
+    s.add_argument("run")
+    s.add_argument("--plane", default="y=0")
+    s.add_argument("--times")
+    s.add_argument("--field", default="phase", choices=["phase", "pressure", "density"])
+    s.set_defaults(func=slice_images)
+    for p_ in (c, l, p, f, s):
+        p_.add_argument("-o", "--output", help="directory for CSV and PNG (default RUNDIR/post)")
+    args = parser.parse_args(argv)
+    try:
+        args.func(args)
+    except PostError as e:
+        print(f"intusph-post: error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
+        print(f"intusph-post: error: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

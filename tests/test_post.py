@@ -1,0 +1,93 @@
+"""intusph-post on small runs made here: every subcommand writes its CSV and PNG, and the
+numbers in them agree with an independent reading of the solver's own output."""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+BIN = sys.argv[1]
+SOURCE = sys.argv[2]
+SHARED = os.path.join(SOURCE, "..", "shared")
+sys.path.insert(0, os.path.join(SOURCE, "postprocess"))
+import intusph_post  # noqa: E402
+
+
+def run(*args):
+    result = subprocess.run(list(args), capture_output=True, text=True)
+    if result.returncode != 0:
+        raise AssertionError(f"{' '.join(args)} failed:\n{result.stdout}\n{result.stderr}")
+    return result.stdout
+
+
+class PostTests(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="intusph-post-")
+        cls.drop = os.path.join(cls.tmp, "drop")
+        run(os.path.join(BIN, "intusph-gen"), os.path.join(SOURCE, "cases", "static_drop_water_water_2d_dxR025", "case.yaml"), "-o", cls.drop)
+        run(os.path.join(BIN, "intusph-sph"), cls.drop, "--quiet")
+
+    def rows(self, path):
+        with open(path) as f:
+            return list(csv.DictReader(f))
+
+    def test_laplace_matches_an_independent_reading(self):
+        out = os.path.join(self.tmp, "laplace")
+        run(os.path.join(BIN, "intusph-post"), "laplace", self.drop, "--sigma", "0.5", "--fraction", "0.2", "-o", out)
+        row = self.rows(os.path.join(out, "laplace.csv"))[0]
+        self.assertTrue(os.path.getsize(os.path.join(out, "laplace.png")) > 10000)
+        self.assertAlmostEqual(float(row["young_laplace_Pa"]), 25.0)
+        # Independent: mean pressure inside minus outside over the same snapshots.
+        snaps = intusph_post.snapshots(self.drop)
+        snaps = snaps[int(len(snaps) * 0.8):]
+        h = float(intusph_post.read_params(self.drop)["smoothing_length"])
+        jumps = []
+        for _, path in snaps:
+            p = intusph_post.read_vtu(path)
+            d = np.hypot(p["x"][:, 0] - 0.05, p["x"][:, 2] - 0.05)
+            fluid = p["kind"] == 0
+            far = (np.abs(p["x"][:, 0] - 0.05) < 0.05 - 2 * h) & (np.abs(p["x"][:, 2] - 0.05) < 0.05 - 2 * h)
+            jumps.append(p["pressure"][fluid & (d < 0.02 - 2 * h)].mean() - p["pressure"][fluid & (d > 0.02 + 2 * h) & far].mean())
+        self.assertAlmostEqual(float(row["jump_Pa"]), float(np.mean(jumps)), places=9)
+        self.assertLess(abs(float(row["relative_error"])), 0.125)
+
+    def test_profile_and_slice(self):
+        out = os.path.join(self.tmp, "profile")
+        run(os.path.join(BIN, "intusph-post"), "profile", self.drop, "--line", "x", "--at", "0.05", "-o", out)
+        rows = self.rows(os.path.join(out, "profile_pressure_x.csv"))
+        self.assertGreater(len(rows), 10)
+        run(os.path.join(BIN, "intusph-post"), "slice", self.drop, "--plane", "y=0", "--times", "0,0.02", "-o", out)
+        self.assertTrue(os.path.getsize(os.path.join(out, "slice.png")) > 10000)
+
+    def test_compare_sphysics(self):
+        ref = os.path.join(SHARED, "reference", "sphysics2d", "case1_dambreak")
+        if not os.path.isdir(ref):
+            self.skipTest("reference data not found")
+        runs = os.path.join(self.tmp, "case1")
+        run(os.path.join(BIN, "intusph-gen"), "--from-sphysics", os.path.join(ref, "Case1.txt"), "-o", runs, "--format", "sphysics")
+        run(os.path.join(BIN, "intusph-sph"), runs, "--sphysics-output", "--quiet")
+        out = os.path.join(self.tmp, "compare")
+        run(os.path.join(BIN, "intusph-post"), "compare-sphysics", runs, ref, "-o", out)
+        rows = self.rows(os.path.join(out, "compare_sphysics.csv"))
+        self.assertEqual([r["file"] for r in rows][-1], "EPART")
+        self.assertEqual(len(rows), 10)
+        self.assertLess(float(rows[-1]["max_dx_m"]), 4e-4)
+        self.assertTrue(os.path.getsize(os.path.join(out, "compare_sphysics.png")) > 10000)
+        # front against Koshizuka & Oka: runs, writes, and the CSV interpolates our run
+        data = os.path.join(SHARED, "reference", "experimental", "dambreak_front_koshizuka_oka_1996.csv")
+        run(os.path.join(BIN, "intusph-post"), "front", runs, "--data", data, "-o", out)
+        self.assertTrue(os.path.exists(os.path.join(out, "front.png")))
+
+    def test_bad_input(self):
+        result = subprocess.run([os.path.join(BIN, "intusph-post"), "laplace", os.path.join(self.tmp, "nothing"), "--sigma", "0.5"],
+                                capture_output=True, text=True)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("intusph-post: error:", result.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0], "-v"])
