@@ -24,6 +24,7 @@ const std::vector<std::string> kTopKeys = {"name",
                                            "phases",
                                            "surface_tension",
                                            "surface_tension_model",
+                                           "no_penetration",
                                            "boundary",
                                            "time",
                                            "density_filter",
@@ -65,8 +66,8 @@ E choose(const YamlMap& map, const std::string& key,
 
 Phase read_phase(const YamlValue& item, int dimension) {
   (void)dimension;
-  const YamlMap m = item.as_map(
-      {"name", "eos", "rho0", "sound_speed", "gamma", "background_pressure", "viscosity"});
+  const YamlMap m = item.as_map({"name", "eos", "rho0", "sound_speed", "gamma",
+                                 "background_pressure", "reservoir_pressure", "viscosity"});
   Phase ph;
   ph.name = m.required("name").as_string();
   ph.eos = choose<EosType>(
@@ -88,6 +89,12 @@ Phase read_phase(const YamlValue& item, int dimension) {
                                                            : 1.4;
   ph.gamma = m.optional("gamma") ? m.required("gamma").as_positive() : default_gamma;
   ph.background_pressure = m.get_double("background_pressure", 0.0);
+  if (auto reservoir = m.optional("reservoir_pressure")) {
+    // A reservoir phase (the orifice case's air chamber) keeps this pressure while its
+    // particles move under the momentum equation.
+    ph.reservoir = true;
+    ph.reservoir_pressure = reservoir->as_positive();
+  }
   ph.B = phase_B(ph.eos, ph.rho0, ph.sound_speed, ph.gamma);
   const YamlMap visc = m.required("viscosity").as_map({"model", "alpha", "nu"});
   const std::string model = visc.required("model").as_choice({"artificial", "laminar"});
@@ -177,6 +184,10 @@ CaseSpec read_case(const std::string& file) {
     }
   }
 
+  if (auto np = top.optional("no_penetration")) {
+    const YamlMap m = np->as_map({"xi"});
+    prm.no_penetration_xi = m.required("xi").as_positive();
+  }
   prm.surface_tension_wu =
       top.get_choice("surface_tension_model", {"hu_adams", "wu"}, "hu_adams") == "wu";
   if (auto b = top.optional("boundary")) {

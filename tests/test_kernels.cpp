@@ -182,3 +182,52 @@ TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice
   for (std::size_t i = 0; i < s.size(); ++i)
     CHECK(s.v[0][i] == Catch::Approx(1.0).margin(1e-12));
 }
+
+TEST_CASE("No-penetration force 5.86 between phases, and a reservoir phase's fixed pressure",
+          "[interface]") {
+  const double h = 0.01, r = 0.5 * h;
+  ParticleState<2> s;
+  s.resize(2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    s.x[0][i] = 0.5 + (i == 0 ? 0.0 : r);
+    s.x[1][i] = 0.5;
+    s.v[0][i] = s.v[1][i] = 0.0;
+    s.rho[i] = 1000.0;
+    s.mass[i] = 0.1;
+    s.p[i] = 0.0;
+    s.cs[i] = 10.0;
+    s.kind[i] = kFluid;
+    s.id[i] = static_cast<std::int64_t>(i);
+  }
+  s.phase[0] = 0;
+  s.phase[1] = 1;
+  for (auto& component : s.surface_stress)
+    component.clear(); // no surface tension
+  Phase water, air;
+  water.B = air.B = 1e5;
+  water.viscosity = air.viscosity = 0.0;
+  PhaseTable phases({water, air});
+  CellList<2> cells;
+  cells.configure(2 * h, {false, false}, {0, 0}, {1, 1});
+  cells.rebuild(s);
+  const kernels::Wendland<2> kernel(h);
+  const double xi = 1e-3;
+  compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Multiphase,
+                false, true>(s, cells, kernel, phases, xi);
+  // P_d = h / r = 2: f = xi (2^6 - 2^4) (x_i - x_j) / (r^2 m_i), pushing the particles apart.
+  const std::size_t left = s.x[0][0] < s.x[0][1] ? 0 : 1, right = 1 - left;
+  const double expected = xi * (64.0 - 16.0) * r / (r * r * 0.1);
+  CHECK(s.acc[0][left] == Catch::Approx(-expected).epsilon(1e-12));
+  CHECK(s.acc[0][right] == Catch::Approx(expected).epsilon(1e-12));
+  // Same phase: no force.
+  s.phase[left] = s.phase[right];
+  compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Multiphase,
+                false, true>(s, cells, kernel, phases, xi);
+  CHECK(s.acc[0][left] == 0.0);
+
+  Phase reservoir = air;
+  reservoir.reservoir = true;
+  reservoir.reservoir_pressure = 253312.5;
+  CHECK(eos_pressure(reservoir, 1.0) == 253312.5);
+  CHECK(eos_pressure(reservoir, 5.0) == 253312.5);
+}

@@ -1,7 +1,8 @@
 name: orifice_bubble_3d_2mm
 description: >
   Bubble formed at a submerged orifice, thesis Section 6.3 (after Das and Das 2009), dx = 2 mm.
-  Lower chamber of air held at 2.5 atm, upper chamber of water at 1 atm with a free surface,
+  Lower chamber of air held at 2.5 atm (a reservoir phase: its pressure stays fixed while
+  its particles move), upper chamber of water at 1 atm with a free surface,
   separated by a plate one spacing thick with a 6 mm orifice. Chambers are 46 mm cubes
   (the thesis's 45 mm rounded to a whole number of spacings).
 dimension: 3
@@ -14,10 +15,12 @@ gravity: [0, 0, -9.81]
 phases:
   - {name: water, eos: tait, rho0: 1000, sound_speed: 50, gamma: 7, background_pressure: 101325,
      viscosity: {model: artificial, alpha: 0.1}}
-  - {name: air, eos: tait, rho0: 1.225, sound_speed: 200, gamma: 1.4, background_pressure: 253312.5,
+  - {name: air, eos: tait, rho0: 1.225, sound_speed: 200, gamma: 1.4, background_pressure: 253312.5, reservoir_pressure: 253312.5,
      viscosity: {model: artificial, alpha: 1.0}}
 surface_tension:
   - {phases: [water, air], sigma: 0.0728}
+# Das & Das (2009) no-penetration force 5.86; xi is empirical (not yet tuned against the thesis).
+no_penetration: {xi: 1.0e-6}
 boundary: {phase: water, density_update_interval: 1}
 continuity: multiphase
 time: {scheme: predictor_corrector, end: 0.4, output_interval: 0.01, dt_initial: 1.0e-5, cfl: 0.2}

@@ -156,6 +156,8 @@ void write_params(const Params& prm, const std::string& file) {
     out << YAML::Key << "gamma" << YAML::Value << ph.gamma;
     out << YAML::Key << "B" << YAML::Value << ph.B;
     out << YAML::Key << "background_pressure" << YAML::Value << ph.background_pressure;
+    if (ph.reservoir)
+      out << YAML::Key << "reservoir_pressure" << YAML::Value << ph.reservoir_pressure;
     out << YAML::Key << "viscosity" << YAML::Value << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "model" << YAML::Value << to_string(ph.viscosity_model);
     out << YAML::Key << (ph.viscosity_model == ViscosityModel::Artificial ? "alpha" : "nu")
@@ -177,6 +179,7 @@ void write_params(const Params& prm, const std::string& file) {
   }
   out << YAML::EndSeq;
 
+  out << YAML::Key << "no_penetration_xi" << YAML::Value << prm.no_penetration_xi;
   out << YAML::Key << "surface_tension_model" << YAML::Value
       << (prm.surface_tension_wu ? "wu" : "hu_adams");
   out << YAML::Key << "boundary" << YAML::Value << YAML::BeginMap;
@@ -266,6 +269,7 @@ Params read_params(const std::string& file) {
                                    "phases",
                                    "surface_tension",
                                    "surface_tension_model",
+                                   "no_penetration_xi",
                                    "boundary",
                                    "time",
                                    "density_filter",
@@ -306,9 +310,9 @@ Params read_params(const std::string& file) {
   prm.gravity = read_vector(top.required("gravity"), prm.dimension);
 
   for (const auto& item : top.required("phases").as_list()) {
-    const YamlMap m =
-        item.as_map({"name", "id", "eos", "rho0", "sound_speed", "gamma", "B",
-                     "background_pressure", "viscosity", "particle_mass", "fluid_particles"});
+    const YamlMap m = item.as_map({"name", "id", "eos", "rho0", "sound_speed", "gamma", "B",
+                                   "background_pressure", "reservoir_pressure", "viscosity",
+                                   "particle_mass", "fluid_particles"});
     Phase ph;
     ph.name = m.required("name").as_string();
     const YamlValue id = m.required("id");
@@ -320,6 +324,10 @@ Params read_params(const std::string& file) {
     ph.gamma = m.required("gamma").as_positive();
     ph.B = m.required("B").as_non_negative();
     ph.background_pressure = m.required("background_pressure").as_double();
+    if (auto reservoir = m.optional("reservoir_pressure")) {
+      ph.reservoir = true;
+      ph.reservoir_pressure = reservoir->as_double();
+    }
     const YamlMap visc = m.required("viscosity").as_map({"model", "alpha", "nu"});
     ph.viscosity_model = parse_enum<ViscosityModel>(visc.required("model"));
     ph.viscosity = visc.required(ph.viscosity_model == ViscosityModel::Artificial ? "alpha" : "nu")
@@ -343,6 +351,7 @@ Params read_params(const std::string& file) {
     prm.surface_tension.push_back(pair);
   }
 
+  prm.no_penetration_xi = top.get_double("no_penetration_xi", 0.0);
   prm.surface_tension_wu =
       top.get_choice("surface_tension_model", {"hu_adams", "wu"}, "hu_adams") == "wu";
   {

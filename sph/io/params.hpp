@@ -37,6 +37,8 @@ struct Phase {
   double gamma = 7.0;
   double B = 0.0; // Tait: rho0 c0^2 / gamma; Morris: c0^2 (used as p = c0^2 (rho - rho0))
   double background_pressure = 0.0;
+  bool reservoir = false;          // held at reservoir_pressure while its particles move
+  double reservoir_pressure = 0.0; // Pa
   ViscosityModel viscosity_model = ViscosityModel::Artificial;
   double viscosity = 0.1;     // alpha (artificial) or kinematic viscosity nu (laminar), m^2/s
   double particle_mass = 0.0; // reference mass rho0 * dV (hydrostatic rows may differ)
@@ -83,6 +85,7 @@ struct Params {
   std::vector<Phase> phases;
   std::vector<SurfaceTensionPair> surface_tension;
   bool surface_tension_wu = false; // stress with d = 1 (Wu et al.) instead of the dimension
+  double no_penetration_xi = 0.0;  // Das & Das (2009) constant of 5.86, N m; 0 = off
 
   struct Time {
     TimeScheme scheme = TimeScheme::PredictorCorrector;

@@ -23,6 +23,7 @@ inline double phase_B(EosType eos, double rho0, double sound_speed, double gamma
 }
 
 inline double eos_pressure(const Phase& phase, double rho) {
+  if (phase.reservoir) return phase.reservoir_pressure; // a pressure reservoir (orifice case)
   const double ratio = rho / phase.rho0;
   switch (phase.eos) {
   case EosType::Tait:

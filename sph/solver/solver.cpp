@@ -155,12 +155,14 @@ private:
   // The run's options reach the interaction loop as template arguments, chosen here once
   // per evaluation, never per pair.
   template <class K, ViscosityModel V, ContinuityForm C> RateSummary rates_for(const K& kernel) {
-    const bool corrected = prm_.kernel_gradient_correction, tension = !tension_.empty();
+    const bool corrected = prm_.kernel_gradient_correction;
+    const bool interface = !tension_.empty() || prm_.no_penetration_xi > 0;
+    const double xi = prm_.no_penetration_xi;
     if (corrected)
-      return tension ? compute_rates<Dim, K, V, C, true, true>(s_, cells_, kernel, phases_)
-                     : compute_rates<Dim, K, V, C, true, false>(s_, cells_, kernel, phases_);
-    return tension ? compute_rates<Dim, K, V, C, false, true>(s_, cells_, kernel, phases_)
-                   : compute_rates<Dim, K, V, C, false, false>(s_, cells_, kernel, phases_);
+      return interface ? compute_rates<Dim, K, V, C, true, true>(s_, cells_, kernel, phases_, xi)
+                       : compute_rates<Dim, K, V, C, true, false>(s_, cells_, kernel, phases_, xi);
+    return interface ? compute_rates<Dim, K, V, C, false, true>(s_, cells_, kernel, phases_, xi)
+                     : compute_rates<Dim, K, V, C, false, false>(s_, cells_, kernel, phases_, xi);
   }
 
   RateSummary compute_all_rates() {
