@@ -22,9 +22,18 @@ struct Rhs {
     if (p.closure == GasClosure::ConstantPressure) return p.Pg0;
     return y[1];
   }
+  double shell_cubed(double R) const {
+    const double S0 = p.initial_shell_radius();
+    return S0 * S0 * S0 + R * R * R - p.R0 * p.R0 * p.R0;
+  }
+  double shell_factor(double R) const {
+    if (p.cell_density <= 0) return 1.0;
+    const double S3 = shell_cubed(R), R3 = R * R * R;
+    return p.shell_factor == ShellFactor::Printed ? (S3 - R3) / S3 : S3 / (S3 - R3);
+  }
   void operator()(const State& y, State& dydt, double t) const {
     const double R = y[0], Pg = pressure(y);
-    const double dR = R * (Pg - p.Pa - 2.0 * p.sigma / R) / (4.0 * p.eta);
+    const double dR = R * (Pg - p.Pa - 2.0 * p.sigma / R) / (4.0 * p.eta) * shell_factor(R);
     dydt[0] = dR;
     dydt[1] = 0.0;
     if (p.closure == GasClosure::MassSupply) {
@@ -36,6 +45,16 @@ struct Rhs {
   }
 };
 } // namespace
+
+double BubbleParameters::initial_shell_radius() const {
+  return cell_density > 0 ? std::cbrt(3.0 / (4.0 * kPi * cell_density)) : 0.0;
+}
+
+ShellFactor parse_shell_factor(const std::string& name) {
+  if (name == "printed") return ShellFactor::Printed;
+  if (name == "reciprocal") return ShellFactor::Reciprocal;
+  throw InputError("--shell-factor: expected printed or reciprocal, got '" + name + "'");
+}
 
 GasClosure parse_closure(const std::string& name) {
   if (name == "closed") return GasClosure::Closed;
@@ -49,6 +68,10 @@ BubbleRun integrate_bubble(const BubbleParameters& p, double end_time, double ou
   if (!(p.R0 > 0)) throw InputError("--R0: expected a positive radius");
   if (!(p.eta > 0)) throw InputError("--eta: expected a positive viscosity");
   if (p.sigma < 0) throw InputError("--sigma: expected a surface tension >= 0");
+  if (p.cell_density < 0) throw InputError("--cells: expected a nucleation density >= 0 (per m^3)");
+  if (p.cell_density > 0 && !(p.initial_shell_radius() > p.R0))
+    throw InputError("--cells: the initial shell radius S0 = (3/(4 pi N))^(1/3) = " +
+                     std::to_string(p.initial_shell_radius()) + " m must exceed R0");
   if (!(end_time > 0) || !(output_interval > 0))
     throw InputError("--end and --every must be positive");
   namespace odeint = boost::numeric::odeint;
@@ -58,7 +81,10 @@ BubbleRun integrate_bubble(const BubbleParameters& p, double end_time, double ou
   auto record = [&](double t) {
     State dydt{};
     rhs(y, dydt, t);
-    run.samples.push_back({t, y[0], rhs.pressure(y), dydt[0]});
+    const double S = p.cell_density > 0 ? std::cbrt(rhs.shell_cubed(y[0])) : 0.0;
+    const double S0 = p.initial_shell_radius();
+    run.samples.push_back(
+        {t, y[0], rhs.pressure(y), dydt[0], S, S0 > 0 ? std::pow(S / S0, 3) : 1.0});
   };
   record(0.0);
   const long outputs = std::lround(end_time / output_interval);

@@ -7,6 +7,12 @@
 //   constant_pressure Pg = Pg0 throughout (an unlimited gas supply);
 //   mass_supply       a prescribed mass rate into an ideal-gas bubble (DESIGN.md: B.4 as
 //                     printed lost terms):  dPg/dt = (Rg T / M) mdot / V - 3 Pg (dR/dt) / R.
+// The cell model of Amon & Denson (1984), thesis 2.9-2.11, surrounds each bubble with a melt
+// shell of outer radius S, S^3 = S0^3 + R^3 - R0^3 (2.9 as corrected in DESIGN.md; the
+// thesis prints R for R^3), S0 = (3 / (4 pi N))^(1/3) for N nucleation sites per m^3 (2.10),
+// and multiplies the growth rate by a shell factor: printed, (S^3 - R^3)/S^3 as 2.11 is
+// printed (the thesis's tables come from it), or reciprocal, S^3/(S^3 - R^3), which a
+// finite-shell viscous derivation gives. N = 0 is Patel's single bubble.
 // Integrated with Boost.Odeint's adaptive Dormand-Prince 5(4) (error-controlled) or, as the
 // thesis did, fixed-step fourth-order Runge-Kutta at 1e-6 s.
 #pragma once
@@ -18,6 +24,7 @@ namespace intusph::analytic {
 
 enum class GasClosure { Closed, ConstantPressure, MassSupply };
 enum class Integrator { Adaptive, FixedRk4 };
+enum class ShellFactor { Printed, Reciprocal };
 
 struct BubbleParameters {
   double R0 = 0.01;             // initial radius, m
@@ -31,10 +38,16 @@ struct BubbleParameters {
   double supply_time = 0.0;        // s
   double gas_temperature = 293.15; // K
   double molar_mass = 0.029;       // kg/mol (air; 0.044 for CO2)
+  double cell_density = 0.0;       // nucleation sites per m^3; 0: single bubble (Patel)
+  ShellFactor shell_factor = ShellFactor::Printed;
+
+  double initial_shell_radius() const; // S0 of 2.10
 };
 
 struct BubbleSample {
   double t, R, Pg, dRdt;
+  double S;         // outer shell radius (cell model), 0 for a single bubble
+  double expansion; // cell volume over its initial volume, (S / S0)^3 (1 for a single bubble)
 };
 
 struct BubbleRun {
@@ -47,5 +60,6 @@ BubbleRun integrate_bubble(const BubbleParameters& p, double end_time, double ou
                            double tolerance = 1e-10);
 
 GasClosure parse_closure(const std::string& name); // throws InputError
+ShellFactor parse_shell_factor(const std::string& name);
 
 } // namespace intusph::analytic

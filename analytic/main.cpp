@@ -68,6 +68,12 @@ int main(int argc, char** argv) {
                     "mass_supply: gas temperature, K (default 293.15)");
   patel->add_option("--molar-mass", bubble.molar_mass,
                     "mass_supply: gas molar mass, kg/mol (default 0.029)");
+  std::string shell = "printed";
+  patel->add_option(
+      "--cells", bubble.cell_density,
+      "nucleation sites per m^3: Amon & Denson cell model (2.9-2.11); 0 = single bubble");
+  patel->add_option("--shell-factor", shell,
+                    "cell model growth factor: printed (2.11 as in the thesis) or reciprocal");
   patel->add_option("--end", end, "end time, s (default 0.05)");
   patel->add_option("--every", every, "output interval, s (default 0.001)");
   patel
@@ -118,12 +124,14 @@ int main(int argc, char** argv) {
     if (*patel) {
       bubble.Pg0 = atm_pg0 * 101325.0;
       bubble.closure = parse_closure(gas);
+      bubble.shell_factor = parse_shell_factor(shell);
       const BubbleRun run = integrate_bubble(
           bubble, end, every, integrator == "rk4" ? Integrator::FixedRk4 : Integrator::Adaptive);
       csv << "# intusph-analytic patel: gas " << gas << ", integrator " << integrator << "\n";
-      csv << "time_s,radius_m,gas_pressure_Pa,growth_rate_m_per_s\n";
+      csv << "time_s,radius_m,gas_pressure_Pa,growth_rate_m_per_s,shell_radius_m,expansion_ratio\n";
       for (const auto& s : run.samples)
-        csv << s.t << "," << s.R << "," << s.Pg << "," << s.dRdt << "\n";
+        csv << s.t << "," << s.R << "," << s.Pg << "," << s.dRdt << "," << s.S << "," << s.expansion
+            << "\n";
       std::fprintf(stderr, "R(%g s) = %.6g mm\n", run.samples.back().t, run.samples.back().R * 1e3);
     } else if (*fire) {
       const FireCurve curve = fire_from(fire_name);

@@ -131,3 +131,29 @@ TEST_CASE("Analytic bad input: non-monotonic fire curve, zero DFT, negative visc
   CHECK(r.status == 2);
   CHECK_THAT(r.output, ContainsSubstring("intusph-analytic: error: "));
 }
+
+TEST_CASE(
+    "Amon & Denson cell model: volume conserved, printed factor slows and reciprocal speeds growth",
+    "[analytic][cell]") {
+  BubbleParameters p;
+  p.closure = GasClosure::ConstantPressure;
+  const double single = integrate_bubble(p, 0.05, 0.05, Integrator::Adaptive).samples.back().R;
+  p.cell_density = 1e5; // S0 = 13.4 mm around a 10 mm bubble
+  const auto printed = integrate_bubble(p, 0.05, 0.05, Integrator::Adaptive).samples.back();
+  p.shell_factor = ShellFactor::Reciprocal;
+  const auto reciprocal = integrate_bubble(p, 0.05, 0.05, Integrator::Adaptive).samples.back();
+  CHECK(printed.R < single);
+  CHECK(reciprocal.R > single);
+  // 2.9: the melt volume of a cell is conserved, S^3 - R^3 = S0^3 - R0^3.
+  const double S0 = p.initial_shell_radius();
+  CHECK(std::pow(printed.S, 3) - std::pow(printed.R, 3) ==
+        Catch::Approx(std::pow(S0, 3) - std::pow(p.R0, 3)).epsilon(1e-12));
+  CHECK(printed.expansion == Catch::Approx(std::pow(printed.S / S0, 3)).epsilon(1e-12));
+  // Sparse nucleation (a huge cell) is Patel's single bubble.
+  p.cell_density = 1.0;
+  p.shell_factor = ShellFactor::Printed;
+  CHECK(integrate_bubble(p, 0.05, 0.05, Integrator::Adaptive).samples.back().R ==
+        Catch::Approx(single).epsilon(1e-6));
+  p.cell_density = 1e9; // S0 = 0.62 mm < R0
+  CHECK_THROWS_AS(integrate_bubble(p, 0.05, 0.05, Integrator::Adaptive), InputError);
+}
