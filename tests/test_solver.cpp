@@ -390,3 +390,21 @@ TEST_CASE("A native case written with --format sphysics runs as an SPHysics dire
   CHECK(d.integer(sphysics::indat::np) == 802);
   CHECK(d.integer(sphysics::indat::nbf) == 177);
 }
+
+TEST_CASE("Ctrl-C finishes the step, writes a checkpoint, and --restart completes the run",
+          "[sph][restart]") {
+  const auto dir = test_support::temp_dir("sigint");
+  generate(source("cases/taylor_green_2d/case.yaml"), dir / "run");
+  const std::string command = kSph + " '" + (dir / "run").string() + "' --quiet --no-vtu --end 0.5";
+  // Start the run, interrupt it after a moment, as a user pressing Ctrl-C would.
+  const auto r = test_support::run("sh -c \"" + command +
+                                   " & pid=\\$!; sleep 1; kill -INT \\$pid; wait \\$pid\"");
+  INFO(r.output);
+  CHECK(r.status == 130);
+  CHECK_THAT(r.output, ContainsSubstring("checkpoint written; continue with:"));
+  CHECK(fs::exists(dir / "run" / "checkpoint" / "state.bin"));
+  const auto resumed = test_support::run(command + " --restart");
+  INFO(resumed.output);
+  CHECK(resumed.status == 0);
+  CHECK_THAT(resumed.output, ContainsSubstring("restarting at step"));
+}
