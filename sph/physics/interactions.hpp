@@ -121,7 +121,7 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
           for (int d = 0; d < Dim; ++d)
             acc[d] -= m_j * p_v * grad[d];
           if constexpr (Interface) {
-            if (tension) {
+            if (tension && (s.on_interface[i] || s.on_interface[j])) {
               // 5.64: + sum_j m_j (Phi_i + Phi_j) / (rho_i rho_j) . grad_i W_ij
               const double w = m_j / (rho_i * rho_j);
               for (int a = 0; a < Dim; ++a) {

@@ -44,6 +44,15 @@ public:
     }
   }
 
+  // True when some candidate neighbour (in the neighbour cells, before any distance test)
+  // satisfies pred: a cheap way to skip particles that cannot see, say, another phase.
+  template <class P> bool any_candidate(P&& pred) const {
+    for (int r = 0; r < count_; ++r)
+      for (std::uint32_t j = ranges_[r].begin; j < ranges_[r].end; ++j)
+        if (j != i_ && pred(j)) return true;
+    return false;
+  }
+
 private:
   const ParticleState<Dim>& s_;
   const typename CellList<Dim>::NeighbourRange* ranges_;

@@ -38,6 +38,7 @@ template <int Dim> struct ParticleState {
   std::vector<std::uint32_t> neighbour_count;            // interacting neighbours in the last pass
   std::array<std::vector<double>, Dim * Dim> correction; // kernel gradient correction L_i
   std::array<std::vector<double>, Dim * Dim> surface_stress; // Hu & Adams stress Phi_i
+  std::vector<std::uint8_t> on_interface; // Phi_i != 0 (only the interface carries stress)
 
   std::size_t size() const { return rho.size(); }
 
@@ -54,7 +55,7 @@ template <int Dim> struct ParticleState {
     for (auto& component : surface_stress)
       f(component);
     f(rho), f(p), f(cs), f(mass), f(phase), f(kind), f(id), f(rho_old), f(drho), f(visc_rate),
-        f(neighbour_count);
+        f(neighbour_count), f(on_interface);
   }
 };
 

@@ -38,10 +38,17 @@ void compute_surface_stress(ParticleState<Dim>& s, const CellList<Dim>& cells, c
   for_each_particle<Dim>(
       cells, s, support2, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
         double phi[Dim * Dim] = {};
+        bool stressed = false;
         for (const auto& pair : pairs) {
           const int pi = s.phase[i];
           if (pi != pair.phase_a && pi != pair.phase_b) continue;
           const double colour_i = pi == pair.phase_b ? 1.0 : 0.0;
+          // Colour 0 with only colour-0 neighbours: every c_ij is 0 and so is grad C. Skipping
+          // these (most of the outer phase) changes no result and saves the kernel evaluations.
+          if (pi == pair.phase_a && !neighbours.any_candidate([&](std::uint32_t j) {
+                return s.phase[j] == pair.phase_b;
+              }))
+            continue;
           const double rho_i = s.rho[i], V_i = s.mass[i] / rho_i;
           double grad[Dim] = {};
           neighbours.for_each([&](std::uint32_t j, const double* dx, double r2) {
@@ -60,6 +67,7 @@ void compute_surface_stress(ParticleState<Dim>& s, const CellList<Dim>& cells, c
             norm2 += grad[d] * grad[d];
           const double norm = std::sqrt(norm2);
           if (norm < tiny) continue;
+          stressed = true;
           for (int a = 0; a < Dim; ++a)
             for (int b = 0; b < Dim; ++b)
               phi[a * Dim + b] +=
@@ -67,6 +75,7 @@ void compute_surface_stress(ParticleState<Dim>& s, const CellList<Dim>& cells, c
         }
         for (int k = 0; k < Dim * Dim; ++k)
           s.surface_stress[k][i] = phi[k];
+        s.on_interface[i] = stressed ? 1 : 0;
       });
 }
 
