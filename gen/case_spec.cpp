@@ -25,6 +25,7 @@ const std::vector<std::string> kTopKeys = {"name",
                                            "surface_tension",
                                            "surface_tension_model",
                                            "no_penetration",
+                                           "track_bubble",
                                            "boundary",
                                            "time",
                                            "density_filter",
@@ -184,6 +185,10 @@ CaseSpec read_case(const std::string& file) {
     }
   }
 
+  if (auto tb = top.optional("track_bubble")) {
+    const YamlMap m = tb->as_map({"phase"});
+    prm.bubble_phase = phase_of(m.required("phase"));
+  }
   if (auto np = top.optional("no_penetration")) {
     const YamlMap m = np->as_map({"xi"});
     prm.no_penetration_xi = m.required("xi").as_positive();

@@ -10,7 +10,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <regex>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace intusph;
@@ -80,4 +82,37 @@ TEST_CASE("Static drop 3-D (dx/R = 0.25): pressure jump 2 sigma / R within 12.5 
   const double laplace = 2 * 0.5 / 0.02; // 50 Pa; the thesis's 2-D law would say 25 Pa
   UNSCOPED_INFO("jump " << jump << " Pa, Young-Laplace " << laplace << " Pa");
   CHECK(std::fabs(jump - laplace) < 0.125 * laplace);
+}
+
+TEST_CASE("Bubble tracking (thesis 6.8) finds the static bubble's centre and radius",
+          "[multiphase][bubble]") {
+  const auto dir = test_support::temp_dir("bubble-track");
+  const fs::path case_file =
+      fs::path(INTUSPH_SOURCE_DIR) / "cases" / "static_bubble_water_air_2d_dxR020" / "case.yaml";
+  auto r = test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + case_file.string() + "' -o '" +
+                             (dir / "run").string() + "'");
+  REQUIRE(r.status == 0);
+  r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + (dir / "run").string() +
+                        "' --quiet --no-vtu --end 0.01");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::ifstream in(dir / "run" / "bubble.csv");
+  std::string header, line, last;
+  std::getline(in, header);
+  CHECK(header == "time,centre_x,centre_y,centre_z,radius_interface,radius_volume,gas_mass,gas_"
+                  "particles,interface_particles");
+  int rows = 0;
+  while (std::getline(in, line))
+    last = line, ++rows;
+  CHECK(rows == 3); // t = 0, 0.005, 0.01
+  std::stringstream s(last);
+  std::vector<double> v;
+  for (std::string cell; std::getline(s, cell, ',');)
+    v.push_back(std::stod(cell));
+  REQUIRE(v.size() == 9);
+  const double dx = 0.004, R = 0.02;
+  CHECK(std::hypot(v[1] - 0.05, v[3] - 0.05) < 0.1 * dx);
+  CHECK(std::fabs(v[4] - R) < 0.02 * R); // interface particles: 1.2e-3 relative here
+  CHECK(std::fabs(v[5] - R) < 0.02 * R); // 81 particles of dx^2: sqrt(81 dx^2 / pi) = 1.0155 R
+  CHECK(v[7] == 81);
 }

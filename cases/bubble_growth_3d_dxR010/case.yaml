@@ -18,6 +18,7 @@ surface_tension:
   - {phases: [melt, gas], sigma: 0.5}
 boundary: {phase: melt, density_update_interval: 1}
 continuity: multiphase
+track_bubble: {phase: gas}
 time: {scheme: predictor_corrector, end: 0.05, output_interval: 0.001, dt_initial: 1.0e-5, cfl: 0.2}
 seed: 2015
 fluid:

@@ -23,6 +23,7 @@ surface_tension:
 no_penetration: {xi: 1.0e-6}
 boundary: {phase: water, density_update_interval: 1}
 continuity: multiphase
+track_bubble: {phase: air}
 time: {scheme: predictor_corrector, end: 0.4, output_interval: 0.01, dt_initial: 1.0e-5, cfl: 0.2}
 fluid:
   - {phase: air, box: {min: [0, 0, 0], max: [0.046, 0.046, 0.048]}}

@@ -18,6 +18,7 @@ surface_tension:
   - {phases: [water, air], sigma: 0.07}
 boundary: {phase: water, density_update_interval: 1}
 continuity: multiphase
+track_bubble: {phase: air}
 time: {scheme: predictor_corrector, end: 0.2, output_interval: 0.005, dt_initial: 1.0e-5, cfl: 0.2}
 fluid:
   - {phase: water, box: {min: [0, 0], max: [0.1, 0.1]}}

@@ -180,6 +180,9 @@ void write_params(const Params& prm, const std::string& file) {
   out << YAML::EndSeq;
 
   out << YAML::Key << "no_penetration_xi" << YAML::Value << prm.no_penetration_xi;
+  out << YAML::Key << "track_bubble" << YAML::Value
+      << (prm.bubble_phase >= 0 ? prm.phases[static_cast<std::size_t>(prm.bubble_phase)].name
+                                : std::string("none"));
   out << YAML::Key << "surface_tension_model" << YAML::Value
       << (prm.surface_tension_wu ? "wu" : "hu_adams");
   out << YAML::Key << "boundary" << YAML::Value << YAML::BeginMap;
@@ -270,6 +273,7 @@ Params read_params(const std::string& file) {
                                    "surface_tension",
                                    "surface_tension_model",
                                    "no_penetration_xi",
+                                   "track_bubble",
                                    "boundary",
                                    "time",
                                    "density_filter",
@@ -352,6 +356,13 @@ Params read_params(const std::string& file) {
   }
 
   prm.no_penetration_xi = top.get_double("no_penetration_xi", 0.0);
+  if (auto tb = top.optional("track_bubble")) {
+    const std::string name = tb->as_string();
+    if (name != "none") {
+      prm.bubble_phase = prm.phase_id(name);
+      if (prm.bubble_phase < 0) tb->fail("unknown phase '" + name + "'");
+    }
+  }
   prm.surface_tension_wu =
       top.get_choice("surface_tension_model", {"hu_adams", "wu"}, "hu_adams") == "wu";
   {

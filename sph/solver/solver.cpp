@@ -508,6 +508,69 @@ private:
     return out;
   }
 
+  // Bubble tracking (thesis 6.8): centre of the tracked gas phase (mass-weighted), the
+  // radius from its interface particles (gas particles with a particle of another phase
+  // within 1.5 dx, i.e. among their nearest neighbours; their mean distance from the centre plus
+  // dx/2, since a particle's centre lies half a spacing inside the interface it bounds) and the
+  // volume-equivalent radius from the gas volume sum m / rho.
+  void write_bubble_row() {
+    if (prm_.bubble_phase < 0) return;
+    const int gas = prm_.bubble_phase;
+    double mass = 0, volume = 0, centre[Dim] = {};
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < s_.size(); ++i) {
+      if (s_.kind[i] != kFluid || s_.phase[i] != gas) continue;
+      mass += s_.mass[i];
+      volume += s_.mass[i] / s_.rho[i];
+      for (int d = 0; d < Dim; ++d)
+        centre[d] += s_.mass[i] * s_.x[d][i];
+      ++count;
+    }
+    double r_interface = 0, r_volume = 0;
+    std::size_t interface = 0;
+    if (count > 0) {
+      for (int d = 0; d < Dim; ++d)
+        centre[d] /= mass;
+      cells_.rebuild(s_);
+      std::vector<std::uint8_t> at_interface(s_.size(), 0);
+      for_each_particle<Dim>(cells_, s_, 4.0 * prm_.h * prm_.h,
+                             [&](std::uint32_t i, const Neighbours<Dim>& nb) {
+                               if (s_.kind[i] != kFluid || s_.phase[i] != gas) return;
+                               bool other = false;
+                               const double near2 = 2.25 * prm_.spacing * prm_.spacing;
+                               nb.for_each([&](std::uint32_t j, const double*, double r2) {
+                                 other = other || (r2 < near2 && s_.phase[j] != gas);
+                               });
+                               at_interface[i] = other;
+                             });
+      for (std::size_t i = 0; i < s_.size(); ++i) {
+        if (!at_interface[i]) continue;
+        double r2 = 0;
+        for (int d = 0; d < Dim; ++d)
+          r2 += (s_.x[d][i] - centre[d]) * (s_.x[d][i] - centre[d]);
+        r_interface += std::sqrt(r2);
+        ++interface;
+      }
+      if (interface > 0) r_interface = r_interface / double(interface) + 0.5 * prm_.spacing;
+      r_volume = Dim == 2 ? std::sqrt(volume / kernels::pi)
+                          : std::cbrt(3.0 * volume / (4.0 * kernels::pi));
+    }
+    const fs::path file = run_path() / "bubble.csv";
+    const bool fresh = !fs::exists(file);
+    std::ofstream out(file, std::ios::app);
+    if (fresh)
+      out << "time,centre_x,centre_y,centre_z,radius_interface,radius_volume,gas_mass,gas_"
+             "particles,interface_particles\n";
+    const auto ax = physical_axes<Dim>();
+    double c3[3] = {0, 0, 0};
+    for (int d = 0; d < Dim; ++d)
+      c3[ax[d]] = centre[d];
+    char line[320];
+    std::snprintf(line, sizeof line, "%.12g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu\n", time_, c3[0],
+                  c3[1], c3[2], r_interface, r_volume, mass, count, interface);
+    out << line;
+  }
+
   void write_snapshot(int index) {
     if (!opt_.write_vtu) return;
     char name[32];
@@ -625,6 +688,9 @@ private:
         energy_size = fs::file_size(sphysics_dir() / "ENERGY");
       }
       put(out, dt_size), put(out, energy_size);
+      const std::uint64_t bubble_size =
+          fs::exists(run_path() / "bubble.csv") ? fs::file_size(run_path() / "bubble.csv") : 0;
+      put(out, bubble_size);
       put(out, static_cast<std::uint64_t>(pvd_.size()));
       for (const auto& [t, name] : pvd_) {
         put(out, t);
@@ -656,7 +722,11 @@ private:
     get(in, next_dt_), get(in, limit);
     next_limit_ = static_cast<DtLimit>(limit);
     std::uint64_t diag_size = 0, dt_size = 0, energy_size = 0, entries = 0;
-    get(in, diag_size), get(in, dt_size), get(in, energy_size), get(in, entries);
+    std::uint64_t bubble_size = 0;
+    get(in, diag_size), get(in, dt_size), get(in, energy_size), get(in, bubble_size),
+        get(in, entries);
+    if (fs::exists(run_path() / "bubble.csv"))
+      fs::resize_file(run_path() / "bubble.csv", bubble_size);
     pvd_.clear();
     for (std::uint64_t k = 0; k < entries; ++k) {
       double t = 0;
@@ -729,7 +799,9 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
       std::ofstream(sphysics_dir() / "ENERGY", std::ios::trunc);
       write_energy_row();
     }
+    if (prm_.bubble_phase >= 0) fs::remove(run_path() / "bubble.csv");
     write_snapshot(0);
+    write_bubble_row();
     used_limit_ = DtLimit::Initial;
     dt_used_ = dt_;
     write_diagnostics_row();
@@ -773,6 +845,7 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
         while (time_ >= first + (ngrab_ + 1) * out - 1e-9 * out)
           ++ngrab_;
       write_snapshot(ngrab_);
+      write_bubble_row();
       if (opt_.sphysics_output) {
         char name[16];
         std::snprintf(name, sizeof name, "PART_%04d", ngrab_);
