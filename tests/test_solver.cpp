@@ -408,3 +408,16 @@ TEST_CASE("Ctrl-C finishes the step, writes a checkpoint, and --restart complete
   CHECK(resumed.status == 0);
   CHECK_THAT(resumed.output, ContainsSubstring("restarting at step"));
 }
+
+TEST_CASE("Phases whose pressure difference implies Mach > 0.3 are refused before the first step",
+          "[sph][bad-input]") {
+  const auto dir = test_support::temp_dir("mach");
+  generate(source("cases/orifice_bubble_3d_2mm/case.yaml"), dir / "run");
+  const auto r = solve(dir / "run", "--steps 1 --no-vtu");
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, ContainsSubstring(
+                           "phase 'air': the pressure difference of 151988 Pa to phase 'water'"));
+  CHECK_THAT(r.output, ContainsSubstring("Mach 2.49 at sound_speed 200 m/s"));
+  CHECK_FALSE(fs::exists(dir / "run" / "output" / "PART_0001.vtu"));
+}

@@ -1,15 +1,49 @@
 #include "run_input.hpp"
 
+#include "equation_of_state.hpp"
 #include "error.hpp"
 #include "sphysics_format.hpp"
 #include "vtu_io.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace intusph {
 
 namespace fs = std::filesystem;
+
+void check_weak_compressibility(const Params& prm, const std::string& source) {
+  // The pressure difference between two phases at their reference densities drives speeds
+  // up to U = sqrt(2 dp / rho0) in the lighter one; weakly compressible SPH needs the Mach
+  // number U / c0 well below one (density errors ~ Ma^2). Refused above 0.3.
+  double worst_mach = 0, worst_dp = 0, worst_speed = 0;
+  std::size_t worst = 0;
+  std::string worst_other;
+  for (std::size_t a = 0; a < prm.phases.size(); ++a) {
+    const Phase& pa = prm.phases[a];
+    for (std::size_t b = 0; b < prm.phases.size(); ++b) {
+      if (a == b) continue;
+      const Phase& pb = prm.phases[b];
+      const double dp = std::fabs(eos_pressure(pa, pa.rho0) - eos_pressure(pb, pb.rho0));
+      const double speed = std::sqrt(2.0 * dp / pa.rho0), mach = speed / pa.sound_speed;
+      if (mach > worst_mach)
+        worst_mach = mach, worst_dp = dp, worst_speed = speed, worst = a, worst_other = pb.name;
+    }
+  }
+  if (worst_mach > 0.3) {
+    const Phase& pa = prm.phases[worst];
+    char text[512];
+    std::snprintf(
+        text, sizeof text,
+        ": phase '%s': the pressure difference of %.6g Pa to phase '%s' drives speeds up to "
+        "sqrt(2 dp / rho0) = %.4g m/s, Mach %.3g at sound_speed %.4g m/s; weakly compressible "
+        "SPH needs Mach < 0.3 (sound_speed >= %.4g m/s, or a smaller difference)",
+        pa.name.c_str(), worst_dp, worst_other.c_str(), worst_speed, worst_mach, pa.sound_speed,
+        worst_speed / 0.3);
+    throw InputError(source + text);
+  }
+}
 
 RunInput load_run(const std::string& run_dir) {
   RunInput in;
@@ -62,6 +96,7 @@ RunInput load_run(const std::string& run_dir) {
       throw InputError(
           in.source + ": phase '" + ph.name +
           "' uses another viscosity model; all phases must share one (artificial or laminar)");
+  check_weak_compressibility(in.params, in.source);
   return in;
 }
 

@@ -19,4 +19,7 @@ struct RunInput {
 
 RunInput load_run(const std::string& run_dir);
 
+// Refuses phases whose pressure differences imply a Mach number above 0.3 (see README).
+void check_weak_compressibility(const Params& params, const std::string& source);
+
 } // namespace intusph
