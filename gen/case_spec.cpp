@@ -26,6 +26,7 @@ const std::vector<std::string> kTopKeys = {"name",
                                            "surface_tension_model",
                                            "no_penetration",
                                            "track_bubble",
+                                           "free_surface_threshold",
                                            "boundary",
                                            "time",
                                            "density_filter",
@@ -185,6 +186,8 @@ CaseSpec read_case(const std::string& file) {
     }
   }
 
+  if (auto fs_threshold = top.optional("free_surface_threshold"))
+    prm.free_surface_threshold = fs_threshold->as_positive();
   if (auto tb = top.optional("track_bubble")) {
     const YamlMap m = tb->as_map({"phase"});
     prm.bubble_phase = phase_of(m.required("phase"));

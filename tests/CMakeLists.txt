@@ -16,7 +16,8 @@ target_compile_definitions(intusph_tests PRIVATE
   INTUSPH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
   INTUSPH_GEN_EXE="$<TARGET_FILE:intusph-gen>"
   INTUSPH_SPH_EXE="$<TARGET_FILE:intusph-sph>"
-  INTUSPH_ANALYTIC_EXE="$<TARGET_FILE:intusph-analytic>")
+  INTUSPH_ANALYTIC_EXE="$<TARGET_FILE:intusph-analytic>"
+  INTUSPH_PYTHON="${INTUSPH_PYTHON}")
 add_dependencies(intusph_tests intusph-gen intusph-sph intusph-analytic)
 catch_discover_tests(intusph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 

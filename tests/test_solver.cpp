@@ -3,6 +3,7 @@
 // conservation in a periodic box, bit-for-bit restart, and failures that name their cause.
 #include "case_spec.hpp"
 #include "geometry.hpp"
+#include "kernels.hpp"
 #include "params.hpp"
 #include "run_input.hpp"
 #include "solver.hpp"
@@ -304,6 +305,7 @@ TEST_CASE("Bad run input gives one line and exit status 2", "[sph][bad-input]") 
   params.erase(air, next - air);
   params = std::regex_replace(params, std::regex("surface_tension:\n(  - [^\n]*\n)+"),
                               "surface_tension: []\n");
+  params = std::regex_replace(params, std::regex("track_bubble: air"), "track_bubble: none");
   test_support::write_file(dir / "two" / "params.yaml", params);
   r = solve(dir / "two", "--steps 1");
   INFO(r.output);
@@ -420,4 +422,44 @@ TEST_CASE("Phases whose pressure difference implies Mach > 0.3 are refused befor
                            "phase 'air': the pressure difference of 151988 Pa to phase 'water'"));
   CHECK_THAT(r.output, ContainsSubstring("Mach 2.49 at sound_speed 200 m/s"));
   CHECK_FALSE(fs::exists(dir / "run" / "output" / "PART_0001.vtu"));
+}
+
+TEST_CASE("Divergence of position (5.71) marks the free surface in the VTU output",
+          "[sph][free-surface]") {
+  const auto dir = test_support::temp_dir("free-surface");
+  const fs::path file = variant("hydrostatic_tank_2d", {{"spacing: 0.01", "spacing: 0.02"}}, dir);
+  generate(file, dir / "run");
+  REQUIRE(solve(dir / "run", "--steps 1").status == 0);
+  // Read the arrays the solver added to the first snapshot.
+  const std::string path = (dir / "run" / "output" / "PART_0000.vtu").string();
+  const auto r = test_support::run(
+      std::string(INTUSPH_PYTHON) +
+      " -c \"import vtk,sys; from vtk.util.numpy_support "
+      "import vtk_to_numpy as v; rd=vtk.vtkXMLUnstructuredGridReader(); rd.SetFileName('" +
+      path +
+      "'); rd.Update(); g=rd.GetOutput(); d=g.GetPointData(); "
+      "x=v(g.GetPoints().GetData()); k=v(d.GetArray('kind')); s=v(d.GetArray('free_surface')); "
+      "q=v(d.GetArray('divergence_of_position')); f=k==0; top=f&(x[:,2]>0.48); "
+      "mid=f&(abs(x[:,2]-0.25)<0.05)&(abs(x[:,0]-0.25)<0.15); "
+      "print(int(s[top].min()), int(s[mid].max()), '%.4f' % q[mid].mean())\"");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::istringstream in(r.output);
+  int top_min = -1, mid_max = -1;
+  double mid_div = 0;
+  in >> top_min >> mid_max >> mid_div;
+  CHECK(top_min == 1); // every particle of the top row is a surface particle
+  CHECK(mid_max == 0); // none in the interior
+  // Inside the fluid div r is d = 2 up to the kernel's discrete second moment on the lattice
+  // (h = 1.3 dx: -sum_j dx^2 F(r) r^2 over the square lattice = 1.948).
+  const double dx = 0.02, h = 1.3 * dx;
+  const kernels::Wendland<2> kernel(h);
+  double lattice = 0;
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j) {
+      const double r = std::hypot(i, j) * dx;
+      if (r > 0 && r < 2 * h) lattice -= dx * dx * kernel.grad_factor(r) * r * r;
+    }
+  CHECK(std::fabs(mid_div - lattice) < 1e-3);
+  CHECK(std::fabs(mid_div - 2.0) < 0.1);
 }

@@ -180,6 +180,7 @@ void write_params(const Params& prm, const std::string& file) {
   out << YAML::EndSeq;
 
   out << YAML::Key << "no_penetration_xi" << YAML::Value << prm.no_penetration_xi;
+  out << YAML::Key << "free_surface_threshold" << YAML::Value << prm.free_surface_threshold;
   out << YAML::Key << "track_bubble" << YAML::Value
       << (prm.bubble_phase >= 0 ? prm.phases[static_cast<std::size_t>(prm.bubble_phase)].name
                                 : std::string("none"));
@@ -274,6 +275,7 @@ Params read_params(const std::string& file) {
                                    "surface_tension_model",
                                    "no_penetration_xi",
                                    "track_bubble",
+                                   "free_surface_threshold",
                                    "boundary",
                                    "time",
                                    "density_filter",
@@ -356,6 +358,7 @@ Params read_params(const std::string& file) {
   }
 
   prm.no_penetration_xi = top.get_double("no_penetration_xi", 0.0);
+  prm.free_surface_threshold = top.get_double("free_surface_threshold", 0.0);
   if (auto tb = top.optional("track_bubble")) {
     const std::string name = tb->as_string();
     if (name != "none") {

@@ -87,6 +87,7 @@ struct Params {
   bool surface_tension_wu = false; // stress with d = 1 (Wu et al.) instead of the dimension
   double no_penetration_xi = 0.0;  // Das & Das (2009) constant of 5.86, N m; 0 = off
   int bubble_phase = -1;           // phase tracked as a bubble (thesis 6.8); -1: none
+  double free_surface_threshold = 0.0; // div r below it marks a surface particle (5.71); 0: 1.5 / 2.5
 
   struct Time {
     TimeScheme scheme = TimeScheme::PredictorCorrector;

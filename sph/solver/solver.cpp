@@ -2,6 +2,7 @@
 
 #include "density_filter.hpp"
 #include "error.hpp"
+#include "free_surface.hpp"
 #include "interactions.hpp"
 #include "kernel_correction.hpp"
 #include "kernels.hpp"
@@ -575,7 +576,22 @@ private:
     if (!opt_.write_vtu) return;
     char name[32];
     std::snprintf(name, sizeof name, "PART_%04d.vtu", index);
-    write_particles_vtu(to_particle_set(), (output_dir() / name).string());
+    // Divergence of position (5.71) and the surface flag it implies, in output (id) order.
+    cells_.rebuild(s_);
+    kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
+      divergence_of_position<Dim>(s_, cells_, kernel, scratch_);
+      return 0;
+    });
+    const double threshold = prm_.free_surface_threshold > 0 ? prm_.free_surface_threshold
+                                                             : default_free_surface_threshold(Dim);
+    std::vector<double> div_r(s_.size()), surface(s_.size());
+    for (std::size_t i = 0; i < s_.size(); ++i) {
+      const auto row = static_cast<std::size_t>(s_.id[i]);
+      div_r[row] = scratch_[i];
+      surface[row] = s_.kind[i] == kFluid && scratch_[i] < threshold ? 1.0 : 0.0;
+    }
+    write_particles_vtu(to_particle_set(), (output_dir() / name).string(),
+                        {{"divergence_of_position", &div_r}, {"free_surface", &surface}});
     pvd_.emplace_back(time_, name);
     write_pvd((output_dir() / "particles.pvd").string(), pvd_);
   }
