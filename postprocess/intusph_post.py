@@ -7,6 +7,7 @@ Subcommands (each writes CSV and PNG into --output, default RUNDIR/post):
   profile RUNDIR --line z --at X   a field along a line, with the hydrostatic curve
   front RUNDIR --data CSV          dam-break front against experimental data
   slice RUNDIR --plane y=0.023     particle images of a slice, coloured by phase or a field
+  report [--quick]                 run the coarse validation suite, write report/index.html + .md
 
 Runs under Debian's /usr/bin/python3 (numpy, matplotlib, vtk).
 """
@@ -277,7 +278,7 @@ def slice_images(args):
     wanted = [float(t) for t in args.times.split(",")] if args.times else [s[0] for s in snaps[-1:]]
     chosen = [min(snaps, key=lambda s: abs(s[0] - t)) for t in wanted]
     plane = [a for a in range(3) if a != axis]
-    fig, axes = plt.subplots(1, len(chosen), figsize=(3.2 * len(chosen), 3.6), squeeze=False)
+    fig, axes = plt.subplots(1, len(chosen), figsize=(3.6 * len(chosen) + 1.2, 3.8), squeeze=False)
     d = out_dir(args, args.run)
     for ax, (t, path) in zip(axes[0], chosen):
         p = read_vtu(path)
@@ -293,6 +294,136 @@ def slice_images(args):
     plt.close(fig)
     os.replace(os.path.join(d, "slice.png.part.png"), os.path.join(d, "slice.png"))
     print(f"slice {args.plane} at t = {', '.join(f'{t:.3g}' for t, _ in chosen)} s -> {os.path.join(d, 'slice.png')}")
+
+
+# ---------------------------------------------------------------- report
+def _tool(bindir, name, *args):
+    import subprocess
+    result = subprocess.run([os.path.join(bindir, name)] + list(args), capture_output=True, text=True)
+    if result.returncode != 0:
+        raise PostError(f"{name} {' '.join(args)} failed: {result.stderr.strip() or result.stdout.strip()}")
+    return result.stdout + result.stderr
+
+
+def _hydrostatic_layer_error(run, H, h, t_from):
+    """Worst time-averaged layer error against rho0 g (H - z), away from floor and surface by 2h."""
+    lo, hi, layers = 2 * h, H - 2 * h, 8
+    total, count = np.zeros(layers), np.zeros(layers)
+    for t, path in snapshots(run):
+        if t < t_from:
+            continue
+        p = read_vtu(path)
+        z = p["x"][:, 2]
+        sel = (p["kind"] == 0) & (z > lo) & (z < hi)
+        k = np.minimum(layers - 1, ((z[sel] - lo) / (hi - lo) * layers).astype(int))
+        err = p["pressure"][sel] - 1000.0 * 9.81 * (H - z[sel])
+        np.add.at(total, k, err)
+        np.add.at(count, k, 1)
+    return float(np.max(np.abs(total / count)) / (1000.0 * 9.81 * H))
+
+
+def report(args):
+    bindir, source, shared = args.bin, args.source, args.shared
+    out = args.output or "report"
+    runs = os.path.join(out, "runs")
+    os.makedirs(runs, exist_ok=True)
+    rows = []  # (case, thesis figure, target, measured, pass, image)
+
+    # 1. Side by side with the original SPHysics 2-D.
+    ref = os.path.join(shared, "reference", "sphysics2d", "case1_dambreak")
+    if os.path.isdir(ref):
+        run = os.path.join(runs, "sphysics_case1")
+        _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(ref, "Case1.txt"), "-o", run, "--format", "sphysics")
+        _tool(bindir, "intusph-sph", run, "--sphysics-output", "--no-vtu", "--quiet")
+        compare_sphysics(argparse.Namespace(run=run, reference=ref, box=4.0, output=out))
+        with open(os.path.join(out, "compare_sphysics.csv")) as f:
+            last = list(csv.DictReader(f))[-1]
+        worst = float(last["max_dx_m"])
+        rows.append(("SPHysics Case 1, original vs intusph (t = 0.1 s)", "-", "largest position difference < 1e-4 of the 4 m box (4e-4 m)",
+                     f"{worst:.2e} m", worst < 4e-4, "compare_sphysics.png"))
+
+    # 2. Hydrostatic tank, 2-D (coarse).
+    text = open(os.path.join(source, "cases", "hydrostatic_tank_2d", "case.yaml")).read().replace("spacing: 0.01", "spacing: 0.02")
+    if args.quick:
+        text = text.replace("end: 2.0", "end: 1.0")
+    case = os.path.join(runs, "hydrostatic_2d.yaml")
+    open(case, "w").write(text)
+    run = os.path.join(runs, "hydrostatic_2d")
+    _tool(bindir, "intusph-gen", case, "-o", run)
+    _tool(bindir, "intusph-sph", run, "--quiet")
+    end = 1.0 if args.quick else 2.0
+    err = _hydrostatic_layer_error(run, 0.5, 1.3 * 0.02, end - 0.5)
+    profile(argparse.Namespace(run=run, line="z", at="0.25", field="pressure", time=None, width=0.5, hydrostatic=0.5, output=out))
+    rows.append(("Hydrostatic tank 2-D, dx = 0.02 m", "-", "within 2 % of rho0 g (H - z)", f"{100 * err:.2f} %", err < 0.02,
+                 "profile_pressure_z.png"))
+
+    # 3. Static drop, 2-D water-water, dx/R = 0.25.
+    run = os.path.join(runs, "static_drop_2d")
+    _tool(bindir, "intusph-gen", os.path.join(source, "cases", "static_drop_water_water_2d_dxR025", "case.yaml"), "-o", run)
+    _tool(bindir, "intusph-sph", run, "--quiet")
+    laplace(argparse.Namespace(runs=[run], sigma=0.5, radius=0.02, centre=[0.05, 0.05, 0.05], fraction=0.25, output=out))
+    with open(os.path.join(out, "laplace.csv")) as f:
+        row = list(csv.DictReader(f))[0]
+    rel = float(row["relative_error"])
+    rows.append(("Static drop water-water 2-D, dx/R = 0.25 (Table 6.1)", "6.5", "jump sigma/R = 25 Pa within 12.5 %",
+                 f"{float(row['jump_Pa']):.2f} Pa ({100 * rel:+.1f} %)", abs(rel) < 0.125, "laplace.png"))
+    slice_images(argparse.Namespace(run=run, plane="y=0", times=None, field="phase", output=out))
+
+    # 4. Appendix B, single bubble.
+    radii = {}
+    for gas in ("closed", "constant_pressure"):
+        csv_path = os.path.join(out, f"patel_{gas}.csv")
+        _tool(bindir, "intusph-analytic", "patel", "--gas", gas, "-o", csv_path)
+        data = np.loadtxt(csv_path, delimiter=",", skiprows=2, ndmin=2)
+        radii[gas] = data
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for gas, data in radii.items():
+        ax.plot(data[:, 0], 1e3 * data[:, 1], label=gas.replace("_", " "))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("bubble radius (mm)")
+    ax.set_title("Patel single bubble, Appendix B")
+    ax.legend()
+    save(fig, os.path.join(out, "patel.png"))
+    for gas, target in (("closed", 10.67), ("constant_pressure", 11.17)):
+        r = 1e3 * radii[gas][-1, 1]
+        rows.append((f"Appendix B, {gas.replace('_', ' ')} bubble at 0.05 s", "B.1", f"{target} mm within 0.1 %",
+                     f"{r:.4f} mm", abs(r - target) / target < 1e-3, "patel.png"))
+
+    # 5. Dam-break front (skipped in quick mode: a 0.7 s run).
+    data = os.path.join(shared, "reference", "experimental", "dambreak_front_koshizuka_oka_1996.csv")
+    if not args.quick and os.path.exists(data):
+        run = os.path.join(runs, "dambreak")
+        _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(source, "cases", "dambreak_2d", "Case1.txt"), "-o", run)
+        _tool(bindir, "intusph-sph", run, "--end", "0.7", "--quiet")
+        front(argparse.Namespace(run=run, data=data, output=out))
+        with open(os.path.join(out, "front.csv")) as f:
+            worst = max(abs(float(r["front_m"]) - float(r["experiment_m"])) for r in csv.DictReader(f) if float(r["time_s"]) <= 0.7)
+        rows.append(("Dam-break front vs Koshizuka & Oka (1996)", "-", "within 0.15 m (spread of SPH results)",
+                     f"{worst:.3f} m", worst < 0.15, "front.png"))
+
+    # Markdown and HTML twins.
+    md = ["# intusph validation report", "", "| case | thesis figure | target | ours | result |", "|---|---|---|---|---|"]
+    html = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>intusph validation report</title>",
+            "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-collapse:collapse}"
+            "td,th{border:1px solid #999;padding:4px 8px}.pass{color:#060}.miss{color:#a00}img{max-width:100%}</style>",
+            "</head><body><h1>intusph validation report</h1><table><tr><th>case</th><th>thesis figure</th>"
+            "<th>target</th><th>ours</th><th>result</th></tr>"]
+    for case_name, figure, target, ours, ok, image in rows:
+        verdict = "pass" if ok else "miss"
+        md.append(f"| {case_name} | {figure} | {target} | {ours} | {verdict} |")
+        html.append(f"<tr><td>{case_name}</td><td>{figure}</td><td>{target}</td><td>{ours}</td>"
+                    f"<td class='{verdict}'>{verdict}</td></tr>")
+    html.append("</table>")
+    md.append("")
+    for image in dict.fromkeys(r[5] for r in rows):
+        md.append(f"![{image}]({image})")
+        html.append(f"<h2>{image}</h2><img src='{image}' alt='{image}'>")
+    html.append("<h2>slice.png</h2><img src='slice.png' alt='slice'></body></html>")
+    open(os.path.join(out, "report.md"), "w").write("\n".join(md) + "\n")
+    open(os.path.join(out, "index.html"), "w").write("\n".join(html) + "\n")
+    for r in rows:
+        print(f"{'pass' if r[4] else 'MISS'}  {r[0]}: {r[3]} (target {r[2]})")
+    print(f"report: {os.path.join(out, 'index.html')} and report.md")
 
 
 def main(argv=None):
@@ -329,8 +460,15 @@ def main(argv=None):
     s.add_argument("--times")
     s.add_argument("--field", default="phase", choices=["phase", "pressure", "density"])
     s.set_defaults(func=slice_images)
-    for p_ in (c, l, p, f, s):
-        p_.add_argument("-o", "--output", help="directory for CSV and PNG (default RUNDIR/post)")
+    here = os.path.dirname(os.path.abspath(__file__))
+    r = sub.add_parser("report", help="run the coarse validation suite and write report/index.html and report.md")
+    r.add_argument("--bin", default=os.path.join(here, "..", "build", "bin"), help="where the intusph executables are")
+    r.add_argument("--source", default=os.path.join(here, ".."), help="the repository (for cases/)")
+    r.add_argument("--shared", default=os.path.join(here, "..", "..", "shared"), help="the shared reference data")
+    r.add_argument("--quick", action="store_true", help="shorter runs, no dam-break front")
+    r.set_defaults(func=report)
+    for p_ in (c, l, p, f, s, r):
+        p_.add_argument("-o", "--output", help="directory for CSV and PNG (default RUNDIR/post; report: ./report)")
     args = parser.parse_args(argv)
     try:
         args.func(args)

@@ -82,6 +82,20 @@ class PostTests(unittest.TestCase):
         run(os.path.join(BIN, "intusph-post"), "front", runs, "--data", data, "-o", out)
         self.assertTrue(os.path.exists(os.path.join(out, "front.png")))
 
+    def test_report(self):
+        if not os.path.isdir(os.path.join(SHARED, "reference")):
+            self.skipTest("reference data not found")
+        out = os.path.join(self.tmp, "report")
+        text = run(os.path.join(BIN, "intusph-post"), "report", "--quick", "--bin", BIN, "--source", SOURCE,
+                   "--shared", SHARED, "-o", out)
+        html = open(os.path.join(out, "index.html")).read()
+        md = open(os.path.join(out, "report.md")).read()
+        for name in ("compare_sphysics.png", "profile_pressure_z.png", "laplace.png", "patel.png", "slice.png"):
+            self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
+            self.assertIn(name, html)
+        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 5)
+        self.assertIn("Appendix B, closed bubble", text)
+
     def test_bad_input(self):
         result = subprocess.run([os.path.join(BIN, "intusph-post"), "laplace", os.path.join(self.tmp, "nothing"), "--sigma", "0.5"],
                                 capture_output=True, text=True)
