@@ -7,6 +7,8 @@ Subcommands (each writes CSV and PNG into --output, default RUNDIR/post):
   profile RUNDIR --line z --at X   a field along a line, with the hydrostatic curve
   front RUNDIR --data CSV          dam-break front against experimental data
   slice RUNDIR --plane y=0.023     particle images of a slice, coloured by phase or a field
+  radius RUNDIR [--analytic CSV]   bubble radius and growth rate against intusph-analytic, dt history
+  analytic FILE.csv                plot a CSV of intusph-analytic (radius, steel temperature, ...)
   report [--quick]                 run the coarse validation suite, write report/index.html + .md
 
 Runs under Debian's /usr/bin/python3 (numpy, matplotlib, vtk).
@@ -296,6 +298,75 @@ def slice_images(args):
     print(f"slice {args.plane} at t = {', '.join(f'{t:.3g}' for t, _ in chosen)} s -> {os.path.join(d, 'slice.png')}")
 
 
+# ---------------------------------------------------------------- radius
+def radius(args):
+    path = os.path.join(args.run, "bubble.csv")
+    if not os.path.exists(path):
+        raise PostError(f"{path}: not found (the case needs track_bubble)")
+    data = np.genfromtxt(path, delimiter=",", names=True)
+    t = np.atleast_1d(data["time"])
+    d = out_dir(args, args.run)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    a1.plot(t, 1e3 * np.atleast_1d(data["radius_interface"]), "o-", ms=3, label="SPH, interface particles")
+    a1.plot(t, 1e3 * np.atleast_1d(data["radius_volume"]), "s--", ms=3, label="SPH, volume-equivalent")
+    rows = [[a, b, c] for a, b, c in zip(t, np.atleast_1d(data["radius_interface"]), np.atleast_1d(data["radius_volume"]))]
+    header = ["time_s", "radius_interface_m", "radius_volume_m"]
+    if args.analytic:
+        ref = np.loadtxt(args.analytic, delimiter=",", skiprows=2, ndmin=2)
+        a1.plot(ref[:, 0], 1e3 * ref[:, 1], "k-", label="analytic (intusph-analytic patel)")
+        theory = np.interp(t, ref[:, 0], ref[:, 1])
+        rows = [r + [th] for r, th in zip(rows, theory)]
+        header.append("radius_analytic_m")
+    a1.set_xlabel("time (s)")
+    a1.set_ylabel("bubble radius (mm)")
+    a1.legend()
+    if len(t) > 1:
+        rate = np.gradient(np.atleast_1d(data["radius_volume"]), t)
+        a2.plot(t, 1e3 * rate, "s--", ms=3, label="SPH, volume-equivalent")
+        if args.analytic:
+            a2.plot(ref[:, 0], 1e3 * ref[:, 3], "k-", label="analytic")
+    a2.set_xlabel("time (s)")
+    a2.set_ylabel("growth rate dR/dt (mm/s)")
+    a2.legend()
+    save(fig, os.path.join(d, "radius.png"))
+    write_csv(os.path.join(d, "radius.csv"), header, rows)
+    # The time-step history (Figure 6.21 analogue).
+    diag = np.genfromtxt(os.path.join(args.run, "diagnostics.csv"), delimiter=",", names=True, dtype=None, encoding=None)
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    ax.semilogy(diag["time"], diag["dt"], "-")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("time step (s)")
+    save(fig, os.path.join(d, "time_step.png"))
+    print(f"bubble radius at t = {t[-1]:.4g} s: interface {1e3 * rows[-1][1]:.4f} mm, volume {1e3 * rows[-1][2]:.4f} mm")
+
+
+# ---------------------------------------------------------------- analytic
+def analytic_plot(args):
+    with open(args.csv) as f:
+        lines = [line for line in f if not line.startswith("#")]
+    header = lines[0].strip().split(",")
+    data = np.loadtxt(lines[1:], delimiter=",", ndmin=2)
+    if data.shape[1] < 2:
+        raise PostError(f"{args.csv}: expected at least two columns")
+    d = args.output or os.path.dirname(os.path.abspath(args.csv))
+    os.makedirs(d, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    x = data[:, 0] / (60.0 if header[0] == "time_s" and data[-1, 0] > 600 else 1.0)
+    xlabel = "time (min)" if header[0] == "time_s" and data[-1, 0] > 600 else header[0].replace("_", " ")
+    columns = args.columns.split(",") if args.columns else header[1:3 if header[1] == "gas_C" else 2]
+    for name in columns:
+        if name not in header:
+            raise PostError(f"{args.csv}: no column '{name}' (columns: {', '.join(header)})")
+        ax.plot(x, data[:, header.index(name)], label=name.replace("_", " "))
+    ax.set_xlabel(xlabel)
+    units = {"C": "temperature (C)", "m": "length (m)", "Pa": "pressure (Pa)"}
+    ax.set_ylabel(units.get(columns[0].rsplit("_", 1)[-1], columns[0].replace("_", " ")))
+    ax.legend()
+    image = os.path.splitext(os.path.basename(args.csv))[0] + ".png"
+    save(fig, os.path.join(d, image))
+    print(f"{args.csv} -> {os.path.join(d, image)}")
+
+
 # ---------------------------------------------------------------- report
 def _tool(bindir, name, *args):
     import subprocess
@@ -460,6 +531,14 @@ def main(argv=None):
     s.add_argument("--times")
     s.add_argument("--field", default="phase", choices=["phase", "pressure", "density"])
     s.set_defaults(func=slice_images)
+    ra = sub.add_parser("radius", help="bubble radius and growth rate (bubble.csv) against the analytic solution")
+    ra.add_argument("run")
+    ra.add_argument("--analytic", help="CSV from intusph-analytic patel to compare with")
+    ra.set_defaults(func=radius)
+    an = sub.add_parser("analytic", help="plot a CSV written by intusph-analytic")
+    an.add_argument("csv")
+    an.add_argument("--columns", help="comma-separated columns against the first (default: the main one)")
+    an.set_defaults(func=analytic_plot)
     here = os.path.dirname(os.path.abspath(__file__))
     r = sub.add_parser("report", help="run the coarse validation suite and write report/index.html and report.md")
     r.add_argument("--bin", default=os.path.join(here, "..", "build", "bin"), help="where the intusph executables are")
@@ -467,7 +546,7 @@ def main(argv=None):
     r.add_argument("--shared", default=os.path.join(here, "..", "..", "shared"), help="the shared reference data")
     r.add_argument("--quick", action="store_true", help="shorter runs, no dam-break front")
     r.set_defaults(func=report)
-    for p_ in (c, l, p, f, s, r):
+    for p_ in (c, l, p, f, s, ra, an, r):
         p_.add_argument("-o", "--output", help="directory for CSV and PNG (default RUNDIR/post; report: ./report)")
     args = parser.parse_args(argv)
     try:

@@ -96,6 +96,24 @@ class PostTests(unittest.TestCase):
         self.assertEqual(md.count("| pass |") + md.count("| miss |"), 5)
         self.assertIn("Appendix B, closed bubble", text)
 
+    def test_radius_and_analytic(self):
+        bubble = os.path.join(self.tmp, "bubble")
+        run(os.path.join(BIN, "intusph-gen"), os.path.join(SOURCE, "cases", "static_bubble_water_air_2d_dxR025", "case.yaml"), "-o", bubble)
+        run(os.path.join(BIN, "intusph-sph"), bubble, "--quiet", "--no-vtu", "--end", "0.01")
+        patel = os.path.join(self.tmp, "patel.csv")
+        run(os.path.join(BIN, "intusph-analytic"), "patel", "-o", patel)
+        out = os.path.join(self.tmp, "radius")
+        run(os.path.join(BIN, "intusph-post"), "radius", bubble, "--analytic", patel, "-o", out)
+        rows = self.rows(os.path.join(out, "radius.csv"))
+        with open(os.path.join(bubble, "bubble.csv")) as f:
+            tracked = list(csv.DictReader(f))
+        self.assertEqual(len(rows), len(tracked))
+        self.assertAlmostEqual(float(rows[-1]["radius_volume_m"]), float(tracked[-1]["radius_volume"]), places=12)
+        for name in ("radius.png", "time_step.png"):
+            self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
+        run(os.path.join(BIN, "intusph-post"), "analytic", patel, "-o", out)
+        self.assertTrue(os.path.getsize(os.path.join(out, "patel.png")) > 10000)
+
     def test_bad_input(self):
         result = subprocess.run([os.path.join(BIN, "intusph-post"), "laplace", os.path.join(self.tmp, "nothing"), "--sigma", "0.5"],
                                 capture_output=True, text=True)
