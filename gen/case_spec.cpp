@@ -239,18 +239,10 @@ CaseSpec read_case(const std::string& file) {
                                           ContinuityForm::Standard);
   prm.kernel_gradient_correction =
       top.get_choice("kernel_correction", {"none", "gradient"}, "none") == "gradient";
-  if (auto sh = top.optional("shifting")) {
-    const YamlMap m = sh->as_map({"coefficient", "low_velocity_floor", "taylor_correction"});
-    prm.shifting.enabled = true;
-    prm.shifting.coefficient = m.get_double("coefficient", 2.0);
-    prm.shifting.taylor_correction = m.get_bool("taylor_correction", true);
-    prm.shifting.low_velocity_floor = m.get_double("low_velocity_floor", 0.01);
-    if (prm.shifting.low_velocity_floor < 0.001)
-      m.required("low_velocity_floor").fail("expected D0 / h^2 >= 0.001 (the thesis's Dmin, 6.7)");
-    if (prm.shifting.coefficient < 1.0 || prm.shifting.coefficient > 6.0)
-      m.required("coefficient")
-          .fail("expected a shifting coefficient A between 1 and 6 (thesis 5.67)");
-  }
+  if (auto sh = top.optional("shifting"))
+    read_shifting(sh->as_map({"coefficient", "low_velocity_floor", "taylor_correction",
+                              "concentration_gradient"}),
+                  false, prm.shifting);
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   {
     const long long seed = top.get_int("seed", 1);

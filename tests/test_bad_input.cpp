@@ -135,3 +135,16 @@ TEST_CASE("A YAML syntax error names the line", "[gen][bad-input]") {
   expect_error(run_gen(replace(kGoodCase, "dimension: 2", "dimension: [2"), "syntax"),
                "YAML syntax error");
 }
+
+TEST_CASE("Shifting settings outside their ranges are named", "[gen][bad-input]") {
+  const std::string with_shifting =
+      replace(kGoodCase, "time:", "shifting: {coefficient: 2}\ntime:");
+  expect_error(run_gen(replace(with_shifting, "coefficient: 2", "coefficient: 8"), "shift-a"),
+               "expected a shifting coefficient A between 1 and 6");
+  expect_error(
+      run_gen(replace(with_shifting, "coefficient: 2", "low_velocity_floor: 0.9"), "shift-d0"),
+      "expected D0 / h^2 between 0.001");
+  expect_error(run_gen(replace(with_shifting, "coefficient: 2", "concentration_gradient: lind"),
+                       "shift-grad"),
+               "concentration_gradient");
+}

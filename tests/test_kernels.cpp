@@ -12,6 +12,7 @@
 #include <catch2/catch_approx.hpp>
 #include <catch2/catch_test_macros.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -156,10 +157,11 @@ TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice
   cells.configure(2 * h, {true, true}, {0, 0}, {1, 1});
   const kernels::Wendland<2> kernel(h);
   ShiftingScratch scratch;
+  Params::Shifting options;
+  options.low_velocity_floor = 0.001;
   auto spread = [&]() {
     cells.rebuild(s);
-    shift_particles<2>(s, cells, kernel, phases, 2.0, 0.001, 0.0, true,
-                       scratch); // measure (tiny D)
+    shift_particles<2>(s, cells, kernel, phases, options, 0.0, scratch); // measure (tiny D)
     double mean = 0, var = 0;
     for (double c : scratch.concentration)
       mean += c;
@@ -171,7 +173,7 @@ TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice
   const double before = spread();
   for (int step = 0; step < 40; ++step) {
     cells.rebuild(s);
-    shift_particles<2>(s, cells, kernel, phases, 2.0, 0.001, 2e-3, true, scratch);
+    shift_particles<2>(s, cells, kernel, phases, options, 2e-3, scratch);
     for (int d = 0; d < 2; ++d)
       for (auto& x : s.x[d])
         x = x - std::floor(x); // periodic wrap
@@ -181,6 +183,52 @@ TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice
   CHECK(after < 0.5 * before);
   for (std::size_t i = 0; i < s.size(); ++i)
     CHECK(s.v[0][i] == Catch::Approx(1.0).margin(1e-12));
+}
+
+// Every other row of a lattice slid by dx/4: each particle sees the same C (the rows mirror
+// each other), so the thesis's difference gradient 5.69 is zero, yet the neighbourhoods have
+// lost their point symmetry and a uniform pressure would push the rows (sum V_j grad W != 0),
+// as on the strained lattice at a Taylor-Green hyperbolic point. Lind's sum gradient moves
+// the rows back to a symmetric stacking (offset 0 or dx/2).
+TEST_CASE("Shifting with the sum gradient repairs a slid lattice the difference form cannot see",
+          "[shifting]") {
+  const int n = 30;
+  const double dx = 1.0 / n, h = 1.3 * dx;
+  const kernels::Wendland<2> kernel(h);
+  Phase water;
+  water.B = 1e5;
+  PhaseTable phases({water});
+  CellList<2> cells;
+  cells.configure(2 * h, {true, true}, {0, 0}, {1, 1});
+  auto offset_left = [&](bool gradient_sum) {
+    ParticleState<2> s = lattice(n, 0.0, 1);
+    for (std::size_t k = 0; k < s.size(); ++k)
+      if (s.id[k] % 2 == 1) s.x[0][k] += 0.25 * dx; // odd rows (constant z)
+    Params::Shifting options;
+    options.low_velocity_floor = 0.2;
+    options.gradient_sum = gradient_sum;
+    ShiftingScratch scratch;
+    for (int step = 0; step < 200; ++step) {
+      cells.rebuild(s);
+      shift_particles<2>(s, cells, kernel, phases, options, 0.0, scratch);
+      for (auto& x : s.x[0])
+        x = x - std::floor(x);
+    }
+    // Slide of the odd rows against the even ones, as a distance from a symmetric stacking.
+    double slide[2] = {0, 0};
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      const double site = (double(s.id[k] / n) + 0.5) * dx; // lattice(): id = i n + j, x = i
+      double d = s.x[0][k] - site;
+      d -= std::round(d); // periodic
+      slide[s.id[k] % 2] += d / (0.5 * double(s.size()));
+    }
+    const double offset = std::abs(slide[1] - slide[0]);
+    return std::min(offset, std::abs(offset - 0.5 * dx)) / (0.25 * dx);
+  };
+  const double with_difference = offset_left(false), with_sum = offset_left(true);
+  UNSCOPED_INFO("slide left (1 = dx/4): difference " << with_difference << ", sum " << with_sum);
+  CHECK(with_difference == Catch::Approx(1.0).margin(1e-6));
+  CHECK(with_sum < 0.2);
 }
 
 TEST_CASE("No-penetration force 5.86 between phases, and a reservoir phase's fixed pressure",

@@ -228,7 +228,8 @@ TEST_CASE("Dam-break front against Koshizuka & Oka (1996)", "[sph][physics]") {
 
 TEST_CASE("Periodic box conserves mass exactly and momentum to round-off", "[sph][conservation]") {
   const auto dir = test_support::temp_dir("periodic");
-  generate(source("cases/taylor_green_2d/case.yaml"), dir / "run");
+  // Without shifting: its first-order velocity correction does not conserve momentum.
+  generate(variant("taylor_green_2d", {{"shifting:", "#shifting:"}}, dir), dir / "run");
   const auto r = solve(dir / "run", "--steps 60 --no-vtu");
   REQUIRE(r.status == 0);
   std::ifstream in(dir / "run" / "diagnostics.csv");
@@ -266,6 +267,34 @@ TEST_CASE("Periodic box conserves mass exactly and momentum to round-off", "[sph
   }
   CHECK(std::fabs(qx) < 1e-12 * qscale);
   CHECK(std::fabs(qz) < 1e-12 * qscale);
+}
+
+// Fit of ln |u| = ln sqrt(KE) against t over the whole run (1 s, the velocity falls to 45 %).
+TEST_CASE("Taylor-Green vortex, Re = 100: velocity decays at 8 pi^2 / Re within 5 %",
+          "[sph][physics]") {
+  const auto dir = test_support::temp_dir("taylor_green");
+  generate(source("cases/taylor_green_2d/case.yaml"), dir / "run");
+  const auto r = solve(dir / "run", "--no-vtu");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::ifstream in(dir / "run" / "diagnostics.csv");
+  std::string line;
+  std::getline(in, line); // header: step,time,...,kinetic_energy (column 7)
+  double n = 0, st = 0, sy = 0, stt = 0, sty = 0, t_end = 0;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(row, cell, ',');)
+      cells.push_back(cell);
+    REQUIRE(cells.size() > 7);
+    const double t = std::stod(cells[1]), y = 0.5 * std::log(std::stod(cells[7]));
+    n += 1, st += t, sy += y, stt += t * t, sty += t * y, t_end = t;
+  }
+  REQUIRE(t_end > 0.99);
+  const double rate = -(n * sty - st * sy) / (n * stt - st * st);
+  const double theory = 8.0 * M_PI * M_PI / 100.0;
+  UNSCOPED_INFO("velocity decay rate " << rate << " 1/s, theory " << theory);
+  CHECK(std::fabs(rate / theory - 1.0) < 0.05);
 }
 
 TEST_CASE("A restarted run is bit-for-bit the uninterrupted run", "[sph][restart]") {
@@ -334,6 +363,7 @@ TEST_CASE("Density summation (thesis 5.30) recovers rho0 on a periodic lattice",
   const auto dir = test_support::temp_dir("summation");
   const fs::path file = variant("taylor_green_2d",
                                 {{"initial_velocity: {type: taylor_green, amplitude: 1.0}\n", ""},
+                                 {"shifting:", "#shifting:"},
                                  {"time:", "continuity: summation\ntime:"}},
                                 dir);
   generate(file, dir / "run");
@@ -348,11 +378,11 @@ TEST_CASE("Density summation (thesis 5.30) recovers rho0 on a periodic lattice",
     cells.push_back(cell);
   REQUIRE(cells.size() > 11);
   // Expected: rho0 times the lattice sum of the 2-D Wendland kernel, W dx^2 summed over the
-  // square lattice, h = 1.3 dx (1.0105; the kernel's discrete sum is not exactly 1).
-  const double h = 1.3, pi = 3.14159265358979323846;
+  // square lattice, h = 2 dx (the kernel's discrete sum is not exactly 1).
+  const double h = 2.0, pi = 3.14159265358979323846;
   double lattice_sum = 0;
-  for (int i = -3; i <= 3; ++i)
-    for (int j = -3; j <= 3; ++j) {
+  for (int i = -4; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j) {
       const double q = std::hypot(i, j) / h;
       if (q < 2) lattice_sum += 7.0 / (4.0 * pi * h * h) * std::pow(1 - q / 2, 4) * (2 * q + 1);
     }

@@ -216,6 +216,8 @@ void write_params(const Params& prm, const std::string& file) {
   out << YAML::Key << "coefficient" << YAML::Value << prm.shifting.coefficient;
   out << YAML::Key << "low_velocity_floor" << YAML::Value << prm.shifting.low_velocity_floor;
   out << YAML::Key << "taylor_correction" << YAML::Value << prm.shifting.taylor_correction;
+  out << YAML::Key << "concentration_gradient" << YAML::Value
+      << (prm.shifting.gradient_sum ? "sum" : "difference");
   out << YAML::EndMap;
   out << YAML::Key << "xsph_epsilon" << YAML::Value << prm.xsph_epsilon;
   out << YAML::Key << "seed" << YAML::Value << prm.seed;
@@ -254,6 +256,22 @@ void write_params(const Params& prm, const std::string& file) {
   if (!stream) throw InputError(file + ": cannot write");
   stream << out.c_str() << "\n";
   if (!stream) throw InputError(file + ": write failed");
+}
+
+void read_shifting(const YamlMap& m, bool allow_enabled_key, Params::Shifting& shifting) {
+  shifting.enabled = allow_enabled_key ? m.get_bool("enabled", false) : true;
+  shifting.coefficient = m.get_double("coefficient", 2.0);
+  shifting.taylor_correction = m.get_bool("taylor_correction", true);
+  shifting.low_velocity_floor = m.get_double("low_velocity_floor", 0.01);
+  shifting.gradient_sum =
+      m.get_choice("concentration_gradient", {"difference", "sum"}, "difference") == "sum";
+  if (shifting.low_velocity_floor < 0.001 || shifting.low_velocity_floor > 0.5)
+    m.required("low_velocity_floor")
+        .fail(
+            "expected D0 / h^2 between 0.001 (the thesis's Dmin, 6.7) and 0.5 (Lind et al. 2012)");
+  if (shifting.coefficient < 1.0 || shifting.coefficient > 6.0)
+    m.required("coefficient")
+        .fail("expected a shifting coefficient A between 1 and 6 (thesis 5.67)");
 }
 
 Params read_params(const std::string& file) {
@@ -396,19 +414,10 @@ Params read_params(const std::string& file) {
   prm.continuity = parse_enum<ContinuityForm>(top.required("continuity"));
   prm.kernel_gradient_correction =
       top.get_choice("kernel_correction", {"none", "gradient"}, "none") == "gradient";
-  if (auto sh = top.optional("shifting")) {
-    const YamlMap m =
-        sh->as_map({"enabled", "coefficient", "low_velocity_floor", "taylor_correction"});
-    prm.shifting.enabled = m.get_bool("enabled", false);
-    prm.shifting.coefficient = m.get_double("coefficient", 2.0);
-    prm.shifting.taylor_correction = m.get_bool("taylor_correction", true);
-    prm.shifting.low_velocity_floor = m.get_double("low_velocity_floor", 0.01);
-    if (prm.shifting.low_velocity_floor < 0.001)
-      m.required("low_velocity_floor").fail("expected D0 / h^2 >= 0.001 (the thesis's Dmin, 6.7)");
-    if (prm.shifting.coefficient < 1.0 || prm.shifting.coefficient > 6.0)
-      m.required("coefficient")
-          .fail("expected a shifting coefficient A between 1 and 6 (thesis 5.67)");
-  }
+  if (auto sh = top.optional("shifting"))
+    read_shifting(sh->as_map({"enabled", "coefficient", "low_velocity_floor", "taylor_correction",
+                              "concentration_gradient"}),
+                  true, prm.shifting);
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   prm.seed = static_cast<std::uint64_t>(top.get_int("seed", 1));
   {

@@ -87,7 +87,8 @@ struct Params {
   bool surface_tension_wu = false; // stress with d = 1 (Wu et al.) instead of the dimension
   double no_penetration_xi = 0.0;  // Das & Das (2009) constant of 5.86, N m; 0 = off
   int bubble_phase = -1;           // phase tracked as a bubble (thesis 6.8); -1: none
-  double free_surface_threshold = 0.0; // div r below it marks a surface particle (5.71); 0: 1.5 / 2.5
+  double free_surface_threshold =
+      0.0; // div r below it marks a surface particle (5.71); 0: 1.5 / 2.5
 
   struct Time {
     TimeScheme scheme = TimeScheme::PredictorCorrector;
@@ -114,9 +115,13 @@ struct Params {
 
   struct Shifting {
     bool enabled = false;
-    double coefficient = 2.0;     // A of 5.67, 1..6
+    double coefficient = 2.0;         // A of 5.67, 1..6
     double low_velocity_floor = 0.01; // D0 / h^2 of 6.7 (at least Dmin = 0.001)
-    bool taylor_correction = true; // correct v and rho to first order after the shift
+    bool taylor_correction = true;    // correct v and rho to first order after the shift
+    // difference: grad C = sum (C_j - C_i) V_j grad W (5.69, Mokos 2013, the thesis's form);
+    // sum: grad C = sum V_j grad W (Lind et al. 2012), which also sees an uneven spacing
+    // that the densities have followed (a strained lattice), where the difference is zero.
+    bool gradient_sum = false;
   } shifting;
   double xsph_epsilon = 0.0;
   std::uint64_t seed = 1;
@@ -136,6 +141,10 @@ struct Params {
 
 // params.yaml round trip. read_params throws InputError naming file, line and key.
 void write_params(const Params& params, const std::string& file);
+// The `shifting` map, shared by the case file and params.yaml; `enabled` is read only where
+// allow_enabled_key (params.yaml), a case enables shifting by having the map.
+class YamlMap;
+void read_shifting(const YamlMap& map, bool allow_enabled_key, Params::Shifting& shifting);
 Params read_params(const std::string& file);
 
 } // namespace intusph

@@ -3,6 +3,7 @@
 //
 //   C_i = sum_j V_j W_ij                                   (5.68, self term included)
 //   grad C_i = sum_j (C_j - C_i) V_j grad_i W_ij            (5.69, Mokos 2013)
+//   or grad C_i = sum_j V_j grad_i W_ij                     (Lind et al. 2012, option `sum`)
 //   delta r_i = - D grad C_i,   D = max(A h |u_i| dt, D0)   (5.66-5.67 with 6.7)
 // A in [1, 6]; the thesis's printed minus sign in D would reverse the shift. 6.7's three
 // branches overlap; we read them as a floor: D never falls below D0 (default 0.01 h^2, the
@@ -14,12 +15,17 @@
 //   v_i += (grad v)_i . delta r_i,   rho_i += (grad rho)_i . delta r_i,
 // with the same difference-form gradients, so shifting moves particles through the flow
 // rather than dragging the flow along. The shift is limited to 0.2 h per step.
+// The difference form vanishes wherever C is uniform, and continuity densities follow the
+// particle spacing, so C stays uniform on a strained lattice (the hyperbolic points of a
+// Taylor-Green vortex) and the difference form leaves the strain alone; the sum form sees
+// the kernel-sum error of the strained lattice and undoes it.
 // This is the bulk form; the interface and free-surface forms (5.70-5.71) come with the
 // bubble-growth work.
 #pragma once
 
 #include "cell_list.hpp"
 #include "neighbour_loop.hpp"
+#include "params.hpp"
 #include "particle_state.hpp"
 #include "phase_table.hpp"
 
@@ -38,8 +44,10 @@ struct ShiftingScratch {
 
 template <int Dim, class Kernel>
 void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
-                     const PhaseTable& phases, double coefficient, double floor_h2, double dt,
-                     bool taylor, ShiftingScratch& scratch) {
+                     const PhaseTable& phases, const Params::Shifting& options, double dt,
+                     ShiftingScratch& scratch) {
+  const double coefficient = options.coefficient, floor_h2 = options.low_velocity_floor;
+  const bool taylor = options.taylor_correction, gradient_sum = options.gradient_sum;
   const double h = kernel.h, support2 = 4.0 * h * h, w0 = kernel.w(0.0), max_shift = 0.2 * h;
   const std::size_t n = s.size();
   scratch.concentration.assign(n, 1.0);
@@ -65,7 +73,8 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
         double grad_c[Dim] = {}, grad_rho[Dim] = {}, grad_v[Dim][Dim] = {};
         neighbours.for_each([&](std::uint32_t j, const double* dx, double r2) {
           const double f = s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2));
-          const double dc = scratch.concentration[j] - scratch.concentration[i];
+          const double dc =
+              gradient_sum ? 1.0 : scratch.concentration[j] - scratch.concentration[i];
           const bool fluid_j = s.kind[j] == kFluid;
           for (int a = 0; a < Dim; ++a) {
             grad_c[a] += dc * f * dx[a];

@@ -384,9 +384,7 @@ private:
   void apply_shifting() {
     cells_.rebuild(s_);
     kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
-      shift_particles<Dim>(s_, cells_, kernel, phases_, prm_.shifting.coefficient,
-                           prm_.shifting.low_velocity_floor, dt_used_,
-                           prm_.shifting.taylor_correction, shifting_scratch_);
+      shift_particles<Dim>(s_, cells_, kernel, phases_, prm_.shifting, dt_used_, shifting_scratch_);
       return 0;
     });
     wrap_periodic();
