@@ -8,6 +8,7 @@ Subcommands (each writes CSV and PNG into --output, default RUNDIR/post):
   front RUNDIR --data CSV          dam-break front against experimental data
   slice RUNDIR --plane y=0.023     particle images of a slice, coloured by phase or a field
   radius RUNDIR [--analytic CSV]   bubble radius and growth rate against intusph-analytic, dt history
+  decay RUNDIR [--re 100]          Taylor-Green kinetic-energy decay against exp(-16 pi^2 t / Re)
   analytic FILE.csv                plot a CSV of intusph-analytic (radius, steel temperature, ...)
   report [--quick]                 run the coarse validation suite, write report/index.html + .md
 
@@ -269,6 +270,33 @@ def front(args):
     print(f"largest front difference {np.abs(ours[mask] - data[mask, 1]).max():.3f} m up to t = {times[-1]:.3g} s")
 
 
+# ---------------------------------------------------------------- Taylor-Green decay
+def decay(args):
+    path = os.path.join(args.run, "diagnostics.csv")
+    if not os.path.exists(path):
+        raise PostError(f"{path}: no diagnostics.csv (is {args.run} a run directory that has run?)")
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    t = np.array([float(r["time"]) for r in rows])
+    ke = np.array([float(r["kinetic_energy"]) for r in rows])
+    if len(t) < 3 or ke[0] <= 0:
+        raise PostError(f"{path}: needs at least three rows and a moving initial state")
+    theory = 8.0 * math.pi ** 2 / args.re
+    rate = -np.polyfit(t, 0.5 * np.log(ke), 1)[0]
+    d = out_dir(args, args.run)
+    write_csv(os.path.join(d, "decay.csv"), ["time_s", "ke_over_ke0", "theory"],
+              [[a, b, math.exp(-2 * theory * a)] for a, b in zip(t, ke / ke[0])])
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.semilogy(t, ke / ke[0], "-", label=f"intusph-sph (velocity rate {rate:.4f} 1/s)")
+    ax.semilogy(t, np.exp(-2 * theory * t), "--", label=f"exp(-16 pi^2 t / Re), Re = {args.re:g}")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("kinetic energy / initial")
+    ax.legend()
+    save(fig, os.path.join(d, "decay.png"))
+    print(f"velocity decay rate {rate:.4f} 1/s, theory 8 pi^2 / Re = {theory:.4f} ({100 * (rate / theory - 1):+.2f} %)")
+    return rate, theory
+
+
 # ---------------------------------------------------------------- slice
 def slice_images(args):
     axis_name, _, value = args.plane.partition("=")
@@ -472,6 +500,19 @@ def report(args):
         rows.append(("Dam-break front vs Koshizuka & Oka (1996)", "-", "within 0.15 m (spread of SPH results)",
                      f"{worst:.3f} m", worst < 0.15, "front.png"))
 
+    # 6. Taylor-Green vortex, Re = 100 (0.5 s in quick mode).
+    text = open(os.path.join(source, "cases", "taylor_green_2d", "case.yaml")).read()
+    if args.quick:
+        text = text.replace("end: 1.0", "end: 0.5")
+    case = os.path.join(runs, "taylor_green_2d.yaml")
+    open(case, "w").write(text)
+    run = os.path.join(runs, "taylor_green_2d")
+    _tool(bindir, "intusph-gen", case, "-o", run)
+    _tool(bindir, "intusph-sph", run, "--no-vtu", "--quiet")
+    rate, theory = decay(argparse.Namespace(run=run, re=100.0, output=out))
+    rows.append(("Taylor-Green vortex 2-D, Re = 100, dx = 0.02", "-", f"velocity decay {theory:.4f} 1/s within 5 %",
+                 f"{rate:.4f} 1/s ({100 * (rate / theory - 1):+.1f} %)", abs(rate / theory - 1) < 0.05, "decay.png"))
+
     # Markdown and HTML twins.
     md = ["# intusph validation report", "", "| case | thesis figure | target | ours | result |", "|---|---|---|---|---|"]
     html = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>intusph validation report</title>",
@@ -535,6 +576,10 @@ def main(argv=None):
     ra.add_argument("run")
     ra.add_argument("--analytic", help="CSV from intusph-analytic patel to compare with")
     ra.set_defaults(func=radius)
+    de = sub.add_parser("decay", help="Taylor-Green kinetic-energy decay (diagnostics.csv) against theory")
+    de.add_argument("run")
+    de.add_argument("--re", type=float, default=100.0, help="Reynolds number U L / nu")
+    de.set_defaults(func=decay)
     an = sub.add_parser("analytic", help="plot a CSV written by intusph-analytic")
     an.add_argument("csv")
     an.add_argument("--columns", help="comma-separated columns against the first (default: the main one)")
@@ -546,7 +591,7 @@ def main(argv=None):
     r.add_argument("--shared", default=os.path.join(here, "..", "..", "shared"), help="the shared reference data")
     r.add_argument("--quick", action="store_true", help="shorter runs, no dam-break front")
     r.set_defaults(func=report)
-    for p_ in (c, l, p, f, s, ra, an, r):
+    for p_ in (c, l, p, f, s, ra, de, an, r):
         p_.add_argument("-o", "--output", help="directory for CSV and PNG (default RUNDIR/post; report: ./report)")
     args = parser.parse_args(argv)
     try:

@@ -93,7 +93,8 @@ class PostTests(unittest.TestCase):
         for name in ("compare_sphysics.png", "profile_pressure_z.png", "laplace.png", "patel.png", "slice.png"):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
             self.assertIn(name, html)
-        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 5)
+        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 6)
+        self.assertIn("Taylor-Green vortex 2-D", text)
         self.assertIn("Appendix B, closed bubble", text)
 
     def test_radius_and_analytic(self):
@@ -113,6 +114,22 @@ class PostTests(unittest.TestCase):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
         run(os.path.join(BIN, "intusph-post"), "analytic", patel, "-o", out)
         self.assertTrue(os.path.getsize(os.path.join(out, "patel.png")) > 10000)
+
+    def test_decay_fits_an_exact_exponential(self):
+        run_dir = os.path.join(self.tmp, "decay_run")
+        os.makedirs(run_dir, exist_ok=True)
+        with open(os.path.join(run_dir, "diagnostics.csv"), "w") as f:
+            f.write("step,time,kinetic_energy\n")
+            for k in range(21):
+                t = 0.05 * k
+                f.write(f"{k},{t},{250.0 * np.exp(-2 * 0.7 * t)!r}\n")
+        out = os.path.join(self.tmp, "decay")
+        text = run(os.path.join(BIN, "intusph-post"), "decay", run_dir, "--re", "100", "-o", out)
+        self.assertIn("velocity decay rate 0.7000 1/s", text)
+        rows = self.rows(os.path.join(out, "decay.csv"))
+        self.assertAlmostEqual(float(rows[-1]["ke_over_ke0"]), np.exp(-1.4), places=12)
+        self.assertAlmostEqual(float(rows[-1]["theory"]), np.exp(-16 * np.pi ** 2 / 100), places=12)
+        self.assertTrue(os.path.getsize(os.path.join(out, "decay.png")) > 10000)
 
     def test_bad_input(self):
         result = subprocess.run([os.path.join(BIN, "intusph-post"), "laplace", os.path.join(self.tmp, "nothing"), "--sigma", "0.5"],
