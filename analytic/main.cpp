@@ -1,12 +1,22 @@
-// intusph-analytic: the thesis's analytic models (Chapters 2-4, Appendix B). This first part
-// has the single-bubble growth model, the fire curves and the EN 1993-1-2 protected-steel
-// calculation; CSV goes to standard output or to --output (written whole, then renamed).
+// intusph-analytic: the thesis's analytic models (Chapters 2-4, Appendix B): single-bubble
+// and cell growth, fire curves, the layer expansion model of Chapter 3, the char
+// conductivity and protected steel of Chapter 4 with its parametric study, the EN 13381-4
+// inverse, the specimen tables, a formulation screener and an explicit calibration. CSV
+// goes to standard output or to --output (written whole, then renamed).
 #include "bubble_growth.hpp"
+#include "coating.hpp"
 #include "error.hpp"
+#include "expansion.hpp"
 #include "fire_curves.hpp"
+#include "specimens.hpp"
 #include "steel.hpp"
+#include "studies.hpp"
 
 #include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
 
 #include <cstdio>
 #include <filesystem>
@@ -34,10 +44,52 @@ void emit(const std::string& text, const std::string& file) {
   std::filesystem::rename(temporary, file);
 }
 
-FireCurve fire_from(const std::string& spec) {
-  if (spec.find('.') != std::string::npos || spec.find('/') != std::string::npos)
-    return FireCurve::from_csv(spec);
-  return FireCurve::named(spec);
+// The material-data flags every coating command takes.
+struct CoatingFlags {
+  std::string coating, tga, viscosity, surface_tension, profile, shell;
+  double viscosity_scale = 1.0;
+  void add_to(CLI::App* app) {
+    app->add_option("--coating", coating,
+                    "coating properties YAML (default analytic/data/coating.yaml)");
+    app->add_option(
+        "--tga", tga,
+        "CSV temperature_C,fraction_converted (default analytic/data/tga_conversion.csv)");
+    app->add_option("--viscosity", viscosity,
+                    "CSV temperature_C,viscosity_Pa_s (default analytic/data/viscosity.csv)");
+    app->add_option(
+        "--surface-tension", surface_tension,
+        "CSV temperature_C,surface_tension_N_per_m (default analytic/data/surface_tension.csv)");
+    app->add_option("--viscosity-scale", viscosity_scale,
+                    "multiply the viscosity curve by this (default 1)");
+    app->add_option(
+        "--profile", profile,
+        "temperature profile through the coating: upper | realistic | lower (Fig. 3.7)");
+    app->add_option("--shell-factor", shell,
+                    "cell growth factor: printed (2.11 as printed) | reciprocal");
+  }
+  CoatingData load() const {
+    CoatingData c = CoatingData::load(coating, tga, viscosity, surface_tension);
+    if (!(viscosity_scale > 0)) throw InputError("--viscosity-scale: expected a positive factor");
+    c.viscosity_scale = viscosity_scale;
+    if (!profile.empty()) c.profile = parse_profile(profile);
+    if (!shell.empty()) c.shell_factor = parse_shell_factor(shell);
+    return c;
+  }
+};
+
+std::vector<double> parse_list(const std::string& text, const std::string& flag) {
+  std::vector<double> out;
+  std::stringstream s(text);
+  for (std::string item; std::getline(s, item, ',');) {
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || *end != '\0' || !(v > 0))
+      throw InputError(flag + ": expected positive numbers separated by commas, got '" + item +
+                       "'");
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError(flag + ": expected at least one value");
+  return out;
 }
 
 } // namespace
@@ -86,8 +138,9 @@ int main(int argc, char** argv) {
   auto* fire = app.add_subcommand("fire", "fire curve: gas temperature against time");
   std::string fire_name = "iso834";
   double fire_end = 7200, fire_every = 60;
-  fire->add_option("curve", fire_name,
-                   "iso834 | hydrocarbon | smouldering | FILE.csv (time_s,temperature_C)");
+  fire->add_option(
+      "curve", fire_name,
+      "iso834 | hydrocarbon | smouldering | slow | fast | FILE.csv (time_s,temperature_C)");
   fire->add_option("--end", fire_end, "end time, s (default 7200)");
   fire->add_option("--every", fire_every, "interval, s (default 60)");
   fire->add_option("-o,--output", output, "CSV file (default: standard output)");
@@ -99,7 +152,7 @@ int main(int argc, char** argv) {
   std::string steel_fire = "iso834", lambda_file;
   double lambda = 0.1, limit = 550.0;
   steel->add_option("--fire", steel_fire,
-                    "iso834 | hydrocarbon | smouldering | FILE.csv (default iso834)");
+                    "iso834 | hydrocarbon | smouldering | slow | fast | FILE.csv (default iso834)");
   steel->add_option("--section-factor", problem.section_factor, "Ap/V, 1/m (default 200)");
   steel->add_option("--dft", problem.thickness, "coating thickness, m (default 0.001)");
   steel->add_option("--lambda", lambda, "coating conductivity, W/(m K), constant (default 0.1)");
@@ -115,7 +168,163 @@ int main(int argc, char** argv) {
   steel->add_option("--end", problem.end, "end time, s (default 7200)");
   steel->add_option("--limit", limit,
                     "report the time to reach this steel temperature, C (default 550)");
+  std::string steel_model = "en1993";
+  CoatingFlags steel_flags;
+  steel->add_option(
+      "--model", steel_model,
+      "en1993: the given lambda (constant or table); one-layer / multi-layer: the coating's "
+      "conductivity from its expansion (4.12-4.18; coating flags apply)");
+  steel_flags.add_to(steel);
   steel->add_option("-o,--output", output, "CSV file (default: standard output)");
+
+  // ---- conductivity
+  auto* conductivity = app.add_subcommand(
+      "conductivity",
+      "expansion and char conductivity under uniform heating rates (4.1-4.7, Fig. 4.1-4.3)");
+  CoatingFlags conductivity_flags;
+  conductivity_flags.add_to(conductivity);
+  std::string rates_text = "2,5,10,20,50,100";
+  double conductivity_T_end = 900.0;
+  conductivity->add_option("--rates", rates_text,
+                           "heating rates, C/min (default 2,5,10,20,50,100)");
+  conductivity->add_option("--T-end", conductivity_T_end,
+                           "heat to this temperature, C (default 900)");
+  conductivity->add_option("-o,--output", output, "CSV file (default: standard output)");
+
+  // ---- cell
+  auto* cell = app.add_subcommand(
+      "cell", "one Amon & Denson cell at fixed temperature (2.9-2.11): a bubble in a melt shell");
+  BubbleParameters cell_bubble;
+  double cell_S0 = 0.02, cell_pg0 = 1.35, cell_end = 0.05, cell_every = 0.001;
+  std::string cell_shell = "printed";
+  cell->add_option("--R0", cell_bubble.R0, "initial bubble radius, m (default 0.01)");
+  cell->add_option("--S0", cell_S0, "initial shell radius, m (default 0.02; N = 3/(4 pi S0^3))");
+  cell->add_option("--Pg0", cell_pg0, "initial gas pressure, atm (default 1.35; closed bubble)");
+  cell->add_option("--eta", cell_bubble.eta, "melt viscosity, Pa s (default 4000)");
+  cell->add_option("--sigma", cell_bubble.sigma, "surface tension, N/m (default 0.028)");
+  cell->add_option("--shell-factor", cell_shell, "printed (2.11 as printed) | reciprocal");
+  cell->add_option("--end", cell_end, "end time, s (default 0.05)");
+  cell->add_option("--every", cell_every, "output interval, s (default 0.001)");
+  cell->add_option("-o,--output", output, "CSV file (default: standard output)");
+
+  // ---- expansion
+  auto* expansion = app.add_subcommand(
+      "expansion",
+      "coating expansion history (Chapter 3): a specimen, a fire, the cone, or a heating rate");
+  CoatingFlags expansion_flags;
+  expansion_flags.add_to(expansion);
+  std::string specimen_id, expansion_fire, specimens_file, expansion_model = "multi-layer";
+  double heating_rate = 0, cone_flux = 0, steel_mm = 10, dft_mm = 1.0, expansion_end = 0,
+         expansion_T_end = 900;
+  expansion->add_option("--specimen", specimen_id,
+                        "a specimen of Tables 3.1-3.5 (e.g. B08ISO, C12L1)");
+  expansion->add_option("--fire", expansion_fire,
+                        "furnace: slow | iso834 | fast | hydrocarbon | smouldering | FILE.csv");
+  expansion->add_option("--cone", cone_flux, "cone calorimeter heat flux, kW/m^2 (3.6)");
+  expansion->add_option("--heating-rate", heating_rate,
+                        "uniform heating at this rate, C/min (Fig. 4.1)");
+  expansion->add_option("--steel", steel_mm, "steel plate thickness, mm (default 10)");
+  expansion->add_option("--dft", dft_mm, "dry film thickness, mm (default 1.0)");
+  expansion->add_option("--model", expansion_model,
+                        "coating heat transfer: one-layer | multi-layer (default)");
+  expansion->add_option("--end", expansion_end, "end time, s (default 7200 furnace, 3600 cone)");
+  expansion->add_option("--T-end", expansion_T_end,
+                        "--heating-rate: heat to this temperature, C (default 900)");
+  expansion->add_option("--specimens", specimens_file,
+                        "specimen table CSV (default analytic/data/specimens.csv)");
+  expansion->add_option("-o,--output", output, "CSV file (default: standard output)");
+
+  // ---- tables
+  auto* tables = app.add_subcommand(
+      "tables", "Tables 3.1-3.5: measured, Zhang et al., the thesis and ours, with MAPE per table");
+  CoatingFlags tables_flags;
+  tables_flags.add_to(tables);
+  std::string tables_specimens;
+  tables->add_option("--specimens", tables_specimens,
+                     "specimen table CSV (default analytic/data/specimens.csv)");
+  tables->add_option("-o,--output", output, "CSV file (default: standard output)");
+
+  // ---- insensitivity
+  auto* insensitivity = app.add_subcommand(
+      "insensitivity", "expansion against the number of nucleation sites (Figures 3.8-3.9)");
+  CoatingFlags insensitivity_flags;
+  insensitivity_flags.add_to(insensitivity);
+  std::string insensitivity_specimen = "C12L1", bubbles_text = "36,360,3600,18000,36000,144000";
+  insensitivity->add_option("--specimen", insensitivity_specimen,
+                            "specimen (default C12L1, as Fig. 3.3)");
+  insensitivity->add_option("--bubbles", bubbles_text,
+                            "total bubble counts (default 36,360,3600,18000,36000,144000)");
+  insensitivity->add_option("-o,--output", output, "CSV file (default: standard output)");
+
+  // ---- inverse
+  auto* inverse = app.add_subcommand(
+      "inverse", "EN 13381-4 effective conductivity from a steel history (4.19)");
+  std::string inverse_file;
+  double inverse_sf = 200, inverse_dft = 1e-3;
+  inverse->add_option("history", inverse_file, "CSV time_s,gas_C,steel_C (e.g. from steel)")
+      ->required();
+  inverse->add_option("--section-factor", inverse_sf, "Ap/V, 1/m (default 200)");
+  inverse->add_option("--dft", inverse_dft, "coating thickness, m (default 0.001)");
+  double inverse_rho = 0, inverse_cp = 0;
+  inverse->add_option("--coating-density", inverse_rho,
+                      "kg/m^3, for phi (default 0: heat capacity neglected)");
+  inverse->add_option("--coating-specific-heat", inverse_cp, "J/(kg K), for phi (default 0)");
+  inverse->add_option("-o,--output", output, "CSV file (default: standard output)");
+
+  // ---- parametric
+  auto* parametric = app.add_subcommand(
+      "parametric",
+      "Chapter 4 study: section factors x DFT x fires; ISO-extracted conductivity elsewhere");
+  CoatingFlags parametric_flags;
+  parametric_flags.add_to(parametric);
+  std::string sf_text = "333,200,100,50", dft_text = "0.4,0.8,1.2,1.6,2.0",
+              fires_text = "fast,iso834,slow,smouldering";
+  double parametric_limit = 550;
+  parametric->add_option("--section-factors", sf_text,
+                         "Ap/V values, 1/m (default 333,200,100,50: A-D)");
+  parametric->add_option("--dfts", dft_text,
+                         "coating thicknesses, mm (default 0.4,0.8,1.2,1.6,2.0)");
+  parametric->add_option("--fires", fires_text, "fires (default fast,iso834,slow,smouldering)");
+  parametric->add_option("--limit", parametric_limit,
+                         "steel temperature for the time column, C (default 550)");
+  parametric->add_option("-o,--output", output, "CSV file (default: standard output)");
+
+  // ---- screen
+  auto* screen = app.add_subcommand(
+      "screen", "rank formulations (coating YAML files) by time for the steel to reach 550 C");
+  std::vector<std::string> formulations;
+  std::string screen_fire = "iso834";
+  double screen_sf = 200, screen_dft = 1.0, screen_limit = 550, screen_end = 14400;
+  screen
+      ->add_option("formulations", formulations,
+                   "coating YAML files (each may name its own curves)")
+      ->required();
+  screen->add_option("--fire", screen_fire, "fire (default iso834)");
+  screen->add_option("--section-factor", screen_sf, "Ap/V, 1/m (default 200)");
+  screen->add_option("--dft", screen_dft, "dry film thickness, mm (default 1.0)");
+  screen->add_option("--limit", screen_limit, "steel temperature, C (default 550)");
+  screen->add_option("--end", screen_end, "longest time simulated, s (default 14400)");
+  screen->add_option("-o,--output", output, "CSV file (default: standard output)");
+
+  // ---- calibrate
+  auto* calibrate = app.add_subcommand(
+      "calibrate",
+      "fit one named parameter on named training specimens; report the error on the rest");
+  CoatingFlags calibrate_flags;
+  calibrate_flags.add_to(calibrate);
+  std::string calibrate_parameter = "viscosity_scale", train_text, calibrate_specimens;
+  double calibrate_lo = 1e-2, calibrate_hi = 1e6;
+  calibrate->add_option("--parameter", calibrate_parameter,
+                        "viscosity_scale | gas_retained (default viscosity_scale)");
+  calibrate->add_option("--train", train_text, "training specimen ids, comma-separated")
+      ->required();
+  calibrate->add_option("--lo", calibrate_lo,
+                        "smallest value searched (default 1e-2; gas_retained: 1e-3)");
+  calibrate->add_option("--hi", calibrate_hi,
+                        "largest value searched (default 1e6; gas_retained: 1)");
+  calibrate->add_option("--specimens", calibrate_specimens,
+                        "specimen table CSV (default analytic/data/specimens.csv)");
+  calibrate->add_option("-o,--output", output, "CSV file (default: standard output)");
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -133,19 +342,190 @@ int main(int argc, char** argv) {
         csv << s.t << "," << s.R << "," << s.Pg << "," << s.dRdt << "," << s.S << "," << s.expansion
             << "\n";
       std::fprintf(stderr, "R(%g s) = %.6g mm\n", run.samples.back().t, run.samples.back().R * 1e3);
+    } else if (*conductivity) {
+      const CoatingData coating = conductivity_flags.load();
+      const ConductivityTable table =
+          ConductivityTable::build(coating, parse_list(rates_text, "--rates"), conductivity_T_end);
+      csv << "# intusph-analytic conductivity: uniform heating, E_max = " << table.max_expansion()
+          << ", profile-free (uniform temperature)\n";
+      csv << "rate_C_per_min,temperature_C,expansion_ratio,apparent_W_per_mK,effective_W_per_mK\n";
+      for (const auto& r : table.rows())
+        csv << r.rate << "," << r.T << "," << r.E << "," << r.apparent << "," << r.effective
+            << "\n";
+      for (double rate : table.rates()) {
+        double E_end = 1;
+        for (const auto& r : table.rows())
+          if (r.rate == rate) E_end = std::max(E_end, r.E);
+        std::fprintf(stderr, "%g C/min: largest expansion ratio %.1f\n", rate, E_end);
+      }
     } else if (*fire) {
-      const FireCurve curve = fire_from(fire_name);
+      const FireCurve curve = heating_curve(fire_name);
       csv << "time_s,temperature_C\n";
       for (double t = 0; t <= fire_end + 1e-9; t += fire_every)
         csv << t << "," << curve.temperature(t) << "\n";
+    } else if (*cell) {
+      if (!(cell_S0 > cell_bubble.R0))
+        throw InputError("--S0: expected a shell radius larger than --R0");
+      cell_bubble.cell_density = 3.0 / (4.0 * M_PI * cell_S0 * cell_S0 * cell_S0);
+      cell_bubble.Pg0 = cell_pg0 * 101325.0;
+      cell_bubble.shell_factor = parse_shell_factor(cell_shell);
+      const BubbleRun run =
+          integrate_bubble(cell_bubble, cell_end, cell_every, Integrator::Adaptive);
+      csv << "# intusph-analytic cell: closed bubble, S0 = " << cell_S0 << " m, shell factor "
+          << cell_shell << "\n";
+      csv << "time_s,radius_m,gas_pressure_Pa,growth_rate_m_per_s,shell_radius_m,expansion_ratio\n";
+      for (const auto& r : run.samples)
+        csv << r.t << "," << r.R << "," << r.Pg << "," << r.dRdt << "," << r.S << "," << r.expansion
+            << "\n";
+      std::fprintf(stderr, "R(%g s) = %.6g mm, cell expansion %.4g\n", run.samples.back().t,
+                   run.samples.back().R * 1e3, run.samples.back().expansion);
+    } else if (*expansion) {
+      const CoatingData coating = expansion_flags.load();
+      const int modes =
+          (!specimen_id.empty()) + (!expansion_fire.empty()) + (cone_flux > 0) + (heating_rate > 0);
+      if (modes != 1)
+        throw InputError(
+            "expansion: give exactly one of --specimen, --fire, --cone, --heating-rate");
+      if (heating_rate > 0) {
+        const auto rows = uniform_heating(coating, heating_rate, expansion_T_end, 10.0);
+        csv << "# intusph-analytic expansion: uniform heating " << heating_rate << " C/min\n";
+        csv << "temperature_C,time_s,expansion_ratio\n";
+        for (const auto& r : rows)
+          csv << r.T << "," << (r.T - 20.0) / heating_rate * 60.0 << "," << r.E << "\n";
+        std::fprintf(stderr, "expansion ratio %.2f at %g C\n", rows.back().E, rows.back().T);
+      } else {
+        Scenario sc;
+        std::string label;
+        if (!specimen_id.empty()) {
+          const Specimen& sp = find_specimen(read_specimens(specimens_file), specimen_id);
+          sc = specimen_scenario(sp);
+          label = "specimen " + sp.id + " (" + sp.heating + ", measured E " +
+                  std::to_string(sp.measured_E) + ")";
+        } else {
+          if (!(dft_mm > 0)) throw InputError("--dft: expected a positive dry film thickness (mm)");
+          sc.dft = dft_mm * 1e-3;
+          sc.steel_thickness = steel_mm * 1e-3;
+          if (cone_flux > 0) {
+            sc.cone_flux = cone_flux * 1e3;
+            sc.end = 3600;
+            label = "cone " + std::to_string(cone_flux) + " kW/m^2";
+          } else {
+            sc.fire = heating_curve(expansion_fire);
+            label = "fire " + expansion_fire;
+          }
+        }
+        if (expansion_model != "one-layer" && expansion_model != "multi-layer")
+          throw InputError("--model: expected one-layer or multi-layer, got '" + expansion_model +
+                           "'");
+        sc.model =
+            expansion_model == "one-layer" ? CoatingModel::OneLayer : CoatingModel::MultiLayer;
+        if (expansion_end > 0) sc.end = expansion_end;
+        const ConductivityTable table = ConductivityTable::build(coating, default_rates());
+        const auto history = run_scenario(coating, table, sc);
+        csv << "# intusph-analytic expansion: " << label << ", profile "
+            << to_string(coating.profile) << ", " << expansion_model << "\n";
+        csv << "time_s,fire_C,surface_C,steel_C,expansion_ratio,thickness_mm,lambda_eff_W_per_mK\n";
+        double E_max = 1;
+        for (const auto& r : history) {
+          csv << r.t << "," << r.T_fire << "," << r.T_surface << "," << r.T_steel << "," << r.E
+              << "," << r.E * sc.dft * 1e3 << "," << r.lambda_coating << "\n";
+          E_max = std::max(E_max, r.E);
+        }
+        std::fprintf(stderr, "largest expansion ratio %.2f (%.1f mm); steel %.0f C at %.0f min\n",
+                     E_max, E_max * sc.dft * 1e3, history.back().T_steel, history.back().t / 60);
+      }
+    } else if (*tables) {
+      const CoatingData coating = tables_flags.load();
+      const auto rows = expansion_table(coating, read_specimens(tables_specimens));
+      csv << "# intusph-analytic tables: final expansion ratios, Tables 3.1-3.5 (ours: largest E "
+             "of the run,"
+             " multi-layer, profile "
+          << to_string(coating.profile) << ")\n";
+      csv << "id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E,ours_E\n";
+      for (const auto& r : rows)
+        csv << r.specimen.id << "," << r.specimen.heating << "," << r.specimen.steel_mm << ","
+            << r.specimen.dft_mm << "," << r.specimen.measured_E << "," << r.specimen.zhang_E << ","
+            << r.specimen.thesis_E << "," << r.ours << "\n";
+      std::fprintf(stderr, "%-8s %9s %9s %9s   (mean absolute percentage error against measured)\n",
+                   "table", "Zhang", "thesis", "ours");
+      for (const char* h : {"slow", "iso834", "fast", "cone50", "cone65"}) {
+        std::vector<TableRow> part;
+        for (const auto& r : rows)
+          if (r.specimen.heating == h) part.push_back(r);
+        if (part.empty()) continue;
+        std::fprintf(stderr, "%-8s %8.1f%% %8.1f%% %8.1f%%\n", h,
+                     mape(part, [](const TableRow& r) { return r.specimen.zhang_E; }),
+                     mape(part, [](const TableRow& r) { return r.specimen.thesis_E; }),
+                     mape(part, [](const TableRow& r) { return r.ours; }));
+      }
+    } else if (*insensitivity) {
+      CoatingData coating = insensitivity_flags.load();
+      const Specimen& sp = find_specimen(read_specimens(), insensitivity_specimen);
+      const ConductivityTable table = ConductivityTable::build(coating, default_rates());
+      csv << "# intusph-analytic insensitivity: specimen " << sp.id
+          << "; layers = round((N/36)^(1/3)) through the thickness, the rest in plane (36,000 = 10 "
+             "x 3,600)\n";
+      csv << "bubbles,layers,sites_in_plane,final_expansion_ratio,final_thickness_mm,E_at_quarter,"
+             "E_at_half\n";
+      for (double N : parse_list(bubbles_text, "--bubbles")) {
+        CoatingData c = coating;
+        c.layers = std::max(1, static_cast<int>(std::lround(std::cbrt(N / 36.0))));
+        c.sites_in_plane = N / c.layers;
+        const auto history = run_scenario(c, table, specimen_scenario(sp));
+        double E = 1;
+        for (const auto& r : history)
+          E = std::max(E, r.E);
+        csv << N << "," << c.layers << "," << c.sites_in_plane << "," << E << "," << E * sp.dft_mm
+            << "," << history[history.size() / 4].E << "," << history[history.size() / 2].E << "\n";
+      }
+    } else if (*inverse) {
+      const auto rows = read_history(inverse_file);
+      const auto lambda = en13381_inverse(rows[0], rows[1], rows[2], inverse_sf, inverse_dft,
+                                          inverse_rho, inverse_cp);
+      csv << "# intusph-analytic inverse: EN 13381-4 (4.19), Ap/V " << inverse_sf << " 1/m, dft "
+          << inverse_dft << " m\n";
+      csv << "time_s,mean_C,steel_C,lambda_W_per_mK\n";
+      for (const auto& r : lambda)
+        csv << r.t << "," << r.T_mean << "," << r.T_steel << "," << r.lambda << "\n";
+    } else if (*parametric) {
+      const CoatingData coating = parametric_flags.load();
+      run_parametric(coating, parse_list(sf_text, "--section-factors"),
+                     parse_list(dft_text, "--dfts"), split_names(fires_text), parametric_limit,
+                     csv);
+    } else if (*screen) {
+      run_screen(formulations, screen_fire, screen_sf, screen_dft * 1e-3, screen_limit, screen_end,
+                 csv);
+    } else if (*calibrate) {
+      const CoatingData coating = calibrate_flags.load();
+      run_calibration(coating, calibrate_parameter, split_names(train_text), calibrate_lo,
+                      calibrate_hi, read_specimens(calibrate_specimens), csv);
     } else if (*steel) {
-      if (!lambda_file.empty())
-        problem.conductivity = Conductivity::from_csv(lambda_file);
-      else if (!(lambda > 0))
-        throw InputError("--lambda: expected a positive conductivity");
-      else
-        problem.conductivity.constant = lambda;
-      const auto history = protected_steel(problem, fire_from(steel_fire));
+      std::vector<SteelSample> history;
+      if (steel_model == "one-layer" || steel_model == "multi-layer") {
+        const CoatingData coating = steel_flags.load();
+        Scenario sc;
+        sc.fire = heating_curve(steel_fire);
+        sc.section_factor = problem.section_factor;
+        sc.dft = problem.thickness;
+        sc.dt = problem.dt;
+        sc.end = problem.end;
+        sc.model = steel_model == "one-layer" ? CoatingModel::OneLayer : CoatingModel::MultiLayer;
+        sc.expansion = false;
+        for (const auto& r :
+             run_scenario(coating, ConductivityTable::build(coating, default_rates()), sc))
+          history.push_back({r.t, r.T_fire, r.T_steel});
+      } else if (steel_model == "en1993") {
+        if (!lambda_file.empty())
+          problem.conductivity = Conductivity::from_csv(lambda_file);
+        else if (!(lambda > 0))
+          throw InputError("--lambda: expected a positive conductivity");
+        else
+          problem.conductivity.constant = lambda;
+        history = protected_steel(problem, heating_curve(steel_fire));
+      } else {
+        throw InputError("--model: expected en1993, one-layer or multi-layer, got '" + steel_model +
+                         "'");
+      }
       csv << "time_s,gas_C,steel_C\n";
       for (const auto& s : history)
         csv << s.t << "," << s.Tg << "," << s.Ts << "\n";

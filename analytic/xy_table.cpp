@@ -2,6 +2,7 @@
 
 #include "error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -43,6 +44,7 @@ XyTable XyTable::read_csv(const std::string& file, const std::string& x_name,
       throw InputError(where + "1 (" + x_name + "): values must increase (non-monotonic column)");
     table.x.push_back(x);
     table.y.push_back(y);
+    table.lines.push_back(row);
   }
   if (table.x.size() < 2) throw InputError(file + ": a table needs at least two rows");
   return table;
@@ -51,19 +53,27 @@ XyTable XyTable::read_csv(const std::string& file, const std::string& x_name,
 double XyTable::at(double value) const {
   if (value <= x.front()) return y.front();
   if (value >= x.back()) return y.back();
-  std::size_t k = 1;
-  while (x[k] < value)
-    ++k;
+  const std::size_t k =
+      static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), value) - x.begin());
   const double f = (value - x[k - 1]) / (x[k] - x[k - 1]);
   return y[k - 1] + f * (y[k] - y[k - 1]);
+}
+
+double XyTable::at_log(double value) const {
+  if (value <= x.front()) return y.front();
+  if (value >= x.back()) return y.back();
+  const std::size_t k =
+      static_cast<std::size_t>(std::upper_bound(x.begin(), x.end(), value) - x.begin());
+  const double f = (value - x[k - 1]) / (x[k] - x[k - 1]);
+  return y[k - 1] * std::pow(y[k] / y[k - 1], f);
 }
 
 void XyTable::require_y_within(double lo, double hi, const std::string& y_name) const {
   for (std::size_t k = 0; k < y.size(); ++k)
     if (y[k] < lo || y[k] > hi)
-      throw InputError(file + ": row with " + std::to_string(x[k]) + ": column 2 (" + y_name +
-                       "): " + std::to_string(y[k]) + " is outside [" + std::to_string(lo) + ", " +
-                       std::to_string(hi) + "]");
+      throw InputError(file + ":" + std::to_string(k < lines.size() ? lines[k] : 0) +
+                       ": column 2 (" + y_name + "): " + std::to_string(y[k]) + " is outside [" +
+                       std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
 } // namespace intusph::analytic

@@ -13,11 +13,14 @@ namespace intusph::analytic {
 struct XyTable {
   std::string file;
   std::vector<double> x, y;
+  std::vector<int> lines; // file line of each row, for messages
 
   // x_name / y_name name the columns in messages ("time_s", "temperature_C").
   static XyTable read_csv(const std::string& file, const std::string& x_name,
                           const std::string& y_name);
   double at(double value) const;
+  // Interpolates log10(y) linearly (for quantities spanning decades, such as viscosity).
+  double at_log(double value) const;
   // Throws naming the row and column unless every y lies in [lo, hi].
   void require_y_within(double lo, double hi, const std::string& y_name) const;
 };

@@ -1,0 +1,158 @@
+#include "coated_steel.hpp"
+
+#include "error.hpp"
+#include "steel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+namespace intusph::analytic {
+
+namespace {
+constexpr double kStefan = 5.670374419e-8;
+constexpr double kKelvin = 273.15;
+constexpr double kSteelDensity = 7850.0;
+
+double kelvin(double T_C) {
+  return T_C + kKelvin;
+}
+
+// Surface temperature under the cone: e sigma T^4 + hc (T - Tinf) + (T - Ts)/R = e Q.
+double cone_surface(const CoatingData& c, double Q, double Ts, double R) {
+  auto balance = [&](double T) {
+    const double Tk = kelvin(T);
+    return c.cone_emissivity * kStefan * Tk * Tk * Tk * Tk +
+           c.cone_convection * (T - c.cone_ambient) + (T - Ts) / R - c.cone_emissivity * Q;
+  };
+  double lo = std::min(Ts, c.cone_ambient) - 1.0, hi = 3000.0;
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (balance(mid) > 0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+} // namespace
+
+double Scenario::section() const {
+  if (section_factor > 0) return section_factor;
+  return (fire ? 2.0 : 1.0) / steel_thickness;
+}
+
+std::vector<ScenarioSample> run_scenario(const CoatingData& c, const ConductivityTable& table,
+                                         const Scenario& s) {
+  if (!(s.dft > 0))
+    throw InputError(
+        "--dft: expected a positive dry film thickness (a DFT of zero protects nothing)");
+  if (!(s.steel_thickness > 0)) throw InputError("--steel: expected a positive steel thickness");
+  if (!(s.dt > 0) || s.dt > 30.0) throw InputError("--dt: expected 0 < dt <= 30 s");
+  if (s.conduction_layers < 1) throw InputError("--conduction-layers: expected at least 1");
+  const double Ap_V = s.section();
+  const int n = s.model == CoatingModel::MultiLayer ? s.conduction_layers : 1;
+  const double slab = s.dft / n;
+  const double min_rate = table.rates().front();
+
+  double Ts = 20.0, Tf = s.fire ? s.fire->temperature(0.0) : c.cone_ambient, Tsurf = 20.0;
+  std::vector<double> T_layer(static_cast<std::size_t>(n), 20.0), T_prev = T_layer;
+  std::optional<Expansion> expansion;
+  if (s.expansion) expansion.emplace(c, s.dft);
+  std::deque<std::pair<double, double>> surface_history; // for the cone's time shift
+  std::vector<ScenarioSample> out;
+  out.push_back({0.0, Tf, Tsurf, Ts, 1.0, table.effective(20.0, min_rate)});
+
+  const long steps = std::lround(s.end / s.dt);
+  for (long k = 1; k <= steps; ++k) {
+    const double t = k * s.dt;
+    const double Tf_new = s.fire ? s.fire->temperature(t) : c.cone_ambient;
+    // Steady conduction through the coating at the start of the step (fixed point: the
+    // layer conductivities depend on the layer temperatures they produce).
+    std::vector<double> R(static_cast<std::size_t>(n));
+    double R_coating = 0, q = 0, h = 0;
+    for (int pass = 0; pass < 4; ++pass) {
+      R_coating = 0;
+      for (int j = 0; j < n; ++j) {
+        const double rate = std::max(min_rate, (T_layer[j] - T_prev[j]) / s.dt * 60.0);
+        R[j] = slab / table.effective(T_layer[j], rate);
+        R_coating += R[j];
+      }
+      if (s.fire) {
+        const double a = kelvin(Tf), b = kelvin(Tsurf);
+        h = c.fire_convection + c.fire_emissivity * kStefan * (a * a + b * b) * (a + b);
+        q = (Tf - Ts) / (1.0 / h + R_coating);
+        Tsurf = Ts + q * R_coating;
+      } else {
+        Tsurf = cone_surface(c, s.cone_flux, Ts, R_coating);
+        q = (Tsurf - Ts) / R_coating;
+      }
+      double below = 0;
+      for (int j = 0; j < n; ++j) {
+        T_layer[j] = Ts + q * (below + 0.5 * R[j]);
+        below += R[j];
+      }
+      if (s.model == CoatingModel::OneLayer) T_layer[0] = 0.5 * (Tsurf + Ts); // 4.13
+    }
+    const double ca = steel_specific_heat(Ts);
+    double dTs;
+    if (s.fire) {
+      const double phi = c.specific_heat * c.density * s.dft * Ap_V / (ca * kSteelDensity);
+      dTs = (Tf - Ts) * Ap_V / ((1.0 / h + R_coating) * ca * kSteelDensity * (1.0 + phi / 3.0)) *
+                s.dt -
+            (std::exp(phi / 10.0) - 1.0) * (Tf_new - Tf);
+      if (dTs < 0 && Tf_new > Tf) dTs = 0;
+    } else {
+      dTs = q * Ap_V / (ca * kSteelDensity) * s.dt;
+    }
+    T_prev = T_layer;
+    Ts += dTs;
+    Tf = Tf_new;
+
+    double E = 1.0;
+    if (expansion) {
+      double T_exp_surface = Tsurf;
+      if (!s.fire && c.cone_time_shift > 0) { // 3.6.1: the surface curve moved later
+        surface_history.emplace_back(t, Tsurf);
+        const double t_seen = t - c.cone_time_shift;
+        T_exp_surface = c.cone_ambient;
+        for (const auto& [th, Th] : surface_history)
+          if (th <= t_seen) T_exp_surface = Th;
+      }
+      expansion->advance(s.dt, layer_temperatures(c, expansion->layers(), Ts, T_exp_surface));
+      E = expansion->ratio();
+    }
+    out.push_back({t, Tf, Tsurf, Ts, E, s.dft / R_coating});
+  }
+  return out;
+}
+
+double time_to_reach(const std::vector<ScenarioSample>& h, double limit) {
+  for (std::size_t k = 1; k < h.size(); ++k)
+    if (h[k].T_steel >= limit && h[k - 1].T_steel < limit)
+      return h[k - 1].t +
+             (limit - h[k - 1].T_steel) / (h[k].T_steel - h[k - 1].T_steel) * (h[k].t - h[k - 1].t);
+  return -1.0;
+}
+
+std::vector<InverseRow> en13381_inverse(const std::vector<double>& t, const std::vector<double>& Tf,
+                                        const std::vector<double>& Ts, double Ap_V, double dft,
+                                        double rho_p, double c_p) {
+  if (!(dft > 0)) throw InputError("--dft: expected a positive dry film thickness");
+  if (!(Ap_V > 0)) throw InputError("--section-factor: expected a positive Ap/V");
+  std::vector<InverseRow> out;
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    const double dt = t[k] - t[k - 1];
+    if (!(dt > 0) || dt > 30.0 + 1e-9)
+      throw InputError("inverse: time steps must be positive and at most 30 s (EN 13381-4), row " +
+                       std::to_string(k + 1));
+    const double ca = steel_specific_heat(Ts[k - 1]);
+    const double phi = c_p * rho_p * dft * Ap_V / (ca * kSteelDensity);
+    const double gap = Tf[k - 1] - Ts[k - 1];
+    if (gap < 1.0) continue;
+    const double lambda =
+        dft / Ap_V * ca * kSteelDensity * (1.0 + phi / 3.0) / (gap * dt) *
+        ((Ts[k] - Ts[k - 1]) + (std::exp(phi / 10.0) - 1.0) * (Tf[k] - Tf[k - 1]));
+    if (lambda > 0) out.push_back({t[k], 0.5 * (Tf[k - 1] + Ts[k - 1]), Ts[k - 1], lambda});
+  }
+  return out;
+}
+
+} // namespace intusph::analytic

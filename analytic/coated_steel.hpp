@@ -1,0 +1,68 @@
+// A coated steel plate in a furnace or under the cone calorimeter, with the coating's
+// conductivity from the uniform-heating table (thesis 4.2-4.4) and its expansion from the
+// layer model of Chapter 3.
+//
+// Furnace (4.9-4.18): fire-side coefficient h = h_conv + e sigma (Tf^2 + Tsurf^2)(Tf + Tsurf)
+// (4.10-4.11, taken at the coating surface); coating resistance one-layer (4.12-4.14: one
+// conductivity at the mean of surface and steel, T_c = (Tsurf + Ts)/2, and its heating rate)
+// or multi-layer (4.15-4.18: `conduction_layers` layers in series, each with its own
+// temperature and heating rate, steady conduction, fixed-point iterations); steel by 4.9
+// with R_total in place of 1/h + d/lambda. 4.12 as printed lacks the 1/h factor:
+// Tsurf = Tf - q / h with q = (Tf - Ts) / R_total.
+// Cone (3.6, Omrane et al. 2007, with the conduction to the insulation and the coating's
+// heat storage neglected as the thesis does): e sigma Tsurf^4 + h_c (Tsurf - Tinf) + q
+// = e Q_e with q = (Tsurf - Ts) / R_coating, and rho_s c_s d_s dTs/dt = q (one heated
+// face). The surface temperature the expansion sees is moved later by the time shift of
+// 3.6.1.
+// The expansion layers take their temperatures from the Figure 3.7 profile between the
+// steel and the surface. Steel: EN 1993-1-2 specific heat, 7850 kg/m^3.
+#pragma once
+
+#include "coating.hpp"
+#include "expansion.hpp"
+#include "fire_curves.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace intusph::analytic {
+
+enum class CoatingModel { OneLayer, MultiLayer };
+
+struct Scenario {
+  std::optional<FireCurve> fire; // furnace; empty: cone calorimeter
+  double cone_flux = 50e3;       // W/m^2 (cone)
+  double steel_thickness = 0.01; // m
+  double section_factor = 0.0;   // 1/m; 0: 2/t in a furnace (both faces), 1/t under the cone
+  double dft = 1e-3;             // m
+  CoatingModel model = CoatingModel::MultiLayer;
+  int conduction_layers = 5;
+  double dt = 10.0;      // s (the thesis's 10 s)
+  double end = 7200.0;   // s
+  bool expansion = true; // also run the Chapter 3 expansion
+  double section() const;
+};
+
+struct ScenarioSample {
+  double t, T_fire, T_surface, T_steel, E, lambda_coating;
+};
+
+std::vector<ScenarioSample> run_scenario(const CoatingData& coating, const ConductivityTable& table,
+                                         const Scenario& s);
+
+double time_to_reach(const std::vector<ScenarioSample>& history, double T_limit); // < 0: never
+
+// EN 13381-4 inverse (4.19): the conductivity each step implies from a steel history
+// (4.8 solved for lambda; the fire-side resistance is neglected as in the standard),
+// against the mean of gas and steel temperature. Steps with Tf - Ts below 1 K or a
+// non-positive result are skipped.
+struct InverseRow {
+  double t, T_mean, T_steel, lambda;
+};
+std::vector<InverseRow> en13381_inverse(const std::vector<double>& t, const std::vector<double>& Tf,
+                                        const std::vector<double>& Ts, double section_factor,
+                                        double dft, double coating_density = 0.0,
+                                        double coating_specific_heat = 0.0);
+
+} // namespace intusph::analytic

@@ -1,0 +1,126 @@
+#include "specimens.hpp"
+
+#include "error.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace intusph::analytic {
+
+const std::vector<double>& default_rates() {
+  static const std::vector<double> rates = {2, 5, 10, 20, 50, 100};
+  return rates;
+}
+
+std::vector<Specimen> read_specimens(const std::string& given) {
+  const std::string file = given.empty() ? default_data_dir() + "/specimens.csv" : given;
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open the specimen table");
+  std::vector<Specimen> out;
+  std::string line;
+  int row = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++row;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      header = true;
+      if (line != "id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E")
+        throw InputError(
+            file + ":" + std::to_string(row) +
+            ": expected the header id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E");
+      continue;
+    }
+    std::stringstream s(line);
+    std::vector<std::string> cells;
+    for (std::string cell; std::getline(s, cell, ',');)
+      cells.push_back(cell);
+    if (cells.size() != 7)
+      throw InputError(file + ":" + std::to_string(row) + ": expected 7 columns, got " +
+                       std::to_string(cells.size()));
+    Specimen sp;
+    sp.id = cells[0];
+    sp.heating = cells[1];
+    static const char* names[] = {"",           "",        "steel_mm", "dft_mm",
+                                  "measured_E", "zhang_E", "thesis_E"};
+    double* fields[] = {nullptr,        nullptr,     &sp.steel_mm, &sp.dft_mm,
+                        &sp.measured_E, &sp.zhang_E, &sp.thesis_E};
+    for (int k = 2; k < 7; ++k) {
+      char* end = nullptr;
+      const double v = std::strtod(cells[k].c_str(), &end);
+      if (end == cells[k].c_str() || *end != '\0' || !(v > 0))
+        throw InputError(file + ":" + std::to_string(row) + ": column " + std::to_string(k + 1) +
+                         " (" + names[k] + "): expected a positive number, got '" + cells[k] + "'");
+      *fields[k] = v;
+    }
+    if (sp.heating != "slow" && sp.heating != "iso834" && sp.heating != "fast" &&
+        sp.heating != "cone50" && sp.heating != "cone65")
+      throw InputError(file + ":" + std::to_string(row) +
+                       ": column 2 (heating): expected slow, iso834, fast, " +
+                       "cone50 or cone65, got '" + sp.heating + "'");
+    out.push_back(sp);
+  }
+  if (out.empty()) throw InputError(file + ": no specimens");
+  return out;
+}
+
+const Specimen& find_specimen(const std::vector<Specimen>& all, const std::string& id) {
+  for (const auto& s : all)
+    if (s.id == id) return s;
+  std::string known;
+  for (std::size_t k = 0; k < all.size() && k < 4; ++k)
+    known += (k ? ", " : "") + all[k].id;
+  throw InputError("unknown specimen id '" + id + "' (the table has " + std::to_string(all.size()) +
+                   " specimens, e.g. " + known + ")");
+}
+
+FireCurve heating_curve(const std::string& name) {
+  if (name == "slow") return FireCurve::from_csv(default_data_dir() + "/furnace_slow.csv");
+  if (name == "fast") return FireCurve::from_csv(default_data_dir() + "/furnace_fast.csv");
+  if (name.find('.') != std::string::npos || name.find('/') != std::string::npos)
+    return FireCurve::from_csv(name);
+  return FireCurve::named(name);
+}
+
+Scenario specimen_scenario(const Specimen& sp, CoatingModel model) {
+  Scenario s;
+  s.steel_thickness = sp.steel_mm * 1e-3;
+  s.dft = sp.dft_mm * 1e-3;
+  s.model = model;
+  if (sp.heating == "cone50" || sp.heating == "cone65") {
+    s.cone_flux = sp.heating == "cone50" ? 50e3 : 65e3;
+    s.end = 3600.0;
+  } else {
+    s.fire = heating_curve(sp.heating);
+    s.end = 7200.0;
+  }
+  return s;
+}
+
+double predicted_expansion(const CoatingData& c, const ConductivityTable& table,
+                           const Specimen& sp) {
+  double E = 1.0;
+  for (const auto& row : run_scenario(c, table, specimen_scenario(sp)))
+    E = std::max(E, row.E);
+  return E;
+}
+
+std::vector<TableRow> expansion_table(const CoatingData& c, const std::vector<Specimen>& all) {
+  const ConductivityTable table = ConductivityTable::build(c, default_rates());
+  std::vector<TableRow> rows;
+  for (const auto& sp : all)
+    rows.push_back({sp, predicted_expansion(c, table, sp)});
+  return rows;
+}
+
+double mape(const std::vector<TableRow>& rows, double (*column)(const TableRow&)) {
+  double sum = 0;
+  for (const auto& r : rows)
+    sum += std::abs(column(r) - r.specimen.measured_E) / r.specimen.measured_E;
+  return rows.empty() ? 0.0 : 100.0 * sum / double(rows.size());
+}
+
+} // namespace intusph::analytic

@@ -1,0 +1,44 @@
+// The test specimens of Zhang et al. (2012a; 2012b) behind the thesis's Tables 3.1-3.5
+// (analytic/data/specimens.csv), the scenario each one stands for, the side-by-side table
+// with mean absolute percentage errors, and the explicit calibration of one named
+// parameter on named training specimens.
+#pragma once
+
+#include "coated_steel.hpp"
+#include "coating.hpp"
+
+#include <string>
+#include <vector>
+
+namespace intusph::analytic {
+
+struct Specimen {
+  std::string id, heating; // heating: slow | iso834 | fast | cone50 | cone65
+  double steel_mm, dft_mm, measured_E, zhang_E, thesis_E;
+};
+
+std::vector<Specimen> read_specimens(const std::string& file = ""); // "" : the shipped table
+const Specimen& find_specimen(const std::vector<Specimen>& all, const std::string& id);
+
+// A heating name or a CSV: slow and fast are the reconstructed furnace curves in
+// analytic/data; iso834, hydrocarbon, smouldering the standard curves.
+FireCurve heating_curve(const std::string& name);
+
+// Furnace specimens run 120 min, cone specimens 60 min (the thesis's "one hour").
+Scenario specimen_scenario(const Specimen& s, CoatingModel model = CoatingModel::MultiLayer);
+double predicted_expansion(const CoatingData& coating, const ConductivityTable& table,
+                           const Specimen& s); // the largest E of the run
+
+struct TableRow {
+  Specimen specimen;
+  double ours;
+};
+std::vector<TableRow> expansion_table(const CoatingData& coating, const std::vector<Specimen>& s);
+
+// Mean absolute percentage error of a column against measured.
+double mape(const std::vector<TableRow>& rows, double (*column)(const TableRow&));
+
+// Heating rates of the conductivity table every scenario uses.
+const std::vector<double>& default_rates();
+
+} // namespace intusph::analytic

@@ -1,0 +1,279 @@
+// The Chapter 3-4 model of intusph-analytic: the layer expansion against the Amon & Denson
+// cell of bubble_growth (an independent integrator), 3.1-3.5 at fixed volume, the char
+// conductivity limits of 4.1, the thesis's qualitative findings (heating rate, nucleation
+// sites, one- against multi-layer, the ISO-extracted conductivity in other fires), the
+// transcription of Tables 3.1-3.5, calibration, the screener, and bad input.
+#include "bubble_growth.hpp"
+#include "coated_steel.hpp"
+#include "coating.hpp"
+#include "error.hpp"
+#include "expansion.hpp"
+#include "specimens.hpp"
+#include "studies.hpp"
+#include "test_support.hpp"
+
+#include <catch2/catch_approx.hpp>
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+
+#include <cmath>
+#include <sstream>
+
+using namespace intusph;
+using namespace intusph::analytic;
+using Catch::Matchers::ContainsSubstring;
+
+namespace {
+XyTable constant(double value) {
+  XyTable t;
+  t.x = {0.0, 2000.0};
+  t.y = {value, value};
+  return t;
+}
+
+CoatingData defaults() {
+  return CoatingData::load("", "", "", "");
+}
+
+double largest(const std::vector<ScenarioSample>& h) {
+  double E = 1;
+  for (const auto& r : h)
+    E = std::max(E, r.E);
+  return E;
+}
+} // namespace
+
+TEST_CASE("Layer expansion at fixed temperature is the closed Amon & Denson cell",
+          "[analytic][expansion]") {
+  CoatingData c = defaults();
+  c.conversion = constant(2e-4); // converted at t = 0, so the nucleus starts pressurised
+  c.viscosity = constant(2e6);
+  c.surface_tension = constant(0.02);
+  c.layers = 1;
+  c.initial_radius_fraction = 0.5; // a bubble filling 1/8 of its cell: E of order 1.3
+  const double dft = 1e-3, T = 300.0, end = 60.0;
+  auto run = [&](double substep) {
+    Expansion e(c, dft, T);
+    const double Pg0 = e.gas_pressure(0);
+    for (int k = 0; k < 40; ++k)
+      e.advance(end / 40, {T}, substep);
+    return std::make_pair(e.layer_ratio(0), Pg0);
+  };
+  const auto [E_fine, Pg0] = run(0.05);
+  const double E_coarse = run(0.1).first;
+  Expansion probe(c, dft, T);
+  BubbleParameters b;
+  b.R0 = c.initial_radius_fraction * probe.initial_shell_radius();
+  b.Pg0 = Pg0;
+  b.Pa = c.ambient_pressure;
+  b.eta = 2e6;
+  b.sigma = 0.02;
+  b.closure = GasClosure::Closed; // isothermal, fixed gas mass: Pg R^3 constant
+  b.cell_density = 3.0 / (4.0 * M_PI * std::pow(probe.initial_shell_radius(), 3));
+  const double E_ref =
+      integrate_bubble(b, end, end, Integrator::Adaptive, 1e-6, 1e-12).samples.back().expansion;
+  UNSCOPED_INFO("E " << E_fine << " (substep 0.05 s), " << E_coarse << " (0.1 s), Dormand-Prince "
+                     << E_ref << "; Pg0 " << Pg0 << " Pa");
+  REQUIRE(E_ref > 1.05); // the bubble really grows
+  CHECK(std::abs(E_fine / E_ref - 1) < 2e-3);
+  // Backward Euler is first order: halving the sub-step halves the error.
+  const double ratio = (E_coarse - E_ref) / (E_fine - E_ref);
+  CHECK(ratio > 1.7);
+  CHECK(ratio < 2.3);
+}
+
+TEST_CASE("3.1-3.5: converted mass raises the pressure of a bubble held at its volume",
+          "[analytic][expansion]") {
+  CoatingData c = defaults();
+  c.conversion = constant(0.01);
+  c.viscosity = constant(1e30); // no growth
+  c.surface_tension = constant(0.0);
+  c.layers = 1;
+  const double T = 300.0, dft = 1e-3;
+  Expansion e(c, dft, T);
+  // 3.5: Pg = Pa (V + dV) / V, dV = dm / rho_g, rho_g = Pa M / (Rg T), dm = f rho V_melt.
+  const double S0 = e.initial_shell_radius(), R0 = c.initial_radius_fraction * S0;
+  const double V = 4.0 / 3.0 * M_PI * R0 * R0 * R0,
+               V_melt = 4.0 / 3.0 * M_PI * (S0 * S0 * S0 - R0 * R0 * R0);
+  const double rho_g = c.ambient_pressure * c.gas_molar_mass / (8.314462618 * (T + 273.15));
+  const double dV = 0.01 * c.density * V_melt / rho_g;
+  CHECK(e.gas_pressure(0) == Catch::Approx(c.ambient_pressure * (V + dV) / V).epsilon(1e-12));
+  e.advance(60.0, {T});
+  CHECK(e.layer_ratio(0) == Catch::Approx(1.0).margin(1e-9));
+}
+
+TEST_CASE("Char conductivity 4.1-4.7: solid at E = 1, gas in the fully porous limit",
+          "[analytic][conductivity]") {
+  CharModel m;
+  const auto solid = char_conductivity(m, 1.0, 40.0, 300.0);
+  CHECK(solid.apparent == Catch::Approx(m.solid_conductivity).epsilon(1e-12));
+  CHECK(solid.effective == Catch::Approx(m.solid_conductivity).epsilon(1e-12));
+  const double T = 600.0 + 273.15, E = 1e9;
+  const double gas = 4.815e-4 * std::pow(T, 0.717) +
+                     2.0 / 3.0 * 4.0 * m.bubble_diameter * 1.0 * 5.670374419e-8 * T * T * T;
+  const auto porous = char_conductivity(m, E, E, 600.0);
+  CHECK(porous.apparent == Catch::Approx(gas).epsilon(1e-6));
+  CHECK(porous.effective == Catch::Approx(gas / E).epsilon(1e-6));
+}
+
+TEST_CASE("Thesis finding: the expansion ratio falls as the heating rate rises (Fig. 4.1)",
+          "[analytic][expansion]") {
+  const CoatingData c = defaults();
+  double previous = 1e300;
+  for (double rate : {2.0, 10.0, 50.0, 100.0}) {
+    double E = 1;
+    for (const auto& row : uniform_heating(c, rate))
+      E = std::max(E, row.E);
+    UNSCOPED_INFO(rate << " C/min: E " << E);
+    CHECK(E < previous);
+    previous = E;
+  }
+}
+
+TEST_CASE("Thesis finding: expansion does not depend on the number of nucleation sites beyond "
+          "a few thousand (Figs. 3.8-3.9)",
+          "[analytic][expansion]") {
+  const CoatingData base = defaults();
+  const ConductivityTable table = ConductivityTable::build(base, default_rates());
+  const Specimen sp = find_specimen(read_specimens(), "C12L1");
+  auto history = [&](double bubbles) {
+    CoatingData c = base;
+    c.layers = std::max(1, static_cast<int>(std::lround(std::cbrt(bubbles / 36.0))));
+    c.sites_in_plane = bubbles / c.layers;
+    return run_scenario(c, table, specimen_scenario(sp));
+  };
+  const auto reference = history(36000);
+  for (double n : {18000.0, 144000.0}) {
+    const auto h = history(n);
+    for (std::size_t k : {h.size() / 4, h.size() / 2, h.size() - 1}) {
+      UNSCOPED_INFO(n << " bubbles, t = " << h[k].t << " s: E " << h[k].E << " against "
+                      << reference[k].E);
+      // 5 %: 8, 10 and 16 layers sample the temperature through the coating differently.
+      CHECK(std::abs(h[k].E / reference[k].E - 1) < 0.05);
+    }
+  }
+  // A few dozen bubbles (one layer) do not resolve the temperature through the coating.
+  CHECK(std::abs(largest(history(36)) / largest(reference) - 1) > 0.1);
+}
+
+TEST_CASE("Thesis findings of Chapter 4: one- and multi-layer part in the fast fire, and the ISO "
+          "conductivity is unsafe in the fast fire and safe in slow and smouldering fires",
+          "[analytic][steel]") {
+  const CoatingData c = defaults();
+  const ConductivityTable table = ConductivityTable::build(c, default_rates());
+  auto steel_end = [&](const std::string& fire, CoatingModel model) {
+    Scenario s;
+    s.fire = heating_curve(fire);
+    s.section_factor = 200;
+    s.dft = 0.8e-3;
+    s.model = model;
+    s.expansion = false;
+    return run_scenario(c, table, s).back().T_steel;
+  };
+  const double fast = std::abs(steel_end("fast", CoatingModel::MultiLayer) -
+                               steel_end("fast", CoatingModel::OneLayer));
+  const double slow = std::abs(steel_end("slow", CoatingModel::MultiLayer) -
+                               steel_end("slow", CoatingModel::OneLayer));
+  UNSCOPED_INFO("multi- against one-layer steel at 120 min: fast " << fast << " C, slow " << slow
+                                                                   << " C");
+  CHECK(fast > slow);
+
+  const auto rows =
+      parametric_study(c, {333, 50}, {0.4, 2.0}, {"fast", "iso834", "slow", "smouldering"}, 550);
+  REQUIRE(rows.size() == 16);
+  for (const auto& r : rows) {
+    INFO(r.section_factor << " 1/m, " << r.dft_mm << " mm, " << r.fire << ": multi-layer "
+                          << r.T60_multilayer << " C, ISO conductivity " << r.T60_iso_lambda
+                          << " C");
+    if (r.fire == "iso834")
+      CHECK(r.T60_iso_lambda == Catch::Approx(r.T60_multilayer).margin(1e-6));
+    else if (r.fire == "fast")
+      CHECK(r.T60_iso_lambda < r.T60_multilayer);
+    else
+      CHECK(r.T60_iso_lambda > r.T60_multilayer);
+  }
+}
+
+TEST_CASE("Tables 3.1-3.5 as transcribed give the thesis's and Zhang's MAPE",
+          "[analytic][tables]") {
+  const auto specimens = read_specimens();
+  REQUIRE(specimens.size() == 45);
+  const std::vector<std::tuple<std::string, double, double>> expected = {{"slow", 9.7, 25.2},
+                                                                         {"iso834", 16.6, 11.7},
+                                                                         {"fast", 13.2, 14.7},
+                                                                         {"cone50", 5.6, 18.1},
+                                                                         {"cone65", 29.3, 7.6}};
+  for (const auto& [heating, thesis, zhang] : expected) {
+    std::vector<TableRow> part;
+    for (const auto& s : specimens)
+      if (s.heating == heating) part.push_back({s, s.thesis_E});
+    REQUIRE(part.size() == 9);
+    CHECK(std::round(10 * mape(part, [](const TableRow& r) { return r.specimen.thesis_E; })) ==
+          std::round(10 * thesis));
+    CHECK(std::round(10 * mape(part, [](const TableRow& r) { return r.specimen.zhang_E; })) ==
+          std::round(10 * zhang));
+  }
+  CHECK_THROWS_WITH(find_specimen(specimens, "Z99ISO"),
+                    ContainsSubstring("unknown specimen id 'Z99ISO'"));
+}
+
+TEST_CASE("Calibration fits on the training specimens and reports the others",
+          "[analytic][calibrate]") {
+  const CoatingData c = defaults();
+  const auto all = read_specimens();
+  const std::vector<Specimen> train = {find_specimen(all, "B08ISO"), find_specimen(all, "B08L1")};
+  const std::vector<Specimen> validate = {find_specimen(all, "C12ISO")};
+  const Calibration cal = calibrate_parameter(c, "viscosity_scale", train, validate, 1e-2, 1e6);
+  const double before = mape(expansion_table(c, train), [](const TableRow& r) { return r.ours; });
+  UNSCOPED_INFO("viscosity scale " << cal.value << ": training MAPE " << before << " -> "
+                                   << cal.train_mape << " %, validation " << cal.validate_mape
+                                   << " %");
+  CHECK(cal.value >= 1e-2);
+  CHECK(cal.value <= 1e6);
+  CHECK(cal.train_mape < 0.5 * before);
+  CHECK(cal.validate_mape > 0);
+  CHECK_THROWS_WITH(calibrate_parameter(c, "density", train, validate, 1e-2, 1e6),
+                    ContainsSubstring("--parameter"));
+}
+
+TEST_CASE("The screener ranks formulations by time to 550 C", "[analytic][screen]") {
+  const auto dir = test_support::temp_dir("screen");
+  const std::string data = default_data_dir();
+  test_support::write_file(dir / "thin.yaml",
+                           "name: thin_melt\nviscosity: " + data + "/viscosity.csv\n");
+  test_support::write_file(dir / "stiff.yaml", "name: stiff_melt\nviscosity_scale: 1.0e5\n");
+  std::ostringstream csv;
+  run_screen({(dir / "stiff.yaml").string(), (dir / "thin.yaml").string()}, "iso834", 333, 0.4e-3,
+             550, 14400, csv);
+  const std::string text = csv.str();
+  INFO(text);
+  // The thin melt expands far more, insulates better and ranks first.
+  CHECK_THAT(text, ContainsSubstring("\n1,thin_melt,"));
+  CHECK_THAT(text, ContainsSubstring("\n2,stiff_melt,"));
+}
+
+TEST_CASE("Analytic data bad input names file, row and column", "[analytic][bad-input]") {
+  const auto dir = test_support::temp_dir("analytic-data-bad");
+  test_support::write_file(dir / "tga.csv", "temperature_C,fraction_converted\n20,0\n300,1.2\n");
+  CHECK_THROWS_WITH(CoatingData::load("", (dir / "tga.csv").string(), "", ""),
+                    ContainsSubstring("tga.csv:3: column 2 (fraction_converted)"));
+  test_support::write_file(dir / "eta.csv", "temperature_C,viscosity_Pa_s\n20,1e5\n300,-5\n");
+  CHECK_THROWS_WITH(CoatingData::load("", "", (dir / "eta.csv").string(), ""),
+                    ContainsSubstring("eta.csv:3: column 2 (viscosity_Pa_s"));
+  test_support::write_file(dir / "tga2.csv",
+                           "temperature_C,fraction_converted\n20,0\n300,0.2\n250,0.3\n");
+  CHECK_THROWS_WITH(
+      CoatingData::load("", (dir / "tga2.csv").string(), "", ""),
+      ContainsSubstring("tga2.csv:4: column 1 (temperature_C): values must increase"));
+  test_support::write_file(dir / "coat.yaml", "density: -3\n");
+  CHECK_THROWS_WITH(CoatingData::load((dir / "coat.yaml").string(), "", "", ""),
+                    ContainsSubstring("density"));
+  const std::string exe = INTUSPH_ANALYTIC_EXE;
+  const auto zero = test_support::run(exe + " expansion --fire iso834 --dft 0");
+  CHECK(zero.status == 2);
+  CHECK_THAT(zero.output, ContainsSubstring("--dft"));
+  const auto unknown = test_support::run(exe + " expansion --specimen X01ISO");
+  CHECK(unknown.status == 2);
+  CHECK_THAT(unknown.output,
+             ContainsSubstring("intusph-analytic: error: unknown specimen id 'X01ISO'"));
+}
