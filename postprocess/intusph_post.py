@@ -369,30 +369,113 @@ def radius(args):
 
 
 # ---------------------------------------------------------------- analytic
+def _analytic_kind(path):
+    with open(path) as f:
+        first = f.readline()
+    words = first.split()
+    return words[2].rstrip(":") if len(words) > 2 and words[1] == "intusph-analytic" else ""
+
+
+def _rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def _by(rows, key):
+    groups = {}
+    for r in rows:
+        groups.setdefault(r[key], []).append(r)
+    return groups
+
+
+def _col(rows, name):
+    return np.array([float(r[name]) for r in rows])
+
+
 def analytic_plot(args):
-    with open(args.csv) as f:
-        lines = [line for line in f if not line.startswith("#")]
-    header = lines[0].strip().split(",")
-    data = np.loadtxt(lines[1:], delimiter=",", ndmin=2)
-    if data.shape[1] < 2:
-        raise PostError(f"{args.csv}: expected at least two columns")
+    """Figures for intusph-analytic CSV: the thesis's Chapter 3-4 figure types by command."""
+    kind = _analytic_kind(args.csv)
+    rows = _rows(args.csv)
+    if not rows:
+        raise PostError(f"{args.csv}: no data rows")
+    header = list(rows[0].keys())
     d = args.output or os.path.dirname(os.path.abspath(args.csv))
     os.makedirs(d, exist_ok=True)
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    x = data[:, 0] / (60.0 if header[0] == "time_s" and data[-1, 0] > 600 else 1.0)
-    xlabel = "time (min)" if header[0] == "time_s" and data[-1, 0] > 600 else header[0].replace("_", " ")
-    columns = args.columns.split(",") if args.columns else header[1:3 if header[1] == "gas_C" else 2]
-    for name in columns:
-        if name not in header:
-            raise PostError(f"{args.csv}: no column '{name}' (columns: {', '.join(header)})")
-        ax.plot(x, data[:, header.index(name)], label=name.replace("_", " "))
-    ax.set_xlabel(xlabel)
-    units = {"C": "temperature (C)", "m": "length (m)", "Pa": "pressure (Pa)"}
-    ax.set_ylabel(units.get(columns[0].rsplit("_", 1)[-1], columns[0].replace("_", " ")))
-    ax.legend()
-    image = os.path.splitext(os.path.basename(args.csv))[0] + ".png"
-    save(fig, os.path.join(d, image))
-    print(f"{args.csv} -> {os.path.join(d, image)}")
+    image = os.path.join(d, os.path.splitext(os.path.basename(args.csv))[0] + ".png")
+    if kind == "conductivity" and not args.columns:  # Figures 4.1-4.3
+        fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+        for rate, group in _by(rows, "rate_C_per_min").items():
+            T = _col(group, "temperature_C")
+            for ax, name in zip(axes, ("expansion_ratio", "apparent_W_per_mK", "effective_W_per_mK")):
+                ax.plot(T, _col(group, name), label=f"{float(rate):g} C/min")
+        for ax, label in zip(axes, ("expansion ratio (Fig. 4.1)", "apparent conductivity W/mK (Fig. 4.2)",
+                                    "effective conductivity W/mK (Fig. 4.3)")):
+            ax.set_xlabel("temperature (C)")
+            ax.set_ylabel(label)
+        axes[2].set_yscale("log")
+        axes[0].legend()
+    elif kind in ("tables", "calibrate") and not args.columns:  # Tables 3.1-3.5 side by side
+        fig, ax = plt.subplots(figsize=(6.4, 5.2))
+        measured = _col(rows, "measured_E")
+        series = [("thesis_E", "thesis", "s")] + ([("zhang_E", "Zhang et al.", "^")] if "zhang_E" in header else [])
+        series += [("ours_E", "ours", "o")] if kind == "tables" else [("default_E", "ours, default", "x"),
+                                                                        ("calibrated_E", "ours, calibrated", "o")]
+        for name, label, marker in series:
+            ax.plot(measured, _col(rows, name), marker, label=label, alpha=0.8)
+        top = max(max(_col(rows, n).max() for n, _, _ in series), measured.max()) * 1.2
+        ax.plot([1, top], [1, top], "k--", lw=0.8)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("measured expansion ratio")
+        ax.set_ylabel("predicted expansion ratio")
+        ax.legend()
+    elif kind == "parametric" and not args.columns:  # Figures 4.14-4.27 in one scatter
+        fig, ax = plt.subplots(figsize=(6.4, 5.2))
+        for fire, group in _by(rows, "fire").items():
+            ax.plot(_col(group, "steel60_multilayer_C"), _col(group, "steel60_iso_lambda_C"), "o", label=fire)
+        lim = [0, max(_col(rows, "steel60_multilayer_C").max(), _col(rows, "steel60_iso_lambda_C").max()) * 1.1]
+        ax.plot(lim, lim, "k--", lw=0.8)
+        ax.set_xlabel("steel at 60 min, multi-layer model (C)")
+        ax.set_ylabel("steel at 60 min, ISO 834 conductivity (C)")
+        ax.set_title("below the line: unsafe")
+        ax.legend()
+    elif kind == "insensitivity" and not args.columns:  # Figure 3.8
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        ax.semilogx(_col(rows, "bubbles"), _col(rows, "final_thickness_mm"), "o-")
+        ax.set_xlabel("number of bubbles (nucleation sites)")
+        ax.set_ylabel("final thickness (mm)")
+    elif kind == "screen" and not args.columns:
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        times = [float(r["time_to_limit_min"]) for r in rows]
+        ax.barh([r["name"] for r in rows][::-1], [t if t >= 0 else np.nan for t in times][::-1])
+        ax.set_xlabel("time for the steel to reach the limit (min)")
+    elif kind == "expansion" and "expansion_ratio" in header and header[0] == "time_s" and not args.columns:
+        fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))  # Figures 3.10-3.26
+        t = _col(rows, "time_s") / 60.0
+        axes[0].plot(t, _col(rows, "expansion_ratio"))
+        axes[0].set_ylabel("expansion ratio")
+        for name in ("fire_C", "surface_C", "steel_C"):
+            axes[1].plot(t, _col(rows, name), label=name[:-2])
+        axes[1].set_ylabel("temperature (C)")
+        axes[1].legend()
+        for ax in axes:
+            ax.set_xlabel("time (min)")
+    else:
+        data = np.array([[float(r[h]) for h in header] for r in rows])
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        x = data[:, 0] / (60.0 if header[0] == "time_s" and data[-1, 0] > 600 else 1.0)
+        xlabel = "time (min)" if header[0] == "time_s" and data[-1, 0] > 600 else header[0].replace("_", " ")
+        columns = args.columns.split(",") if args.columns else header[1:3 if header[1] == "gas_C" else 2]
+        for name in columns:
+            if name not in header:
+                raise PostError(f"{args.csv}: no column '{name}' (columns: {', '.join(header)})")
+            ax.plot(x, data[:, header.index(name)], label=name.replace("_", " "))
+        ax.set_xlabel(xlabel)
+        units = {"C": "temperature (C)", "m": "length (m)", "Pa": "pressure (Pa)"}
+        ax.set_ylabel(units.get(columns[0].rsplit("_", 1)[-1], columns[0].replace("_", " ")))
+        ax.legend()
+    save(fig, image)
+    print(f"{args.csv} -> {image}")
 
 
 # ---------------------------------------------------------------- report

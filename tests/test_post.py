@@ -131,6 +131,19 @@ class PostTests(unittest.TestCase):
         self.assertAlmostEqual(float(rows[-1]["theory"]), np.exp(-16 * np.pi ** 2 / 100), places=12)
         self.assertTrue(os.path.getsize(os.path.join(out, "decay.png")) > 10000)
 
+    def test_chapter_3_4_figures(self):
+        out = os.path.join(self.tmp, "chapter34")
+        os.makedirs(out, exist_ok=True)
+        for command in (["conductivity", "--rates", "2,100", "--T-end", "600"], ["parametric", "--section-factors", "333",
+                        "--dfts", "0.4"], ["insensitivity", "--bubbles", "360,3600"], ["expansion", "--specimen", "B08ISO"]):
+            path = os.path.join(out, command[0] + ".csv")
+            run(os.path.join(BIN, "intusph-analytic"), *command, "-o", path)
+            run(os.path.join(BIN, "intusph-post"), "analytic", path, "-o", out)
+            self.assertTrue(os.path.getsize(os.path.join(out, command[0] + ".png")) > 10000, command[0])
+        # The conductivity figure reads the long table: one curve per heating rate.
+        rows = intusph_post._rows(os.path.join(out, "conductivity.csv"))
+        self.assertEqual(sorted(intusph_post._by(rows, "rate_C_per_min")), ["100", "2"])
+
     def test_bad_input(self):
         result = subprocess.run([os.path.join(BIN, "intusph-post"), "laplace", os.path.join(self.tmp, "nothing"), "--sigma", "0.5"],
                                 capture_output=True, text=True)
