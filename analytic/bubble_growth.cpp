@@ -13,14 +13,29 @@ namespace {
 constexpr double kGasConstant = 8.314462618; // J/(mol K)
 constexpr double kPi = 3.14159265358979323846;
 
-using State = std::array<double, 2>; // R, Pg
+using State = std::array<double, 2>; // R, and the gas mass m (mass supply) or unused
+
+double bubble_volume(const BubbleParameters& p, double R) {
+  return p.dimension == 2 ? kPi * R * R : 4.0 / 3.0 * kPi * R * R * R;
+}
 
 struct Rhs {
   const BubbleParameters& p;
   double pressure(const State& y) const {
-    if (p.closure == GasClosure::Closed) return p.Pg0 * std::pow(p.R0 / y[0], 3);
+    const double dim = p.dimension;
+    if (p.closure == GasClosure::Closed) return p.Pg0 * std::pow(p.R0 / y[0], dim);
     if (p.closure == GasClosure::ConstantPressure) return p.Pg0;
-    return y[1];
+    const double density = y[1] / bubble_volume(p, y[0]);
+    return p.gas_eos == GasEos::Linear
+               ? p.gas_sound_speed * p.gas_sound_speed * (density - p.gas_rho0)
+               : density * kGasConstant * p.gas_temperature / p.molar_mass;
+  }
+  double initial_mass() const {
+    if (p.initial_gas_mass > 0) return p.initial_gas_mass;
+    const double V0 = bubble_volume(p, p.R0);
+    return p.gas_eos == GasEos::Linear
+               ? (p.Pg0 / (p.gas_sound_speed * p.gas_sound_speed) + p.gas_rho0) * V0
+               : p.Pg0 * V0 * p.molar_mass / (kGasConstant * p.gas_temperature);
   }
   double shell_cubed(double R) const {
     const double S0 = p.initial_shell_radius();
@@ -33,15 +48,13 @@ struct Rhs {
   }
   void operator()(const State& y, State& dydt, double t) const {
     const double R = y[0], Pg = pressure(y);
-    const double dR = R * (Pg - p.Pa - 2.0 * p.sigma / R) / (4.0 * p.eta) * shell_factor(R);
-    dydt[0] = dR;
-    dydt[1] = 0.0;
-    if (p.closure == GasClosure::MassSupply) {
-      const double mdot =
-          (p.supply_time > 0 && t < p.supply_time) ? p.supply_mass / p.supply_time : 0.0;
-      const double V = 4.0 / 3.0 * kPi * R * R * R;
-      dydt[1] = kGasConstant * p.gas_temperature / p.molar_mass * mdot / V - 3.0 * Pg * dR / R;
-    }
+    const double laplace = (p.dimension == 2 ? 1.0 : 2.0) * p.sigma / R;
+    const double viscous = p.dimension == 2 ? 2.0 * p.eta : 4.0 * p.eta;
+    dydt[0] = R * (Pg - p.Pa - laplace) / viscous * shell_factor(R);
+    const bool supplying =
+        p.supply_time > 0 && t >= p.supply_start && t < p.supply_start + p.supply_time;
+    dydt[1] =
+        p.closure == GasClosure::MassSupply && supplying ? p.supply_mass / p.supply_time : 0.0;
   }
 };
 } // namespace
@@ -72,11 +85,17 @@ BubbleRun integrate_bubble(const BubbleParameters& p, double end_time, double ou
   if (p.cell_density > 0 && !(p.initial_shell_radius() > p.R0))
     throw InputError("--cells: the initial shell radius S0 = (3/(4 pi N))^(1/3) = " +
                      std::to_string(p.initial_shell_radius()) + " m must exceed R0");
+  if (p.dimension != 2 && p.dimension != 3) throw InputError("--dimension: expected 2 or 3");
+  if (p.dimension == 2 && p.cell_density > 0)
+    throw InputError("--cells: the Amon & Denson cell model is 3-D (use --dimension 3)");
+  if (p.gas_eos == GasEos::Linear && !(p.gas_sound_speed > 0 && p.gas_rho0 > 0))
+    throw InputError(
+        "--gas-sound-speed and --gas-rho0: expected positive values for the linear gas EoS");
   if (!(end_time > 0) || !(output_interval > 0))
     throw InputError("--end and --every must be positive");
   namespace odeint = boost::numeric::odeint;
   Rhs rhs{p};
-  State y{p.R0, p.Pg0};
+  State y{p.R0, rhs.initial_mass()};
   BubbleRun run;
   auto record = [&](double t) {
     State dydt{};

@@ -5,8 +5,14 @@
 // with the gas pressure closed in one of three ways:
 //   closed            the bubble's gas mass is fixed, isothermal: Pg R^3 = Pg0 R0^3;
 //   constant_pressure Pg = Pg0 throughout (an unlimited gas supply);
-//   mass_supply       a prescribed mass rate into an ideal-gas bubble (DESIGN.md: B.4 as
-//                     printed lost terms):  dPg/dt = (Rg T / M) mdot / V - 3 Pg (dR/dt) / R.
+//   mass_supply       a prescribed mass rate into the bubble (DESIGN.md: B.4 as printed
+//                     lost terms); the gas mass m(t) is integrated and the pressure follows
+//                     from m / V by the gas's equation of state: isothermal ideal gas,
+//                     Pg = (m / V) Rg T / M (equivalently dPg/dt = (Rg T / M) mdot / V
+//                     - 3 Pg R'/R), or linear, Pg = c^2 (m / V - rho0) as the SPH gas's
+//                     Morris EoS (6.3), for a like-for-like comparison with intusph-sph.
+// In 2-D (a cylinder per unit depth) V = pi R^2 and dR/dt = R (Pg - Pa - sigma / R) / (2 eta)
+// (radial Stokes flow u = R R'/r: wall stress 2 eta R'/R), the SPH bubble's analogue.
 // The cell model of Amon & Denson (1984), thesis 2.9-2.11, surrounds each bubble with a melt
 // shell of outer radius S, S^3 = S0^3 + R^3 - R0^3 (2.9 as corrected in DESIGN.md; the
 // thesis prints R for R^3), S0 = (3 / (4 pi N))^(1/3) for N nucleation sites per m^3 (2.10),
@@ -23,6 +29,7 @@
 namespace intusph::analytic {
 
 enum class GasClosure { Closed, ConstantPressure, MassSupply };
+enum class GasEos { IdealGas, Linear };
 enum class Integrator { Adaptive, FixedRk4 };
 enum class ShellFactor { Printed, Reciprocal };
 
@@ -34,8 +41,14 @@ struct BubbleParameters {
   double sigma = 0.028;         // surface tension, N/m
   GasClosure closure = GasClosure::Closed;
   // mass_supply: total mass added over [0, supply_time] at a constant rate
-  double supply_mass = 0.0;        // kg
-  double supply_time = 0.0;        // s
+  double supply_mass = 0.0;  // kg
+  double supply_time = 0.0;  // s
+  double supply_start = 0.0; // s: the supply runs over [supply_start, supply_start + supply_time]
+  GasEos gas_eos = GasEos::IdealGas;
+  double gas_sound_speed = 30.0; // linear EoS: c, m/s
+  double gas_rho0 = 1.9;         // linear EoS: rho0, kg/m^3
+  double initial_gas_mass = 0.0; // kg (kg/m in 2-D); 0: from Pg0 and R0 by the EoS
+  int dimension = 3;
   double gas_temperature = 293.15; // K
   double molar_mass = 0.029;       // kg/mol (air; 0.044 for CO2)
   double cell_density = 0.0;       // nucleation sites per m^3; 0: single bubble (Patel)

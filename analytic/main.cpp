@@ -116,6 +116,21 @@ int main(int argc, char** argv) {
       "gas closure: closed (Pg R^3 fixed), constant_pressure, mass_supply (default closed)");
   patel->add_option("--supply-mass", bubble.supply_mass, "mass_supply: gas mass added, kg");
   patel->add_option("--supply-time", bubble.supply_time, "mass_supply: over this time, s");
+  patel->add_option("--supply-start", bubble.supply_start,
+                    "mass_supply: starting at this time, s (default 0)");
+  std::string gas_eos = "ideal";
+  patel->add_option(
+      "--gas-eos", gas_eos,
+      "mass_supply: ideal (isothermal ideal gas) or linear (Pg = c^2 (rho - rho0), the SPH "
+      "gas's Morris EoS)");
+  patel->add_option("--gas-sound-speed", bubble.gas_sound_speed,
+                    "linear gas EoS: c, m/s (default 30)");
+  patel->add_option("--gas-rho0", bubble.gas_rho0, "linear gas EoS: rho0, kg/m^3 (default 1.9)");
+  patel->add_option("--gas-mass", bubble.initial_gas_mass,
+                    "mass_supply: initial gas mass, kg (kg/m in 2-D; default from Pg0 and R0)");
+  patel->add_option("--Pa", bubble.Pa, "ambient (liquid) pressure, Pa (default 101325)");
+  patel->add_option("--dimension", bubble.dimension,
+                    "3 (sphere, default) or 2 (cylinder per unit depth)");
   patel->add_option("--gas-temperature", bubble.gas_temperature,
                     "mass_supply: gas temperature, K (default 293.15)");
   patel->add_option("--molar-mass", bubble.molar_mass,
@@ -333,6 +348,9 @@ int main(int argc, char** argv) {
     if (*patel) {
       bubble.Pg0 = atm_pg0 * 101325.0;
       bubble.closure = parse_closure(gas);
+      if (gas_eos != "ideal" && gas_eos != "linear")
+        throw InputError("--gas-eos: expected ideal or linear, got '" + gas_eos + "'");
+      bubble.gas_eos = gas_eos == "linear" ? GasEos::Linear : GasEos::IdealGas;
       bubble.shell_factor = parse_shell_factor(shell);
       const BubbleRun run = integrate_bubble(
           bubble, end, every, integrator == "rk4" ? Integrator::FixedRk4 : Integrator::Adaptive);

@@ -33,6 +33,7 @@ const std::vector<std::string> kTopKeys = {"name",
                                            "continuity",
                                            "kernel_correction",
                                            "shifting",
+                                           "insertion",
                                            "xsph_epsilon",
                                            "seed",
                                            "fluid",
@@ -241,8 +242,10 @@ CaseSpec read_case(const std::string& file) {
       top.get_choice("kernel_correction", {"none", "gradient"}, "none") == "gradient";
   if (auto sh = top.optional("shifting"))
     read_shifting(sh->as_map({"coefficient", "low_velocity_floor", "taylor_correction",
-                              "concentration_gradient"}),
+                              "concentration_gradient", "surface_alpha"}),
                   false, prm.shifting);
+  if (auto ins = top.optional("insertion"))
+    read_insertion(ins->as_map(kInsertionKeys), prm, prm.insertion);
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   {
     const long long seed = top.get_int("seed", 1);

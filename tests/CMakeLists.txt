@@ -10,6 +10,7 @@ add_executable(intusph_tests
   test_kernels.cpp
   test_analytic.cpp
   test_expansion.cpp
+  test_bubble_growth.cpp
   test_multiphase.cpp)
 target_link_libraries(intusph_tests PRIVATE intusph_gen intusph_solver intusph_analytic Catch2::Catch2WithMain)
 target_compile_definitions(intusph_tests PRIVATE

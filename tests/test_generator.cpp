@@ -43,9 +43,11 @@ const std::map<std::string, Expected> kExpected = {
     {"static_bubble_water_air_2d_dxR020", {{625 - 81, 81}, 104 + 108}},
     {"static_drop_water_water_2d_dxR025", {{400 - 52, 52}, 84 + 88}},
     {"static_bubble_water_air_2d_dxR025", {{400 - 52, 52}, 84 + 88}},
-    // bubble growth: box 0.05 m, R 0.01 m, n = 25 and 50
-    {"bubble_growth_3d_dxR020", {{15625 - 515, 515}, 8434}},
-    {"bubble_growth_3d_dxR010", {{125000 - 4224, 4224}, 31834}},
+    // bubble growth: box 0.05 m, R 0.01 m, n = 25 and 50, free faces (no walls)
+    {"bubble_growth_3d_dxR020", {{15625 - 515, 515}, 0}},
+    {"bubble_growth_3d_dxR010", {{125000 - 4224, 4224}, 0}},
+    {"bubble_growth_2d_dxR020", {{625 - 81, 81}, 0}},
+    {"bubble_growth_2d_dxR010", {{2500 - 316, 316}, 0}},
     // open tank 50 x 60 cells, water 50 x 50: walls 52*61-50*60 + 53*62-51*61
     {"hydrostatic_tank_2d", {{2500}, 172 + 175}},
     // 20 x 20 x 25 cells, water 20^3: 22*22*26-20*20*25 + 23*23*27-21*21*26

@@ -2,8 +2,10 @@ name: bubble_growth_3d_dxR020
 description: >
   Gas bubble growing in a viscous melt, thesis Table 6.2 (Section 6.4), dx/R = 0.2.
   Box 0.05 m, initial radius 0.01 m, Morris EoS in both phases, laminar viscosity 0.01 m^2/s,
-  sigma 0.5 N/m, no gravity. The thesis inserts 2.74e-6 kg of gas over 0.05 s (gas insertion
-  is added to this case by the bubble-growth issue).
+  sigma 0.5 N/m, no gravity; 2.74e-6 kg of gas inserted at the centre over 0.05 s, as the
+  thesis. The melt has free faces (no walls), so the far-field pressure is ambient as in
+  Patel's solution; walls would let the melt's compressibility (c = 5 m/s) hold the bubble
+  back. Compare: intusph-analytic patel --gas mass_supply --gas-eos linear --Pa 0.
 dimension: 3
 spacing: 0.002
 lattice: sc
@@ -19,10 +21,10 @@ surface_tension:
 boundary: {phase: melt, density_update_interval: 1}
 continuity: multiphase
 track_bubble: {phase: gas}
+shifting: {coefficient: 2, low_velocity_floor: 0.01}
+insertion: {phase: gas, total_mass: 2.74e-6, start: 0, end: 0.05, interval: 0.001, mode: centre}
 time: {scheme: predictor_corrector, end: 0.05, output_interval: 0.001, dt_initial: 1.0e-5, cfl: 0.2}
 seed: 2015
 fluid:
   - {phase: melt, box: {min: [0, 0, 0], max: [0.05, 0.05, 0.05]}}
   - {phase: gas, sphere: {centre: [0.025, 0.025, 0.025], radius: 0.01}}
-walls:
-  container: [x-, x+, y-, y+, z-, z+]

@@ -218,7 +218,9 @@ void write_params(const Params& prm, const std::string& file) {
   out << YAML::Key << "taylor_correction" << YAML::Value << prm.shifting.taylor_correction;
   out << YAML::Key << "concentration_gradient" << YAML::Value
       << (prm.shifting.gradient_sum ? "sum" : "difference");
+  out << YAML::Key << "surface_alpha" << YAML::Value << prm.shifting.surface_alpha;
   out << YAML::EndMap;
+  if (prm.insertion.enabled) write_insertion(out, prm);
   out << YAML::Key << "xsph_epsilon" << YAML::Value << prm.xsph_epsilon;
   out << YAML::Key << "seed" << YAML::Value << prm.seed;
 
@@ -265,6 +267,9 @@ void read_shifting(const YamlMap& m, bool allow_enabled_key, Params::Shifting& s
   shifting.low_velocity_floor = m.get_double("low_velocity_floor", 0.01);
   shifting.gradient_sum =
       m.get_choice("concentration_gradient", {"difference", "sum"}, "difference") == "sum";
+  shifting.surface_alpha = m.get_double("surface_alpha", 0.1);
+  if (shifting.surface_alpha < 0 || shifting.surface_alpha > 1)
+    m.required("surface_alpha").fail("expected alpha_n between 0 and 1 (5.70)");
   if (shifting.low_velocity_floor < 0.001 || shifting.low_velocity_floor > 0.5)
     m.required("low_velocity_floor")
         .fail(
@@ -272,6 +277,60 @@ void read_shifting(const YamlMap& m, bool allow_enabled_key, Params::Shifting& s
   if (shifting.coefficient < 1.0 || shifting.coefficient > 6.0)
     m.required("coefficient")
         .fail("expected a shifting coefficient A between 1 and 6 (thesis 5.67)");
+}
+
+const std::vector<std::string> kInsertionKeys = {"phase", "mass_rate",    "total_mass",
+                                                 "start", "end",          "interval",
+                                                 "mode",  "min_distance", "spread"};
+
+void read_insertion(const YamlMap& m, const Params& prm, Params::Insertion& ins) {
+  ins.enabled = true;
+  const YamlValue phase = m.required("phase");
+  ins.phase = prm.phase_id(phase.as_string());
+  if (ins.phase < 0) phase.fail("unknown phase '" + phase.as_string() + "' for gas insertion");
+  ins.start = m.get_double("start", 0.0);
+  if (m.has("mass_rate") == m.has("total_mass"))
+    m.self().fail("expected exactly one of mass_rate (kg/s) and total_mass (kg, over start-end)");
+  if (m.has("total_mass")) {
+    ins.end = m.required("end").as_double();
+    if (!(ins.end > ins.start)) m.required("end").fail("expected end > start");
+    ins.mass_rate = m.required("total_mass").as_positive() / (ins.end - ins.start);
+  } else {
+    ins.mass_rate = m.required("mass_rate").as_positive();
+    ins.end = m.get_double("end", 1e300);
+    if (!(ins.end > ins.start)) m.required("end").fail("expected end > start");
+  }
+  ins.interval = m.get_double("interval", 1e-3);
+  if (!(ins.interval > 0))
+    m.required("interval").fail("expected a positive insertion interval (s)");
+  if (ins.interval < prm.time.dt_initial)
+    m.required("interval")
+        .fail("an insertion interval of " + std::to_string(ins.interval) +
+              " s is shorter than the time step (time.dt_initial " +
+              std::to_string(prm.time.dt_initial) + " s)");
+  ins.at_interface = m.get_choice("mode", {"centre", "interface"}, "centre") == "interface";
+  ins.min_distance = m.get_double("min_distance", 0.5);
+  if (!(ins.min_distance > 0) || ins.min_distance > 1.0)
+    m.required("min_distance").fail("expected a minimum distance between 0 and 1 (fraction of dx)");
+  ins.spread = m.get_double("spread", 0.5);
+  if (!(ins.spread > 0) || ins.spread > 1.0)
+    m.required("spread").fail(
+        "expected a sampling radius between 0 and 1 (fraction of the bubble radius)");
+}
+
+void write_insertion(YAML::Emitter& out, const Params& prm) {
+  const auto& ins = prm.insertion;
+  out << YAML::Key << "insertion" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "phase" << YAML::Value
+      << prm.phases[static_cast<std::size_t>(ins.phase)].name;
+  out << YAML::Key << "mass_rate" << YAML::Value << ins.mass_rate;
+  out << YAML::Key << "start" << YAML::Value << ins.start;
+  out << YAML::Key << "end" << YAML::Value << ins.end;
+  out << YAML::Key << "interval" << YAML::Value << ins.interval;
+  out << YAML::Key << "mode" << YAML::Value << (ins.at_interface ? "interface" : "centre");
+  out << YAML::Key << "min_distance" << YAML::Value << ins.min_distance;
+  out << YAML::Key << "spread" << YAML::Value << ins.spread;
+  out << YAML::EndMap;
 }
 
 Params read_params(const std::string& file) {
@@ -300,6 +359,7 @@ Params read_params(const std::string& file) {
                                    "continuity",
                                    "kernel_correction",
                                    "shifting",
+                                   "insertion",
                                    "xsph_epsilon",
                                    "seed",
                                    "particles",
@@ -416,8 +476,10 @@ Params read_params(const std::string& file) {
       top.get_choice("kernel_correction", {"none", "gradient"}, "none") == "gradient";
   if (auto sh = top.optional("shifting"))
     read_shifting(sh->as_map({"enabled", "coefficient", "low_velocity_floor", "taylor_correction",
-                              "concentration_gradient"}),
+                              "concentration_gradient", "surface_alpha"}),
                   true, prm.shifting);
+  if (auto ins = top.optional("insertion"))
+    read_insertion(ins->as_map(kInsertionKeys), prm, prm.insertion);
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   prm.seed = static_cast<std::uint64_t>(top.get_int("seed", 1));
   {

@@ -11,6 +11,10 @@
 #include <string>
 #include <vector>
 
+namespace YAML {
+class Emitter;
+}
+
 namespace intusph {
 
 enum class KernelType { Gaussian, Quadratic, CubicSpline, Wendland };
@@ -122,7 +126,20 @@ struct Params {
     // sum: grad C = sum V_j grad W (Lind et al. 2012), which also sees an uneven spacing
     // that the densities have followed (a strained lattice), where the difference is zero.
     bool gradient_sum = false;
+    double surface_alpha = 0.1; // alpha_n of 5.70: the normal share kept at a surface
   } shifting;
+  // Gas insertion (mass transfer, thesis 6.6): a gas mass rate turned into new particles of
+  // `phase` every `interval` seconds between start and end.
+  struct Insertion {
+    bool enabled = false;
+    int phase = -1;
+    double mass_rate = 0.0;        // kg/s (kg/(m s) in 2-D)
+    double start = 0.0, end = 0.0; // s
+    double interval = 1e-3;        // s between insertion events
+    bool at_interface = false;     // centre (6.6) | interface (gas side of the interface)
+    double min_distance = 0.5;     // fraction of dx kept from every existing particle
+    double spread = 0.5;           // centre mode: sampling ball radius / bubble radius
+  } insertion;
   double xsph_epsilon = 0.0;
   std::uint64_t seed = 1;
 
@@ -145,6 +162,10 @@ void write_params(const Params& params, const std::string& file);
 // allow_enabled_key (params.yaml), a case enables shifting by having the map.
 class YamlMap;
 void read_shifting(const YamlMap& map, bool allow_enabled_key, Params::Shifting& shifting);
+// The `insertion` map (phases must be read first): total_mass over [start, end], or mass_rate.
+extern const std::vector<std::string> kInsertionKeys;
+void read_insertion(const YamlMap& map, const Params& params, Params::Insertion& insertion);
+void write_insertion(YAML::Emitter& out, const Params& params);
 Params read_params(const std::string& file);
 
 } // namespace intusph

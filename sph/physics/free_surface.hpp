@@ -1,9 +1,11 @@
 // Free-surface / interface detection by the divergence of position (thesis 5.71, Lee et al.
 // 2008), used by the shifting's surface treatment and written to the VTU output:
 //   div r_i = - sum_j V_j (x_i - x_j) . grad_i W_ij,   V_j = m_j / rho_j,
-// over all neighbours (wall particles included, so fluid at a wall has full support). It is
-// about d (2 or 3) inside the fluid and falls towards the surface; a particle with div r
-// below the threshold (1.5 in 2-D, 2.5 in 3-D by default) counts as a surface particle.
+// over wall particles and the neighbours of the particle's own phase (so fluid at a wall has
+// full support, and a phase's particles at an interface with another phase see their
+// support cut as at a free surface; with one phase this is every neighbour). It is about
+// d (2 or 3) inside a phase and falls towards its surface; a particle with div r below the
+// threshold (1.5 in 2-D, 2.5 in 3-D by default) counts as a surface particle.
 #pragma once
 
 #include "neighbour_loop.hpp"
@@ -17,14 +19,16 @@ template <int Dim, class Kernel>
 void divergence_of_position(const ParticleState<Dim>& s, const CellList<Dim>& cells,
                             const Kernel& kernel, std::vector<double>& out) {
   out.assign(s.size(), 0.0);
-  for_each_particle<Dim>(cells, s, 4.0 * kernel.h * kernel.h,
-                         [&](std::uint32_t i, const Neighbours<Dim>& nb) {
-                           double sum = 0.0;
-                           nb.for_each([&](std::uint32_t j, const double*, double r2) {
-                             sum -= s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2)) * r2;
-                           });
-                           out[i] = sum;
-                         });
+  for_each_particle<Dim>(
+      cells, s, 4.0 * kernel.h * kernel.h, [&](std::uint32_t i, const Neighbours<Dim>& nb) {
+        double sum = 0.0;
+        nb.for_each_if(
+            [&](std::uint32_t j) { return s.kind[j] != kFluid || s.phase[j] == s.phase[i]; },
+            [&](std::uint32_t j, const double*, double r2) {
+              sum -= s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2)) * r2;
+            });
+        out[i] = sum;
+      });
 }
 
 inline double default_free_surface_threshold(int dimension) {

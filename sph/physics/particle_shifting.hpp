@@ -19,8 +19,16 @@
 // particle spacing, so C stays uniform on a strained lattice (the hyperbolic points of a
 // Taylor-Green vortex) and the difference form leaves the strain alone; the sum form sees
 // the kernel-sum error of the strained lattice and undoes it.
-// This is the bulk form; the interface and free-surface forms (5.70-5.71) come with the
-// bubble-growth work.
+// Phases and surfaces (5.70-5.71): gradients for the Taylor correction use only the
+// particle's own phase (the density jumps a thousandfold across a gas-melt interface). A
+// particle whose own-phase divergence of position (5.71) is below the threshold is a
+// surface particle; if it is not of a gas phase (a phase whose rho0 is below a tenth of the
+// densest one's), it shifts by the interface form 5.70 (Lind et al. 2012, Mokos 2013):
+//   delta r = - D (grad C - (grad C . n) n + alpha_n (grad C . n) n),   alpha_n = 0.1,
+// with beta_n = 0 and n the outward normal, minus the own-phase gradient of C. Tangential
+// shifting survives, normal shifting is cut to a tenth, so melt particles do not cross
+// into the gas or off a free surface. Gas particles shift by the bulk form everywhere, as
+// the thesis does, so the bubble's gas fills it evenly.
 #pragma once
 
 #include "cell_list.hpp"
@@ -31,26 +39,36 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace intusph {
 
 struct ShiftingScratch {
   std::vector<double> concentration;
-  std::vector<double> shift; // Dim per particle
-  std::vector<double> dv;    // Dim per particle
+  std::vector<double> divergence; // own-phase divergence of position (5.71)
+  std::vector<double> shift;      // Dim per particle
+  std::vector<double> dv;         // Dim per particle
   std::vector<double> drho;
 };
 
 template <int Dim, class Kernel>
 void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
                      const PhaseTable& phases, const Params::Shifting& options, double dt,
-                     ShiftingScratch& scratch) {
+                     ShiftingScratch& scratch, double surface_threshold = 0.0) {
+  if (surface_threshold <= 0) surface_threshold = Dim == 2 ? 1.5 : 2.5;
+  double rho_max = 0;
+  for (const auto& phase : phases.phase)
+    rho_max = std::max(rho_max, phase.rho0);
+  auto is_gas = [&](std::int32_t phase) {
+    return phases.phase[static_cast<std::size_t>(phase)].rho0 < 0.1 * rho_max;
+  };
   const double coefficient = options.coefficient, floor_h2 = options.low_velocity_floor;
   const bool taylor = options.taylor_correction, gradient_sum = options.gradient_sum;
   const double h = kernel.h, support2 = 4.0 * h * h, w0 = kernel.w(0.0), max_shift = 0.2 * h;
   const std::size_t n = s.size();
   scratch.concentration.assign(n, 1.0);
+  scratch.divergence.assign(n, double(Dim));
   scratch.shift.assign(n * Dim, 0.0);
   scratch.dv.assign(n * Dim, 0.0);
   scratch.drho.assign(n, 0.0);
@@ -59,26 +77,31 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
   for_each_particle<Dim>(cells, s, support2,
                          [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
                            if (s.kind[i] != kFluid) return;
-                           double sum = s.mass[i] / s.rho[i] * w0;
+                           double sum = s.mass[i] / s.rho[i] * w0, divergence = 0;
                            neighbours.for_each([&](std::uint32_t j, const double*, double r2) {
-                             sum += s.mass[j] / s.rho[j] * kernel.w(std::sqrt(r2));
+                             const double r = std::sqrt(r2), volume = s.mass[j] / s.rho[j];
+                             sum += volume * kernel.w(r);
+                             if (s.kind[j] != kFluid || s.phase[j] == s.phase[i])
+                               divergence -= volume * kernel.grad_factor(r) * r2; // 5.71
                            });
                            scratch.concentration[i] = sum;
+                           scratch.divergence[i] = divergence;
                          });
 
   // Pass 2: gradients of C (and of v, rho for the Taylor correction), then the shift.
   for_each_particle<Dim>(
       cells, s, support2, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
         if (s.kind[i] != kFluid) return;
-        double grad_c[Dim] = {}, grad_rho[Dim] = {}, grad_v[Dim][Dim] = {};
+        double grad_c[Dim] = {}, grad_own[Dim] = {}, grad_rho[Dim] = {}, grad_v[Dim][Dim] = {};
         neighbours.for_each([&](std::uint32_t j, const double* dx, double r2) {
           const double f = s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2));
           const double dc =
               gradient_sum ? 1.0 : scratch.concentration[j] - scratch.concentration[i];
-          const bool fluid_j = s.kind[j] == kFluid;
+          const bool own = s.kind[j] == kFluid && s.phase[j] == s.phase[i];
           for (int a = 0; a < Dim; ++a) {
             grad_c[a] += dc * f * dx[a];
-            if (taylor && fluid_j) {
+            if (own || s.kind[j] != kFluid) grad_own[a] += f * dx[a];
+            if (taylor && own) {
               grad_rho[a] += (s.rho[j] - s.rho[i]) * f * dx[a];
               for (int b = 0; b < Dim; ++b)
                 grad_v[b][a] += (s.v[b][j] - s.v[b][i]) * f * dx[a];
@@ -90,6 +113,19 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
           speed2 += s.v[d][i] * s.v[d][i];
         const double D = std::max(coefficient * h * std::sqrt(speed2) * dt, floor_h2 * h * h);
         double shift[Dim], length2 = 0;
+        if (scratch.divergence[i] < surface_threshold && !is_gas(s.phase[i])) {
+          // 5.70: n = - grad C_own / |grad C_own| points out of the particle's phase.
+          double norm2 = 0, along = 0;
+          for (int d = 0; d < Dim; ++d)
+            norm2 += grad_own[d] * grad_own[d];
+          const double norm = std::sqrt(norm2);
+          double normal[Dim] = {};
+          if (norm > 0)
+            for (int d = 0; d < Dim; ++d)
+              normal[d] = -grad_own[d] / norm, along += grad_c[d] * normal[d];
+          for (int d = 0; d < Dim; ++d)
+            grad_c[d] += (options.surface_alpha - 1.0) * along * normal[d];
+        }
         for (int d = 0; d < Dim; ++d)
           shift[d] = -D * grad_c[d], length2 += shift[d] * shift[d];
         const double length = std::sqrt(length2);

@@ -3,6 +3,7 @@
 #include "density_filter.hpp"
 #include "error.hpp"
 #include "free_surface.hpp"
+#include "gas_insertion.hpp"
 #include "interactions.hpp"
 #include "kernel_correction.hpp"
 #include "kernels.hpp"
@@ -49,7 +50,7 @@ std::string format_seconds(double s) {
   return buffer;
 }
 
-constexpr std::uint64_t kCheckpointMagic = 0x31504b4348505349ULL; // "ISPHCKP1"
+constexpr std::uint64_t kCheckpointMagic = 0x32504b4348505349ULL; // "ISPHCKP2"
 
 template <int Dim> class Simulation {
 public:
@@ -130,6 +131,9 @@ private:
     dt_floor_ = 1e-6 * prm_.time.cfl * prm_.h / c_max;
     dt_ = prm_.time.dt_initial;
     dbc_interval_ = std::max(1, prm_.boundary.density_update_interval);
+    insertion_.rng.seed(prm_.seed);
+    insertion_.next_event = prm_.insertion.start + prm_.insertion.interval;
+    insertion_.next_id = static_cast<std::int64_t>(s_.size());
   }
 
   // Fluid particles beyond these limits have left the domain. Where walls stand the limit
@@ -628,9 +632,11 @@ private:
     diagnostics_.open(file, append ? std::ios::app : std::ios::trunc);
     if (!diagnostics_) throw InputError(file.string() + ": cannot write");
     if (!append)
-      diagnostics_ << "step,time,dt,dt_limit,dt_force,dt_sound_viscous,total_mass,kinetic_energy,"
-                      "potential_energy,"
-                      "max_speed,rho_min,rho_max,p_min,p_max,fluid,boundary,inactive\n";
+      diagnostics_
+          << "step,time,dt,dt_limit,dt_force,dt_sound_viscous,total_mass,kinetic_energy,"
+             "potential_energy,"
+             "max_speed,rho_min,rho_max,p_min,p_max,fluid,boundary,inactive,inserted_particles,"
+             "inserted_mass\n";
   }
 
   void write_diagnostics_row() {
@@ -658,12 +664,13 @@ private:
       pmin = std::min(pmin, s_.p[i]), pmax = std::max(pmax, s_.p[i]);
     }
     char line[512];
-    std::snprintf(
-        line, sizeof line,
-        "%ld,%.12g,%.6g,%s,%.6g,%.6g,%.12g,%.9g,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%zu\n", step_,
-        time_, dt_used_, to_string(used_limit_), last_estimate_.dt_force,
-        last_estimate_.dt_sound_viscous, mass, ek, ep, vmax, rmin, rmax, pmin, pmax, fluid,
-        boundary, inactive);
+    std::snprintf(line, sizeof line,
+                  "%ld,%.12g,%.6g,%s,%.6g,%.6g,%.12g,%.9g,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%"
+                  "zu,%llu,%.9g\n",
+                  step_, time_, dt_used_, to_string(used_limit_), last_estimate_.dt_force,
+                  last_estimate_.dt_sound_viscous, mass, ek, ep, vmax, rmin, rmax, pmin, pmax,
+                  fluid, boundary, inactive, static_cast<unsigned long long>(insertion_.inserted),
+                  insertion_.inserted_mass);
     diagnostics_ << line;
   }
 
@@ -711,6 +718,9 @@ private:
         put(out, static_cast<std::uint32_t>(name.size()));
         out.write(name.data(), static_cast<std::streamsize>(name.size()));
       }
+      const std::string insertion = insertion_.serialise();
+      put(out, static_cast<std::uint32_t>(insertion.size()));
+      out.write(insertion.data(), static_cast<std::streamsize>(insertion.size()));
       s_.for_each_array([&](auto& a) {
         out.write(reinterpret_cast<const char*>(a.data()),
                   static_cast<std::streamsize>(a.size() * sizeof(a[0])));
@@ -727,7 +737,9 @@ private:
     std::uint64_t magic = 0, n = 0;
     std::int32_t dim = 0, limit = 0;
     get(in, magic), get(in, dim), get(in, n);
-    if (magic != kCheckpointMagic || dim != Dim || n != s_.size())
+    // Gas insertion only ever adds particles.
+    if (magic != kCheckpointMagic || dim != Dim || n < s_.size() ||
+        (n != s_.size() && !prm_.insertion.enabled))
       throw InputError(
           file.string() +
           ": checkpoint does not belong to this run (dimension or particle count differ)");
@@ -750,6 +762,15 @@ private:
       in.read(name.data(), length);
       pvd_.emplace_back(t, name);
     }
+    std::uint32_t insertion_length = 0;
+    get(in, insertion_length);
+    std::string insertion(insertion_length, ' ');
+    in.read(insertion.data(), insertion_length);
+    insertion_.deserialise(insertion);
+    const std::size_t n_initial = s_.size();
+    s_.for_each_array([&](auto& a) {
+      if (a.size() == n_initial) a.resize(static_cast<std::size_t>(n)); // unused fields stay empty
+    });
     s_.for_each_array([&](auto& a) {
       in.read(reinterpret_cast<char*>(a.data()),
               static_cast<std::streamsize>(a.size() * sizeof(a[0])));
@@ -779,6 +800,7 @@ private:
   DtLimits limits_;
   std::vector<SurfaceTensionTerm> tension_;
   ShiftingScratch shifting_scratch_;
+  InsertionState insertion_;
   double dt_floor_ = 0;
   int dbc_interval_ = 1;
 
@@ -850,6 +872,11 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
       time_ += dt_used_;
       dt_ = next_dt_;
     }
+    if (prm_.insertion.enabled)
+      kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
+        return insert_gas<Dim>(s_, phases_, kernel, prm_.continuity, prm_.insertion, prm_.spacing,
+                               time_, insertion_);
+      });
 
     const bool output_due =
         sphysics_clock_ ? sphysics_output_due : time_ >= first + (ngrab_ + 1) * out - 1e-9 * out;
