@@ -244,8 +244,7 @@ CaseSpec read_case(const std::string& file) {
     read_shifting(sh->as_map({"coefficient", "low_velocity_floor", "taylor_correction",
                               "concentration_gradient", "surface_alpha"}),
                   false, prm.shifting);
-  if (auto ins = top.optional("insertion"))
-    read_insertion(ins->as_map(kInsertionKeys), prm, prm.insertion);
+  if (auto ins = top.optional("insertion")) read_insertions(*ins, prm);
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   {
     const long long seed = top.get_int("seed", 1);

@@ -8,6 +8,7 @@ Subcommands (each writes CSV and PNG into --output, default RUNDIR/post):
   front RUNDIR --data CSV          dam-break front against experimental data
   slice RUNDIR --plane y=0.023     particle images of a slice, coloured by phase or a field
   radius RUNDIR [--analytic CSV]   bubble radius and growth rate against intusph-analytic, dt history
+  film RUNDIR [--phases 1,2]       two growing bubbles: melt film on the line of centres, contact, merging
   decay RUNDIR [--re 100]          Taylor-Green kinetic-energy decay against exp(-16 pi^2 t / Re)
   analytic FILE.csv                plot a CSV of intusph-analytic (radius, steel temperature, ...)
   report [--quick]                 run the coarse validation suite, write report/index.html + .md
@@ -268,6 +269,58 @@ def front(args):
     save(fig, os.path.join(d, "front.png"))
     mask = data[:, 0] <= times[-1]
     print(f"largest front difference {np.abs(ours[mask] - data[mask, 1]).max():.3f} m up to t = {times[-1]:.3g} s")
+
+
+# ---------------------------------------------------------------- two bubbles
+def film(args):
+    a_phase, b_phase = (int(v) for v in args.phases.split(","))
+    h = float(read_params(args.run)["smoothing_length"])
+    dx = float(read_params(args.run)["spacing"])
+    rows = []
+    for t, path in snapshots(args.run):
+        p = read_vtu(path)
+        fluid = p["kind"] == 0
+        ph = p["phase"]
+        a = p["x"][fluid & (ph == a_phase)]
+        b = p["x"][fluid & (ph == b_phase)]
+        if len(a) == 0 or len(b) == 0:
+            raise PostError(f"{path}: phases {a_phase} and {b_phase} both need particles")
+        ca, cb = a.mean(axis=0), b.mean(axis=0)
+        axis = (cb - ca) / np.linalg.norm(cb - ca)
+        def along(x):
+            rel = x - ca
+            s_ = rel @ axis
+            off = np.linalg.norm(rel - np.outer(s_, axis), axis=1)
+            return s_, off
+        sa, oa = along(a)
+        sb, ob = along(b)
+        band = dx  # a strip one spacing either side of the line of centres
+        edge_a = sa[oa < band].max()
+        edge_b = sb[ob < band].min()
+        melt = p["x"][fluid & (ph != a_phase) & (ph != b_phase)]
+        sm, om = along(melt)
+        in_film = (om < band) & (sm > edge_a) & (sm < edge_b)
+        rows.append([t, 1e3 * (edge_b - edge_a), int(in_film.sum())])
+    d = out_dir(args, args.run)
+    write_csv(os.path.join(d, "film.csv"), ["time_s", "gap_mm", "melt_particles_in_film"], rows)
+    t = np.array([r[0] for r in rows])
+    count = np.array([r[2] for r in rows])
+    contact = next((r[0] for r in rows if r[2] == 0), None)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(t, [r[1] for r in rows], "-o", ms=3, label="gap between the gas fronts (mm)")
+    ax.plot(t, count, "-s", ms=3, label="melt particles in the film")
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_xlabel("time (s)")
+    ax.legend()
+    save(fig, os.path.join(d, "film.png"))
+    if contact is None:
+        print(f"the melt film holds: {count[-1]} particles on the line of centres at t = {t[-1]:.3g} s")
+        return None, False
+    merged = bool((count[t >= contact] == 0).all())
+    verdict = ("they merge: no melt returns between them" if merged
+               else "the film re-forms after contact (the interface holds)")
+    print(f"the bubbles touch at t = {contact:.3g} s (film drained); {verdict} up to t = {t[-1]:.3g} s")
+    return contact, merged
 
 
 # ---------------------------------------------------------------- Taylor-Green decay
@@ -659,6 +712,10 @@ def main(argv=None):
     ra.add_argument("run")
     ra.add_argument("--analytic", help="CSV from intusph-analytic patel to compare with")
     ra.set_defaults(func=radius)
+    fi = sub.add_parser("film", help="two growing bubbles: melt film between them, time of contact, merging")
+    fi.add_argument("run")
+    fi.add_argument("--phases", default="1,2", help="the two bubble phases (ids, default 1,2)")
+    fi.set_defaults(func=film)
     de = sub.add_parser("decay", help="Taylor-Green kinetic-energy decay (diagnostics.csv) against theory")
     de.add_argument("run")
     de.add_argument("--re", type=float, default=100.0, help="Reynolds number U L / nu")
@@ -674,7 +731,7 @@ def main(argv=None):
     r.add_argument("--shared", default=os.path.join(here, "..", "..", "shared"), help="the shared reference data")
     r.add_argument("--quick", action="store_true", help="shorter runs, no dam-break front")
     r.set_defaults(func=report)
-    for p_ in (c, l, p, f, s, ra, de, an, r):
+    for p_ in (c, l, p, f, s, ra, fi, de, an, r):
         p_.add_argument("-o", "--output", help="directory for CSV and PNG (default RUNDIR/post; report: ./report)")
     args = parser.parse_args(argv)
     try:

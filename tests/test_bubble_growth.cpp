@@ -69,17 +69,20 @@ double slope(const std::vector<double>& t, const std::vector<double>& y) {
   return (n * sty - st * sy) / (n * stt - st * st);
 }
 
-} // namespace
+struct GrowthErrors {
+  double worst_interface, worst_volume, rate_interface, rate_volume; // relative to theory
+};
 
-TEST_CASE("Bubble growth 2-D (dx/R = 0.1): radius within 5 % and growth rate within 15 % of the "
-          "analytic solution, no time shift",
-          "[sph][bubble-growth]") {
-  const fs::path run = run_case("bubble_growth_2d_dxR010", "growth2d");
+GrowthErrors bubble_growth_errors(bool shifting) {
+  const fs::path run =
+      shifting ? run_case("bubble_growth_2d_dxR010", "growth2d")
+               : run_case("bubble_growth_2d_dxR010", "growth2d-noshift", "shifting:", "#shifting:");
   // bubble.csv: time, centre x y z, radius_interface, radius_volume, gas_mass, ...
   const auto rows = read_csv_rows(run / "bubble.csv");
   REQUIRE(rows.size() > 40);
   const auto diagnostics = read_csv_rows(run / "diagnostics.csv");
   const double inserted = diagnostics.back().at(18);
+  CHECK(inserted > 0.95 * 2.1e-4);
   analytic::BubbleParameters p;
   p.dimension = 2;
   p.closure = analytic::GasClosure::MassSupply;
@@ -95,8 +98,9 @@ TEST_CASE("Bubble growth 2-D (dx/R = 0.1): radius within 5 % and growth rate wit
   p.supply_time = 0.05;
   const auto theory =
       analytic::integrate_bubble(p, 0.05, 0.001, analytic::Integrator::Adaptive).samples;
+  CHECK(theory.back().R > 1.1 * p.R0); // the bubble really grows
   std::vector<double> t, r_interface, r_volume, r_theory;
-  double worst_interface = 0, worst_volume = 0;
+  GrowthErrors e{0, 0, 0, 0};
   for (const auto& row : rows) {
     if (row[0] < 0.01 - 1e-9 || row[0] > 0.05 + 1e-6) continue;
     const auto k = static_cast<std::size_t>(std::lround(row[0] / 0.001));
@@ -104,24 +108,41 @@ TEST_CASE("Bubble growth 2-D (dx/R = 0.1): radius within 5 % and growth rate wit
     const double R = theory[k].R;
     t.push_back(row[0]), r_interface.push_back(row[4]), r_volume.push_back(row[5]),
         r_theory.push_back(R);
-    worst_interface = std::max(worst_interface, std::fabs(row[4] / R - 1));
-    worst_volume = std::max(worst_volume, std::fabs(row[5] / R - 1));
+    e.worst_interface = std::max(e.worst_interface, std::fabs(row[4] / R - 1));
+    e.worst_volume = std::max(e.worst_volume, std::fabs(row[5] / R - 1));
   }
-  const double rate_theory = slope(t, r_theory);
-  const double rate_interface = slope(t, r_interface), rate_volume = slope(t, r_volume);
-  UNSCOPED_INFO("inserted " << inserted << " kg/m; R(0.05) theory " << theory.back().R
-                            << ", interface " << rows.back()[4] << ", volume " << rows.back()[5]
-                            << "; worst radius error " << worst_interface << " / " << worst_volume
-                            << "; dR/dt " << rate_interface << " / " << rate_volume << " against "
-                            << rate_theory);
-  CHECK(inserted > 0.95 * 2.1e-4);
-  CHECK(theory.back().R > 1.1 * p.R0); // the bubble really grows
-  CHECK(worst_interface < 0.05);
-  CHECK(worst_volume < 0.05);
-  // The growth-rate target is checked on the volume-equivalent radius (sum of m / rho over
-  // the gas); the interface radius of 6.8 is within 5 % throughout, but its slope is
-  // noisier (the interface particle count grows from 67 to 84) and is reported only.
-  CHECK(std::fabs(rate_volume / rate_theory - 1) < 0.15);
+  const double rate = slope(t, r_theory);
+  e.rate_interface = slope(t, r_interface) / rate - 1;
+  e.rate_volume = slope(t, r_volume) / rate - 1;
+  UNSCOPED_INFO((shifting ? "with" : "without")
+                << " shifting: R(0.05) theory " << theory.back().R << ", interface "
+                << rows.back()[4] << ", volume " << rows.back()[5] << "; worst radius error "
+                << e.worst_interface << " / " << e.worst_volume << "; dR/dt error "
+                << e.rate_interface << " / " << e.rate_volume);
+  return e;
+}
+
+} // namespace
+
+TEST_CASE("Bubble growth 2-D (dx/R = 0.1): radius within 5 % and growth rate within 15 % of the "
+          "analytic solution, no time shift",
+          "[sph][bubble-growth]") {
+  SECTION("with the thesis's shifting") {
+    const GrowthErrors e = bubble_growth_errors(true);
+    CHECK(e.worst_interface < 0.05);
+    CHECK(e.worst_volume < 0.05);
+    // The rate target holds for the volume-equivalent radius (sum m / rho over the gas).
+    // Bulk shifting packs gas particles against the interface, so the interface radius of
+    // 6.8 grows 16 % too fast; it is reported, not asserted (without shifting it is 3 %).
+    CHECK(std::fabs(e.rate_volume) < 0.15);
+  }
+  SECTION("without shifting the bubble grows as well (density-consistent insertion)") {
+    const GrowthErrors e = bubble_growth_errors(false);
+    CHECK(e.worst_interface < 0.05);
+    CHECK(e.worst_volume < 0.05);
+    CHECK(std::fabs(e.rate_interface) < 0.15);
+    CHECK(std::fabs(e.rate_volume) < 0.15);
+  }
 }
 
 TEST_CASE("Gas insertion: prescribed mass, minimum distance, seeded, restartable",

@@ -144,6 +144,47 @@ class PostTests(unittest.TestCase):
         rows = intusph_post._rows(os.path.join(out, "conductivity.csv"))
         self.assertEqual(sorted(intusph_post._by(rows, "rate_C_per_min")), ["100", "2"])
 
+    def test_film_between_two_bubbles(self):
+        # Synthetic run: two gas rows approaching along x with a melt film that drains.
+        import vtk
+        from vtk.util.numpy_support import numpy_to_vtk
+        run_dir = os.path.join(self.tmp, "film_run")
+        os.makedirs(os.path.join(run_dir, "output"), exist_ok=True)
+        with open(os.path.join(run_dir, "params.yaml"), "w") as f:
+            f.write("smoothing_length: 0.0013\nspacing: 0.001\n")
+        entries = []
+        for k, gap in enumerate((4, 2, 0, 0)):
+            xs = [(-10 + i) * 1e-3 for i in range(10)] + [(gap + i) * 1e-3 for i in range(10)]
+            phases = [1] * 10 + [2] * 10
+            xs += [(i + 0.5) * 1e-3 for i in range(gap)]  # melt film of `gap` particles
+            phases += [0] * gap
+            points = vtk.vtkPoints()
+            for x in xs:
+                points.InsertNextPoint(x, 0.0, 0.025)
+            grid = vtk.vtkUnstructuredGrid()
+            grid.SetPoints(points)
+            n = len(xs)
+            for name, values in (("velocity", np.zeros((n, 3))), ("density", np.ones(n)), ("pressure", np.zeros(n)),
+                                 ("mass", np.ones(n)), ("phase", np.array(phases, dtype=float)), ("kind", np.zeros(n))):
+                array = numpy_to_vtk(np.ascontiguousarray(values), deep=True)
+                array.SetName(name)
+                grid.GetPointData().AddArray(array)
+            writer = vtk.vtkXMLUnstructuredGridWriter()
+            name = f"PART_{k:04d}.vtu"
+            writer.SetFileName(os.path.join(run_dir, "output", name))
+            writer.SetInputData(grid)
+            writer.Write()
+            entries.append(f'<DataSet timestep="{0.01 * k}" file="{name}"/>')
+        with open(os.path.join(run_dir, "output", "particles.pvd"), "w") as f:
+            f.write('<VTKFile type="Collection"><Collection>' + "".join(entries) + "</Collection></VTKFile>")
+        out = os.path.join(self.tmp, "film")
+        text = run(os.path.join(BIN, "intusph-post"), "film", run_dir, "-o", out)
+        self.assertIn("the bubbles touch at t = 0.02 s", text)
+        self.assertIn("they merge", text)
+        rows = self.rows(os.path.join(out, "film.csv"))
+        self.assertEqual([int(r["melt_particles_in_film"]) for r in rows], [4, 2, 0, 0])
+        self.assertAlmostEqual(float(rows[0]["gap_mm"]), 5.0, places=5)  # float32 points
+
     def test_bad_input(self):
         result = subprocess.run([os.path.join(BIN, "intusph-post"), "laplace", os.path.join(self.tmp, "nothing"), "--sigma", "0.5"],
                                 capture_output=True, text=True)

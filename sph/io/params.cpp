@@ -220,7 +220,7 @@ void write_params(const Params& prm, const std::string& file) {
       << (prm.shifting.gradient_sum ? "sum" : "difference");
   out << YAML::Key << "surface_alpha" << YAML::Value << prm.shifting.surface_alpha;
   out << YAML::EndMap;
-  if (prm.insertion.enabled) write_insertion(out, prm);
+  if (!prm.insertions.empty()) write_insertion(out, prm);
   out << YAML::Key << "xsph_epsilon" << YAML::Value << prm.xsph_epsilon;
   out << YAML::Key << "seed" << YAML::Value << prm.seed;
 
@@ -283,8 +283,8 @@ const std::vector<std::string> kInsertionKeys = {"phase", "mass_rate",    "total
                                                  "start", "end",          "interval",
                                                  "mode",  "min_distance", "spread"};
 
+namespace {
 void read_insertion(const YamlMap& m, const Params& prm, Params::Insertion& ins) {
-  ins.enabled = true;
   const YamlValue phase = m.required("phase");
   ins.phase = prm.phase_id(phase.as_string());
   if (ins.phase < 0) phase.fail("unknown phase '" + phase.as_string() + "' for gas insertion");
@@ -318,19 +318,36 @@ void read_insertion(const YamlMap& m, const Params& prm, Params::Insertion& ins)
         "expected a sampling radius between 0 and 1 (fraction of the bubble radius)");
 }
 
+} // namespace
+
+void read_insertions(const YamlValue& value, Params& prm) {
+  std::vector<YamlValue> entries =
+      value.is_list() ? value.as_list() : std::vector<YamlValue>{value};
+  for (const auto& entry : entries) {
+    Params::Insertion ins;
+    read_insertion(entry.as_map(kInsertionKeys), prm, ins);
+    for (const auto& other : prm.insertions)
+      if (other.phase == ins.phase) entry.fail("a second insertion into the same phase");
+    prm.insertions.push_back(ins);
+  }
+}
+
 void write_insertion(YAML::Emitter& out, const Params& prm) {
-  const auto& ins = prm.insertion;
-  out << YAML::Key << "insertion" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  out << YAML::Key << "phase" << YAML::Value
-      << prm.phases[static_cast<std::size_t>(ins.phase)].name;
-  out << YAML::Key << "mass_rate" << YAML::Value << ins.mass_rate;
-  out << YAML::Key << "start" << YAML::Value << ins.start;
-  out << YAML::Key << "end" << YAML::Value << ins.end;
-  out << YAML::Key << "interval" << YAML::Value << ins.interval;
-  out << YAML::Key << "mode" << YAML::Value << (ins.at_interface ? "interface" : "centre");
-  out << YAML::Key << "min_distance" << YAML::Value << ins.min_distance;
-  out << YAML::Key << "spread" << YAML::Value << ins.spread;
-  out << YAML::EndMap;
+  out << YAML::Key << "insertion" << YAML::Value << YAML::BeginSeq;
+  for (const auto& ins : prm.insertions) {
+    out << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "phase" << YAML::Value
+        << prm.phases[static_cast<std::size_t>(ins.phase)].name;
+    out << YAML::Key << "mass_rate" << YAML::Value << ins.mass_rate;
+    out << YAML::Key << "start" << YAML::Value << ins.start;
+    out << YAML::Key << "end" << YAML::Value << ins.end;
+    out << YAML::Key << "interval" << YAML::Value << ins.interval;
+    out << YAML::Key << "mode" << YAML::Value << (ins.at_interface ? "interface" : "centre");
+    out << YAML::Key << "min_distance" << YAML::Value << ins.min_distance;
+    out << YAML::Key << "spread" << YAML::Value << ins.spread;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
 }
 
 Params read_params(const std::string& file) {
@@ -478,8 +495,7 @@ Params read_params(const std::string& file) {
     read_shifting(sh->as_map({"enabled", "coefficient", "low_velocity_floor", "taylor_correction",
                               "concentration_gradient", "surface_alpha"}),
                   true, prm.shifting);
-  if (auto ins = top.optional("insertion"))
-    read_insertion(ins->as_map(kInsertionKeys), prm, prm.insertion);
+  if (auto ins = top.optional("insertion")) read_insertions(*ins, prm);
   prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
   prm.seed = static_cast<std::uint64_t>(top.get_int("seed", 1));
   {

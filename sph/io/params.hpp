@@ -129,9 +129,8 @@ struct Params {
     double surface_alpha = 0.1; // alpha_n of 5.70: the normal share kept at a surface
   } shifting;
   // Gas insertion (mass transfer, thesis 6.6): a gas mass rate turned into new particles of
-  // `phase` every `interval` seconds between start and end.
+  // `phase` every `interval` seconds between start and end; one entry per fed bubble phase.
   struct Insertion {
-    bool enabled = false;
     int phase = -1;
     double mass_rate = 0.0;        // kg/s (kg/(m s) in 2-D)
     double start = 0.0, end = 0.0; // s
@@ -139,7 +138,8 @@ struct Params {
     bool at_interface = false;     // centre (6.6) | interface (gas side of the interface)
     double min_distance = 0.5;     // fraction of dx kept from every existing particle
     double spread = 0.5;           // centre mode: sampling ball radius / bubble radius
-  } insertion;
+  };
+  std::vector<Insertion> insertions;
   double xsph_epsilon = 0.0;
   std::uint64_t seed = 1;
 
@@ -162,9 +162,10 @@ void write_params(const Params& params, const std::string& file);
 // allow_enabled_key (params.yaml), a case enables shifting by having the map.
 class YamlMap;
 void read_shifting(const YamlMap& map, bool allow_enabled_key, Params::Shifting& shifting);
-// The `insertion` map (phases must be read first): total_mass over [start, end], or mass_rate.
-extern const std::vector<std::string> kInsertionKeys;
-void read_insertion(const YamlMap& map, const Params& params, Params::Insertion& insertion);
+// The `insertion` map, or a list of them (phases must be read first): total_mass over
+// [start, end], or mass_rate.
+class YamlValue;
+void read_insertions(const YamlValue& value, Params& params);
 void write_insertion(YAML::Emitter& out, const Params& params);
 Params read_params(const std::string& file);
 

@@ -40,29 +40,28 @@ struct InsertionState {
   double next_event = 0;
   std::uint64_t inserted = 0;
   double inserted_mass = 0;
-  std::int64_t next_id = 0;
   std::mt19937_64 rng;
 
   std::string serialise() const {
     std::ostringstream out;
     out.precision(17);
     out << owed_mass << ' ' << accrued_until << ' ' << next_event << ' ' << inserted << ' '
-        << inserted_mass << ' ' << next_id << ' ' << rng;
+        << inserted_mass << ' ' << rng;
     return out.str();
   }
   void deserialise(const std::string& text) {
     std::istringstream in(text);
-    in >> owed_mass >> accrued_until >> next_event >> inserted >> inserted_mass >> next_id >> rng;
+    in >> owed_mass >> accrued_until >> next_event >> inserted >> inserted_mass >> rng;
   }
 };
 
 // Inserts what is owed at `time` if an insertion event is due; returns the number of
-// particles added (appended at the end of every array in use).
+// particles added (appended at the end of every array in use, ids from next_id on).
 template <int Dim, class Kernel>
 std::size_t insert_gas(ParticleState<Dim>& s, const PhaseTable& phases, const Kernel& kernel,
                        ContinuityForm continuity, const Params::Insertion& ins, double dx,
-                       double time, InsertionState& st) {
-  if (!ins.enabled || time + 1e-15 < st.next_event) return 0;
+                       double time, InsertionState& st, std::int64_t& next_id) {
+  if (time + 1e-15 < st.next_event) return 0;
   while (st.next_event <= time + 1e-15)
     st.next_event += ins.interval;
   const double from = std::max(st.accrued_until < 0 ? ins.start : st.accrued_until, ins.start);
@@ -196,7 +195,7 @@ std::size_t insert_gas(ParticleState<Dim>& s, const PhaseTable& phases, const Ke
     s.mass[n] = particle_mass;
     s.phase[n] = ins.phase;
     s.kind[n] = kFluid;
-    s.id[n] = st.next_id++;
+    s.id[n] = next_id++;
     near.push_back(n);
     st.owed_mass -= particle_mass;
     st.inserted += 1;

@@ -131,9 +131,12 @@ private:
     dt_floor_ = 1e-6 * prm_.time.cfl * prm_.h / c_max;
     dt_ = prm_.time.dt_initial;
     dbc_interval_ = std::max(1, prm_.boundary.density_update_interval);
-    insertion_.rng.seed(prm_.seed);
-    insertion_.next_event = prm_.insertion.start + prm_.insertion.interval;
-    insertion_.next_id = static_cast<std::int64_t>(s_.size());
+    insertions_.resize(prm_.insertions.size());
+    for (std::size_t k = 0; k < insertions_.size(); ++k) {
+      insertions_[k].rng.seed(prm_.seed + k);
+      insertions_[k].next_event = prm_.insertions[k].start + prm_.insertions[k].interval;
+    }
+    next_id_ = static_cast<std::int64_t>(s_.size());
   }
 
   // Fluid particles beyond these limits have left the domain. Where walls stand the limit
@@ -643,6 +646,10 @@ private:
     double mass = 0, ek = 0, ep = 0, vmax = 0, rmin = 1e300, rmax = -1e300, pmin = 1e300,
            pmax = -1e300;
     std::size_t fluid = 0, boundary = 0, inactive = 0;
+    std::uint64_t inserted = 0;
+    double inserted_mass = 0;
+    for (const auto& state : insertions_)
+      inserted += state.inserted, inserted_mass += state.inserted_mass;
     for (std::size_t i = 0; i < s_.size(); ++i) {
       if (s_.kind[i] == kInactive) {
         ++inactive;
@@ -669,8 +676,8 @@ private:
                   "zu,%llu,%.9g\n",
                   step_, time_, dt_used_, to_string(used_limit_), last_estimate_.dt_force,
                   last_estimate_.dt_sound_viscous, mass, ek, ep, vmax, rmin, rmax, pmin, pmax,
-                  fluid, boundary, inactive, static_cast<unsigned long long>(insertion_.inserted),
-                  insertion_.inserted_mass);
+                  fluid, boundary, inactive, static_cast<unsigned long long>(inserted),
+                  inserted_mass);
     diagnostics_ << line;
   }
 
@@ -718,9 +725,12 @@ private:
         put(out, static_cast<std::uint32_t>(name.size()));
         out.write(name.data(), static_cast<std::streamsize>(name.size()));
       }
-      const std::string insertion = insertion_.serialise();
-      put(out, static_cast<std::uint32_t>(insertion.size()));
-      out.write(insertion.data(), static_cast<std::streamsize>(insertion.size()));
+      put(out, next_id_);
+      for (const auto& state : insertions_) {
+        const std::string insertion = state.serialise();
+        put(out, static_cast<std::uint32_t>(insertion.size()));
+        out.write(insertion.data(), static_cast<std::streamsize>(insertion.size()));
+      }
       s_.for_each_array([&](auto& a) {
         out.write(reinterpret_cast<const char*>(a.data()),
                   static_cast<std::streamsize>(a.size() * sizeof(a[0])));
@@ -739,7 +749,7 @@ private:
     get(in, magic), get(in, dim), get(in, n);
     // Gas insertion only ever adds particles.
     if (magic != kCheckpointMagic || dim != Dim || n < s_.size() ||
-        (n != s_.size() && !prm_.insertion.enabled))
+        (n != s_.size() && prm_.insertions.empty()))
       throw InputError(
           file.string() +
           ": checkpoint does not belong to this run (dimension or particle count differ)");
@@ -762,11 +772,14 @@ private:
       in.read(name.data(), length);
       pvd_.emplace_back(t, name);
     }
-    std::uint32_t insertion_length = 0;
-    get(in, insertion_length);
-    std::string insertion(insertion_length, ' ');
-    in.read(insertion.data(), insertion_length);
-    insertion_.deserialise(insertion);
+    get(in, next_id_);
+    for (auto& state : insertions_) {
+      std::uint32_t insertion_length = 0;
+      get(in, insertion_length);
+      std::string insertion(insertion_length, ' ');
+      in.read(insertion.data(), insertion_length);
+      state.deserialise(insertion);
+    }
     const std::size_t n_initial = s_.size();
     s_.for_each_array([&](auto& a) {
       if (a.size() == n_initial) a.resize(static_cast<std::size_t>(n)); // unused fields stay empty
@@ -800,7 +813,8 @@ private:
   DtLimits limits_;
   std::vector<SurfaceTensionTerm> tension_;
   ShiftingScratch shifting_scratch_;
-  InsertionState insertion_;
+  std::vector<InsertionState> insertions_;
+  std::int64_t next_id_ = 0;
   double dt_floor_ = 0;
   int dbc_interval_ = 1;
 
@@ -872,10 +886,10 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
       time_ += dt_used_;
       dt_ = next_dt_;
     }
-    if (prm_.insertion.enabled)
+    for (std::size_t k = 0; k < insertions_.size(); ++k)
       kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
-        return insert_gas<Dim>(s_, phases_, kernel, prm_.continuity, prm_.insertion, prm_.spacing,
-                               time_, insertion_);
+        return insert_gas<Dim>(s_, phases_, kernel, prm_.continuity, prm_.insertions[k],
+                               prm_.spacing, time_, insertions_[k], next_id_);
       });
 
     const bool output_due =
