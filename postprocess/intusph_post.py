@@ -649,6 +649,27 @@ def report(args):
     rows.append(("Taylor-Green vortex 2-D, Re = 100, dx = 0.02", "-", f"velocity decay {theory:.4f} 1/s within 5 %",
                  f"{rate:.4f} 1/s ({100 * (rate / theory - 1):+.1f} %)", abs(rate / theory - 1) < 0.05, "decay.png"))
 
+    # 7. Bubble growth by gas insertion, 2-D, dx/R = 0.2 (Figures 6.19-6.21 analogues).
+    run = os.path.join(runs, "bubble_growth_2d")
+    _tool(bindir, "intusph-gen", os.path.join(source, "cases", "bubble_growth_2d_dxR020", "case.yaml"), "-o", run)
+    _tool(bindir, "intusph-sph", run, "--no-vtu", "--quiet")
+    bubble = np.genfromtxt(os.path.join(run, "bubble.csv"), delimiter=",", names=True)
+    with open(os.path.join(run, "diagnostics.csv")) as f:
+        inserted = float(list(csv.DictReader(f))[-1]["inserted_mass"])
+    patel = os.path.join(out, "patel_growth_2d.csv")
+    _tool(bindir, "intusph-analytic", "patel", "--gas", "mass_supply", "--gas-eos", "linear", "--gas-sound-speed", "30",
+          "--gas-rho0", "1.9", "--Pa", "0", "--dimension", "2", "--R0", repr(float(bubble["radius_volume"][0])),
+          "--gas-mass", repr(float(bubble["gas_mass"][0])), "--supply-mass", repr(inserted), "--supply-time", "0.05",
+          "--eta", "10", "--sigma", "0.5", "--end", "0.05", "--every", "0.001", "-o", patel)
+    radius(argparse.Namespace(run=run, analytic=patel, output=out))
+    ref = np.loadtxt(patel, delimiter=",", skiprows=2, ndmin=2)
+    window = (bubble["time"] >= 0.01 - 1e-9) & (bubble["time"] <= 0.05 + 1e-6)
+    theory = np.interp(bubble["time"][window], ref[:, 0], ref[:, 1])
+    worst = max(np.abs(bubble[name][window] / theory - 1).max() for name in ("radius_interface", "radius_volume"))
+    rows.append(("Bubble growth 2-D by gas insertion, dx/R = 0.2 (Table 6.2)", "6.19-6.21",
+                 "radius within 5 % of Patel (same gas EoS and supply), 0.01-0.05 s, no time shift",
+                 f"{100 * worst:.2f} %", worst < 0.05, "radius.png"))
+
     # Markdown and HTML twins.
     md = ["# intusph validation report", "", "| case | thesis figure | target | ours | result |", "|---|---|---|---|---|"]
     html = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>intusph validation report</title>",

@@ -93,7 +93,8 @@ class PostTests(unittest.TestCase):
         for name in ("compare_sphysics.png", "profile_pressure_z.png", "laplace.png", "patel.png", "slice.png"):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
             self.assertIn(name, html)
-        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 6)
+        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 7)
+        self.assertIn("Bubble growth 2-D by gas insertion", text)
         self.assertIn("Taylor-Green vortex 2-D", text)
         self.assertIn("Appendix B, closed bubble", text)
 
