@@ -16,28 +16,20 @@ const std::vector<double>& default_rates() {
 
 std::vector<Specimen> read_specimens(const std::string& given) {
   const std::string file = given.empty() ? default_data_dir() + "/specimens.csv" : given;
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open the specimen table");
   std::vector<Specimen> out;
-  std::string line;
-  int row = 0;
   bool header = false;
-  while (std::getline(in, line)) {
-    ++row;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
+  for (const CsvLine& entry : read_csv_lines(file, "the specimen table")) {
+    const int row = entry.line;
+    const auto& cells = entry.cells;
     if (!header) {
       header = true;
-      if (line != "id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E")
+      if (cells != std::vector<std::string>{"id", "heating", "steel_mm", "dft_mm", "measured_E",
+                                            "zhang_E", "thesis_E"})
         throw InputError(
             file + ":" + std::to_string(row) +
             ": expected the header id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E");
       continue;
     }
-    std::stringstream s(line);
-    std::vector<std::string> cells;
-    for (std::string cell; std::getline(s, cell, ',');)
-      cells.push_back(cell);
     if (cells.size() != 7)
       throw InputError(file + ":" + std::to_string(row) + ": expected 7 columns, got " +
                        std::to_string(cells.size()));

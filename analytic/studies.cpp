@@ -22,21 +22,12 @@ std::vector<std::string> split_names(const std::string& text) {
 }
 
 std::array<std::vector<double>, 3> read_history(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open");
   std::array<std::vector<double>, 3> out;
   std::array<int, 3> column = {-1, -1, -1};
-  std::string line;
-  int row = 0;
   bool header = false;
-  while (std::getline(in, line)) {
-    ++row;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    std::stringstream s(line);
-    std::vector<std::string> cells;
-    for (std::string cell; std::getline(s, cell, ',');)
-      cells.push_back(cell);
+  for (const CsvLine& entry : read_csv_lines(file, "the steel history")) {
+    const int row = entry.line;
+    const auto& cells = entry.cells;
     if (!header) {
       header = true;
       const char* names[3] = {"time_s", "gas_C", "steel_C"};

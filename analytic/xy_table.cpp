@@ -10,24 +10,33 @@
 
 namespace intusph::analytic {
 
-XyTable XyTable::read_csv(const std::string& file, const std::string& x_name,
-                          const std::string& y_name) {
+std::vector<CsvLine> read_csv_lines(const std::string& file, const std::string& what) {
   std::ifstream in(file);
-  if (!in) throw InputError(file + ": cannot open table");
-  XyTable table;
-  table.file = file;
+  if (!in) throw InputError(file + ": cannot open " + what);
+  std::vector<CsvLine> out;
   std::string line;
   int row = 0;
-  bool header_seen = false;
-  std::vector<int> rows;
   while (std::getline(in, line)) {
     ++row;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
+    CsvLine entry{row, {}};
     std::stringstream s(line);
-    std::string a, b;
-    std::getline(s, a, ',');
-    std::getline(s, b, ',');
+    for (std::string cell; std::getline(s, cell, ',');)
+      entry.cells.push_back(cell);
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
+XyTable XyTable::read_csv(const std::string& file, const std::string& x_name,
+                          const std::string& y_name) {
+  XyTable table;
+  table.file = file;
+  bool header_seen = false;
+  for (const CsvLine& entry : read_csv_lines(file, "table")) {
+    const std::string a = entry.cells.size() > 0 ? entry.cells[0] : "";
+    const std::string b = entry.cells.size() > 1 ? entry.cells[1] : "";
     char* end = nullptr;
     const double x = std::strtod(a.c_str(), &end);
     const bool x_ok = end != a.c_str() && std::isfinite(x);
@@ -35,7 +44,7 @@ XyTable XyTable::read_csv(const std::string& file, const std::string& x_name,
       header_seen = true;
       continue;
     }
-    const std::string where = file + ":" + std::to_string(row) + ": column ";
+    const std::string where = file + ":" + std::to_string(entry.line) + ": column ";
     if (!x_ok) throw InputError(where + "1 (" + x_name + "): expected a number, got '" + a + "'");
     const double y = std::strtod(b.c_str(), &end);
     if (end == b.c_str() || !std::isfinite(y))
@@ -44,7 +53,7 @@ XyTable XyTable::read_csv(const std::string& file, const std::string& x_name,
       throw InputError(where + "1 (" + x_name + "): values must increase (non-monotonic column)");
     table.x.push_back(x);
     table.y.push_back(y);
-    table.lines.push_back(row);
+    table.lines.push_back(entry.line);
   }
   if (table.x.size() < 2) throw InputError(file + ": a table needs at least two rows");
   return table;

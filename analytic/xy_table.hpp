@@ -10,6 +10,15 @@
 
 namespace intusph::analytic {
 
+// The data lines of a CSV file (comment and blank lines dropped, CR stripped), split at
+// commas, with their line numbers for messages. `what` names the file's role in the
+// message when it cannot be opened.
+struct CsvLine {
+  int line;
+  std::vector<std::string> cells;
+};
+std::vector<CsvLine> read_csv_lines(const std::string& file, const std::string& what);
+
 struct XyTable {
   std::string file;
   std::vector<double> x, y;

@@ -557,6 +557,19 @@ def _hydrostatic_layer_error(run, H, h, t_from):
     return float(np.max(np.abs(total / count)) / (1000.0 * 9.81 * H))
 
 
+def _variant_run(bindir, source, runs, case_name, run_name, edits, *solver_args):
+    """Generates cases/CASE with text edits into runs/RUN and runs the solver on it."""
+    text = open(os.path.join(source, "cases", case_name, "case.yaml")).read()
+    for old, new in edits:
+        text = text.replace(old, new)
+    case = os.path.join(runs, run_name + ".yaml")
+    open(case, "w").write(text)
+    run = os.path.join(runs, run_name)
+    _tool(bindir, "intusph-gen", case, "-o", run)
+    _tool(bindir, "intusph-sph", run, "--quiet", *solver_args)
+    return run
+
+
 def report(args):
     bindir, source, shared = args.bin, args.source, args.shared
     out = args.output or "report"
@@ -578,14 +591,8 @@ def report(args):
                      f"{worst:.2e} m", worst < 4e-4, "compare_sphysics.png"))
 
     # 2. Hydrostatic tank, 2-D (coarse).
-    text = open(os.path.join(source, "cases", "hydrostatic_tank_2d", "case.yaml")).read().replace("spacing: 0.01", "spacing: 0.02")
-    if args.quick:
-        text = text.replace("end: 2.0", "end: 1.0")
-    case = os.path.join(runs, "hydrostatic_2d.yaml")
-    open(case, "w").write(text)
-    run = os.path.join(runs, "hydrostatic_2d")
-    _tool(bindir, "intusph-gen", case, "-o", run)
-    _tool(bindir, "intusph-sph", run, "--quiet")
+    run = _variant_run(bindir, source, runs, "hydrostatic_tank_2d", "hydrostatic_2d",
+                       [("spacing: 0.01", "spacing: 0.02")] + ([("end: 2.0", "end: 1.0")] if args.quick else []))
     end = 1.0 if args.quick else 2.0
     err = _hydrostatic_layer_error(run, 0.5, 1.3 * 0.02, end - 0.5)
     profile(argparse.Namespace(run=run, line="z", at="0.25", field="pressure", time=None, width=0.5, hydrostatic=0.5, output=out))
@@ -637,14 +644,8 @@ def report(args):
                      f"{worst:.3f} m", worst < 0.15, "front.png"))
 
     # 6. Taylor-Green vortex, Re = 100 (0.5 s in quick mode).
-    text = open(os.path.join(source, "cases", "taylor_green_2d", "case.yaml")).read()
-    if args.quick:
-        text = text.replace("end: 1.0", "end: 0.5")
-    case = os.path.join(runs, "taylor_green_2d.yaml")
-    open(case, "w").write(text)
-    run = os.path.join(runs, "taylor_green_2d")
-    _tool(bindir, "intusph-gen", case, "-o", run)
-    _tool(bindir, "intusph-sph", run, "--no-vtu", "--quiet")
+    run = _variant_run(bindir, source, runs, "taylor_green_2d", "taylor_green_2d",
+                       [("end: 1.0", "end: 0.5")] if args.quick else [], "--no-vtu")
     rate, theory = decay(argparse.Namespace(run=run, re=100.0, output=out))
     rows.append(("Taylor-Green vortex 2-D, Re = 100, dx = 0.02", "-", f"velocity decay {theory:.4f} 1/s within 5 %",
                  f"{rate:.4f} 1/s ({100 * (rate / theory - 1):+.1f} %)", abs(rate / theory - 1) < 0.05, "decay.png"))
