@@ -48,6 +48,8 @@ const std::map<std::string, Expected> kExpected = {
     {"bubble_growth_3d_dxR010", {{125000 - 4224, 4224}, 0}},
     {"bubble_growth_2d_dxR020", {{625 - 81, 81}, 0}},
     {"bubble_growth_2d_dxR010", {{2500 - 316, 316}, 0}},
+    // two bubbles: 80 x 50 melt sites, two circles of 316 sites each
+    {"two_bubbles_2d", {{4000 - 632, 316, 316}, 0}},
     // open tank 50 x 60 cells, water 50 x 50: walls 52*61-50*60 + 53*62-51*61
     {"hydrostatic_tank_2d", {{2500}, 172 + 175}},
     // 20 x 20 x 25 cells, water 20^3: 22*22*26-20*20*25 + 23*23*27-21*21*26
