@@ -415,7 +415,7 @@ int main(int argc, char** argv) {
         Scenario sc;
         std::string label;
         if (!specimen_id.empty()) {
-          const Specimen& sp = find_specimen(read_specimens(specimens_file), specimen_id);
+          const Specimen sp = find_specimen(read_specimens(specimens_file), specimen_id);
           sc = specimen_scenario(sp);
           label = "specimen " + sp.id + " (" + sp.heating + ", measured E " +
                   std::to_string(sp.measured_E) + ")";
@@ -478,7 +478,7 @@ int main(int argc, char** argv) {
       }
     } else if (*insensitivity) {
       CoatingData coating = insensitivity_flags.load();
-      const Specimen& sp = find_specimen(read_specimens(), insensitivity_specimen);
+      const Specimen sp = find_specimen(read_specimens(), insensitivity_specimen);
       const ConductivityTable table = ConductivityTable::build(coating, default_rates());
       csv << "# intusph-analytic insensitivity: specimen " << sp.id
           << "; layers = round((N/36)^(1/3)) through the thickness, the rest in plane (36,000 = 10 "

@@ -59,7 +59,7 @@ std::vector<Specimen> read_specimens(const std::string& given) {
   return out;
 }
 
-const Specimen& find_specimen(const std::vector<Specimen>& all, const std::string& id) {
+Specimen find_specimen(const std::vector<Specimen>& all, const std::string& id) {
   for (const auto& s : all)
     if (s.id == id) return s;
   std::string known;

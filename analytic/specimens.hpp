@@ -18,7 +18,8 @@ struct Specimen {
 };
 
 std::vector<Specimen> read_specimens(const std::string& file = ""); // "" : the shipped table
-const Specimen& find_specimen(const std::vector<Specimen>& all, const std::string& id);
+// A copy: callers often pass a temporary table.
+Specimen find_specimen(const std::vector<Specimen>& all, const std::string& id);
 
 // A heating name or a CSV: slow and fast are the reconstructed furnace curves in
 // analytic/data; iso834, hydrocarbon, smouldering the standard curves.
