@@ -124,12 +124,12 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
   return out;
 }
 
-double time_to_reach(const std::vector<ScenarioSample>& h, double limit) {
-  for (std::size_t k = 1; k < h.size(); ++k)
-    if (h[k].T_steel >= limit && h[k - 1].T_steel < limit)
-      return h[k - 1].t +
-             (limit - h[k - 1].T_steel) / (h[k].T_steel - h[k - 1].T_steel) * (h[k].t - h[k - 1].t);
-  return -1.0;
+std::vector<SteelSample> steel_history(const std::vector<ScenarioSample>& history) {
+  std::vector<SteelSample> out;
+  out.reserve(history.size());
+  for (const auto& r : history)
+    out.push_back({r.t, r.T_fire, r.T_steel});
+  return out;
 }
 
 std::vector<InverseRow> en13381_inverse(const std::vector<double>& t, const std::vector<double>& Tf,

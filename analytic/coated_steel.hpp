@@ -21,6 +21,7 @@
 #include "coating.hpp"
 #include "expansion.hpp"
 #include "fire_curves.hpp"
+#include "steel.hpp"
 
 #include <optional>
 #include <string>
@@ -51,7 +52,8 @@ struct ScenarioSample {
 std::vector<ScenarioSample> run_scenario(const CoatingData& coating, const ConductivityTable& table,
                                          const Scenario& s);
 
-double time_to_reach(const std::vector<ScenarioSample>& history, double T_limit); // < 0: never
+// The steel part of a scenario, for time_to_reach and the EN 1993-1-2 comparisons.
+std::vector<SteelSample> steel_history(const std::vector<ScenarioSample>& history);
 
 // EN 13381-4 inverse (4.19): the conductivity each step implies from a steel history
 // (4.8 solved for lambda; the fire-side resistance is neglected as in the standard),

@@ -529,9 +529,8 @@ int main(int argc, char** argv) {
         sc.end = problem.end;
         sc.model = steel_model == "one-layer" ? CoatingModel::OneLayer : CoatingModel::MultiLayer;
         sc.expansion = false;
-        for (const auto& r :
-             run_scenario(coating, ConductivityTable::build(coating, default_rates()), sc))
-          history.push_back({r.t, r.T_fire, r.T_steel});
+        history = steel_history(
+            run_scenario(coating, ConductivityTable::build(coating, default_rates()), sc));
       } else if (steel_model == "en1993") {
         if (!lambda_file.empty())
           problem.conductivity = Conductivity::from_csv(lambda_file);

@@ -64,11 +64,6 @@ double steel_at(const std::vector<SteelSample>& h, double t) {
     if (s.t >= t - 1e-9) return s.Ts;
   return h.back().Ts;
 }
-double steel_at(const std::vector<ScenarioSample>& h, double t) {
-  for (const auto& s : h)
-    if (s.t >= t - 1e-9) return s.T_steel;
-  return h.back().T_steel;
-}
 } // namespace
 
 std::vector<ParametricRow> parametric_study(const CoatingData& coating,
@@ -103,7 +98,7 @@ std::vector<ParametricRow> parametric_study(const CoatingData& coating,
       if (iso_lambda.table.x.size() < 2)
         throw InputError("parametric: the ISO 834 run gave no conductivity");
       for (const auto& fire : fires) {
-        const auto ml = fire == "iso834" ? iso : multilayer(fire);
+        const auto ml = steel_history(fire == "iso834" ? iso : multilayer(fire));
         SteelProblem p;
         p.section_factor = sf;
         p.thickness = dft_mm * 1e-3;
@@ -162,7 +157,7 @@ void run_screen(const std::vector<std::string>& files, const std::string& fire, 
     double E = 1;
     for (const auto& r : history)
       E = std::max(E, r.E);
-    entries.push_back({c.name, file, time_to_reach(history, limit), E});
+    entries.push_back({c.name, file, time_to_reach(steel_history(history), limit), E});
   }
   std::stable_sort(entries.begin(), entries.end(), [&](const Entry& a, const Entry& b) {
     const double ta = a.t_limit < 0 ? 1e300 : a.t_limit, tb = b.t_limit < 0 ? 1e300 : b.t_limit;

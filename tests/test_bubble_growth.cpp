@@ -8,6 +8,7 @@
 // with its seed, survives a restart bit for bit, and refuses bad input before step one.
 #include "bubble_growth.hpp"
 #include "test_support.hpp"
+#include "vtu_io.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
@@ -172,6 +173,31 @@ TEST_CASE("Gas insertion: prescribed mass, minimum distance, seeded, restartable
   CHECK(test_support::read_file(a / "bubble.csv") == test_support::read_file(c / "bubble.csv"));
   CHECK(test_support::read_file(a / "diagnostics.csv") ==
         test_support::read_file(c / "diagnostics.csv"));
+}
+
+TEST_CASE("Interface insertion puts the new gas next to the interface", "[sph][insertion]") {
+  const fs::path run = run_case("bubble_growth_2d_dxR020", "insert-interface", "mode: centre}",
+                                "mode: interface}", "");
+  const auto diagnostics = read_csv_rows(run / "diagnostics.csv");
+  const double owed = 2.1e-4, particle = 1.9 * 0.002 * 0.002, inserted = diagnostics.back().at(18);
+  CHECK(inserted <= owed + 1e-12);
+  CHECK(inserted > owed - particle - 1e-12);
+  const auto bubble = read_csv_rows(run / "bubble.csv");
+  std::string pvd = test_support::read_file(run / "output" / "particles.pvd");
+  const auto at = pvd.rfind("file=\"");
+  REQUIRE(at != std::string::npos);
+  const std::string last = pvd.substr(at + 6, pvd.find('"', at + 6) - at - 6);
+  const ParticleSet p = read_particles_vtu((run / "output" / last).string(), 2);
+  // The initial 625 particles keep ids 0..624; the inserted ones follow. Their mean distance
+  // from the centre lies in the outer half of the bubble, not at its centre.
+  const double cx = bubble.back()[1], cz = bubble.back()[3], R = bubble.back()[5];
+  double sum = 0, count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.id[i] >= 625) sum += std::hypot(p.x[i] - cx, p.z[i] - cz), ++count;
+  REQUIRE(count > 20);
+  UNSCOPED_INFO("inserted particles at mean distance " << sum / count << " m, bubble radius " << R);
+  CHECK(sum / count > 0.6 * R);
+  CHECK(sum / count < R);
 }
 
 TEST_CASE("Bad insertion input is refused before the first step", "[sph][insertion][bad-input]") {

@@ -11,6 +11,7 @@
 #include "neighbour_loop.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace intusph {
@@ -29,6 +30,24 @@ void divergence_of_position(const ParticleState<Dim>& s, const CellList<Dim>& ce
             });
         out[i] = sum;
       });
+}
+
+// Particles of `phase` at its interface: those with a particle of anything else within
+// 1.5 dx, i.e. among their nearest neighbours (bubble tracking 6.8 and interface insertion
+// share this). The cell list must be current.
+template <int Dim>
+void flag_phase_interface(const ParticleState<Dim>& s, const CellList<Dim>& cells, int phase,
+                          double dx, double h, std::vector<std::uint8_t>& flags) {
+  flags.assign(s.size(), 0);
+  const double near2 = 2.25 * dx * dx;
+  for_each_particle<Dim>(cells, s, 4.0 * h * h, [&](std::uint32_t i, const Neighbours<Dim>& nb) {
+    if (s.kind[i] != kFluid || s.phase[i] != phase) return;
+    bool other = false;
+    nb.for_each([&](std::uint32_t j, const double*, double r2) {
+      other = other || (r2 < near2 && s.phase[j] != phase);
+    });
+    flags[i] = other;
+  });
 }
 
 inline double default_free_surface_threshold(int dimension) {

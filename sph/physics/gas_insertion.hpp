@@ -21,6 +21,7 @@
 // particle takes the velocity of its nearest gas particle.
 #pragma once
 
+#include "free_surface.hpp"
 #include "params.hpp"
 #include "particle_state.hpp"
 #include "phase_table.hpp"
@@ -58,9 +59,10 @@ struct InsertionState {
 // Inserts what is owed at `time` if an insertion event is due; returns the number of
 // particles added (appended at the end of every array in use, ids from next_id on).
 template <int Dim, class Kernel>
-std::size_t insert_gas(ParticleState<Dim>& s, const PhaseTable& phases, const Kernel& kernel,
-                       ContinuityForm continuity, const Params::Insertion& ins, double dx,
-                       double time, InsertionState& st, std::int64_t& next_id) {
+std::size_t insert_gas(ParticleState<Dim>& s, CellList<Dim>& cells, const PhaseTable& phases,
+                       const Kernel& kernel, ContinuityForm continuity,
+                       const Params::Insertion& ins, double dx, double time, InsertionState& st,
+                       std::int64_t& next_id) {
   if (time + 1e-15 < st.next_event) return 0;
   while (st.next_event <= time + 1e-15)
     st.next_event += ins.interval;
@@ -92,6 +94,13 @@ std::size_t insert_gas(ParticleState<Dim>& s, const PhaseTable& phases, const Ke
   const double reach = radius + 2.0 * dx + support,
                min2 = ins.min_distance * ins.min_distance * dx * dx;
   std::vector<std::size_t> near, interface;
+  if (ins.at_interface) {
+    std::vector<std::uint8_t> flags;
+    cells.rebuild(s); // reorders s, so it comes before any index is kept
+    flag_phase_interface<Dim>(s, cells, ins.phase, dx, kernel.h, flags);
+    for (std::size_t i = 0; i < n0; ++i)
+      if (flags[i]) interface.push_back(i);
+  }
   for (std::size_t i = 0; i < n0; ++i) {
     if (s.kind[i] == kInactive) continue;
     double r2 = 0;
@@ -99,19 +108,6 @@ std::size_t insert_gas(ParticleState<Dim>& s, const PhaseTable& phases, const Ke
       r2 += (s.x[d][i] - centre[d]) * (s.x[d][i] - centre[d]);
     if (r2 < reach * reach) near.push_back(i);
   }
-  if (ins.at_interface)
-    for (std::size_t i : near) {
-      if (s.kind[i] != kFluid || s.phase[i] != ins.phase) continue;
-      for (std::size_t j : near) {
-        double r2 = 0;
-        for (int d = 0; d < Dim; ++d)
-          r2 += (s.x[d][i] - s.x[d][j]) * (s.x[d][i] - s.x[d][j]);
-        if (r2 < 2.25 * dx * dx && s.phase[j] != ins.phase) {
-          interface.push_back(i);
-          break;
-        }
-      }
-    }
   if (ins.at_interface && interface.empty()) return 0;
 
   std::uniform_real_distribution<double> unit(-1.0, 1.0);

@@ -538,17 +538,8 @@ private:
       for (int d = 0; d < Dim; ++d)
         centre[d] /= mass;
       cells_.rebuild(s_);
-      std::vector<std::uint8_t> at_interface(s_.size(), 0);
-      for_each_particle<Dim>(cells_, s_, 4.0 * prm_.h * prm_.h,
-                             [&](std::uint32_t i, const Neighbours<Dim>& nb) {
-                               if (s_.kind[i] != kFluid || s_.phase[i] != gas) return;
-                               bool other = false;
-                               const double near2 = 2.25 * prm_.spacing * prm_.spacing;
-                               nb.for_each([&](std::uint32_t j, const double*, double r2) {
-                                 other = other || (r2 < near2 && s_.phase[j] != gas);
-                               });
-                               at_interface[i] = other;
-                             });
+      std::vector<std::uint8_t> at_interface;
+      flag_phase_interface<Dim>(s_, cells_, gas, prm_.spacing, prm_.h, at_interface);
       for (std::size_t i = 0; i < s_.size(); ++i) {
         if (!at_interface[i]) continue;
         double r2 = 0;
@@ -888,7 +879,7 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
     }
     for (std::size_t k = 0; k < insertions_.size(); ++k)
       kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
-        return insert_gas<Dim>(s_, phases_, kernel, prm_.continuity, prm_.insertions[k],
+        return insert_gas<Dim>(s_, cells_, phases_, kernel, prm_.continuity, prm_.insertions[k],
                                prm_.spacing, time_, insertions_[k], next_id_);
       });
 
