@@ -3,6 +3,7 @@
 // the Bonet & Lok correction making it exact on a disordered lattice.
 #include "cell_list.hpp"
 #include "interactions.hpp"
+#include "interface_forces.hpp"
 #include "kernel_correction.hpp"
 #include "kernels.hpp"
 #include "particle_shifting.hpp"
@@ -89,7 +90,7 @@ template <bool Corrected> double linear_divergence_error(double jitter) {
   const kernels::Wendland<2> kernel(h);
   if constexpr (Corrected) compute_gradient_correction<2>(s, cells, kernel);
   compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Multiphase,
-                Corrected, false>(s, cells, kernel, phases);
+                Corrected>(s, cells, kernel, phases);
   double worst = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.x[0][i] < 0.2 || s.x[0][i] > 0.8 || s.x[1][i] < 0.2 || s.x[1][i] > 0.8) continue;
@@ -261,7 +262,8 @@ TEST_CASE("No-penetration force 5.86 between phases, and a reservoir phase's fix
   const kernels::Wendland<2> kernel(h);
   const double xi = 1e-3;
   compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Multiphase,
-                false, true>(s, cells, kernel, phases, xi);
+                false>(s, cells, kernel, phases);
+  add_interface_forces<2, kernels::Wendland<2>, false>(s, cells, kernel, xi);
   // P_d = h / r = 2: f = xi (2^6 - 2^4) (x_i - x_j) / (r^2 m_i), pushing the particles apart.
   const std::size_t left = s.x[0][0] < s.x[0][1] ? 0 : 1, right = 1 - left;
   const double expected = xi * (64.0 - 16.0) * r / (r * r * 0.1);
@@ -270,7 +272,8 @@ TEST_CASE("No-penetration force 5.86 between phases, and a reservoir phase's fix
   // Same phase: no force.
   s.phase[left] = s.phase[right];
   compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Multiphase,
-                false, true>(s, cells, kernel, phases, xi);
+                false>(s, cells, kernel, phases);
+  add_interface_forces<2, kernels::Wendland<2>, false>(s, cells, kernel, xi);
   CHECK(s.acc[0][left] == 0.0);
 
   Phase reservoir = air;

@@ -95,6 +95,24 @@ public:
       order_[cursor[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
     state.for_each_array([this](auto& a) { permute(a); });
     active_ = cell_start_[static_cast<std::size_t>(total_cells_)];
+    // Which phases each cell holds (bit p for phase p; phases beyond 63 share bit 63), so a
+    // pass that only matters where phases meet can skip whole cells.
+    cell_phases_.assign(static_cast<std::size_t>(total_cells_), 0);
+    for (long c = 0; c < total_cells_; ++c)
+      for (std::uint32_t i = cell_begin(c); i < cell_end(c); ++i)
+        cell_phases_[static_cast<std::size_t>(c)] |= phase_bit(state.phase[i]);
+  }
+
+  static std::uint64_t phase_bit(int phase) { return std::uint64_t{1} << std::clamp(phase, 0, 63); }
+
+  // The phases present in cell c and its neighbour cells: every phase a particle of c can
+  // see within 2h.
+  std::uint64_t neighbourhood_phases(long c) const {
+    std::uint64_t mask = 0;
+    visit_neighbour_cells(c, [&](long index, const std::array<double, Dim>&) {
+      mask |= cell_phases_[static_cast<std::size_t>(index)];
+    });
+    return mask;
   }
 
   long total_cells() const { return total_cells_; }
@@ -104,14 +122,26 @@ public:
 
   // The (up to 3^Dim) neighbour ranges of cell c, in a fixed order.
   int neighbours(long c, NeighbourRange* out) const {
+    int count = 0;
+    visit_neighbour_cells(c, [&](long index, const std::array<double, Dim>& shift) {
+      const std::uint32_t b = cell_start_[static_cast<std::size_t>(index)];
+      const std::uint32_t e = cell_start_[static_cast<std::size_t>(index) + 1];
+      if (b != e) out[count++] = NeighbourRange{b, e, shift};
+    });
+    return count;
+  }
+
+private:
+  // Calls f(index, shift) for each existing neighbour cell of c (itself included), in a
+  // fixed order; shift is the periodic image offset added to the neighbour's positions.
+  template <class F> void visit_neighbour_cells(long c, F&& f) const {
     std::array<long, Dim> k;
     long rest = c;
     for (int d = Dim - 1; d >= 0; --d)
       k[d] = rest / stride_[d], rest -= k[d] * stride_[d];
-    int count = 0;
     constexpr int total = Dim == 2 ? 9 : 27;
     for (int m = 0; m < total; ++m) {
-      int offset[3] = {m % 3 - 1, (m / 3) % 3 - 1, (m / 9) % 3 - 1};
+      const int offset[3] = {m % 3 - 1, (m / 3) % 3 - 1, (m / 9) % 3 - 1};
       long index = 0;
       std::array<double, Dim> shift{};
       bool valid = true;
@@ -128,16 +158,10 @@ public:
         }
         index += kk * stride_[d];
       }
-      if (!valid) continue;
-      const std::uint32_t b = cell_start_[static_cast<std::size_t>(index)];
-      const std::uint32_t e = cell_start_[static_cast<std::size_t>(index) + 1];
-      if (b == e) continue;
-      out[count++] = NeighbourRange{b, e, shift};
+      if (valid) f(index, shift);
     }
-    return count;
   }
 
-private:
   template <class T> void permute(std::vector<T>& a) {
     scratch<T>().resize(a.size());
     auto& tmp = scratch<T>();
@@ -158,6 +182,7 @@ private:
   long total_cells_ = 0;
   std::size_t active_ = 0;
   std::vector<std::uint32_t> cell_of_, cell_start_, order_;
+  std::vector<std::uint64_t> cell_phases_;
 };
 
 } // namespace intusph

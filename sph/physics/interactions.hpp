@@ -32,13 +32,11 @@ struct RateSummary {
   std::size_t pair_count = 0; // interacting pairs counted from both sides
 };
 
-// Interface selects the multiphase interface terms: surface tension 5.64 (when the stress
-// arrays are in use) and the no-penetration force 5.86 (when no_penetration_xi > 0).
-template <int Dim, class Kernel, ViscosityModel Visc, ContinuityForm Cont, bool Corrected,
-          bool Interface>
+// The interface terms (surface tension 5.64, no-penetration 5.86) are added afterwards by
+// add_interface_forces (interface_forces.hpp), over the cells where phases meet.
+template <int Dim, class Kernel, ViscosityModel Visc, ContinuityForm Cont, bool Corrected>
 RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
-                          const PhaseTable& phases, double no_penetration_xi = 0.0) {
-  const bool tension = Interface && !s.surface_stress[0].empty();
+                          const PhaseTable& phases) {
   const double h = kernel.h;
   const double support2 = 4.0 * h * h;
   const double eta2 = 0.01 * h * h;
@@ -120,27 +118,6 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
           }
           for (int d = 0; d < Dim; ++d)
             acc[d] -= m_j * p_v * grad[d];
-          if constexpr (Interface) {
-            if (tension && (s.on_interface[i] || s.on_interface[j])) {
-              // 5.64: + sum_j m_j (Phi_i + Phi_j) / (rho_i rho_j) . grad_i W_ij
-              const double w = m_j / (rho_i * rho_j);
-              for (int a = 0; a < Dim; ++a) {
-                double sum = 0.0;
-                for (int b = 0; b < Dim; ++b)
-                  sum += (s.surface_stress[a * Dim + b][i] + s.surface_stress[a * Dim + b][j]) *
-                         grad[b];
-                acc[a] += w * sum;
-              }
-            }
-            // 5.86 (Das & Das 2009): a short-range repulsion between particles of different
-            // phases (gas against wall particles included) closer than h, P_d = h / r.
-            if (no_penetration_xi > 0 && s.phase[j] != phase_i && r2 < h * h) {
-              const double pd2 = h * h / r2, pd4 = pd2 * pd2;
-              const double f = no_penetration_xi * (pd4 * pd2 - pd4) / (r2 * s.mass[i]);
-              for (int d = 0; d < Dim; ++d)
-                acc[d] += f * dx[d];
-            }
-          }
           if constexpr (Visc == ViscosityModel::Laminar) {
             const double nu_j = phases.nu[static_cast<std::size_t>(s.phase[j])];
             const double nu_ij = nu_i + nu_j > 0 ? 2.0 * nu_i * nu_j / (nu_i + nu_j) : 0.0;

@@ -61,6 +61,29 @@ private:
   double support2_;
 };
 
+// As for_each_particle, for the cells where cell_wanted(c) holds; the particles of the
+// other cells go to skipped(i) (which must leave their per-particle results defined).
+template <int Dim, class CellWanted, class Body, class Skipped>
+void for_each_particle_where(const CellList<Dim>& cells, const ParticleState<Dim>& s,
+                             double support2, CellWanted&& cell_wanted, Body&& body,
+                             Skipped&& skipped) {
+  const long total_cells = cells.total_cells();
+#pragma omp parallel for schedule(dynamic, 16)
+  for (long c = 0; c < total_cells; ++c) {
+    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
+    if (begin == end) continue;
+    if (!cell_wanted(c)) {
+      for (std::uint32_t i = begin; i < end; ++i)
+        skipped(i);
+      continue;
+    }
+    typename CellList<Dim>::NeighbourRange ranges[27];
+    const int nranges = cells.neighbours(c, ranges);
+    for (std::uint32_t i = begin; i < end; ++i)
+      body(i, Neighbours<Dim>(s, ranges, nranges, i, support2));
+  }
+}
+
 template <int Dim, class Body>
 void for_each_particle(const CellList<Dim>& cells, const ParticleState<Dim>& s, double support2,
                        Body&& body) {

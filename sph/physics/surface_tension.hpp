@@ -35,20 +35,38 @@ void compute_surface_stress(ParticleState<Dim>& s, const CellList<Dim>& cells, c
   const double support2 = 4.0 * kernel.h * kernel.h;
   const double tiny = 1e-6 / kernel.h; // |grad C| below this is no interface
   const double d_inv = wu_form ? 1.0 : 1.0 / Dim;
-  for_each_particle<Dim>(
-      cells, s, support2, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
+  std::uint64_t pair_phases = 0;
+  for (const auto& pair : pairs)
+    pair_phases |= CellList<Dim>::phase_bit(pair.phase_a) | CellList<Dim>::phase_bit(pair.phase_b);
+  // A cell whose neighbourhood holds both phases of some pair can carry stress.
+  const auto meets = [&](long c) {
+    const std::uint64_t seen = cells.neighbourhood_phases(c) & pair_phases;
+    for (const auto& pair : pairs)
+      if ((seen & CellList<Dim>::phase_bit(pair.phase_a)) &&
+          (seen & CellList<Dim>::phase_bit(pair.phase_b)))
+        return true;
+    return false;
+  };
+  const auto unstressed = [&](std::uint32_t i) {
+    for (int k = 0; k < Dim * Dim; ++k)
+      s.surface_stress[k][i] = 0.0;
+    s.on_interface[i] = 0;
+  };
+  for_each_particle_where<Dim>(
+      cells, s, support2, meets,
+      [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
         double phi[Dim * Dim] = {};
         bool stressed = false;
         for (const auto& pair : pairs) {
           const int pi = s.phase[i];
           if (pi != pair.phase_a && pi != pair.phase_b) continue;
-          const double colour_i = pi == pair.phase_b ? 1.0 : 0.0;
-          // Colour 0 with only colour-0 neighbours: every c_ij is 0 and so is grad C. Skipping
-          // these (most of the outer phase) changes no result and saves the kernel evaluations.
-          if (pi == pair.phase_a && !neighbours.any_candidate([&](std::uint32_t j) {
-                return s.phase[j] == pair.phase_b;
-              }))
+          const int other = pi == pair.phase_a ? pair.phase_b : pair.phase_a;
+          // Where no neighbour has the other colour the colour is constant and grad C is zero.
+          // Hu & Adams's interparticle average would instead turn lattice disorder deep
+          // inside a phase into stress (sum (V_i^2 + V_j^2) grad W is not exactly zero).
+          if (!neighbours.any_candidate([&](std::uint32_t j) { return s.phase[j] == other; }))
             continue;
+          const double colour_i = pi == pair.phase_b ? 1.0 : 0.0;
           const double rho_i = s.rho[i], V_i = s.mass[i] / rho_i;
           double grad[Dim] = {};
           neighbours.for_each([&](std::uint32_t j, const double* dx, double r2) {
@@ -76,7 +94,8 @@ void compute_surface_stress(ParticleState<Dim>& s, const CellList<Dim>& cells, c
         for (int k = 0; k < Dim * Dim; ++k)
           s.surface_stress[k][i] = phi[k];
         s.on_interface[i] = stressed ? 1 : 0;
-      });
+      },
+      unstressed);
 }
 
 } // namespace intusph

@@ -100,6 +100,21 @@ int run_benchmark(bool quick) {
   std::printf("  time per step grows %.2fx for %.2fx particles\n", per_step_big / per_step_small,
               double(r3_big.particles) / double(r3.particles));
 
+  std::printf("\nsurface tension (3-D water-air bubble of thesis Table 6.1, dx/R = %g):\n",
+              quick ? 0.25 : 0.1);
+  const double dx_bubble = quick ? 0.005 : 0.002;
+  const long steps_bubble = quick ? 3 : 10;
+  const auto single = bench_case(benchmark_bubble_yaml(dx_bubble, false, 0.0), steps_bubble, "1ph");
+  print_row("all water", 3, single, max_threads);
+  const auto two = bench_case(benchmark_bubble_yaml(dx_bubble, true, 0.0), steps_bubble, "2ph");
+  print_row("water-air, no tension", 3, two, max_threads);
+  const auto tension = bench_case(benchmark_bubble_yaml(dx_bubble, true, 0.07), steps_bubble, "st");
+  print_row("water-air, tension", 3, tension, max_threads);
+  std::printf("  time per step with surface tension: %.2fx the single-phase step, %.2fx the "
+              "two-phase step without it\n",
+              single.summary.particle_steps_per_second / tension.summary.particle_steps_per_second,
+              two.summary.particle_steps_per_second / tension.summary.particle_steps_per_second);
+
   struct rusage usage {};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("\npeak resident memory: %.1f MiB (%.0f bytes per particle of the largest case)\n",

@@ -5,6 +5,7 @@
 #include "free_surface.hpp"
 #include "gas_insertion.hpp"
 #include "interactions.hpp"
+#include "interface_forces.hpp"
 #include "kernel_correction.hpp"
 #include "kernels.hpp"
 #include "particle_shifting.hpp"
@@ -166,11 +167,15 @@ private:
     const bool corrected = prm_.kernel_gradient_correction;
     const bool interface = !tension_.empty() || prm_.no_penetration_xi > 0;
     const double xi = prm_.no_penetration_xi;
-    if (corrected)
-      return interface ? compute_rates<Dim, K, V, C, true, true>(s_, cells_, kernel, phases_, xi)
-                       : compute_rates<Dim, K, V, C, true, false>(s_, cells_, kernel, phases_, xi);
-    return interface ? compute_rates<Dim, K, V, C, false, true>(s_, cells_, kernel, phases_, xi)
-                     : compute_rates<Dim, K, V, C, false, false>(s_, cells_, kernel, phases_, xi);
+    RateSummary rates = corrected ? compute_rates<Dim, K, V, C, true>(s_, cells_, kernel, phases_)
+                                  : compute_rates<Dim, K, V, C, false>(s_, cells_, kernel, phases_);
+    if (interface) {
+      if (corrected)
+        add_interface_forces<Dim, K, true>(s_, cells_, kernel, xi);
+      else
+        add_interface_forces<Dim, K, false>(s_, cells_, kernel, xi);
+    }
+    return rates;
   }
 
   RateSummary compute_all_rates() {
