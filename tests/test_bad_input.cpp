@@ -117,6 +117,23 @@ TEST_CASE("An unknown phase in a region is named", "[gen][bad-input]") {
                "unknown phase 'oil'");
 }
 
+TEST_CASE("A surface tension pair naming an unknown phase is named", "[gen][bad-input]") {
+  const std::string text =
+      kGoodCase + "surface_tension:\n  - {phases: [water, oil], sigma: 0.07}\n";
+  expect_error(run_gen(text, "tension"), "'surface_tension[0].phases[1]': unknown phase 'oil'");
+}
+
+TEST_CASE("A reservoir phase without a pressure is rejected", "[gen][bad-input]") {
+  const std::string empty = replace(kGoodCase, "gamma: 1.4,", "gamma: 1.4, reservoir_pressure: ,");
+  expect_error(run_gen(empty, "reservoir"), "'phases[1].reservoir_pressure': expected a number");
+  const std::string negative =
+      replace(kGoodCase, "gamma: 1.4,", "gamma: 1.4, reservoir_pressure: -1,");
+  expect_error(run_gen(negative, "reservoir-negative"), "'phases[1].reservoir_pressure'");
+  // A flag alone is no reservoir: the key list points to reservoir_pressure.
+  const std::string flag = replace(kGoodCase, "gamma: 1.4,", "gamma: 1.4, reservoir: true,");
+  expect_error(run_gen(flag, "reservoir-flag"), "reservoir_pressure");
+}
+
 TEST_CASE("A SPHysics answer file that ends early is rejected", "[gen][bad-input]") {
   const fs::path dir = test_support::temp_dir("bad-answers");
   const fs::path answers = dir / "Case1.txt";

@@ -11,8 +11,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <regex>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace intusph;
@@ -53,24 +57,28 @@ double pressure_jump(const fs::path& run, int dimension, double h, double t_from
   return jump_sum / snapshots;
 }
 
-double run_static_drop(const std::string& name, int dimension) {
+double run_static_drop(const std::string& name, int dimension, double t_from,
+                       const std::string& solver_args = "") {
   const auto dir = test_support::temp_dir(name);
   const fs::path case_file = fs::path(INTUSPH_SOURCE_DIR) / "cases" / name / "case.yaml";
   auto r = test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + case_file.string() + "' -o '" +
                              (dir / "run").string() + "'");
   REQUIRE(r.status == 0);
-  r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + (dir / "run").string() + "' --quiet");
+  r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + (dir / "run").string() +
+                        "' --quiet " + solver_args);
   INFO(r.output);
   REQUIRE(r.status == 0);
   const Params prm = read_params((dir / "run" / "params.yaml").string());
-  return pressure_jump(dir / "run", dimension, prm.h, 0.015);
+  return pressure_jump(dir / "run", dimension, prm.h, t_from);
 }
 
 } // namespace
 
 TEST_CASE("Static drop 2-D (dx/R = 0.25): pressure jump sigma / R within 12.5 %",
           "[multiphase][laplace]") {
-  const double jump = run_static_drop("static_drop_water_water_2d_dxR025", 2);
+  // Averaged over the second half of the 0.1 s run: the acoustic ringing of the start
+  // (period 2 L / c0 = 4 ms) has decayed by then.
+  const double jump = run_static_drop("static_drop_water_water_2d_dxR025", 2, 0.05);
   const double laplace = 0.5 / 0.02; // 25 Pa
   UNSCOPED_INFO("jump " << jump << " Pa, Young-Laplace " << laplace << " Pa");
   CHECK(std::fabs(jump - laplace) < 0.125 * laplace);
@@ -78,7 +86,8 @@ TEST_CASE("Static drop 2-D (dx/R = 0.25): pressure jump sigma / R within 12.5 %"
 
 TEST_CASE("Static drop 3-D (dx/R = 0.25): pressure jump 2 sigma / R within 12.5 %",
           "[multiphase][laplace]") {
-  const double jump = run_static_drop("static_drop_water_water_3d_dxR025", 3);
+  // The thesis's 0.02 s (the case runs 0.05 s), averaged over its last 5 ms.
+  const double jump = run_static_drop("static_drop_water_water_3d_dxR025", 3, 0.015, "--end 0.02");
   const double laplace = 2 * 0.5 / 0.02; // 50 Pa; the thesis's 2-D law would say 25 Pa
   UNSCOPED_INFO("jump " << jump << " Pa, Young-Laplace " << laplace << " Pa");
   CHECK(std::fabs(jump - laplace) < 0.125 * laplace);
@@ -115,4 +124,70 @@ TEST_CASE("Bubble tracking (thesis 6.8) finds the static bubble's centre and rad
   CHECK(std::fabs(v[4] - R) < 0.02 * R); // interface particles: 1.2e-3 relative here
   CHECK(std::fabs(v[5] - R) < 0.02 * R); // 81 particles of dx^2: sqrt(81 dx^2 / pi) = 1.0155 R
   CHECK(v[7] == 81);
+}
+
+namespace {
+
+// Rayleigh-Plesset growth of a gas hemisphere on a wall (a mirror plane: half a free sphere)
+// from radius r0 at rest with overpressure dp, R R'' + 1.5 R'^2 = (dp - 2 sigma / R) / rho,
+// integrated once: the growth speed at radius R.
+double rayleigh_plesset_speed(double r0, double dp, double rho, double sigma, double R) {
+  const double a = r0 / R;
+  return std::sqrt(2 * dp / (3 * rho) * (1 - a * a * a) - 2 * sigma / (rho * R) * (1 - a * a));
+}
+
+} // namespace
+
+TEST_CASE("Orifice bubble (coarse, 3-D): the reservoir's gas grows a hemisphere at the "
+          "Rayleigh-Plesset rate",
+          "[multiphase][orifice]") {
+  // orifice_bubble_3d_2mm in 30 mm chambers (a third of the particles), to t = 0.75 ms.
+  const auto dir = test_support::temp_dir("orifice");
+  std::string text = test_support::read_file(fs::path(INTUSPH_SOURCE_DIR) / "cases" /
+                                             "orifice_bubble_3d_2mm" / "case.yaml");
+  const std::vector<std::pair<std::string, std::string>> edits = {
+      {"max: [0.046, 0.046, 0.094]}", "max: [0.030, 0.030, 0.062]}"},
+      {"max: [0.046, 0.046, 0.048]}", "max: [0.030, 0.030, 0.032]}"},
+      {"{min: [0, 0, 0.048], max: [0.046, 0.046, 0.094]}",
+       "{min: [0, 0, 0.032], max: [0.030, 0.030, 0.062]}"},
+      {"hydrostatic_surface: 0.094", "hydrostatic_surface: 0.062"},
+      {"from: 0.046, to: 0.048, hole: {centre: [0.023, 0.023, 0]",
+       "from: 0.030, to: 0.032, hole: {centre: [0.015, 0.015, 0]"},
+      {"end: 0.01, output_interval: 0.0005", "end: 0.00075, output_interval: 0.00025"}};
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  }
+  test_support::write_file(dir / "case.yaml", text);
+  auto r = test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
+                             "' -o '" + (dir / "run").string() + "'");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + (dir / "run").string() + "' --quiet");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  // Hemisphere-equivalent radius of the gas above the plate's top particle layer (z = 32 mm),
+  // as intusph-post orifice counts it, at 0.5 and 0.75 ms.
+  const auto radius_at = [&](const char* file) {
+    const ParticleSet p = read_particles_vtu((dir / "run" / "output" / file).string(), 3);
+    double volume = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == 0 && p.phase[i] == 1 && p.z[i] > 0.032 + 0.5e-3)
+        volume += p.mass[i] / p.rho[i];
+    return std::cbrt(3 * volume / (2 * std::numbers::pi));
+  };
+  const double r1 = radius_at("PART_0002.vtu"), r2 = radius_at("PART_0003.vtu");
+  const double speed = (r2 - r1) / 0.00025;
+  // Liquid at the plate: 1 atm plus 30 mm of water; reservoir 2.5 atm. The SPH bubble starts
+  // flat, so the comparison is at equal radius, not equal time.
+  const double dp = 253312.5 - (101325 + 1000 * 9.81 * 0.030);
+  const double theory = rayleigh_plesset_speed(0.003, dp, 1000, 0.0728, 0.5 * (r1 + r2));
+  UNSCOPED_INFO("hemisphere-equivalent radius " << r1 * 1e3 << " -> " << r2 * 1e3 << " mm, speed "
+                                                << speed << " m/s, Rayleigh-Plesset " << theory
+                                                << " m/s");
+  // dx = 2 mm resolves the 3 mm orifice with 1.5 spacings and the 30 mm chambers confine the
+  // bubble: 20 %.
+  REQUIRE(r1 > 0.003);
+  CHECK(std::fabs(speed - theory) < 0.2 * theory);
 }

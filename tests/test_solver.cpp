@@ -444,14 +444,29 @@ TEST_CASE("Ctrl-C finishes the step, writes a checkpoint, and --restart complete
 TEST_CASE("Phases whose pressure difference implies Mach > 0.3 are refused before the first step",
           "[sph][bad-input]") {
   const auto dir = test_support::temp_dir("mach");
-  generate(source("cases/orifice_bubble_3d_2mm/case.yaml"), dir / "run");
-  const auto r = solve(dir / "run", "--steps 1 --no-vtu");
+  // The orifice case with the thesis's water sound speed: 1.5 atm drives the water at
+  // sqrt(2 dp / rho0) = 17.4 m/s, Mach 0.35 at 50 m/s.
+  const fs::path soft =
+      variant("orifice_bubble_3d_2mm",
+              {{"rho0: 1000, sound_speed: 80", "rho0: 1000, sound_speed: 50"}}, dir);
+  generate(soft, dir / "soft");
+  auto r = solve(dir / "soft", "--steps 1 --no-vtu");
   INFO(r.output);
   CHECK(r.status == 2);
   CHECK_THAT(r.output, ContainsSubstring(
-                           "phase 'air': the pressure difference of 151988 Pa to phase 'water'"));
-  CHECK_THAT(r.output, ContainsSubstring("Mach 2.49 at sound_speed 200 m/s"));
-  CHECK_FALSE(fs::exists(dir / "run" / "output" / "PART_0001.vtu"));
+                           "phase 'water': the pressure difference of 151988 Pa to phase 'air'"));
+  CHECK_THAT(r.output, ContainsSubstring("Mach 0.349 at sound_speed 50 m/s"));
+  CHECK_FALSE(fs::exists(dir / "soft" / "output" / "PART_0001.vtu"));
+  // Without the reservoir the air's own EoS carries the 2.5 atm: Mach 6.23 at 80 m/s.
+  fs::create_directories(dir / "free-case");
+  const fs::path free_air =
+      variant("orifice_bubble_3d_2mm", {{" reservoir_pressure: 253312.5,", ""}}, dir / "free-case");
+  generate(free_air, dir / "free");
+  r = solve(dir / "free", "--steps 1 --no-vtu");
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, ContainsSubstring("phase 'air'"));
+  CHECK_THAT(r.output, ContainsSubstring("Mach 6.23 at sound_speed 80 m/s"));
 }
 
 TEST_CASE("Divergence of position (5.71) marks the free surface in the VTU output",

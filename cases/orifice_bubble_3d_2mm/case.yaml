@@ -13,18 +13,20 @@ h_coefficient: 1.3
 domain: {min: [0, 0, 0], max: [0.046, 0.046, 0.094]}
 gravity: [0, 0, -9.81]
 phases:
-  - {name: water, eos: tait, rho0: 1000, sound_speed: 50, gamma: 7, background_pressure: 101325,
+  - {name: water, eos: tait, rho0: 1000, sound_speed: 80, gamma: 7, background_pressure: 101325,
      viscosity: {model: artificial, alpha: 0.1}}
-  - {name: air, eos: tait, rho0: 1.225, sound_speed: 200, gamma: 1.4, background_pressure: 253312.5, reservoir_pressure: 253312.5,
+  - {name: air, eos: tait, rho0: 1.225, sound_speed: 80, gamma: 1.4, background_pressure: 253312.5, reservoir_pressure: 253312.5,
      viscosity: {model: artificial, alpha: 1.0}}
 surface_tension:
   - {phases: [water, air], sigma: 0.0728}
-# Das & Das (2009) no-penetration force 5.86; xi is empirical (not yet tuned against the thesis).
-no_penetration: {xi: 1.0e-6}
+# Das & Das (2009) no-penetration force 5.86 (xi empirical, N m): 1e-5 is the smallest
+# value tried that keeps the reservoir's air from squeezing through the two-layer plate
+# (1e-6 lets it through far from the orifice; 1e-4 and 1e-3 narrow the orifice further).
+no_penetration: {xi: 1.0e-5}
 boundary: {phase: water, density_update_interval: 1}
 continuity: multiphase
 track_bubble: {phase: air}
-time: {scheme: predictor_corrector, end: 0.4, output_interval: 0.01, dt_initial: 1.0e-5, cfl: 0.2}
+time: {scheme: predictor_corrector, end: 0.01, output_interval: 0.0005, dt_initial: 1.0e-7, cfl: 0.2}
 fluid:
   - {phase: air, box: {min: [0, 0, 0], max: [0.046, 0.046, 0.048]}}
   - {phase: water, box: {min: [0, 0, 0.048], max: [0.046, 0.046, 0.094]},

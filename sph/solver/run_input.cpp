@@ -16,12 +16,15 @@ namespace fs = std::filesystem;
 void check_weak_compressibility(const Params& prm, const std::string& source) {
   // The pressure difference between two phases at their reference densities drives speeds
   // up to U = sqrt(2 dp / rho0) in the lighter one; weakly compressible SPH needs the Mach
-  // number U / c0 well below one (density errors ~ Ma^2). Refused above 0.3.
+  // number U / c0 well below one (density errors ~ Ma^2). Refused above 0.3. A reservoir
+  // phase is not checked as the driven one: its pressure is held, not read from its
+  // density, so its sound speed bounds no density error (the phases it drives are checked).
   double worst_mach = 0, worst_dp = 0, worst_speed = 0;
   std::size_t worst = 0;
   std::string worst_other;
   for (std::size_t a = 0; a < prm.phases.size(); ++a) {
     const Phase& pa = prm.phases[a];
+    if (pa.reservoir) continue;
     for (std::size_t b = 0; b < prm.phases.size(); ++b) {
       if (a == b) continue;
       const Phase& pb = prm.phases[b];
