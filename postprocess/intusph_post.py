@@ -4,6 +4,7 @@
 Subcommands (each writes CSV and PNG into --output, default RUNDIR/post):
   compare-sphysics RUNDIR REFDIR   field-by-field differences against an original SPHysics run
   laplace RUNDIR...                pressure jump of static drops / bubbles against Young-Laplace
+  orifice RUNDIR                   bubble at a submerged orifice: volume above the plate, height, radius
   profile RUNDIR --line z --at X   a field along a line, with the hydrostatic curve
   front RUNDIR --data CSV          dam-break front against experimental data
   slice RUNDIR --plane y=0.023     particle images of a slice, coloured by phase or a field
@@ -145,10 +146,16 @@ def compare_sphysics(args):
 
 
 # ---------------------------------------------------------------- laplace
-def pressure_jump(run, centre, radius, h, fraction):
+def pressure_jump(run, centre, radius, h, dx, fraction):
+    """Mean interior minus mean exterior pressure (particles within 2h of the interface and of
+    the walls left out), averaged over the last `fraction` of the snapshots, with the central
+    line's pressure profile averaged over the same snapshots in bins of one spacing."""
     snaps = snapshots(run)
     snaps = snaps[int(len(snaps) * (1 - fraction)):] or snaps[-1:]
-    jumps, l2s, speeds = [], [], []
+    jumps, speeds = [], []
+    edges = np.arange(-centre[0], centre[0] + 0.5 * dx, dx)
+    line_sum, line_count = np.zeros(len(edges) - 1), np.zeros(len(edges) - 1)
+    dim3 = False
     for t, path in snaps:
         p = read_vtu(path)
         fluid = p["kind"] == 0
@@ -162,37 +169,70 @@ def pressure_jump(run, centre, radius, h, fraction):
             raise PostError(f"{path}: no particles inside or outside the drop away from the interface")
         p_in, p_out = p["pressure"][inside].mean(), p["pressure"][outside].mean()
         jumps.append(p_in - p_out)
-        # L2 norm along the central line (6.2): pressure against the step p_out + jump_theory inside.
-        line = fluid & (np.abs(x[:, 2 if not dim3 else 1] - (c[2] if not dim3 else c[1])) < 0.6 * h)
+        # Thesis 6.2's "particles in the horizontal direction": the row through the centre.
+        line = fluid & (np.abs(x[:, 2] - c[2]) < 0.6 * h)
         if dim3:
-            line &= np.abs(x[:, 2] - c[2]) < 0.6 * h
+            line &= np.abs(x[:, 1] - c[1]) < 0.6 * h
         line &= np.abs(x[:, 0] - c[0]) < c[0] - 2 * h  # away from the walls' boundary layer
-        speeds.append(np.abs(p["velocity"][fluid]).max())
-        l2s.append((line, p, d, p_out))
-    return np.mean(jumps), jumps, l2s, max(speeds), dim3
+        k = np.digitize(x[line, 0] - c[0], edges) - 1
+        ok = (k >= 0) & (k < len(line_sum))
+        np.add.at(line_sum, k[ok], p["pressure"][line][ok])
+        np.add.at(line_count, k[ok], 1)
+        speeds.append(np.linalg.norm(p["velocity"][fluid], axis=1).max())
+    used = line_count > 0
+    centres = 0.5 * (edges[1:] + edges[:-1])[used]
+    profile = line_sum[used] / line_count[used]
+    return dict(jump=float(np.mean(jumps)), jumps=jumps, x=centres, pressure=profile,
+                speed=float(speeds[-1]), dim3=dim3, times=[t for t, _ in snaps])
 
 
 def laplace(args):
-    rows = []
+    rows, profiles = [], []
     for run in args.runs:
         prm = read_params(run)
         h = float(prm.get("smoothing_length", "nan"))
         dx = float(prm.get("spacing", "nan"))
-        jump, _, l2data, speed, dim3 = pressure_jump(run, args.centre, args.radius, h, args.fraction)
-        theory = (2.0 if dim3 else 1.0) * args.sigma / args.radius
-        line, p, d, p_out = l2data[-1]
-        exact = np.where(d[line] < args.radius, p_out + theory, p_out)
-        # Thesis 6.2: L2 = sqrt(mean(((P_i - P_i,theory) / P_max)^2)) along the horizontal
-        # line through the centre; the ambient level is the measured one.
-        p_max = np.abs(exact).max() if line.any() else float("nan")
-        l2 = math.sqrt(np.mean(((p["pressure"][line] - exact) / p_max) ** 2)) if line.any() else float("nan")
-        rows.append([run, dx / args.radius, jump, theory, (jump - theory) / theory, l2, speed])
-        print(f"{run}: dx/R {dx / args.radius:.3g}  jump {jump:.4g} Pa  theory {theory:.4g} Pa  "
-              f"error {100 * (jump - theory) / theory:+.1f} %  L2 {l2:.3g}  max|u| {speed:.3g} m/s")
+        m = pressure_jump(run, args.centre, args.radius, h, dx, args.fraction)
+        theory = (2.0 if m["dim3"] else 1.0) * args.sigma / args.radius
+        # Thesis 6.2: L2 = sqrt(mean(((P_i - P_i,theory) / P_max)^2)) over the row through the
+        # centre, P_theory the Young-Laplace step on the measured ambient level (the mean
+        # exterior pressure, so a uniform drift of both phases is no error) and P_max its
+        # maximum. The profile is time-averaged first: acoustic ringing is not the error of
+        # the surface-tension model.
+        x, prof = m["x"], m["pressure"]
+        ambient = prof[np.abs(x) > args.radius + 2 * h].mean() if np.any(np.abs(x) > args.radius + 2 * h) else 0.0
+        exact = np.where(np.abs(x) < args.radius, ambient + theory, ambient)
+        p_max = np.abs(exact).max()
+        l2 = math.sqrt(np.mean(((prof - exact) / p_max) ** 2))
+        rows.append([run, dx / args.radius, m["jump"], theory, (m["jump"] - theory) / theory, l2, m["speed"],
+                     m["times"][0], m["times"][-1]])
+        profiles.append((dx / args.radius, x / args.radius, (prof - ambient), theory))
+        print(f"{run}: dx/R {dx / args.radius:.3g}  jump {m['jump']:.4g} Pa  theory {theory:.4g} Pa  "
+              f"error {100 * (m['jump'] - theory) / theory:+.1f} %  L2 {l2:.3g}  max|u| {m['speed']:.3g} m/s  "
+              f"(averaged over t = {m['times'][0]:.4g}-{m['times'][-1]:.4g} s)")
+    if len(rows) > 1:
+        r = np.array([row[1] for row in rows])
+        e = np.array([row[5] for row in rows])
+        order = np.polyfit(np.log(r), np.log(e), 1)[0]
+        print(f"L2 convergence order (least-squares slope over dx/R {r.min():g}-{r.max():g}): {order:.2f}")
     d = out_dir(args, args.runs[0])
     write_csv(os.path.join(d, "laplace.csv"),
-              ["run", "dx_over_R", "jump_Pa", "young_laplace_Pa", "relative_error", "L2_norm", "max_speed_m_s"], rows)
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+              ["run", "dx_over_R", "jump_Pa", "young_laplace_Pa", "relative_error", "L2_norm", "max_speed_m_s",
+               "average_from_s", "average_to_s"], rows)
+    with open(os.path.join(d, "laplace_profiles.csv"), "w") as f:
+        f.write("dx_over_R,x_over_R,pressure_minus_ambient_Pa\n")
+        for ratio, xr, pr, _ in profiles:
+            for a, b in zip(xr, pr):
+                f.write(f"{ratio:g},{a:.6g},{b:.6g}\n")
+    fig, (a0, a1, a2) = plt.subplots(1, 3, figsize=(15, 4))
+    for ratio, xr, pr, theory in profiles:
+        a0.plot(xr, pr, ".-", ms=3, lw=0.8, label=f"SPH, dx/R = {ratio:g}")
+    if profiles:
+        xs = np.linspace(profiles[0][1].min(), profiles[0][1].max(), 400)
+        a0.plot(xs, np.where(np.abs(xs) < 1, profiles[0][3], 0.0), "k--", label="Young-Laplace")
+    a0.set_xlabel("x / R (central line)")
+    a0.set_ylabel("pressure - ambient (Pa), time-averaged")
+    a0.legend(fontsize=8)
     r = np.array([row[1] for row in rows])
     a1.plot(r, [row[2] for row in rows], "o", label="SPH")
     a1.axhline(rows[0][3], color="k", ls="--", label="Young-Laplace")
@@ -377,6 +417,94 @@ def slice_images(args):
     plt.close(fig)
     os.replace(os.path.join(d, "slice.png.part.png"), os.path.join(d, "slice.png"))
     print(f"slice {args.plane} at t = {', '.join(f'{t:.3g}' for t, _ in chosen)} s -> {os.path.join(d, 'slice.png')}")
+
+
+# ---------------------------------------------------------------- orifice
+def plate_top(p, dx):
+    """The upper face of the orifice plate: the highest boundary layer that lies inside the
+    container walls and above the floor (the plate is the only such wall)."""
+    x, wall = p["x"], p["kind"] > 0
+    lo, hi = x[wall].min(axis=0), x[wall].max(axis=0)
+    inner = wall & np.all((x[:, :2] > lo[:2] + 2.5 * dx) & (x[:, :2] < hi[:2] - 2.5 * dx), axis=1) & (x[:, 2] > lo[2] + 2.5 * dx)
+    if not inner.any():
+        raise PostError("no orifice plate found (boundary particles inside the container above its floor)")
+    return x[inner, 2].max()
+
+
+def rayleigh_hemisphere(r0, dp, rho, sigma, t):
+    """Rayleigh-Plesset growth of a gas hemisphere on a wall from radius r0 at rest, its
+    pressure dp above the far liquid (inviscid, unbounded liquid: the wall is a mirror plane,
+    so the hemisphere grows as half a free sphere): R R'' + 1.5 R'^2 = (dp - 2 sigma / R) / rho."""
+    R, V, out, dt_max = r0, 0.0, [], 1e-7
+    tt = 0.0
+    for target in t:
+        while tt < target - 1e-15:
+            dt = min(dt_max, target - tt)
+            acc = lambda R_, V_: ((dp - 2 * sigma / R_) / rho - 1.5 * V_ * V_) / R_
+            k1v, k1r = acc(R, V), V
+            k2v, k2r = acc(R + 0.5 * dt * k1r, V + 0.5 * dt * k1v), V + 0.5 * dt * k1v
+            k3v, k3r = acc(R + 0.5 * dt * k2r, V + 0.5 * dt * k2v), V + 0.5 * dt * k2v
+            k4v, k4r = acc(R + dt * k3r, V + dt * k3v), V + dt * k3v
+            R += dt * (k1r + 2 * k2r + 2 * k3r + k4r) / 6
+            V += dt * (k1v + 2 * k2v + 2 * k3v + k4v) / 6
+            tt += dt
+        out.append(R)
+    return np.array(out)
+
+
+def orifice(args):
+    prm = read_params(args.run)
+    dx = float(prm.get("spacing", "nan"))
+    snaps = snapshots(args.run)
+    if not snaps:
+        raise PostError(f"{args.run}: no snapshots in output/")
+    top = plate_top(read_vtu(snaps[0][1]), dx) if args.plate is None else args.plate
+    rows = []
+    for t, path in snaps:
+        p = read_vtu(path)
+        gas = (p["kind"] == 0) & (p["phase"] == args.phase)
+        above = gas & (p["x"][:, 2] > top + 0.25 * dx)  # above the plate's top particle layer
+        volume = float((p["mass"][above] / p["density"][above]).sum())
+        height = float(p["x"][above, 2].max() - top + 0.5 * dx) if above.any() else 0.0
+        centroid = float(p["x"][above, 2].mean() - top) if above.any() else 0.0
+        speed = float(np.linalg.norm(p["velocity"][gas], axis=1).max()) if gas.any() else 0.0
+        rows.append([t, int(above.sum()), volume, height, centroid, (3 * volume / (4 * math.pi)) ** (1 / 3),
+                     (3 * volume / (2 * math.pi)) ** (1 / 3), speed])
+    d = out_dir(args, args.run)
+    write_csv(os.path.join(d, "orifice.csv"),
+              ["time_s", "gas_particles_above", "gas_volume_m3", "height_m", "centroid_height_m",
+               "sphere_equivalent_radius_m", "hemisphere_equivalent_radius_m", "max_gas_speed_m_s"], rows)
+    a = np.array(rows)
+    t = a[:, 0]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    a1.plot(1e3 * t, 1e6 * a[:, 2], "o-", ms=3, label="gas volume above the plate")
+    a1.set_xlabel("time (ms)")
+    a1.set_ylabel("volume (cm^3)")
+    a1.legend(loc="upper left")
+    a2.plot(1e3 * t, 1e3 * a[:, 3], "o-", ms=3, label="height above the plate")
+    a2.plot(1e3 * t, 1e3 * a[:, 6], "s--", ms=3, label="hemisphere-equivalent radius")
+    a2.plot(1e3 * t, 1e3 * a[:, 5], "^:", ms=3, label="sphere-equivalent radius")
+    if args.dp is not None:
+        fine = np.linspace(0, t.max(), 200)
+        a2.plot(1e3 * fine, 1e3 * rayleigh_hemisphere(args.orifice_radius, args.dp, args.rho, args.sigma, fine), "k-",
+                lw=1, label=f"Rayleigh-Plesset hemisphere, dp = {args.dp / 1e3:.0f} kPa")
+    a2.set_xlabel("time (ms)")
+    a2.set_ylabel("length (mm)")
+    a2.legend(fontsize=8)
+    fig.suptitle(f"Bubble at a submerged orifice, dx = {1e3 * dx:g} mm (plate top z = {1e3 * top:.1f} mm)")
+    save(fig, os.path.join(d, "orifice.png"))
+    # Growth speed between outputs against Rayleigh-Plesset at the same (mean) radius: the SPH
+    # bubble starts flat in the orifice, so equal radius is the fair comparison, not equal time.
+    for k, r in enumerate(rows):
+        line = (f"t = {1e3 * r[0]:7.3f} ms  gas above {r[1]:6d}  V {1e6 * r[2]:8.3f} cm^3  height {1e3 * r[3]:6.2f} mm  "
+                f"R_hemi {1e3 * r[6]:6.2f} mm  max gas speed {r[7]:7.1f} m/s")
+        if k > 0 and args.dp is not None and rows[k - 1][6] > args.orifice_radius:
+            speed = (r[6] - rows[k - 1][6]) / (r[0] - rows[k - 1][0])
+            mean = 0.5 * (r[6] + rows[k - 1][6])
+            a = args.orifice_radius / mean
+            theory = math.sqrt(max(0.0, 2 * args.dp / (3 * args.rho) * (1 - a ** 3) - 2 * args.sigma / (args.rho * mean) * (1 - a * a)))
+            line += f"  dR/dt {speed:6.2f} m/s (Rayleigh-Plesset at R = {1e3 * mean:.2f} mm: {theory:.2f}, {100 * (speed / theory - 1):+.0f} %)"
+        print(line)
 
 
 # ---------------------------------------------------------------- radius
@@ -603,7 +731,7 @@ def report(args):
     run = os.path.join(runs, "static_drop_2d")
     _tool(bindir, "intusph-gen", os.path.join(source, "cases", "static_drop_water_water_2d_dxR025", "case.yaml"), "-o", run)
     _tool(bindir, "intusph-sph", run, "--quiet")
-    laplace(argparse.Namespace(runs=[run], sigma=0.5, radius=0.02, centre=[0.05, 0.05, 0.05], fraction=0.25, output=out))
+    laplace(argparse.Namespace(runs=[run], sigma=0.5, radius=0.02, centre=[0.05, 0.05, 0.05], fraction=0.5, output=out))
     with open(os.path.join(out, "laplace.csv")) as f:
         row = list(csv.DictReader(f))[0]
     rel = float(row["relative_error"])
@@ -671,6 +799,37 @@ def report(args):
                  "radius within 5 % of Patel (same gas EoS and supply), 0.01-0.05 s, no time shift",
                  f"{100 * worst:.2f} %", worst < 0.05, "radius.png"))
 
+    # 8. Orifice bubble (Section 6.3) in 30 mm chambers, dx = 2 mm, to 0.75 ms (skipped in quick mode).
+    if not args.quick:
+        small = [("max: [0.046, 0.046, 0.094]}", "max: [0.030, 0.030, 0.062]}"),
+                 ("max: [0.046, 0.046, 0.048]}", "max: [0.030, 0.030, 0.032]}"),
+                 ("{min: [0, 0, 0.048], max: [0.046, 0.046, 0.094]}", "{min: [0, 0, 0.032], max: [0.030, 0.030, 0.062]}"),
+                 ("hydrostatic_surface: 0.094", "hydrostatic_surface: 0.062"),
+                 ("from: 0.046, to: 0.048, hole: {centre: [0.023, 0.023, 0]",
+                  "from: 0.030, to: 0.032, hole: {centre: [0.015, 0.015, 0]"),
+                 ("end: 0.01, output_interval: 0.0005", "end: 0.00075, output_interval: 0.00025")]
+        text = open(os.path.join(source, "cases", "orifice_bubble_3d_2mm", "case.yaml")).read()
+        for old_text, new_text in small:
+            text = text.replace(old_text, new_text, 1)
+        case = os.path.join(runs, "orifice_small.yaml")
+        open(case, "w").write(text)
+        run = os.path.join(runs, "orifice_small")
+        _tool(bindir, "intusph-gen", case, "-o", run)
+        _tool(bindir, "intusph-sph", run, "--quiet")
+        dp = 253312.5 - (101325 + 1000 * 9.81 * 0.030)
+        orifice(argparse.Namespace(run=run, phase=1, plate=None, dp=dp, orifice_radius=0.003, rho=1000.0, sigma=0.0728,
+                                   output=out))
+        with open(os.path.join(out, "orifice.csv")) as f:
+            o = list(csv.DictReader(f))
+        r1, r2 = float(o[2]["hemisphere_equivalent_radius_m"]), float(o[3]["hemisphere_equivalent_radius_m"])
+        speed = (r2 - r1) / (float(o[3]["time_s"]) - float(o[2]["time_s"]))
+        a = 0.003 / (0.5 * (r1 + r2))
+        theory = math.sqrt(2 * dp / 3000.0 * (1 - a ** 3))
+        rows.append(("Orifice bubble, 3-D, dx = 2 mm, 30 mm chambers (Section 6.3)", "6.14-6.16",
+                     "hemisphere growth speed within 20 % of Rayleigh-Plesset at equal radius",
+                     f"{speed:.2f} m/s against {theory:.2f} ({100 * (speed / theory - 1):+.0f} %)",
+                     abs(speed / theory - 1) < 0.2, "orifice.png"))
+
     # Markdown and HTML twins.
     md = ["# intusph validation report", "", "| case | thesis figure | target | ours | result |", "|---|---|---|---|---|"]
     html = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>intusph validation report</title>",
@@ -709,8 +868,17 @@ def main(argv=None):
     l.add_argument("--sigma", type=float, required=True, help="surface tension (N/m)")
     l.add_argument("--radius", type=float, default=0.02)
     l.add_argument("--centre", type=lambda s: [float(v) for v in s.split(",")], default=[0.05, 0.05, 0.05])
-    l.add_argument("--fraction", type=float, default=0.25, help="average over this last fraction of the snapshots")
+    l.add_argument("--fraction", type=float, default=0.5, help="average over this last fraction of the snapshots")
     l.set_defaults(func=laplace)
+    o = sub.add_parser("orifice", help="bubble at a submerged orifice: gas volume above the plate, height, radius")
+    o.add_argument("run")
+    o.add_argument("--phase", type=int, default=1, help="the gas phase id")
+    o.add_argument("--plate", type=float, help="z of the plate's upper face (m); found from the walls if left out")
+    o.add_argument("--dp", type=float, help="gas overpressure over the liquid at the plate (Pa): adds the Rayleigh-Plesset hemisphere")
+    o.add_argument("--orifice-radius", type=float, default=0.003, help="initial radius for the Rayleigh-Plesset curve (m)")
+    o.add_argument("--rho", type=float, default=1000.0, help="liquid density (kg/m^3)")
+    o.add_argument("--sigma", type=float, default=0.0728, help="surface tension (N/m)")
+    o.set_defaults(func=orifice)
     p = sub.add_parser("profile", help="a field along a line through the domain")
     p.add_argument("run")
     p.add_argument("--line", choices=list("xyz"), default="z")
@@ -753,7 +921,7 @@ def main(argv=None):
     r.add_argument("--shared", default=os.path.join(here, "..", "..", "shared"), help="the shared reference data")
     r.add_argument("--quick", action="store_true", help="shorter runs, no dam-break front")
     r.set_defaults(func=report)
-    for p_ in (c, l, p, f, s, ra, fi, de, an, r):
+    for p_ in (c, l, o, p, f, s, ra, fi, de, an, r):
         p_.add_argument("-o", "--output", help="directory for CSV and PNG (default RUNDIR/post; report: ./report)")
     args = parser.parse_args(argv)
     try:

@@ -18,7 +18,7 @@ surface_tension:
   - {phases: [water, drop], sigma: 0.5}
 boundary: {phase: water, density_update_interval: 1}
 continuity: multiphase
-time: {scheme: predictor_corrector, end: 0.02, output_interval: 0.001, dt_initial: 1.0e-5, cfl: 0.2}
+time: {scheme: predictor_corrector, end: 0.05, output_interval: 0.002, dt_initial: 1.0e-5, cfl: 0.2}
 fluid:
   - {phase: water, box: {min: [0, 0, 0], max: [0.1, 0.1, 0.1]}}
   - {phase: drop, sphere: {centre: [0.05, 0.05, 0.05], radius: 0.02}}
