@@ -5,6 +5,11 @@ description: >
   its particles move), upper chamber of water at 1 atm with a free surface,
   separated by a plate one spacing thick with a 6 mm orifice. Chambers are 45 mm cubes
   (the thesis's 45 mm rounded to a whole number of spacings).
+  Water c0 = 80 m/s: the thesis's 50 m/s is refused (1.5 atm drives the water at 17.4 m/s,
+  Mach 0.35). With a water that obeys the bound the bubble grows at the Rayleigh-Plesset
+  speed (about 10 m/s) and fills the chamber within about 3 ms, so the case runs 10 ms, not
+  the thesis's 0.4 s. Target: growth speed against Rayleigh-Plesset at equal radius
+  (intusph-post orifice RUNDIR --dp 151546).
 dimension: 3
 spacing: 0.0015
 lattice: sc

@@ -9,6 +9,7 @@
 #include "solver.hpp"
 #include "test_cases.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <omp.h>
@@ -119,7 +120,8 @@ int run_benchmark(bool quick) {
   getrusage(RUSAGE_SELF, &usage);
   std::printf("\npeak resident memory: %.1f MiB (%.0f bytes per particle of the largest case)\n",
               double(usage.ru_maxrss) / 1024.0,
-              double(usage.ru_maxrss) * 1024.0 / double(r3_big.particles));
+              double(usage.ru_maxrss) * 1024.0 /
+                  double(std::max(r3_big.particles, tension.particles)));
   return 0;
 }
 
