@@ -87,16 +87,8 @@ void for_each_particle_where(const CellList<Dim>& cells, const ParticleState<Dim
 template <int Dim, class Body>
 void for_each_particle(const CellList<Dim>& cells, const ParticleState<Dim>& s, double support2,
                        Body&& body) {
-  const long total_cells = cells.total_cells();
-#pragma omp parallel for schedule(dynamic, 16)
-  for (long c = 0; c < total_cells; ++c) {
-    const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
-    if (begin == end) continue;
-    typename CellList<Dim>::NeighbourRange ranges[27];
-    const int nranges = cells.neighbours(c, ranges);
-    for (std::uint32_t i = begin; i < end; ++i)
-      body(i, Neighbours<Dim>(s, ranges, nranges, i, support2));
-  }
+  for_each_particle_where<Dim>(
+      cells, s, support2, [](long) { return true; }, body, [](std::uint32_t) {});
 }
 
 } // namespace intusph

@@ -45,9 +45,9 @@ int main(int argc, char** argv) {
       "--no-vtu", [&](std::int64_t) { options.write_vtu = false; }, "do not write VTU output");
   app.add_flag(
       "--quiet", [&](std::int64_t) { options.progress = false; }, "no progress line");
-  app.add_flag(
-      "--benchmark", benchmark,
-      "run the built-in performance benchmark (2-D and 3-D dam breaks, thread and size scaling)");
+  app.add_flag("--benchmark", benchmark,
+               "run the built-in performance benchmark (2-D and 3-D dam breaks, thread and size "
+               "scaling, 3-D water-air bubble with surface tension on and off)");
   app.add_flag("--quick", quick, "with --benchmark: smaller cases and fewer steps");
   CLI11_PARSE(app, argc, argv);
   if (threads > 0) omp_set_num_threads(threads);
