@@ -452,6 +452,13 @@ def rayleigh_hemisphere(r0, dp, rho, sigma, t):
     return np.array(out)
 
 
+def rayleigh_plesset_speed(r0, dp, rho, sigma, R):
+    """The hemisphere's growth speed at radius R: Rayleigh-Plesset integrated once,
+    R'^2 = 2 dp / (3 rho) (1 - (r0/R)^3) - 2 sigma / (rho R) (1 - (r0/R)^2)."""
+    a = r0 / R
+    return math.sqrt(max(0.0, 2 * dp / (3 * rho) * (1 - a ** 3) - 2 * sigma / (rho * R) * (1 - a * a)))
+
+
 def orifice(args):
     prm = read_params(args.run)
     dx = float(prm.get("spacing", "nan"))
@@ -469,11 +476,19 @@ def orifice(args):
         centroid = float(p["x"][above, 2].mean() - top) if above.any() else 0.0
         speed = float(np.linalg.norm(p["velocity"][gas], axis=1).max()) if gas.any() else 0.0
         rows.append([t, int(above.sum()), volume, height, centroid, (3 * volume / (4 * math.pi)) ** (1 / 3),
-                     (3 * volume / (2 * math.pi)) ** (1 / 3), speed])
+                     (3 * volume / (2 * math.pi)) ** (1 / 3), speed, float("nan"), float("nan")])
+    # Growth speed between outputs against Rayleigh-Plesset at the same (mean) radius: the SPH
+    # bubble starts flat in the orifice, so equal radius is the fair comparison, not equal time.
+    for k in range(1, len(rows)):
+        before, now = rows[k - 1], rows[k]
+        if args.dp is not None and before[6] > args.orifice_radius:
+            now[8] = (now[6] - before[6]) / (now[0] - before[0])
+            now[9] = rayleigh_plesset_speed(args.orifice_radius, args.dp, args.rho, args.sigma, 0.5 * (now[6] + before[6]))
     d = out_dir(args, args.run)
     write_csv(os.path.join(d, "orifice.csv"),
               ["time_s", "gas_particles_above", "gas_volume_m3", "height_m", "centroid_height_m",
-               "sphere_equivalent_radius_m", "hemisphere_equivalent_radius_m", "max_gas_speed_m_s"], rows)
+               "sphere_equivalent_radius_m", "hemisphere_equivalent_radius_m", "max_gas_speed_m_s",
+               "growth_speed_m_s", "rayleigh_plesset_speed_m_s"], rows)
     a = np.array(rows)
     t = a[:, 0]
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
@@ -493,17 +508,11 @@ def orifice(args):
     a2.legend(fontsize=8)
     fig.suptitle(f"Bubble at a submerged orifice, dx = {1e3 * dx:g} mm (plate top z = {1e3 * top:.1f} mm)")
     save(fig, os.path.join(d, "orifice.png"))
-    # Growth speed between outputs against Rayleigh-Plesset at the same (mean) radius: the SPH
-    # bubble starts flat in the orifice, so equal radius is the fair comparison, not equal time.
-    for k, r in enumerate(rows):
+    for r in rows:
         line = (f"t = {1e3 * r[0]:7.3f} ms  gas above {r[1]:6d}  V {1e6 * r[2]:8.3f} cm^3  height {1e3 * r[3]:6.2f} mm  "
                 f"R_hemi {1e3 * r[6]:6.2f} mm  max gas speed {r[7]:7.1f} m/s")
-        if k > 0 and args.dp is not None and rows[k - 1][6] > args.orifice_radius:
-            speed = (r[6] - rows[k - 1][6]) / (r[0] - rows[k - 1][0])
-            mean = 0.5 * (r[6] + rows[k - 1][6])
-            a = args.orifice_radius / mean
-            theory = math.sqrt(max(0.0, 2 * args.dp / (3 * args.rho) * (1 - a ** 3) - 2 * args.sigma / (args.rho * mean) * (1 - a * a)))
-            line += f"  dR/dt {speed:6.2f} m/s (Rayleigh-Plesset at R = {1e3 * mean:.2f} mm: {theory:.2f}, {100 * (speed / theory - 1):+.0f} %)"
+        if not math.isnan(r[8]):
+            line += f"  dR/dt {r[8]:6.2f} m/s (Rayleigh-Plesset at equal radius: {r[9]:.2f}, {100 * (r[8] / r[9] - 1):+.0f} %)"
         print(line)
 
 
@@ -799,34 +808,19 @@ def report(args):
                  "radius within 5 % of Patel (same gas EoS and supply), 0.01-0.05 s, no time shift",
                  f"{100 * worst:.2f} %", worst < 0.05, "radius.png"))
 
-    # 8. Orifice bubble (Section 6.3) in 30 mm chambers, dx = 2 mm, to 0.75 ms (skipped in quick mode).
+    # 8. Orifice bubble (Section 6.3), the coarse case, to 0.75 ms (skipped in quick mode).
     if not args.quick:
-        small = [("max: [0.046, 0.046, 0.094]}", "max: [0.030, 0.030, 0.062]}"),
-                 ("max: [0.046, 0.046, 0.048]}", "max: [0.030, 0.030, 0.032]}"),
-                 ("{min: [0, 0, 0.048], max: [0.046, 0.046, 0.094]}", "{min: [0, 0, 0.032], max: [0.030, 0.030, 0.062]}"),
-                 ("hydrostatic_surface: 0.094", "hydrostatic_surface: 0.062"),
-                 ("from: 0.046, to: 0.048, hole: {centre: [0.023, 0.023, 0]",
-                  "from: 0.030, to: 0.032, hole: {centre: [0.015, 0.015, 0]"),
-                 ("end: 0.01, output_interval: 0.0005", "end: 0.00075, output_interval: 0.00025")]
-        text = open(os.path.join(source, "cases", "orifice_bubble_3d_2mm", "case.yaml")).read()
-        for old_text, new_text in small:
-            text = text.replace(old_text, new_text, 1)
-        case = os.path.join(runs, "orifice_small.yaml")
-        open(case, "w").write(text)
-        run = os.path.join(runs, "orifice_small")
-        _tool(bindir, "intusph-gen", case, "-o", run)
+        run = os.path.join(runs, "orifice_coarse")
+        _tool(bindir, "intusph-gen", os.path.join(source, "cases", "orifice_bubble_3d_2mm_coarse", "case.yaml"), "-o", run)
         _tool(bindir, "intusph-sph", run, "--quiet")
-        dp = 253312.5 - (101325 + 1000 * 9.81 * 0.030)
+        dp = 253312.5 - (101325 + 1000 * 9.81 * 0.030)  # reservoir over 1 atm + 30 mm of water
         orifice(argparse.Namespace(run=run, phase=1, plate=None, dp=dp, orifice_radius=0.003, rho=1000.0, sigma=0.0728,
                                    output=out))
         with open(os.path.join(out, "orifice.csv")) as f:
-            o = list(csv.DictReader(f))
-        r1, r2 = float(o[2]["hemisphere_equivalent_radius_m"]), float(o[3]["hemisphere_equivalent_radius_m"])
-        speed = (r2 - r1) / (float(o[3]["time_s"]) - float(o[2]["time_s"]))
-        a = 0.003 / (0.5 * (r1 + r2))
-        theory = math.sqrt(2 * dp / 3000.0 * (1 - a ** 3))
+            last = list(csv.DictReader(f))[-1]
+        speed, theory = float(last["growth_speed_m_s"]), float(last["rayleigh_plesset_speed_m_s"])
         rows.append(("Orifice bubble, 3-D, dx = 2 mm, 30 mm chambers (Section 6.3)", "6.14-6.16",
-                     "hemisphere growth speed within 20 % of Rayleigh-Plesset at equal radius",
+                     "hemisphere growth speed (0.5-0.75 ms) within 20 % of Rayleigh-Plesset at equal radius",
                      f"{speed:.2f} m/s against {theory:.2f} ({100 * (speed / theory - 1):+.0f} %)",
                      abs(speed / theory - 1) < 0.2, "orifice.png"))
 

@@ -52,12 +52,7 @@ fs::path run_case(const std::string& name, const std::string& tag,
     text.replace(at, edit_from.size(), edit_to);
   }
   test_support::write_file(dir / "case.yaml", text);
-  auto r = test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
-                             "' -o '" + (dir / "run").string() + "'");
-  INFO(r.output);
-  REQUIRE(r.status == 0);
-  r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + (dir / "run").string() +
-                        "' --quiet " + extra);
+  const auto r = test_support::generate_and_solve(dir / "case.yaml", dir / "run", extra);
   INFO(r.output);
   REQUIRE(r.status == 0);
   return dir / "run";

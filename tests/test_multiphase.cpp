@@ -57,19 +57,21 @@ double pressure_jump(const fs::path& run, int dimension, double h, double t_from
   return jump_sum / snapshots;
 }
 
-double run_static_drop(const std::string& name, int dimension, double t_from,
-                       const std::string& solver_args = "") {
+// Generates and runs cases/NAME in a temporary directory; returns the run directory.
+fs::path run_case(const std::string& name, const std::string& solver_args = "") {
   const auto dir = test_support::temp_dir(name);
-  const fs::path case_file = fs::path(INTUSPH_SOURCE_DIR) / "cases" / name / "case.yaml";
-  auto r = test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + case_file.string() + "' -o '" +
-                             (dir / "run").string() + "'");
-  REQUIRE(r.status == 0);
-  r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + (dir / "run").string() +
-                        "' --quiet " + solver_args);
+  const auto r = test_support::generate_and_solve(
+      fs::path(INTUSPH_SOURCE_DIR) / "cases" / name / "case.yaml", dir / "run", solver_args);
   INFO(r.output);
   REQUIRE(r.status == 0);
-  const Params prm = read_params((dir / "run" / "params.yaml").string());
-  return pressure_jump(dir / "run", dimension, prm.h, t_from);
+  return dir / "run";
+}
+
+double run_static_drop(const std::string& name, int dimension, double t_from,
+                       const std::string& solver_args = "") {
+  const fs::path run = run_case(name, solver_args);
+  const Params prm = read_params((run / "params.yaml").string());
+  return pressure_jump(run, dimension, prm.h, t_from);
 }
 
 } // namespace
@@ -141,36 +143,11 @@ double rayleigh_plesset_speed(double r0, double dp, double rho, double sigma, do
 TEST_CASE("Orifice bubble (coarse, 3-D): the reservoir's gas grows a hemisphere at the "
           "Rayleigh-Plesset rate",
           "[multiphase][orifice]") {
-  // orifice_bubble_3d_2mm in 30 mm chambers (a third of the particles), to t = 0.75 ms.
-  const auto dir = test_support::temp_dir("orifice");
-  std::string text = test_support::read_file(fs::path(INTUSPH_SOURCE_DIR) / "cases" /
-                                             "orifice_bubble_3d_2mm" / "case.yaml");
-  const std::vector<std::pair<std::string, std::string>> edits = {
-      {"max: [0.046, 0.046, 0.094]}", "max: [0.030, 0.030, 0.062]}"},
-      {"max: [0.046, 0.046, 0.048]}", "max: [0.030, 0.030, 0.032]}"},
-      {"{min: [0, 0, 0.048], max: [0.046, 0.046, 0.094]}",
-       "{min: [0, 0, 0.032], max: [0.030, 0.030, 0.062]}"},
-      {"hydrostatic_surface: 0.094", "hydrostatic_surface: 0.062"},
-      {"from: 0.046, to: 0.048, hole: {centre: [0.023, 0.023, 0]",
-       "from: 0.030, to: 0.032, hole: {centre: [0.015, 0.015, 0]"},
-      {"end: 0.01, output_interval: 0.0005", "end: 0.00075, output_interval: 0.00025"}};
-  for (const auto& [from, to] : edits) {
-    const auto at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
-  }
-  test_support::write_file(dir / "case.yaml", text);
-  auto r = test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
-                             "' -o '" + (dir / "run").string() + "'");
-  INFO(r.output);
-  REQUIRE(r.status == 0);
-  r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + (dir / "run").string() + "' --quiet");
-  INFO(r.output);
-  REQUIRE(r.status == 0);
+  const fs::path run = run_case("orifice_bubble_3d_2mm_coarse");
   // Hemisphere-equivalent radius of the gas above the plate's top particle layer (z = 32 mm),
   // as intusph-post orifice counts it, at 0.5 and 0.75 ms.
   const auto radius_at = [&](const char* file) {
-    const ParticleSet p = read_particles_vtu((dir / "run" / "output" / file).string(), 3);
+    const ParticleSet p = read_particles_vtu((run / "output" / file).string(), 3);
     double volume = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
       if (p.kind[i] == 0 && p.phase[i] == 1 && p.z[i] > 0.032 + 0.5e-3)

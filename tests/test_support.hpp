@@ -48,4 +48,17 @@ inline std::string read_file(const std::filesystem::path& file) {
   return s.str();
 }
 
+#if defined(INTUSPH_GEN_EXE) && defined(INTUSPH_SPH_EXE)
+// Generates case_file into run_dir and runs the solver on it with solver_args: the result of
+// the generator if it failed, else the solver's.
+inline CommandResult generate_and_solve(const std::filesystem::path& case_file,
+                                        const std::filesystem::path& run_dir,
+                                        const std::string& solver_args = "") {
+  const CommandResult generated = run(std::string(INTUSPH_GEN_EXE) + " '" + case_file.string() +
+                                      "' -o '" + run_dir.string() + "'");
+  if (generated.status != 0) return generated;
+  return run(std::string(INTUSPH_SPH_EXE) + " '" + run_dir.string() + "' --quiet " + solver_args);
+}
+#endif
+
 } // namespace test_support

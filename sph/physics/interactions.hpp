@@ -17,6 +17,7 @@
 #pragma once
 
 #include "cell_list.hpp"
+#include "kernel_correction.hpp"
 #include "kernels.hpp"
 #include "neighbour_loop.hpp"
 #include "particle_state.hpp"
@@ -68,16 +69,7 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
           const double rad = std::sqrt(r2);
           const double F = kernel.grad_factor(rad); // grad_i W_ij = F dx
           double grad[Dim];
-          if constexpr (Corrected) {
-            for (int a = 0; a < Dim; ++a) {
-              grad[a] = 0.0;
-              for (int b = 0; b < Dim; ++b)
-                grad[a] += L[a * Dim + b] * F * dx[b];
-            }
-          } else {
-            for (int d = 0; d < Dim; ++d)
-              grad[d] = F * dx[d];
-          }
+          kernel_gradient<Dim, Corrected>(L, F, dx, grad);
           double dv[Dim], dot_vr = 0.0, dot_v_grad = 0.0, dot_r_grad = 0.0;
           for (int d = 0; d < Dim; ++d) {
             dv[d] = vi[d] - s.v[d][j];

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "cell_list.hpp"
+#include "kernel_correction.hpp"
 #include "neighbour_loop.hpp"
 #include "particle_state.hpp"
 
@@ -53,15 +54,7 @@ void add_interface_forces(ParticleState<Dim>& s, const CellList<Dim>& cells, con
           if (stressed) {
             const double F = kernel.grad_factor(std::sqrt(r2));
             double grad[Dim];
-            for (int a = 0; a < Dim; ++a) {
-              if constexpr (Corrected) {
-                grad[a] = 0.0;
-                for (int b = 0; b < Dim; ++b)
-                  grad[a] += L[a * Dim + b] * F * dx[b];
-              } else {
-                grad[a] = F * dx[a];
-              }
-            }
+            kernel_gradient<Dim, Corrected>(L, F, dx, grad);
             const double w = s.mass[j] / (rho_i * s.rho[j]);
             for (int a = 0; a < Dim; ++a) {
               double sum = 0.0;

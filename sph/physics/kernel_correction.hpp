@@ -17,6 +17,21 @@
 
 namespace intusph {
 
+// grad_i W_ij = F dx (F = kernel.grad_factor(r)), or L_i F dx with the correction: what every
+// pass that uses the corrected gradient evaluates per pair.
+template <int Dim, bool Corrected>
+inline void kernel_gradient(const double* L, double F, const double* dx, double* grad) {
+  for (int a = 0; a < Dim; ++a) {
+    if constexpr (Corrected) {
+      grad[a] = 0.0;
+      for (int b = 0; b < Dim; ++b)
+        grad[a] += L[a * Dim + b] * F * dx[b];
+    } else {
+      grad[a] = F * dx[a];
+    }
+  }
+}
+
 template <int Dim, class Kernel>
 void compute_gradient_correction(ParticleState<Dim>& s, const CellList<Dim>& cells,
                                  const Kernel& kernel) {
