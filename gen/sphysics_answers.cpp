@@ -114,43 +114,64 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   Generator gen;
   sphysics::Indat d;
   namespace ix = sphysics::indat;
+  // Each INDAT entry remembers the answer line that set it, so that a refusal made from the
+  // INDAT values (params_from_indat) names the line of this file.
+  const auto from_this_line = [&](std::initializer_list<int> entries) {
+    for (int e : entries)
+      d.source_line[static_cast<std::size_t>(e - 1)] = in.line();
+  };
 
   d[ix::restart] = in.next_int("starting option");
+  from_this_line({ix::restart});
   d[ix::kernel] = in.next_int("kernel");
+  from_this_line({ix::kernel});
   d[ix::algorithm] = in.next_int("time-stepping algorithm");
-  if (d.integer(ix::algorithm) == 2) d[ix::verlet_interval] = in.next_int("ndt_VerletPerform");
+  from_this_line({ix::algorithm});
+  if (d.integer(ix::algorithm) == 2) {
+    d[ix::verlet_interval] = in.next_int("ndt_VerletPerform");
+    from_this_line({ix::verlet_interval});
+  }
   d[ix::density_filter] = in.next_int("density filter");
-  if (d.integer(ix::density_filter) > 0) d[ix::filter_interval] = in.next_int("ndt_FilterPerform");
+  from_this_line({ix::density_filter});
+  if (d.integer(ix::density_filter) > 0) {
+    d[ix::filter_interval] = in.next_int("ndt_FilterPerform");
+    from_this_line({ix::filter_interval});
+  }
   d[ix::kernel_correction] = in.next_int("kernel correction");
+  from_this_line({ix::kernel_correction});
   d[ix::viscosity] = in.next_int("viscosity treatment");
+  from_this_line({ix::viscosity});
   const float viscos_val = in.next_real4("viscosity value");
   d[ix::viscosity_value] = viscos_val;
+  from_this_line({ix::viscosity_value});
   d[ix::vorticity] = in.next_int("vorticity printing");
+  from_this_line({ix::vorticity});
   const int eos = in.next_int("equation of state");
   d[ix::eos] = eos;
+  from_this_line({ix::eos, ix::rho0, ix::gamma, ix::te0});
+  // The original generator sizes B only for Tait and Morris; with the ideal gas B stays 0
+  // and its hydrostatic densities come out infinite (Inf/NaN in IPART).
+  if (eos == 2)
+    in.unsupported("equation of state 2 (ideal gas: the original generator leaves B = 0 and "
+                   "writes non-finite densities)");
+  if (eos != 1 && eos != 3) in.unsupported("equation of state " + std::to_string(eos));
   gen.h_SWL = in.next_real4("maximum depth h_SWL");
-  if (eos == 1 || eos == 3) {
-    gen.coef = in.next_real4("coefficient of speed of sound");
-    const float coef2 = gen.coef * gen.coef;
-    gen.rho0 = 1000.0f;
-    gen.gamma = 7.0f;
-    gen.expont = 1.0f / gen.gamma;
-    gen.TE0 = 0.0f;
-    gen.B = coef2 * gen.rho0 * gen.g * gen.h_SWL / 7.0f;
-  } else if (eos == 2) {
-    gen.coef = 0.0f;
-    gen.rho0 = 1.0f;
-    gen.gamma = 1.4f;
-    gen.expont = 1.0f / gen.gamma;
-    gen.TE0 = in.next_real4("initial thermal energy TE0");
-  } else {
-    in.unsupported("equation of state " + std::to_string(eos));
-  }
+  from_this_line({ix::h_swl});
+  gen.coef = in.next_real4("coefficient of speed of sound");
+  from_this_line({ix::coef, ix::B});
+  const float coef2 = gen.coef * gen.coef;
+  gen.rho0 = 1000.0f;
+  gen.gamma = 7.0f;
+  gen.expont = 1.0f / gen.gamma;
+  gen.TE0 = 0.0f;
+  gen.B = coef2 * gen.rho0 * gen.g * gen.h_SWL / 7.0f;
   gen.iBC = in.next_int("boundary type");
+  from_this_line({ix::boundary_type});
   int dbc_interval = 0;
   if (gen.iBC == 1) in.unsupported("boundary type 1 (repulsive force)");
   if (gen.iBC != 2) in.unsupported("boundary type " + std::to_string(gen.iBC));
   dbc_interval = in.next_int("ndt_DBCPerform");
+  from_this_line({ix::dbc_interval});
   if (dbc_interval == 0) dbc_interval = 1;
   if (d.integer(ix::algorithm) == 2 && dbc_interval != 1)
     in.unsupported("Hughes & Graham correction with the Verlet algorithm");
@@ -160,6 +181,7 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   const int geometry = in.next_int("geometry of the zone");
   if (geometry != 1) in.unsupported("geometry " + std::to_string(geometry) + " (only 1, BOX)");
   gen.lattice = in.next_int("lattice structure");
+  from_this_line({ix::lattice});
   if (gen.lattice != 1 && gen.lattice != 2)
     in.unsupported("lattice " + std::to_string(gen.lattice));
   gen.vnorm_mass = gen.lattice == 1 ? 1.0f : 0.5f;
@@ -167,8 +189,10 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
 
   // ---- SUBROUTINE BOX
   const auto box = in.next(2, "box dimension LX,LZ");
+  from_this_line({ix::vlx, ix::vly, ix::vlz});
   const float vlx = static_cast<float>(box[0]), vlz = static_cast<float>(box[1]);
   const auto spacing = in.next(2, "spacing dx,dz");
+  from_this_line({ix::dx, ix::dy, ix::dz});
   gen.dx = spacing[0], gen.dz = spacing[1];
   if (!(gen.dx > 0) || !(gen.dz > 0))
     throw InputError(file + ":" + std::to_string(in.line()) + ": expected positive spacings dx,dz");
@@ -177,6 +201,7 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   const long N = fortran_nint(static_cast<double>(vlx) / gen.dx);
   const long L = fortran_nint(static_cast<double>(vlz) / gen.dz);
   const auto periodic = in.next(3, "periodic boundaries in X, Y, Z");
+  from_this_line({ix::periodic_x, ix::periodic_y, ix::periodic_z});
   int periodic_flags[3];
   for (int a = 0; a < 3; ++a) {
     periodic_flags[a] = static_cast<int>(periodic[a]);
@@ -302,24 +327,32 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   }
 
   const auto times = in.next(2, "tmax and out");
+  from_this_line({ix::tmax, ix::out});
   d[ix::tmax] = static_cast<float>(times[0]);
   d[ix::out] = static_cast<float>(times[1]);
   d[ix::trec_ini] = in.next_real4("initial time of output");
+  from_this_line({ix::trec_ini});
   const auto detail = in.next(3, "detailed recording out_detail, start, end");
+  from_this_line({ix::dtrec_det, ix::t_sta_det, ix::t_end_det});
   d[ix::dtrec_det] = static_cast<float>(detail[0]);
   d[ix::t_sta_det] = static_cast<float>(detail[1]);
   d[ix::t_end_det] = static_cast<float>(detail[2]);
   const auto dt = in.next(2, "dt and i_var_dt");
+  from_this_line({ix::dt, ix::variable_dt});
   d[ix::dt] = static_cast<float>(dt[0]);
   d[ix::variable_dt] = static_cast<int>(dt[1]);
   d[ix::cfl] = in.next_real4("CFL number");
+  from_this_line({ix::cfl});
   const float coefficient = in.next_real4("h coefficient");
+  from_this_line({ix::h});
   d[ix::riemann] = in.next_int("Riemann solver");
+  from_this_line({ix::riemann});
   if (d.integer(ix::riemann) > 0) {
     if (d.integer(ix::viscosity) == 1)
       throw InputError(file + ":" + std::to_string(in.line()) +
                        ": a Riemann solver cannot be combined with artificial viscosity");
     const auto tvd = in.next(2, "iTVD, beta_lim");
+    from_this_line({ix::tvd, ix::beta_lim});
     d[ix::tvd] = static_cast<int>(tvd[0]);
     d[ix::beta_lim] = static_cast<float>(tvd[1]);
     d[ix::density_filter] = 0; // the original disables the filter here

@@ -5,6 +5,7 @@ add_executable(intusph_tests
   test_io.cpp
   test_generator.cpp
   test_sphysics_reference.cpp
+  test_sphysics_defects.cpp
   test_bad_input.cpp
   test_solver.cpp
   test_kernels.cpp

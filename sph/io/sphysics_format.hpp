@@ -33,6 +33,14 @@ struct Indat {
     return value.at(static_cast<std::size_t>(one_based - 1));
   }
   int integer(int one_based) const { return static_cast<int>((*this)[one_based]); }
+
+  // Where each entry came from, for error messages: an INDAT line is its entry number; an
+  // SPHysicsGen answer file records the answer line that set (or produced) the entry.
+  std::vector<int> source_line = std::vector<int>(entries, 0);
+  int line_of(int one_based) const {
+    const int line = source_line.at(static_cast<std::size_t>(one_based - 1));
+    return line > 0 ? line : one_based;
+  }
 };
 
 // 1-based line numbers of INDAT entries.

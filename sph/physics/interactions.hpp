@@ -8,7 +8,8 @@
 // laminar viscosity 5.55-5.57 in the Lo & Shao form SPHysics uses,
 //   a_i += sum_j m_j 4 nu_ij / (rho_i + rho_j) (r_ij . grad W) / (r^2 + eta^2) v_ij,
 // with nu_ij = 2 nu_i nu_j / (nu_i + nu_j) (5.57 with its missing factor 2 restored);
-// Monaghan's (2000) tensile correction with the cubic spline, as SPHysics applies it.
+// Monaghan's (2000) tensile correction with the cubic spline and the Gaussian, as SPHysics
+// applies it.
 //
 // Gather form: each particle sums over its neighbours and writes only its own rates, so
 // threads never contend and every sum runs in the same (cell) order for any thread count.
@@ -129,7 +130,9 @@ RateSummary compute_rates(ParticleState<Dim>& s, const CellList<Dim>& cells, con
       });
   // Reductions in a fixed order after the loop: the same result for any thread count.
   RateSummary summary;
+  // Inactive particles are in no cell, so their entries are stale: skip them.
   for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] == kInactive) continue;
     summary.max_visc_rate = std::max(summary.max_visc_rate, s.visc_rate[i]);
     summary.pair_count += s.neighbour_count[i];
   }

@@ -39,8 +39,8 @@ template <int Dim> struct CubicSpline {
     }
     return 0.0;
   }
-  // SPHysics uses Monaghan's (2000) tensile correction with this kernel only, with the
-  // reference spacing Delta p = h / 1.5.
+  // SPHysics uses Monaghan's (2000) tensile correction with this kernel and the Gaussian;
+  // here the reference spacing is Delta p = h / 1.5.
   static constexpr bool tensile_correction = true;
   double w_delta_p() const { return w(h / 1.5); }
 };
@@ -97,8 +97,10 @@ template <int Dim> struct Gaussian {
     const double q = r * inv_h;
     return q < 2.0 ? -2.0 * alpha * inv_h * inv_h * std::exp(-q * q) : 0.0;
   }
-  static constexpr bool tensile_correction = false;
-  double w_delta_p() const { return 1.0; }
+  // SPHysics's kernel_gaussian sets index_tensile = 1 as the cubic spline does, with
+  // W(Delta p) = a2 exp(-0.5), i.e. Delta p = h / sqrt(2).
+  static constexpr bool tensile_correction = true;
+  double w_delta_p() const { return alpha * std::exp(-0.5); }
 };
 
 // Calls f(kernel) with the kernel object chosen at run time, so inner loops are compiled

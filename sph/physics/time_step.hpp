@@ -4,7 +4,8 @@
 // Brackbill et al., with the mean reference density of the pair), 5.85 (CFL factor), plus
 // the explicit laminar-viscosity limit 0.125 h^2 / nu. As in SPHysics the force criterion
 // takes the fluid particle with the largest |a| (without gravity) and uses |a + g| there;
-// the sound-speed criterion uses the largest fluid sound speed.
+// the sound-speed criterion uses the largest fluid sound speed. max_visc_rate is SPHysics's
+// visc_dt: the largest v_ij . r_ij / (r^2 + eta^2) over the step's interaction passes so far.
 #pragma once
 
 #include "particle_state.hpp"
@@ -52,6 +53,9 @@ DtEstimate variable_time_step(const ParticleState<Dim>& s, const std::array<doub
   double fa_max = -1.0, cs_max = 0.0;
   std::size_t i_fa = s.size();
   for (std::size_t i = 0; i < s.size(); ++i) {
+    // A deactivated particle keeps its frozen sound speed in the criterion, as in
+    // SPHysics's loop over nbp1..np; its acceleration there is zero.
+    if (s.kind[i] == kInactive) cs_max = std::max(cs_max, s.cs[i]);
     if (s.kind[i] != kFluid) continue;
     double a2 = 0;
     for (int d = 0; d < Dim; ++d)

@@ -51,7 +51,7 @@ std::string format_seconds(double s) {
   return buffer;
 }
 
-constexpr std::uint64_t kCheckpointMagic = 0x32504b4348505349ULL; // "ISPHCKP2"
+constexpr std::uint64_t kCheckpointMagic = 0x33504b4348505349ULL; // "ISPHCKP3"
 
 template <int Dim> class Simulation {
 public:
@@ -158,6 +158,15 @@ private:
       upper_limit_[d] = bmax > dmax + margin ? bmax : dmax + extent;
       if (sphysics_clock_ && d == Dim - 1) upper_limit_[d] = dmax + 100.0 * extent; // no lid check
     }
+    // getdata's trash point for deactivated particles: x = 2 xmax, the other coordinates 0,
+    // where xmax is the largest x of all particles plus 0.1 h (unless x is periodic), in
+    // REAL*4 as the original computes it.
+    float xmax = -3.0e38f;
+    for (std::size_t i = 0; i < s_.size(); ++i)
+      xmax = std::max(xmax, static_cast<float>(s_.x[0][i]));
+    if (!periodic_[0]) xmax += 0.1f * static_cast<float>(prm_.h);
+    trash_ = Vec{};
+    trash_[0] = static_cast<double>(2.0f * xmax);
   }
 
   // ---- physics -------------------------------------------------------------------------
@@ -205,11 +214,14 @@ private:
         if (s_.kind[i] == kFluid) s_.drho[i] = 0.0; // density is summed, not integrated
     pairs_total_ += rates.pair_count;
     evaluations_++;
+    step_visc_max_ = std::max(step_visc_max_, rates.max_visc_rate);
     return rates;
   }
 
-  DtEstimate estimate_dt(const RateSummary& rates) const {
-    DtEstimate e = variable_time_step<Dim>(s_, gravity_, rates.max_visc_rate, limits_);
+  // The viscous term uses SPHysics's visc_dt: zeroed at the start of a step and raised by
+  // every interaction pass of the step, so the corrector-stage estimate sees both passes.
+  DtEstimate estimate_dt() const {
+    DtEstimate e = variable_time_step<Dim>(s_, gravity_, step_visc_max_, limits_);
     if (!prm_.time.variable_dt) e.dt_new = dt_, e.limit = DtLimit::Fixed;
     return e;
   }
@@ -252,30 +264,51 @@ private:
     }
   }
 
-  // SPHysics calls check_limits before every interaction pass, so a particle that crosses
-  // the container limits during the first half step is taken out there and left at its
-  // start-of-step position with zero velocity (what the original's arrays then hold).
-  void deactivate_escaped_mid_step() {
+  // SPHysics's check_limits, which the original calls before each interaction pass (under
+  // the SPHysics clock only; elsewhere leaving the domain is a failure, see check_state).
+  // A particle caught at the start of a step goes to the trash point (2 xmax, 0) with zero
+  // velocity. One caught after the first half step ends the step at its start-of-step
+  // position and density, because the corrector integrates its zero rates from there.
+  // Either way it is frozen for the rest of the run.
+  void check_limits(bool mid_step) {
     if (!sphysics_clock_) return;
+    int caught = 0;
     for (std::size_t i = 0; i < s_.size(); ++i) {
       if (s_.kind[i] != kFluid) continue;
       for (int d = 0; d < Dim; ++d) {
         if (periodic_[d] || (s_.x[d][i] >= lower_limit_[d] && s_.x[d][i] <= upper_limit_[d]))
           continue;
-        report_deactivation(i, d);
+        report_deactivation(i);
+        ++caught;
         s_.kind[i] = kInactive;
-        for (int e = 0; e < Dim; ++e)
-          s_.x[e][i] = s_.x_old[e][i], s_.v[e][i] = 0.0, s_.v_old[e][i] = 0.0;
+        for (int e = 0; e < Dim; ++e) {
+          s_.x[e][i] = mid_step ? s_.x_old[e][i] : trash_[e];
+          s_.v[e][i] = 0.0, s_.v_old[e][i] = 0.0;
+        }
+        if (mid_step) s_.rho[i] = s_.rho_old[i];
+        eos_update(i);
         break;
       }
     }
+    if (caught > 0)
+      log_line(" Number " + sphysics::list_int(caught) + "  time" +
+               sphysics::list_real4(static_cast<float>(time_)));
   }
 
-  void report_deactivation(std::size_t i, int d) const {
-    static const char* axis_names = Dim == 2 ? "xz" : "xyz";
-    std::printf(
-        "particle %lld out of limits at t = %.9g s (%c = %.7g): deactivated, as SPHysics does\n",
-        static_cast<long long>(s_.id[i]), time_, axis_names[d], s_.x[d][i]);
+  // The original's wording, with the particle's IPART row (counted from 1) and the position
+  // where it was caught, so the two codes' logs can be compared line by line.
+  void report_deactivation(std::size_t i) {
+    const int top = Dim - 1;
+    log_line(" Particle out of limits: " + sphysics::list_int(s_.id[i] + 1) +
+             "   last X position: " + sphysics::list_real4(static_cast<float>(s_.x[0][i])) +
+             "   last Z-position: " + sphysics::list_real4(static_cast<float>(s_.x[top][i])));
+  }
+
+  // sphysics/sph.out (the original's log file) when SPHysics output is on; deactivations
+  // also go to stdout.
+  void log_line(const std::string& text, bool to_stdout = true) {
+    if (to_stdout) std::printf("%s\n", text.c_str());
+    if (sphysics_log_.is_open()) sphysics_log_ << text << "\n";
   }
 
   void advance_dbc_counter() {
@@ -288,12 +321,15 @@ private:
   // The stage both schemes share: rates at t, then rho, x, v to t + dt/2. Returns the
   // predictor-stage time-step estimate.
   DtEstimate predictor_stage(double half) {
-    const DtEstimate predicted = estimate_dt(compute_all_rates());
+    step_visc_max_ = 0.0;
+    check_limits(false);
+    compute_all_rates();
+    const DtEstimate predicted = estimate_dt();
     save_old_state();
     advance_dbc_counter();
     half_step(half);
     wrap_periodic();
-    deactivate_escaped_mid_step();
+    check_limits(true);
     return predicted;
   }
 
@@ -301,8 +337,8 @@ private:
   void step_predictor_corrector() {
     const double half = 0.5 * dt_;
     const DtEstimate predicted = predictor_stage(half);
-    const DtEstimate corrected = estimate_dt(compute_all_rates());
-    finish_estimate(predicted, corrected);
+    compute_all_rates();
+    finish_estimate(predicted, estimate_dt());
     const double eps = prm_.xsph_epsilon;
     const std::size_t n = s_.size();
 #pragma omp parallel for schedule(static)
@@ -351,18 +387,9 @@ private:
       }
     }
     wrap_periodic();
-    finish_estimate(predicted, estimate_dt_after_symplectic());
-  }
-
-  DtEstimate estimate_dt_after_symplectic() {
     // SPHysics evaluates the corrector-stage criteria after the final update: the
     // accelerations are those of the corrector pass, the sound speeds the new ones.
-    double max_visc = 0;
-    for (std::size_t i = 0; i < s_.size(); ++i)
-      max_visc = std::max(max_visc, s_.visc_rate[i]);
-    RateSummary r;
-    r.max_visc_rate = max_visc;
-    return estimate_dt(r);
+    finish_estimate(predicted, estimate_dt());
   }
 
   void finish_estimate(const DtEstimate& predicted, const DtEstimate& corrected) {
@@ -448,18 +475,11 @@ private:
       }
       if (!std::isfinite(s_.rho[i])) nan_failure(i, "density", s_.rho[i]);
       if (!std::isfinite(s_.p[i])) nan_failure(i, "pressure", s_.p[i]);
-      if (s_.kind[i] != kFluid) continue;
+      // Under the SPHysics clock check_limits deactivates it at the start of the next step.
+      if (s_.kind[i] != kFluid || sphysics_clock_) continue;
       for (int d = 0; d < Dim; ++d) {
         if (periodic_[d]) continue;
         if (s_.x[d][i] < lower_limit_[d] || s_.x[d][i] > upper_limit_[d]) {
-          if (sphysics_clock_) {
-            // As SPHysics's check_limits: the particle is taken out of the run and frozen.
-            report_deactivation(i, d);
-            s_.kind[i] = kInactive;
-            for (int e = 0; e < Dim; ++e)
-              s_.v[e][i] = 0.0;
-            break;
-          }
           char text[256];
           std::snprintf(
               text, sizeof text,
@@ -599,6 +619,12 @@ private:
 
   void write_sphysics_part(const std::string& name) {
     sphysics::write_part(to_particle_set(), Dim, (sphysics_dir() / name).string());
+    // poute's log lines: the snapshot, the step count after the step, the time and new dt.
+    if (name != "EPART") log_line(" " + name, false);
+    log_line(" In poute_2D, itime = " + sphysics::list_int(step_), false);
+    log_line(" time, dt  " + sphysics::list_real4(static_cast<float>(time_)) +
+                 sphysics::list_real4(static_cast<float>(dt_)),
+             false);
     std::ofstream dt_file(sphysics_dir() / "DT", std::ios::app);
     dt_file << sphysics::list_real4(static_cast<float>(time_))
             << sphysics::list_real4(static_cast<float>(last_estimate_.dt_force))
@@ -679,6 +705,7 @@ private:
 
   void flush_diagnostics() {
     if (diagnostics_.is_open()) diagnostics_.flush();
+    if (sphysics_log_.is_open()) sphysics_log_.flush();
   }
 
   // ---- checkpoint -------------------------------------------------------------------------
@@ -706,12 +733,14 @@ private:
                                           ? fs::file_size(run_path() / "diagnostics.csv")
                                           : 0;
       put(out, diag_size);
-      std::uint64_t dt_size = 0, energy_size = 0;
+      std::uint64_t dt_size = 0, energy_size = 0, log_size = 0;
       if (opt_.sphysics_output) {
+        sphysics_log_.flush();
         dt_size = fs::file_size(sphysics_dir() / "DT");
         energy_size = fs::file_size(sphysics_dir() / "ENERGY");
+        log_size = fs::file_size(sphysics_dir() / "sph.out");
       }
-      put(out, dt_size), put(out, energy_size);
+      put(out, dt_size), put(out, energy_size), put(out, log_size);
       const std::uint64_t bubble_size =
           fs::exists(run_path() / "bubble.csv") ? fs::file_size(run_path() / "bubble.csv") : 0;
       put(out, bubble_size);
@@ -744,8 +773,10 @@ private:
     std::int32_t dim = 0, limit = 0;
     get(in, magic), get(in, dim), get(in, n);
     // Gas insertion only ever adds particles.
-    if (magic != kCheckpointMagic || dim != Dim || n < s_.size() ||
-        (n != s_.size() && prm_.insertions.empty()))
+    if (magic != kCheckpointMagic)
+      throw InputError(file.string() +
+                       ": not a checkpoint of this intusph version (format ISPHCKP3 expected)");
+    if (dim != Dim || n < s_.size() || (n != s_.size() && prm_.insertions.empty()))
       throw InputError(
           file.string() +
           ": checkpoint does not belong to this run (dimension or particle count differ)");
@@ -753,10 +784,10 @@ private:
         get(in, grab_energy_);
     get(in, next_dt_), get(in, limit);
     next_limit_ = static_cast<DtLimit>(limit);
-    std::uint64_t diag_size = 0, dt_size = 0, energy_size = 0, entries = 0;
+    std::uint64_t diag_size = 0, dt_size = 0, energy_size = 0, log_size = 0, entries = 0;
     std::uint64_t bubble_size = 0;
-    get(in, diag_size), get(in, dt_size), get(in, energy_size), get(in, bubble_size),
-        get(in, entries);
+    get(in, diag_size), get(in, dt_size), get(in, energy_size), get(in, log_size),
+        get(in, bubble_size), get(in, entries);
     if (fs::exists(run_path() / "bubble.csv"))
       fs::resize_file(run_path() / "bubble.csv", bubble_size);
     pvd_.clear();
@@ -791,6 +822,8 @@ private:
     if (opt_.sphysics_output && fs::exists(sphysics_dir() / "DT")) {
       fs::resize_file(sphysics_dir() / "DT", dt_size);
       fs::resize_file(sphysics_dir() / "ENERGY", energy_size);
+      if (fs::exists(sphysics_dir() / "sph.out"))
+        fs::resize_file(sphysics_dir() / "sph.out", log_size);
     }
     if (opt_.write_vtu) write_pvd((output_dir() / "particles.pvd").string(), pvd_);
   }
@@ -805,7 +838,7 @@ private:
   Vec gravity_{};
   std::array<bool, Dim> periodic_{};
   Vec period_min_{}, period_max_{};
-  Vec lower_limit_{}, upper_limit_{};
+  Vec lower_limit_{}, upper_limit_{}, trash_{};
   DtLimits limits_;
   std::vector<SurfaceTensionTerm> tension_;
   ShiftingScratch shifting_scratch_;
@@ -814,7 +847,7 @@ private:
   double dt_floor_ = 0;
   int dbc_interval_ = 1;
 
-  double time_ = 0, dt_ = 0, dt_used_ = 0, next_dt_ = 0;
+  double time_ = 0, dt_ = 0, dt_used_ = 0, next_dt_ = 0, step_visc_max_ = 0;
   DtLimit next_limit_ = DtLimit::Initial, used_limit_ = DtLimit::Initial;
   DtEstimate last_estimate_;
   long step_ = 0;
@@ -823,7 +856,7 @@ private:
   int ngrab_ = 0;
   double grab_energy_ = 0;
   std::vector<std::pair<double, std::string>> pvd_;
-  std::ofstream diagnostics_;
+  std::ofstream diagnostics_, sphysics_log_;
   std::vector<double> scratch_;
   std::size_t pairs_total_ = 0;
   long evaluations_ = 0;
@@ -837,12 +870,14 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
   if (opt_.restart) {
     read_checkpoint();
     open_diagnostics(true);
+    if (opt_.sphysics_output) sphysics_log_.open(sphysics_dir() / "sph.out", std::ios::app);
     std::printf("restarting at step %ld, t = %.9g s\n", step_, time_);
   } else {
     open_diagnostics(false);
     if (opt_.sphysics_output) {
       std::ofstream(sphysics_dir() / "DT") << " time dt1 dt2 dt_new\n";
       std::ofstream(sphysics_dir() / "ENERGY", std::ios::trunc);
+      sphysics_log_.open(sphysics_dir() / "sph.out", std::ios::trunc);
       write_energy_row();
     }
     if (prm_.bubble_phase >= 0) fs::remove(run_path() / "bubble.csv");

@@ -1,0 +1,253 @@
+// Defects against the original SPHysics 2-D found on answer files beyond Case 1, one test
+// each: the viscous time-step term of deactivated particles, the Gaussian kernel's tensile
+// correction, where check_limits leaves a deactivated particle and what it prints, and the
+// answer-file refusals (the line they name, the ideal gas). The same behaviours are checked
+// against the original's own output by the reference matrix (tests/sphysics_matrix.sh).
+#include "cell_list.hpp"
+#include "interactions.hpp"
+#include "kernels.hpp"
+#include "particle_state.hpp"
+#include "phase_table.hpp"
+#include "sphysics_format.hpp"
+#include "test_support.hpp"
+#include "time_step.hpp"
+
+#include <catch2/catch_approx.hpp>
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <regex>
+
+namespace fs = std::filesystem;
+using namespace intusph;
+using Catch::Matchers::ContainsSubstring;
+
+namespace {
+
+// A small 2-D SPHysicsGen answer file: a 0.28 x 0.28 m column in a 2 x 1 m box, Wendland,
+// predictor-corrector, no filter, artificial viscosity, a fixed dt of 5e-4 s, 1.5 ms.
+std::string answer_lines(int algorithm, int viscosity, int kernel_correction, int eos,
+                         int riemann) {
+  std::string text;
+  const auto line = [&](const std::string& value) { text += value + "   answer\n"; };
+  line("0");                               // 1 start
+  line("5");                               // 2 kernel
+  line(std::to_string(algorithm));         // 3 algorithm
+  line("0");                               // 4 filter
+  line(std::to_string(kernel_correction)); // 5 kernel correction
+  line(std::to_string(viscosity));         // 6 viscosity treatment
+  line(viscosity == 1 ? "0.1" : "1e-6");   // 7 viscosity value
+  line("0");                               // 8 vorticity
+  line(std::to_string(eos));               // 9 equation of state
+  for (const char* v : {"0.3",
+                        "10",
+                        "2",
+                        "15",
+                        "1",
+                        "2",
+                        "2.0,1.0",
+                        "0.02,0.02",
+                        "0",
+                        "0,0,0",
+                        "0",
+                        "0",
+                        "0",
+                        "0",
+                        "0",
+                        "2",
+                        "0",
+                        "0.02,0.3",
+                        "0.02,0.3",
+                        "0",
+                        "0.0015,0.0005",
+                        "0.",
+                        "0.0005,1.0,-1.0",
+                        "0.0005,0",
+                        "0.2",
+                        "0.92"})
+    line(v);
+  line(std::to_string(riemann));
+  if (riemann > 0) line("0,0");
+  line("1");
+  line("1");
+  return text;
+}
+
+test_support::CommandResult generate(const std::string& answers, const fs::path& dir,
+                                     const std::string& format = "sphysics") {
+  test_support::write_file(dir / "answers.txt", answers);
+  return test_support::run(std::string(INTUSPH_GEN_EXE) + " --from-sphysics '" +
+                           (dir / "answers.txt").string() + "' -o '" + (dir / "run").string() +
+                           "' --format " + format);
+}
+
+ParticleState<2> square_lattice(int n, double dx) {
+  ParticleState<2> s;
+  s.resize(static_cast<std::size_t>(n * n));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const auto k = static_cast<std::size_t>(i * n + j);
+      s.x[0][k] = (i + 0.5) * dx, s.x[1][k] = (j + 0.5) * dx;
+      s.v[0][k] = 0.01 * std::sin(7.0 * s.x[1][k]), s.v[1][k] = 0.0;
+      s.rho[k] = 1000.0, s.mass[k] = 1000.0 * dx * dx, s.p[k] = 0.0, s.cs[k] = 10.0;
+      s.phase[k] = 0, s.kind[k] = kFluid, s.id[k] = static_cast<std::int64_t>(k);
+    }
+  return s;
+}
+
+} // namespace
+
+TEST_CASE("A deactivated particle's stale viscous rate never reaches the time step; its sound "
+          "speed does",
+          "[sphysics][defects]") {
+  const int n = 12;
+  const double dx = 0.05, h = 1.3 * dx;
+  ParticleState<2> s = square_lattice(n, dx);
+  Phase water;
+  water.B = 1e5;
+  PhaseTable phases({water});
+  CellList<2> cells;
+  cells.configure(2 * h, {false, false}, {0, 0}, {1, 1});
+  const kernels::Wendland<2> kernel(h);
+  cells.rebuild(s);
+  const double fresh = compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial,
+                                     ContinuityForm::Standard, false>(s, cells, kernel, phases)
+                           .max_visc_rate;
+  REQUIRE(fresh > 0);
+  // Deactivate one particle with a stale, huge rate left over from before (as a particle that
+  // left the tank carries it): the next pass must not see it.
+  s.kind[0] = kInactive;
+  s.visc_rate[0] = 1e6;
+  s.cs[0] = 99.0;
+  cells.rebuild(s);
+  const RateSummary after =
+      compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Standard,
+                    false>(s, cells, kernel, phases);
+  CHECK(after.max_visc_rate < 2.0 * fresh);
+  // SPHysics's variable_time_step loops over every fluid row, deactivated ones too: their
+  // frozen sound speed stays in the criterion (here 99 m/s against the others' 10).
+  DtLimits limits;
+  limits.h = h;
+  const DtEstimate e = variable_time_step<2>(s, {0.0, -9.81}, after.max_visc_rate, limits);
+  CHECK(e.dt_sound_viscous == Catch::Approx(h / (99.0 + h * after.max_visc_rate)));
+}
+
+TEST_CASE("The Gaussian kernel carries SPHysics's tensile correction with W(Delta p) = a2 "
+          "exp(-0.5)",
+          "[sphysics][defects][kernels]") {
+  const double h = 0.03;
+  STATIC_REQUIRE(kernels::Gaussian<2>::tensile_correction);
+  STATIC_REQUIRE(kernels::Gaussian<3>::tensile_correction);
+  STATIC_REQUIRE(kernels::CubicSpline<2>::tensile_correction);
+  STATIC_REQUIRE_FALSE(kernels::Wendland<2>::tensile_correction);
+  STATIC_REQUIRE_FALSE(kernels::Quadratic<2>::tensile_correction);
+  const kernels::Gaussian<2> g(h);
+  CHECK(g.w_delta_p() == Catch::Approx(std::exp(-0.5) / (kernels::pi * h * h)).epsilon(1e-14));
+  CHECK(g.w_delta_p() == Catch::Approx(g.w(h / std::sqrt(2.0))).epsilon(1e-14));
+
+  // Two particles in tension (negative pressure): the pair force gains R (W / W(dp))^4 with
+  // R = 0.2 (|p_i| / rho_i^2 + |p_j| / rho_j^2), as celij adds it.
+  ParticleState<2> s;
+  s.resize(2);
+  const double r = 0.9 * h, rho = 1000.0, p = -500.0, m = 0.5;
+  for (std::size_t k = 0; k < 2; ++k) {
+    s.x[0][k] = 0.5 + (k == 0 ? 0.0 : r), s.x[1][k] = 0.5;
+    s.v[0][k] = s.v[1][k] = 0.0;
+    s.rho[k] = rho, s.p[k] = p, s.cs[k] = 10.0, s.mass[k] = m;
+    s.phase[k] = 0, s.kind[k] = kFluid, s.id[k] = static_cast<std::int64_t>(k);
+  }
+  Phase water;
+  water.B = 1e5;
+  PhaseTable phases({water});
+  CellList<2> cells;
+  cells.configure(2 * h, {false, false}, {0, 0}, {1, 1});
+  cells.rebuild(s);
+  compute_rates<2, kernels::Gaussian<2>, ViscosityModel::Artificial, ContinuityForm::Standard,
+                false>(s, cells, g, phases);
+  const double pr = p / (rho * rho), fab = std::pow(g.w(r) / g.w_delta_p(), 4);
+  const double p_v = 2.0 * pr + 2.0 * 0.2 * std::fabs(pr) * fab;
+  const std::size_t left = s.x[0][0] < s.x[0][1] ? 0 : 1;
+  // a_left = -m p_v F (x_left - x_right), F = grad_factor(r).
+  CHECK(s.acc[0][left] == Catch::Approx(-m * p_v * g.grad_factor(r) * (-r)).epsilon(1e-12));
+}
+
+TEST_CASE("check_limits: a particle caught at the start of a step goes to (2 xmax, 0); one "
+          "caught mid-step stays where the step began; the log counts rows from 1",
+          "[sphysics][defects][sph]") {
+  const fs::path dir = test_support::temp_dir("check-limits");
+  const auto g = generate(answer_lines(1, 1, 0, 1, 0), dir);
+  INFO(g.output);
+  REQUIRE(g.status == 0);
+  const fs::path run = dir / "run";
+  const sphysics::Indat d = sphysics::read_indat((run / "INDAT").string());
+  const auto np = static_cast<std::size_t>(d.integer(sphysics::indat::np)),
+             nb = static_cast<std::size_t>(d.integer(sphysics::indat::nb)),
+             nbf = static_cast<std::size_t>(d.integer(sphysics::indat::nbf));
+  ParticleSet p = sphysics::read_part((run / "IPART").string(), 2, np, nb, nbf);
+  // Two fluid particles moved away from the column, just above the floor, diving at it: A
+  // leaves the container (z < -dz/2) within the first half step, B only in the full step.
+  const std::size_t a = np - 1, b = np - 2;
+  p.x[a] = 1.0, p.z[a] = 0.02, p.w[a] = -200.0;
+  p.x[b] = 1.5, p.z[b] = 0.02, p.w[b] = -90.0;
+  sphysics::write_part(p, 2, (run / "IPART").string());
+  // Run it as an original SPHysics directory (INDAT + IPART only).
+  fs::remove(run / "params.yaml");
+  fs::remove(run / "particles.vtu");
+  const auto r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + run.string() +
+                                   "' --sphysics-output --no-vtu --quiet");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const ParticleSet end =
+      sphysics::read_part((run / "sphysics" / "EPART").string(), 2, np, nb, nbf);
+  // A: frozen at its start-of-step position, at rest.
+  CHECK(end.x[a] == Catch::Approx(1.0).margin(1e-7));
+  CHECK(end.z[a] == Catch::Approx(0.02).margin(1e-7));
+  CHECK(end.u[a] == 0.0);
+  CHECK(end.w[a] == 0.0);
+  // B: getdata's trash point, x = 2 (largest x of all particles + 0.1 h) in REAL*4, z = 0.
+  float xmax = -1e30f;
+  for (std::size_t i = 0; i < np; ++i)
+    xmax = std::max(xmax, static_cast<float>(p.x[i]));
+  xmax += 0.1f * static_cast<float>(d[sphysics::indat::h]);
+  CHECK(end.x[b] == Catch::Approx(static_cast<double>(2.0f * xmax)).margin(1e-6));
+  CHECK(end.z[b] == 0.0);
+  CHECK(end.u[b] == 0.0);
+  CHECK(end.w[b] == 0.0);
+  // The log names IPART rows counted from 1 and the clock of the step that caught them:
+  // A in step 1 (t = 0), B at the start of step 2 (t = dt, REAL*4 5e-4 s).
+  const std::string log = test_support::read_file(run / "sphysics" / "sph.out");
+  const std::regex caught_a("Particle out of limits: +" + std::to_string(a + 1) +
+                            " .*\\n Number +1  time +0\\.0+ *\\n");
+  const std::regex caught_b("Particle out of limits: +" + std::to_string(b + 1) +
+                            " .*\\n Number +1  time +(4\\.99999|5\\.00000)[0-9]+E-04 *\\n");
+  CHECK(std::regex_search(log, caught_a));
+  CHECK(std::regex_search(log, caught_b));
+  CHECK_THAT(r.output, ContainsSubstring("Particle out of limits: "));
+}
+
+TEST_CASE("Answer-file refusals name the answer line, and the ideal gas is refused cleanly",
+          "[sphysics][defects][gen][bad-input]") {
+  struct Refusal {
+    std::string answers, where, what;
+  };
+  const std::vector<Refusal> refusals = {
+      {answer_lines(4, 1, 0, 1, 0), "answers.txt:3:", "time-stepping algorithm 4"},
+      {answer_lines(1, 3, 0, 1, 0), "answers.txt:6:", "viscosity treatment 3"},
+      {answer_lines(1, 1, 1, 1, 0), "answers.txt:5:", "kernel correction 1"},
+      {answer_lines(1, 2, 0, 1, 1), "answers.txt:36:", "Riemann solver"},
+      {answer_lines(1, 1, 0, 2, 0), "answers.txt:9:", "equation of state 2 (ideal gas"},
+  };
+  int k = 0;
+  for (const auto& refusal : refusals) {
+    for (const char* format : {"sphysics", "native"}) {
+      const fs::path dir = test_support::temp_dir("refusal-" + std::to_string(k++));
+      const auto r = generate(refusal.answers, dir, format);
+      INFO(r.output);
+      CHECK(r.status == 2);
+      CHECK_THAT(r.output, ContainsSubstring(refusal.where) && ContainsSubstring(refusal.what));
+      CHECK_FALSE(fs::exists(dir / "run"));
+    }
+  }
+}
