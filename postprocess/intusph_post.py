@@ -98,6 +98,19 @@ def save(fig, path):
 
 
 # ---------------------------------------------------------------- compare-sphysics
+def _sphysics_file(folder, name):
+    """folder/name, or folder/name.gz where the data are stored compressed (None if neither)."""
+    for candidate in (os.path.join(folder, name), os.path.join(folder, name + ".gz")):
+        if os.path.exists(candidate):
+            return candidate
+    return None
+
+
+def _open_text(path):
+    import gzip
+    return gzip.open(path, "rt") if path.endswith(".gz") else open(path)
+
+
 def read_part(path, columns):
     rows = np.loadtxt(path, ndmin=2)
     if rows.shape[1] != columns:
@@ -105,44 +118,150 @@ def read_part(path, columns):
     return rows
 
 
+def read_indat(folder):
+    """The INDAT values compare-sphysics needs: box, particle counts and h."""
+    path = _sphysics_file(folder, "INDAT")
+    if path is None:
+        raise PostError(f"{folder}: no INDAT (the reference folder must hold the run's INDAT)")
+    v = _open_text(path).read().split()
+    if len(v) < 47:
+        raise PostError(f"{path}: {len(v)} values, expected 47")
+    return {"vlx": float(v[18]), "vlz": float(v[20]), "h": float(v[24]), "np": int(v[25]), "nb": int(v[26])}
+
+
+def read_sphysics_log(path):
+    """Snapshots and deactivations from an SPHysics log (the original's sph.out or
+    run_stdout.log, or intusph's sphysics/sph.out, which copies its lines).
+
+    Returns ({name: (itime, time)}, [(row, name of the first snapshot that shows it inactive)]).
+    """
+    snapshots, deactivated, pending, name, itime = {}, [], [], None, None
+    for line in _open_text(path):
+        words = line.split()
+        if not words:
+            continue
+        if words[0].startswith("PART_") and len(words) == 1:
+            name = words[0]
+        elif line.strip().startswith("In poute_2D, itime ="):
+            itime = int(words[-1])
+            name = name or "EPART"
+        elif line.strip().startswith("time, dt") and name is not None and itime is not None:
+            snapshots[name] = (itime, float(words[2]))
+            deactivated += [(row, name) for row in pending]
+            pending, name, itime = [], None, None
+        elif line.strip().startswith("Particle out of limits:"):
+            pending.append(int(words[4]) - 1)  # the log counts rows from 1
+    return snapshots, deactivated
+
+
+def _inactive_rows(deactivated, order, name):
+    """Rows shown inactive in snapshot `name`: deactivated in or before it."""
+    k = order.index(name) if name in order else len(order)
+    return {row for row, where in deactivated if where in order and order.index(where) <= k}
+
+
 def compare_sphysics(args):
     ours_dir = os.path.join(args.run, "sphysics")
     if not os.path.isdir(ours_dir):
         raise PostError(f"{ours_dir}: not found (run intusph-sph with --sphysics-output)")
-    names = sorted(n for n in os.listdir(args.reference) if n.startswith("PART_")) + ["EPART"]
-    names = [n for n in names if os.path.exists(os.path.join(ours_dir, n)) and os.path.exists(os.path.join(args.reference, n))]
+    ref = args.reference
+    indat = read_indat(ref)
+    box = args.box or max(indat["vlx"], indat["vlz"])
+    nb = indat["nb"]
+    names = sorted({n[:9] for n in os.listdir(ref) if n.startswith("PART_")})
+    names += ["EPART"] if _sphysics_file(ref, "EPART") else []
+    names = [n for n in names if os.path.exists(os.path.join(ours_dir, n))]
     if not names:
-        raise PostError(f"no PART files in common between {ours_dir} and {args.reference}")
-    ref_dt = np.loadtxt(os.path.join(args.reference, "DT"), skiprows=1, ndmin=2)[:, 0]
-    nb = int(open(os.path.join(args.reference, "INDAT")).read().split()[26]) if os.path.exists(os.path.join(args.reference, "INDAT")) else 0
-    rows = []
-    for k, name in enumerate(names):
+        raise PostError(f"no PART files in common between {ours_dir} and {ref}")
+    ref_log = _sphysics_file(ref, "sph.out") or _sphysics_file(ref, "run_stdout.log")
+    our_log = _sphysics_file(ours_dir, "sph.out")
+    ref_snaps, ref_lost = read_sphysics_log(ref_log) if ref_log else ({}, [])
+    our_snaps, our_lost = read_sphysics_log(our_log) if our_log else ({}, [])
+    ref_order = sorted(ref_snaps, key=lambda n: ref_snaps[n][0])
+    our_order = sorted(our_snaps, key=lambda n: our_snaps[n][0])
+    rows, first = [], None
+    threshold = args.threshold * box
+    for name in names:
         a = read_part(os.path.join(ours_dir, name), 7)
-        b = read_part(os.path.join(args.reference, name), 7)
-        fl = slice(nb, None)
-        dpos = np.hypot(a[fl, 0] - b[fl, 0], a[fl, 1] - b[fl, 1])
-        dvel = np.hypot(a[fl, 2] - b[fl, 2], a[fl, 3] - b[fl, 3])
+        b = read_part(_sphysics_file(ref, name), 7)
+        if a.shape != b.shape:
+            raise PostError(f"{name}: {a.shape[0]} rows here, {b.shape[0]} in {ref}")
+        fluid = np.arange(nb, a.shape[0])
+        lost_a = _inactive_rows(our_lost, our_order, name) if our_log else set(fluid[(a[nb:, 2] == 0) & (a[nb:, 3] == 0)])
+        lost_b = _inactive_rows(ref_lost, ref_order, name) if ref_log else set(fluid[(b[nb:, 2] == 0) & (b[nb:, 3] == 0)])
+        active = np.array(sorted(set(fluid) - lost_a - lost_b), dtype=int)
+        dpos_all = np.hypot(a[nb:, 0] - b[nb:, 0], a[nb:, 1] - b[nb:, 1])
+        dpos = np.hypot(a[active, 0] - b[active, 0], a[active, 1] - b[active, 1])
+        dvel = np.hypot(a[active, 2] - b[active, 2], a[active, 3] - b[active, 3])
         drho = np.abs(a[:, 4] - b[:, 4])
         dp = np.abs(a[:, 5] - b[:, 5])
-        t = ref_dt[k] if k < len(ref_dt) else float("nan")
-        rows.append([name, t, dpos.max(), math.sqrt(np.mean(dpos ** 2)), dvel.max(), math.sqrt(np.mean(dvel ** 2)),
-                     drho.max(), dp.max()])
+        it_a, t_a = our_snaps.get(name, (-1, float("nan")))
+        it_b, t_b = ref_snaps.get(name, (-1, float("nan")))
+        flags = []
+        if it_a >= 0 and it_b >= 0 and it_a != it_b:
+            flags.append("step")
+        # The clocks are summed in REAL*4 there and double here: only a gap of half a mean
+        # step or more means the snapshots belong to different steps.
+        if it_b > 0 and np.isfinite(t_a) and abs(t_a - t_b) > 0.5 * t_b / it_b:
+            flags.append("time")
+        if lost_a != lost_b:
+            flags.append("deactivated")
+        worst = int(active[np.argmax(dpos)]) if len(active) else -1
+        rows.append([name, it_a, it_b, t_a, t_b, dpos.max() if len(active) else 0.0,
+                     math.sqrt(np.mean(dpos ** 2)) if len(active) else 0.0, dpos_all.max(),
+                     dvel.max() if len(active) else 0.0, drho.max(), dp.max(), len(lost_a), len(lost_b),
+                     len(lost_a ^ lost_b), " ".join(flags)])
+        if first is None and len(active) and dpos.max() > threshold:
+            first = (name, worst, a, b)
     d = out_dir(args, args.run)
     write_csv(os.path.join(d, "compare_sphysics.csv"),
-              ["file", "time_s", "max_dx_m", "rms_dx_m", "max_du_m_s", "rms_du_m_s", "max_drho", "max_dp_Pa"], rows)
-    t = [r[1] for r in rows]
+              ["file", "itime", "itime_reference", "time_s", "time_reference_s", "max_dx_m", "rms_dx_m",
+               "max_dx_all_m", "max_du_m_s", "max_drho", "max_dp_Pa", "inactive", "inactive_reference",
+               "inactive_differing", "mismatch"], rows)
+    t = [r[4] if np.isfinite(r[4]) else r[3] for r in rows]
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.semilogy(t, [r[2] for r in rows], "o-", label="max |position difference|")
-    ax.semilogy(t, [r[3] for r in rows], "s--", label="rms position difference")
-    ax.axhline(1e-4 * args.box, color="k", lw=0.8, ls=":", label=f"1e-4 of the {args.box:g} m box")
+    ax.semilogy(t, [max(r[5], 1e-12) for r in rows], "o-", label="max |position difference|, active particles")
+    ax.semilogy(t, [max(r[6], 1e-12) for r in rows], "s--", label="rms, active particles")
+    if any(r[7] > r[5] for r in rows):
+        ax.semilogy(t, [max(r[7], 1e-12) for r in rows], "x:", label="max, all fluid rows")
+    ax.axhline(threshold, color="k", lw=0.8, ls=":", label=f"{args.threshold:g} of the {box:g} m box")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("fluid particle position difference (m)")
-    ax.set_title("intusph-sph against the original SPHysics 2-D")
-    ax.legend()
+    ax.set_title(f"intusph-sph against the original SPHysics 2-D: {os.path.basename(os.path.normpath(ref))}")
+    ax.legend(fontsize=8)
     save(fig, os.path.join(d, "compare_sphysics.png"))
     for r in rows:
-        print(f"{r[0]:>10}  t = {r[1]:.6f} s  max|dx| {r[2]:.3e} m  rms {r[3]:.3e} m  max|du| {r[4]:.3e} m/s  "
-              f"max|drho| {r[6]:.3e}  max|dp| {r[7]:.3e} Pa")
+        mark = f"  MISMATCH: {r[14]}" if r[14] else ""
+        print(f"{r[0]:>10}  step {r[1]}/{r[2]}  t = {r[4]:.6f} s  max|dx| {r[5]:.3e} m (all rows {r[7]:.3e})  "
+              f"rms {r[6]:.3e} m  max|du| {r[8]:.3e} m/s  max|drho| {r[9]:.3e}  max|dp| {r[10]:.3e} Pa  "
+              f"inactive {r[11]}/{r[12]}{mark}")
+    if first is not None:
+        name, row, a, b = first
+        print(f"first divergence past {threshold:.3g} m: {name}, IPART row {row + 1} "
+              f"({np.hypot(a[row, 0] - b[row, 0], a[row, 1] - b[row, 1]):.3e} m apart); "
+              f"it and its neighbours within 2h = {2 * indat['h']:.4g} m in the original:")
+        r2 = (b[:, 0] - b[row, 0]) ** 2 + (b[:, 1] - b[row, 1]) ** 2
+        near = np.argsort(r2)[: int(np.sum(r2 < (2 * indat["h"]) ** 2))]
+        print("    row  kind       x_ref        z_ref    |dx| (m)    |du| (m/s)   rho_ref    drho       p_ref       dp")
+        for j in near:
+            print(f"  {j + 1:5d}  {'fluid' if j >= nb else 'wall ':5s}  {b[j, 0]:11.6f}  {b[j, 1]:11.6f}  "
+                  f"{math.hypot(a[j, 0] - b[j, 0], a[j, 1] - b[j, 1]):10.3e}  {math.hypot(a[j, 2] - b[j, 2], a[j, 3] - b[j, 3]):10.3e}  "
+                  f"{b[j, 4]:9.3f}  {a[j, 4] - b[j, 4]:9.2e}  {b[j, 5]:10.2f}  {a[j, 5] - b[j, 5]:9.2e}")
+    if args.check:
+        failures = []
+        worst = max(r[5] for r in rows)
+        if worst > threshold:
+            failures.append(f"largest active-particle difference {worst:.3e} m exceeds {threshold:.3e} m")
+        steps = [(r[1], r[2]) for r in rows if r[0] == "EPART" and r[1] >= 0 and r[2] >= 0]
+        for ours, theirs in steps:
+            if abs(ours - theirs) > 0.01 * theirs:
+                failures.append(f"step count {ours} against {theirs} (more than 1 % apart)")
+        lost = [r[0] for r in rows if r[13] > 0]
+        if lost:
+            failures.append("deactivated particles differ in " + ", ".join(lost))
+        if failures:
+            raise PostError(f"{args.run} against {ref}: " + "; ".join(failures))
+        print(f"agrees with {ref}: every stored snapshot within {threshold:.3g} m, same deactivated particles")
 
 
 # ---------------------------------------------------------------- laplace
@@ -720,7 +839,7 @@ def report(args):
         run = os.path.join(runs, "sphysics_case1")
         _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(ref, "Case1.txt"), "-o", run, "--format", "sphysics")
         _tool(bindir, "intusph-sph", run, "--sphysics-output", "--no-vtu", "--quiet")
-        compare_sphysics(argparse.Namespace(run=run, reference=ref, box=4.0, output=out))
+        compare_sphysics(argparse.Namespace(run=run, reference=ref, box=None, threshold=1e-4, check=False, output=out))
         with open(os.path.join(out, "compare_sphysics.csv")) as f:
             last = list(csv.DictReader(f))[-1]
         worst = float(last["max_dx_m"])
@@ -855,7 +974,10 @@ def main(argv=None):
     c = sub.add_parser("compare-sphysics", help="differences against an original SPHysics run, per output time")
     c.add_argument("run")
     c.add_argument("reference")
-    c.add_argument("--box", type=float, default=4.0, help="box size for the 1e-4 reference line (m)")
+    c.add_argument("--box", type=float, help="length scale of the tolerance (m); default: the larger box side of the reference INDAT")
+    c.add_argument("--threshold", type=float, default=1e-4, help="agreement tolerance as a fraction of the box (default 1e-4)")
+    c.add_argument("--check", action="store_true",
+                   help="exit 2 unless every snapshot agrees within the tolerance, the step counts within 1 %% and the deactivated particles match")
     c.set_defaults(func=compare_sphysics)
     l = sub.add_parser("laplace", help="pressure jump and L2 norm for static drops / bubbles")
     l.add_argument("runs", nargs="+")

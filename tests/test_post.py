@@ -82,6 +82,51 @@ class PostTests(unittest.TestCase):
         run(os.path.join(BIN, "intusph-post"), "front", runs, "--data", data, "-o", out)
         self.assertTrue(os.path.exists(os.path.join(out, "front.png")))
 
+    def test_compare_sphysics_flags_what_differs(self):
+        """Against a copy of a reference-matrix cell altered by hand: a particle deactivated in
+        one code only is left out of the active maxima and flagged; a snapshot of another step
+        is flagged; --check fails naming the cause; the first-divergence report names the row."""
+        import gzip
+        import shutil
+        ref = os.path.join(SOURCE, "tests", "reference", "sphysics2d-matrix", "c02_column_gaussian_shepard_pc_art_sc")
+        ours = os.path.join(self.tmp, "altered", "sphysics")
+        os.makedirs(ours)
+        for name in os.listdir(ref):
+            if name.endswith(".gz"):
+                with gzip.open(os.path.join(ref, name), "rb") as src, open(os.path.join(ours, name[:-3]), "wb") as dst:
+                    shutil.copyfileobj(src, dst)
+            else:
+                shutil.copy(os.path.join(ref, name), ours)
+        nb = intusph_post.read_indat(ref)["nb"]
+        row = nb + 10  # a fluid row, 0-based
+        epart = np.loadtxt(os.path.join(ours, "EPART"))
+        epart[row, :4] = [4.8, 0.0, 0.0, 0.0]  # moved to the trash point here only
+        epart[row + 1, 0] += 3e-3  # and a neighbour pushed 3 mm
+        np.savetxt(os.path.join(ours, "EPART"), epart, fmt="%16.8E", delimiter="")
+        log = open(os.path.join(ours, "sph.out")).read().split("\n")
+        at = max(k for k, line in enumerate(log) if "In poute_2D" in line)
+        log.insert(at, f" Particle out of limits: {row + 1}   last X position: 0.5   last Z-position: -0.1")
+        log = [line.replace("itime =          796", "itime =          797") for line in log]  # PART_0009
+        open(os.path.join(ours, "sph.out"), "w").write("\n".join(log))
+        out = os.path.join(self.tmp, "altered-post")
+        text = run(os.path.join(BIN, "intusph-post"), "compare-sphysics", os.path.dirname(ours), ref, "-o", out)
+        rows = {r["file"]: r for r in self.rows(os.path.join(out, "compare_sphysics.csv"))}
+        last = rows["EPART"]
+        self.assertEqual(last["inactive"], "1")
+        self.assertEqual(last["inactive_reference"], "0")
+        self.assertIn("deactivated", last["mismatch"])
+        self.assertAlmostEqual(float(last["max_dx_m"]), 3e-3, delta=1e-6)  # the trashed row is left out
+        self.assertGreater(float(last["max_dx_all_m"]), 4.0)  # but counted among all rows
+        self.assertEqual(rows["PART_0001"]["mismatch"], "")
+        self.assertIn(f"IPART row {row + 2}", text)
+        self.assertEqual((rows["PART_0009"]["itime"], rows["PART_0009"]["itime_reference"]), ("797", "796"))
+        self.assertIn("step", rows["PART_0009"]["mismatch"])
+        result = subprocess.run([os.path.join(BIN, "intusph-post"), "compare-sphysics", os.path.dirname(ours), ref,
+                                 "-o", out, "--check"], capture_output=True, text=True)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("deactivated particles differ in EPART", result.stderr)
+        self.assertIn("exceeds", result.stderr)
+
     def test_report(self):
         if not os.path.isdir(os.path.join(SHARED, "reference")):
             self.skipTest("reference data not found")
