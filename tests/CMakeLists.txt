@@ -27,3 +27,14 @@ catch_discover_tests(intusph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 # intusph-post (Python) on small runs; needs the interpreter with numpy, matplotlib and vtk.
 add_test(NAME intusph_post_subcommands
          COMMAND ${INTUSPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_post.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+
+# The SPHysics reference matrix: one test per cell (README in the folder says how the data
+# were made with the original code).
+file(GLOB matrix_cells LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/reference/sphysics2d-matrix/c*)
+foreach(cell ${matrix_cells})
+  get_filename_component(cell_name ${cell} NAME)
+  add_test(NAME sphysics_matrix_${cell_name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sphysics_matrix.sh ${cell} ${CMAKE_BINARY_DIR}/bin
+                   ${CMAKE_BINARY_DIR}/matrix/${cell_name})
+  set_tests_properties(sphysics_matrix_${cell_name} PROPERTIES LABELS "sphysics;matrix")
+endforeach()
