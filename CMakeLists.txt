@@ -1,7 +1,9 @@
 cmake_minimum_required(VERSION 3.22)
 project(intusph VERSION 0.1.0 LANGUAGES CXX)
 
-# One build for the whole toolkit; every executable lands in build/bin.
+# One build for the whole toolkit; every executable lands in build/bin. `cmake --install`
+# puts the executables in PREFIX/bin and the data in PREFIX/share/intusph; `cpack -G DEB`
+# packages the same layout under /usr.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -9,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+include(GNUInstallDirs)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra)
@@ -29,10 +32,43 @@ else()
   set(INTUSPH_YAML yaml-cpp)
 endif()
 
+# The commit this build comes from, for summary.json ("unknown" outside a git checkout).
+execute_process(COMMAND git describe --always --dirty --abbrev=12 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE INTUSPH_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE commit_status)
+if(NOT commit_status EQUAL 0 OR INTUSPH_COMMIT STREQUAL "")
+  set(INTUSPH_COMMIT "unknown")
+endif()
+
 add_subdirectory(sph)
 add_subdirectory(gen)
 add_subdirectory(analytic)
 add_subdirectory(postprocess)
+
+# ---- install: executables, the analytic material data, the shipped cases and the reference
+# data (the validation report runs on them), found at run time relative to PREFIX/bin.
+install(TARGETS intusph-gen intusph-sph intusph-analytic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(INTUSPH_SHARE_DESTINATION ${CMAKE_INSTALL_DATADIR}/intusph)
+install(DIRECTORY analytic/data/ DESTINATION ${INTUSPH_SHARE_DESTINATION}/analytic)
+install(DIRECTORY cases/ DESTINATION ${INTUSPH_SHARE_DESTINATION}/cases
+        PATTERN "run" EXCLUDE)
+install(DIRECTORY tests/reference/ DESTINATION ${INTUSPH_SHARE_DESTINATION}/reference)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# ---- Debian package (cpack -G DEB in build/): the same layout under /usr.
+set(CPACK_PACKAGE_NAME intusph)
+set(CPACK_PACKAGE_VENDOR "intusph developers")
+set(CPACK_PACKAGE_CONTACT "intusph developers <intusph@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "intumescent coating expansion: multiphase SPH solver and analytic expansion/steel model")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# Shared libraries (VTK, yaml-cpp, the OpenMP runtime, libstdc++) from dpkg-shlibdeps; the
+# post-processor's Python modules by name.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-numpy, python3-matplotlib, python3-vtk9")
+include(CPack)
 
 enable_testing()
 add_subdirectory(tests)

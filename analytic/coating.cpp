@@ -1,6 +1,7 @@
 #include "coating.hpp"
 
 #include "error.hpp"
+#include "install_layout.hpp"
 #include "yaml_reader.hpp"
 
 #include <cmath>
@@ -15,7 +16,11 @@ namespace intusph::analytic {
 
 std::string default_data_dir() {
   if (const char* env = std::getenv("INTUSPH_DATA"); env && *env) return env;
-  return INTUSPH_ANALYTIC_DATA_DIR;
+  if (const auto share = installed_share_dir(); !share.empty())
+    return (share / "analytic").string();
+  if (running_from_build_tree()) return INTUSPH_ANALYTIC_DATA_DIR;
+  throw InputError("analytic data not found: expected PREFIX/share/intusph/analytic beside this "
+                   "executable's PREFIX/bin (or set INTUSPH_DATA to a folder like analytic/data)");
 }
 
 TemperatureProfile parse_profile(const std::string& name) {

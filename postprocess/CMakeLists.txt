@@ -7,3 +7,8 @@ endif()
 set(INTUSPH_POST_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/intusph_post.py)
 configure_file(intusph-post.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/intusph-post @ONLY
                FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
+# The installed launcher finds the script relative to itself.
+configure_file(intusph-post-installed.in ${CMAKE_CURRENT_BINARY_DIR}/intusph-post @ONLY)
+install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/intusph-post DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES intusph_post.py DESTINATION ${CMAKE_INSTALL_DATADIR}/intusph/python)

@@ -75,6 +75,27 @@ def read_params(run):
     return values
 
 
+def case_name(run):
+    """The case a run directory holds (params.yaml's `case`), for figure titles."""
+    name = read_params(run).get("case", "")
+    return name or os.path.basename(os.path.normpath(run))
+
+
+def phase_names(run):
+    """Phase id -> name from params.yaml's phases list (without a YAML library)."""
+    names, current = {}, None
+    path = os.path.join(run, "params.yaml")
+    if os.path.exists(path):
+        for line in open(path):
+            text = line.strip()
+            if text.startswith("- name:"):
+                current = text.split(":", 1)[1].strip()
+            elif text.startswith("id:") and current is not None:
+                names[int(text.split(":", 1)[1])] = current
+                current = None
+    return names
+
+
 def out_dir(args, run):
     path = args.output or os.path.join(run, "post")
     os.makedirs(path, exist_ok=True)
@@ -369,6 +390,7 @@ def laplace(args):
     a2.set_xlabel("dx / R")
     a2.set_ylabel("L2 norm of pressure, central line")
     a2.legend()
+    fig.suptitle(", ".join(dict.fromkeys(case_name(run) for run in args.runs)) + ": Young-Laplace pressure jump")
     save(fig, os.path.join(d, "laplace.png"))
 
 
@@ -401,7 +423,9 @@ def profile(args):
     write_csv(os.path.join(d, f"profile_{args.field}_{args.line}.csv"),
               [args.line + "_m", args.field] + (["hydrostatic_Pa"] if args.hydrostatic is not None else []), rows)
     ax.set_xlabel(f"{args.line} (m)")
-    ax.set_ylabel(args.field + (" (Pa)" if args.field == "pressure" else ""))
+    units = {"pressure": " (Pa)", "density": " (kg/m^3)", "speed": " (m/s)"}
+    ax.set_ylabel(args.field + units.get(args.field, ""))
+    ax.set_title(f"{case_name(args.run)}: {args.field} along {args.line} at {args.at}")
     ax.legend()
     save(fig, os.path.join(d, f"profile_{args.field}_{args.line}.png"))
     print(f"profile of {args.field} along {args.line} at {args.at}: {len(rows)} particles, t = {t:.4g} s")
@@ -424,6 +448,7 @@ def front(args):
     ax.plot(data[:, 0], data[:, 1], "o", label=os.path.basename(args.data))
     ax.set_xlabel("time (s)")
     ax.set_ylabel("front position (m)")
+    ax.set_title(f"{case_name(args.run)}: dam-break front")
     ax.legend()
     save(fig, os.path.join(d, "front.png"))
     mask = data[:, 0] <= times[-1]
@@ -470,6 +495,8 @@ def film(args):
     ax.plot(t, count, "-s", ms=3, label="melt particles in the film")
     ax.axhline(0, color="k", lw=0.6)
     ax.set_xlabel("time (s)")
+    ax.set_ylabel("gap (mm); particles")
+    ax.set_title(f"{case_name(args.run)}: melt film between the bubbles")
     ax.legend()
     save(fig, os.path.join(d, "film.png"))
     if contact is None:
@@ -503,6 +530,7 @@ def decay(args):
     ax.semilogy(t, np.exp(-2 * theory * t), "--", label=f"exp(-16 pi^2 t / Re), Re = {args.re:g}")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("kinetic energy / initial")
+    ax.set_title(f"{case_name(args.run)}: kinetic-energy decay")
     ax.legend()
     save(fig, os.path.join(d, "decay.png"))
     print(f"velocity decay rate {rate:.4f} 1/s, theory 8 pi^2 / Re = {theory:.4f} ({100 * (rate / theory - 1):+.2f} %)")
@@ -522,17 +550,33 @@ def slice_images(args):
     plane = [a for a in range(3) if a != axis]
     fig, axes = plt.subplots(1, len(chosen), figsize=(3.6 * len(chosen) + 1.2, 3.8), squeeze=False)
     d = out_dir(args, args.run)
+    names = phase_names(args.run)
+    palette = plt.get_cmap("tab10")
+    units = {"pressure": "pressure (Pa)", "density": "density (kg/m^3)"}
+    sc = None
     for ax, (t, path) in zip(axes[0], chosen):
         p = read_vtu(path)
         sel = np.abs(p["x"][:, axis] - value) < 0.5 * h if np.ptp(p["x"][:, axis]) > 0 else np.ones(len(p["kind"]), bool)
-        colour = p["phase"][sel] + 2 * (p["kind"][sel] > 0) if args.field == "phase" else p[args.field][sel]
-        sc = ax.scatter(p["x"][sel, plane[0]], p["x"][sel, plane[1]], c=colour, s=2, cmap="viridis")
+        x, y = p["x"][sel, plane[0]], p["x"][sel, plane[1]]
+        if args.field == "phase":
+            # One colour per named phase, walls grey: a categorical legend, not a colour bar.
+            wall = p["kind"][sel] > 0
+            ax.scatter(x[wall], y[wall], c="0.6", s=2, label="walls")
+            for k, phase in enumerate(sorted(set(p["phase"][sel][~wall].tolist()))):
+                mine = ~wall & (p["phase"][sel] == phase)
+                ax.scatter(x[mine], y[mine], color=palette(k % 10), s=2, label=names.get(int(phase), f"phase {int(phase)}"))
+        else:
+            sc = ax.scatter(x, y, c=p[args.field][sel], s=2, cmap="viridis")
         ax.set_aspect("equal")
         ax.set_title(f"t = {t:.3g} s")
         ax.set_xlabel(f"{'xyz'[plane[0]]} (m)")
         ax.set_ylabel(f"{'xyz'[plane[1]]} (m)")
-    fig.colorbar(sc, ax=axes[0].tolist(), label=args.field if args.field != "phase" else "phase (walls +2)")
-    fig.savefig(os.path.join(d, "slice.png.part.png"), dpi=120)
+    if args.field == "phase":
+        axes[0][-1].legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), markerscale=4, fontsize=8, frameon=False)
+    else:
+        fig.colorbar(sc, ax=axes[0].tolist(), label=units.get(args.field, args.field))
+    fig.suptitle(f"{case_name(args.run)}: {args.field}, plane {args.plane} m", y=1.03)
+    fig.savefig(os.path.join(d, "slice.png.part.png"), dpi=120, bbox_inches="tight")
     plt.close(fig)
     os.replace(os.path.join(d, "slice.png.part.png"), os.path.join(d, "slice.png"))
     print(f"slice {args.plane} at t = {', '.join(f'{t:.3g}' for t, _ in chosen)} s -> {os.path.join(d, 'slice.png')}")
@@ -625,7 +669,8 @@ def orifice(args):
     a2.set_xlabel("time (ms)")
     a2.set_ylabel("length (mm)")
     a2.legend(fontsize=8)
-    fig.suptitle(f"Bubble at a submerged orifice, dx = {1e3 * dx:g} mm (plate top z = {1e3 * top:.1f} mm)")
+    fig.suptitle(f"{case_name(args.run)}: bubble at a submerged orifice, dx = {1e3 * dx:g} mm "
+                 f"(plate top z = {1e3 * top:.1f} mm)")
     save(fig, os.path.join(d, "orifice.png"))
     for r in rows:
         line = (f"t = {1e3 * r[0]:7.3f} ms  gas above {r[1]:6d}  V {1e6 * r[2]:8.3f} cm^3  height {1e3 * r[3]:6.2f} mm  "
@@ -665,6 +710,7 @@ def radius(args):
     a2.set_xlabel("time (s)")
     a2.set_ylabel("growth rate dR/dt (mm/s)")
     a2.legend()
+    fig.suptitle(f"{case_name(args.run)}: bubble radius and growth rate")
     save(fig, os.path.join(d, "radius.png"))
     write_csv(os.path.join(d, "radius.csv"), header, rows)
     # The time-step history (Figure 6.21 analogue).
@@ -673,6 +719,7 @@ def radius(args):
     ax.semilogy(diag["time"], diag["dt"], "-")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("time step (s)")
+    ax.set_title(f"{case_name(args.run)}: time step")
     save(fig, os.path.join(d, "time_step.png"))
     print(f"bubble radius at t = {t[-1]:.4g} s: interface {1e3 * rows[-1][1]:.4f} mm, volume {1e3 * rows[-1][2]:.4f} mm")
 
@@ -813,9 +860,9 @@ def _hydrostatic_layer_error(run, H, h, t_from):
     return float(np.max(np.abs(total / count)) / (1000.0 * 9.81 * H))
 
 
-def _variant_run(bindir, source, runs, case_name, run_name, edits, *solver_args):
+def _variant_run(bindir, cases, runs, case_name, run_name, edits, *solver_args):
     """Generates cases/CASE with text edits into runs/RUN and runs the solver on it."""
-    text = open(os.path.join(source, "cases", case_name, "case.yaml")).read()
+    text = open(os.path.join(cases, case_name, "case.yaml")).read()
     for old, new in edits:
         text = text.replace(old, new)
     case = os.path.join(runs, run_name + ".yaml")
@@ -826,15 +873,49 @@ def _variant_run(bindir, source, runs, case_name, run_name, edits, *solver_args)
     return run
 
 
+def report_image(rows, path):
+    """The report's table as one picture (matplotlib only, no browser): each case, its
+    target, our number and pass or miss, misses in red beside the passes."""
+    import textwrap
+    wrap = lambda text, width: "\n".join(textwrap.wrap(str(text), width)) or "-"
+    cells = [[wrap(c, 34), wrap(f, 9), wrap(t, 40), wrap(o, 26), "pass" if ok else "MISS"] for c, f, t, o, ok, _ in rows]
+    lines = [max(cell.count("\n") + 1 for cell in row) for row in cells]
+    # Heights in inches: one text line 0.17 in, so the table fits its rows exactly.
+    heights = [0.3] + [0.17 * n + 0.1 for n in lines]
+    table_height = sum(heights)
+    fig = plt.figure(figsize=(13, table_height + 0.5))
+    ax = fig.add_axes([0.01, 0.0, 0.98, table_height / (table_height + 0.5)])
+    ax.axis("off")
+    table = ax.table(cellText=cells, colLabels=["case", "thesis figure", "target", "ours", "result"],
+                     colWidths=[0.28, 0.08, 0.34, 0.22, 0.08], bbox=[0, 0, 1, 1], cellLoc="left")
+    table.auto_set_font_size(False)
+    table.set_fontsize(8)
+    for (r, c), cell in table.get_celld().items():
+        cell.set_height(heights[r] / table_height)
+        cell.PAD = 0.02
+        if r == 0:
+            cell.set_text_props(weight="bold")
+            cell.set_facecolor("#dddddd")
+        elif c == 4:
+            ok = rows[r - 1][4]
+            cell.set_facecolor("#d8f0d8" if ok else "#f5d0d0")
+            cell.get_text().set_color("#060" if ok else "#a00")
+    passed = sum(1 for r in rows if r[4])
+    fig.suptitle(f"intusph validation report: {passed} pass, {len(rows) - passed} miss", fontsize=12)
+    fig.savefig(path + ".part.png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    os.replace(path + ".part.png", path)
+
+
 def report(args):
-    bindir, source, shared = args.bin, args.source, args.shared
+    bindir, cases, reference = args.bin, args.cases, args.reference
     out = args.output or "report"
     runs = os.path.join(out, "runs")
     os.makedirs(runs, exist_ok=True)
     rows = []  # (case, thesis figure, target, measured, pass, image)
 
     # 1. Side by side with the original SPHysics 2-D.
-    ref = os.path.join(shared, "reference", "sphysics2d", "case1_dambreak")
+    ref = os.path.join(reference, "sphysics2d", "case1_dambreak")
     if os.path.isdir(ref):
         run = os.path.join(runs, "sphysics_case1")
         _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(ref, "Case1.txt"), "-o", run, "--format", "sphysics")
@@ -847,7 +928,7 @@ def report(args):
                      f"{worst:.2e} m", worst < 4e-4, "compare_sphysics.png"))
 
     # 2. Hydrostatic tank, 2-D (coarse).
-    run = _variant_run(bindir, source, runs, "hydrostatic_tank_2d", "hydrostatic_2d",
+    run = _variant_run(bindir, cases, runs, "hydrostatic_tank_2d", "hydrostatic_2d",
                        [("spacing: 0.01", "spacing: 0.02")] + ([("end: 2.0", "end: 1.0")] if args.quick else []))
     end = 1.0 if args.quick else 2.0
     err = _hydrostatic_layer_error(run, 0.5, 1.3 * 0.02, end - 0.5)
@@ -857,7 +938,7 @@ def report(args):
 
     # 3. Static drop, 2-D water-water, dx/R = 0.25.
     run = os.path.join(runs, "static_drop_2d")
-    _tool(bindir, "intusph-gen", os.path.join(source, "cases", "static_drop_water_water_2d_dxR025", "case.yaml"), "-o", run)
+    _tool(bindir, "intusph-gen", os.path.join(cases, "static_drop_water_water_2d_dxR025", "case.yaml"), "-o", run)
     _tool(bindir, "intusph-sph", run, "--quiet")
     laplace(argparse.Namespace(runs=[run], sigma=0.5, radius=0.02, centre=[0.05, 0.05, 0.05], fraction=0.5, output=out))
     with open(os.path.join(out, "laplace.csv")) as f:
@@ -879,7 +960,7 @@ def report(args):
         ax.plot(data[:, 0], 1e3 * data[:, 1], label=gas.replace("_", " "))
     ax.set_xlabel("time (s)")
     ax.set_ylabel("bubble radius (mm)")
-    ax.set_title("Patel single bubble, Appendix B")
+    ax.set_title("Appendix B (Patel single bubble): radius against time")
     ax.legend()
     save(fig, os.path.join(out, "patel.png"))
     for gas, target in (("closed", 10.67), ("constant_pressure", 11.17)):
@@ -888,10 +969,10 @@ def report(args):
                      f"{r:.4f} mm", abs(r - target) / target < 1e-3, "patel.png"))
 
     # 5. Dam-break front (skipped in quick mode: a 0.7 s run).
-    data = os.path.join(shared, "reference", "experimental", "dambreak_front_koshizuka_oka_1996.csv")
+    data = os.path.join(reference, "experimental", "dambreak_front_koshizuka_oka_1996.csv")
     if not args.quick and os.path.exists(data):
         run = os.path.join(runs, "dambreak")
-        _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(source, "cases", "dambreak_2d", "Case1.txt"), "-o", run)
+        _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(cases, "dambreak_2d", "Case1.txt"), "-o", run)
         _tool(bindir, "intusph-sph", run, "--end", "0.7", "--quiet")
         front(argparse.Namespace(run=run, data=data, output=out))
         with open(os.path.join(out, "front.csv")) as f:
@@ -900,7 +981,7 @@ def report(args):
                      f"{worst:.3f} m", worst < 0.15, "front.png"))
 
     # 6. Taylor-Green vortex, Re = 100 (0.5 s in quick mode).
-    run = _variant_run(bindir, source, runs, "taylor_green_2d", "taylor_green_2d",
+    run = _variant_run(bindir, cases, runs, "taylor_green_2d", "taylor_green_2d",
                        [("end: 1.0", "end: 0.5")] if args.quick else [], "--no-vtu")
     rate, theory = decay(argparse.Namespace(run=run, re=100.0, output=out))
     rows.append(("Taylor-Green vortex 2-D, Re = 100, dx = 0.02", "-", f"velocity decay {theory:.4f} 1/s within 5 %",
@@ -908,7 +989,7 @@ def report(args):
 
     # 7. Bubble growth by gas insertion, 2-D, dx/R = 0.2 (Figures 6.19-6.21 analogues).
     run = os.path.join(runs, "bubble_growth_2d")
-    _tool(bindir, "intusph-gen", os.path.join(source, "cases", "bubble_growth_2d_dxR020", "case.yaml"), "-o", run)
+    _tool(bindir, "intusph-gen", os.path.join(cases, "bubble_growth_2d_dxR020", "case.yaml"), "-o", run)
     _tool(bindir, "intusph-sph", run, "--no-vtu", "--quiet")
     bubble = np.genfromtxt(os.path.join(run, "bubble.csv"), delimiter=",", names=True)
     with open(os.path.join(run, "diagnostics.csv")) as f:
@@ -930,7 +1011,7 @@ def report(args):
     # 8. Orifice bubble (Section 6.3), the coarse case, to 0.75 ms (skipped in quick mode).
     if not args.quick:
         run = os.path.join(runs, "orifice_coarse")
-        _tool(bindir, "intusph-gen", os.path.join(source, "cases", "orifice_bubble_3d_2mm_coarse", "case.yaml"), "-o", run)
+        _tool(bindir, "intusph-gen", os.path.join(cases, "orifice_bubble_3d_2mm_coarse", "case.yaml"), "-o", run)
         _tool(bindir, "intusph-sph", run, "--quiet")
         dp = 253312.5 - (101325 + 1000 * 9.81 * 0.030)  # reservoir over 1 atm + 30 mm of water
         orifice(argparse.Namespace(run=run, phase=1, plate=None, dp=dp, orifice_radius=0.003, rho=1000.0, sigma=0.0728,
@@ -961,11 +1042,32 @@ def report(args):
         md.append(f"![{image}]({image})")
         html.append(f"<h2>{image}</h2><img src='{image}' alt='{image}'>")
     html.append("<h2>slice.png</h2><img src='slice.png' alt='slice'></body></html>")
+    md.insert(2, "![the report at a glance](index.png)")
+    md.insert(3, "")
+    html.insert(2, "<img src='index.png' alt='the report at a glance'>")
+    report_image(rows, os.path.join(out, "index.png"))
     open(os.path.join(out, "report.md"), "w").write("\n".join(md) + "\n")
     open(os.path.join(out, "index.html"), "w").write("\n".join(html) + "\n")
     for r in rows:
         print(f"{'pass' if r[4] else 'MISS'}  {r[0]}: {r[3]} (target {r[2]})")
     print(f"report: {os.path.join(out, 'index.html')} and report.md")
+
+
+def toolkit_layout():
+    """(bin, cases, reference) folders: $INTUSPH_SHARE (an installed share/intusph) if set;
+    else an installed toolkit, PREFIX/share/intusph/python/ holding this file beside
+    ../cases and ../reference, with the executables in PREFIX/bin; else a source checkout,
+    postprocess/ beside cases/, tests/reference/ and build/bin/."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    share = os.environ.get("INTUSPH_SHARE")
+    if not share and os.path.basename(here) == "python" and os.path.isdir(os.path.join(here, "..", "cases")):
+        share = os.path.join(here, "..")
+    if share:
+        share = os.path.abspath(share)
+        return (os.path.abspath(os.path.join(share, "..", "..", "bin")), os.path.join(share, "cases"),
+                os.path.join(share, "reference"))
+    root = os.path.abspath(os.path.join(here, ".."))
+    return os.path.join(root, "build", "bin"), os.path.join(root, "cases"), os.path.join(root, "tests", "reference")
 
 
 def main(argv=None):
@@ -1030,11 +1132,12 @@ def main(argv=None):
     an.add_argument("csv")
     an.add_argument("--columns", help="comma-separated columns against the first (default: the main one)")
     an.set_defaults(func=analytic_plot)
-    here = os.path.dirname(os.path.abspath(__file__))
+    bin_dir, cases_dir, reference_dir = toolkit_layout()
     r = sub.add_parser("report", help="run the coarse validation suite and write report/index.html and report.md")
-    r.add_argument("--bin", default=os.path.join(here, "..", "build", "bin"), help="where the intusph executables are")
-    r.add_argument("--source", default=os.path.join(here, ".."), help="the repository (for cases/)")
-    r.add_argument("--shared", default=os.path.join(here, "..", "..", "shared"), help="the shared reference data")
+    r.add_argument("--bin", default=bin_dir, help=f"where the intusph executables are (default {bin_dir})")
+    r.add_argument("--cases", default=cases_dir, help=f"the shipped case folders (default {cases_dir})")
+    r.add_argument("--reference", default=reference_dir,
+                   help=f"the SPHysics and experimental reference data (default {reference_dir})")
     r.add_argument("--quick", action="store_true", help="shorter runs, no dam-break front")
     r.set_defaults(func=report)
     for p_ in (c, l, o, p, f, s, ra, fi, de, an, r):

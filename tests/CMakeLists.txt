@@ -16,7 +16,7 @@ add_executable(intusph_tests
 target_link_libraries(intusph_tests PRIVATE intusph_gen intusph_solver intusph_analytic Catch2::Catch2WithMain)
 target_compile_definitions(intusph_tests PRIVATE
   INTUSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  INTUSPH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  INTUSPH_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
   INTUSPH_GEN_EXE="$<TARGET_FILE:intusph-gen>"
   INTUSPH_SPH_EXE="$<TARGET_FILE:intusph-sph>"
   INTUSPH_ANALYTIC_EXE="$<TARGET_FILE:intusph-analytic>"
@@ -38,3 +38,9 @@ foreach(cell ${matrix_cells})
                    ${CMAKE_BINARY_DIR}/matrix/${cell_name})
   set_tests_properties(sphysics_matrix_${cell_name} PROPERTIES LABELS "sphysics;matrix")
 endforeach()
+
+# `cmake --install` into a temporary prefix, then the installed toolkit run from outside the
+# source tree (tests/install_test.sh).
+add_test(NAME install_into_a_temporary_prefix
+         COMMAND bash -c "rm -rf '${CMAKE_BINARY_DIR}/install-test' && ${CMAKE_COMMAND} --install '${CMAKE_BINARY_DIR}' --prefix '${CMAKE_BINARY_DIR}/install-test/prefix' > /dev/null && bash '${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh' '${CMAKE_BINARY_DIR}/install-test/prefix' '${CMAKE_BINARY_DIR}/install-test/work'")
+set_tests_properties(install_into_a_temporary_prefix PROPERTIES LABELS "install")

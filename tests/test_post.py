@@ -11,7 +11,7 @@ import numpy as np
 
 BIN = sys.argv[1]
 SOURCE = sys.argv[2]
-SHARED = os.path.join(SOURCE, "..", "shared")
+REFERENCE = os.path.join(SOURCE, "tests", "reference")
 sys.path.insert(0, os.path.join(SOURCE, "postprocess"))
 import intusph_post  # noqa: E402
 
@@ -55,6 +55,10 @@ class PostTests(unittest.TestCase):
         self.assertAlmostEqual(float(row["jump_Pa"]), float(np.mean(jumps)), places=9)
         self.assertLess(abs(float(row["relative_error"])), 0.125)
 
+    def test_figures_name_the_case_and_the_phases(self):
+        self.assertEqual(intusph_post.case_name(self.drop), "static_drop_water_water_2d_dxR025")
+        self.assertEqual(intusph_post.phase_names(self.drop), {0: "water", 1: "drop"})
+
     def test_profile_and_slice(self):
         out = os.path.join(self.tmp, "profile")
         run(os.path.join(BIN, "intusph-post"), "profile", self.drop, "--line", "x", "--at", "0.05", "-o", out)
@@ -64,9 +68,7 @@ class PostTests(unittest.TestCase):
         self.assertTrue(os.path.getsize(os.path.join(out, "slice.png")) > 10000)
 
     def test_compare_sphysics(self):
-        ref = os.path.join(SHARED, "reference", "sphysics2d", "case1_dambreak")
-        if not os.path.isdir(ref):
-            self.skipTest("reference data not found")
+        ref = os.path.join(REFERENCE, "sphysics2d", "case1_dambreak")
         runs = os.path.join(self.tmp, "case1")
         run(os.path.join(BIN, "intusph-gen"), "--from-sphysics", os.path.join(ref, "Case1.txt"), "-o", runs, "--format", "sphysics")
         run(os.path.join(BIN, "intusph-sph"), runs, "--sphysics-output", "--quiet")
@@ -78,7 +80,7 @@ class PostTests(unittest.TestCase):
         self.assertLess(float(rows[-1]["max_dx_m"]), 4e-4)
         self.assertTrue(os.path.getsize(os.path.join(out, "compare_sphysics.png")) > 10000)
         # front against Koshizuka & Oka: runs, writes, and the CSV interpolates our run
-        data = os.path.join(SHARED, "reference", "experimental", "dambreak_front_koshizuka_oka_1996.csv")
+        data = os.path.join(REFERENCE, "experimental", "dambreak_front_koshizuka_oka_1996.csv")
         run(os.path.join(BIN, "intusph-post"), "front", runs, "--data", data, "-o", out)
         self.assertTrue(os.path.exists(os.path.join(out, "front.png")))
 
@@ -128,13 +130,14 @@ class PostTests(unittest.TestCase):
         self.assertIn("exceeds", result.stderr)
 
     def test_report(self):
-        if not os.path.isdir(os.path.join(SHARED, "reference")):
-            self.skipTest("reference data not found")
         out = os.path.join(self.tmp, "report")
-        text = run(os.path.join(BIN, "intusph-post"), "report", "--quick", "--bin", BIN, "--source", SOURCE,
-                   "--shared", SHARED, "-o", out)
+        text = run(os.path.join(BIN, "intusph-post"), "report", "--quick", "--bin", BIN, "--cases", os.path.join(SOURCE, "cases"),
+                   "--reference", REFERENCE, "-o", out)
         html = open(os.path.join(out, "index.html")).read()
         md = open(os.path.join(out, "report.md")).read()
+        # The table as one picture, linked from both twins.
+        self.assertGreater(os.path.getsize(os.path.join(out, "index.png")), 10000)
+        self.assertIn("index.png", md)
         for name in ("compare_sphysics.png", "profile_pressure_z.png", "laplace.png", "patel.png", "slice.png"):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
             self.assertIn(name, html)

@@ -99,6 +99,15 @@ double max_position_difference(const fs::path& a, const fs::path& b, std::size_t
   return worst;
 }
 
+// A field of RUNDIR/summary.json as text (a JSON string without its quotes, or a number).
+std::string summary_field(const fs::path& run, const std::string& key) {
+  const std::string text = read_text(run / "summary.json");
+  std::smatch m;
+  if (std::regex_search(text, m, std::regex("\"" + key + "\": (\"([^\"]*)\"|[-0-9.e+]+)")))
+    return m[2].matched ? m[2].str() : m[1].str();
+  return "<missing>";
+}
+
 // Time-averaged pressure error against rho0 g (H - z), in layers of the water column, as a
 // fraction of rho0 g H. The kernel support 2h next to the floor (dynamic boundary layer) and
 // below the free surface (truncated kernel) is left out: SPH does not claim the hydrostatic
@@ -129,8 +138,7 @@ double hydrostatic_error(const fs::path& run, int dimension, double H, double h,
 } // namespace
 
 TEST_CASE("Side by side with the original SPHysics 2-D (Case 1 variants)", "[sph][reference]") {
-  const fs::path root = fs::path(INTUSPH_SHARED_DIR) / "reference" / "sphysics2d";
-  if (!fs::exists(root)) SKIP("reference data not found");
+  const fs::path root = fs::path(INTUSPH_REFERENCE_DIR) / "sphysics2d";
   const auto dir = test_support::temp_dir("sph-ref");
   for (const char* dataset :
        {"case1_dambreak", "case1_cubic_shepard", "case1_symplectic_laminar"}) {
@@ -144,11 +152,12 @@ TEST_CASE("Side by side with the original SPHysics 2-D (Case 1 variants)", "[sph
       INFO(r.output);
       REQUIRE(r.status == 0);
       // The original is single precision; the first output agrees to round-off growth
-      // (measured 1e-6..3e-6 m) and t = 0.1 s to 1e-4 of the 4 m box (measured 2e-6..6e-5).
-      CHECK(max_position_difference(run / "sphysics" / "PART_0001", root / dataset / "PART_0001",
-                                    801) < 1.0e-5);
-      CHECK(max_position_difference(run / "sphysics" / "EPART", root / dataset / "EPART", 801) <
-            1.0e-4 * 4.0);
+      // (measured 1.1e-6..2.6e-6 m) and t = 0.1 s to 1e-4 of the 4 m box (measured
+      // 4.8e-6..6.8e-6 m).
+      const fs::path first = test_support::plain_copy(root / dataset / "PART_0001", run),
+                     last = test_support::plain_copy(root / dataset / "EPART", run);
+      CHECK(max_position_difference(run / "sphysics" / "PART_0001", first, 801) < 1.0e-5);
+      CHECK(max_position_difference(run / "sphysics" / "EPART", last, 801) < 1.0e-4 * 4.0);
       // Same clock: PART times and the final time as the original's DT file.
       const auto ours = read_columns(run / "sphysics" / "DT"),
                  theirs = read_columns(root / dataset / "DT");
@@ -185,9 +194,8 @@ TEST_CASE("Hydrostatic tank 3-D (coarse): p = rho0 g (H - z) within 2 % after se
 }
 
 TEST_CASE("Dam-break front against Koshizuka & Oka (1996)", "[sph][physics]") {
-  const fs::path data = fs::path(INTUSPH_SHARED_DIR) / "reference" / "experimental" /
-                        "dambreak_front_koshizuka_oka_1996.csv";
-  if (!fs::exists(data)) SKIP("experimental data not found");
+  const fs::path data =
+      fs::path(INTUSPH_REFERENCE_DIR) / "experimental" / "dambreak_front_koshizuka_oka_1996.csv";
   const auto dir = test_support::temp_dir("dambreak");
   const auto g = test_support::run(kGen + " --from-sphysics '" +
                                    source("cases/dambreak_2d/Case1.txt").string() + "' -o '" +
@@ -303,9 +311,19 @@ TEST_CASE("A restarted run is bit-for-bit the uninterrupted run", "[sph][restart
   generate(source("cases/taylor_green_2d/case.yaml"), dir / "b");
   REQUIRE(solve(dir / "a", "--end 0.03 --checkpoint-every 1").status == 0);
   REQUIRE(solve(dir / "b", "--end 0.03 --steps 25 --checkpoint-every 1").status == 0);
+  CHECK(summary_field(dir / "b", "exit_reason") == "step limit");
+  CHECK(summary_field(dir / "b", "steps") == "25");
   const auto r = solve(dir / "b", "--end 0.03 --restart --checkpoint-every 1");
   INFO(r.output);
   REQUIRE(r.status == 0);
+  // summary.json: what ran and how it ended, for scripts.
+  CHECK(summary_field(dir / "b", "exit_reason") == "finished");
+  CHECK(summary_field(dir / "b", "case") == "taylor_green_2d");
+  CHECK(summary_field(dir / "b", "steps") == summary_field(dir / "a", "steps"));
+  CHECK(std::stod(summary_field(dir / "b", "physical_time_s")) >= 0.03);
+  CHECK(std::stod(summary_field(dir / "b", "particle_steps_per_s")) > 0);
+  CHECK(summary_field(dir / "b", "version") != "<missing>");
+  CHECK(summary_field(dir / "b", "commit") != "<missing>");
   CHECK(read_text(dir / "a" / "checkpoint" / "state.bin") ==
         read_text(dir / "b" / "checkpoint" / "state.bin"));
   CHECK(read_text(dir / "a" / "diagnostics.csv") == read_text(dir / "b" / "diagnostics.csv"));
@@ -357,6 +375,10 @@ TEST_CASE("A run that blows up names particle, step and field and keeps the last
   CHECK_THAT(r.output, ContainsSubstring("intusph-sph: run stopped: step "));
   CHECK_THAT(r.output, ContainsSubstring("particle "));
   CHECK(fs::exists(dir / "run" / "output" / "last_good.vtu"));
+  CHECK(summary_field(dir / "run", "exit_reason") == "broke down");
+  CHECK_THAT(summary_field(dir / "run", "message"), ContainsSubstring("particle "));
+  CHECK(summary_field(dir / "run", "last_good_time_s") ==
+        summary_field(dir / "run", "physical_time_s")); // the state restored and written
 }
 
 TEST_CASE("Density summation (thesis 5.30) recovers rho0 on a periodic lattice", "[sph][physics]") {
@@ -392,8 +414,7 @@ TEST_CASE("Density summation (thesis 5.30) recovers rho0 on a periodic lattice",
 }
 
 TEST_CASE("The SPHysics 3-D Case 5 input runs from its INDAT and IPART", "[sph][reference]") {
-  const fs::path ref = fs::path(INTUSPH_SHARED_DIR) / "reference" / "sphysics3d" / "case5_input";
-  if (!fs::exists(ref)) SKIP("reference data not found");
+  const fs::path ref = fs::path(INTUSPH_REFERENCE_DIR) / "sphysics3d" / "case5_input";
   const auto dir = test_support::temp_dir("case5-run");
   for (const char* name : {"INDAT", "IPART"})
     REQUIRE(test_support::run("gzip -dc '" + (ref / (std::string(name) + ".gz")).string() +
@@ -435,6 +456,7 @@ TEST_CASE("Ctrl-C finishes the step, writes a checkpoint, and --restart complete
   CHECK(r.status == 130);
   CHECK_THAT(r.output, ContainsSubstring("checkpoint written; continue with:"));
   CHECK(fs::exists(dir / "run" / "checkpoint" / "state.bin"));
+  CHECK(summary_field(dir / "run", "exit_reason") == "interrupted");
   const auto resumed = test_support::run(command + " --restart");
   INFO(resumed.output);
   CHECK(resumed.status == 0);

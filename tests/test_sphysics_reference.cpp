@@ -1,5 +1,5 @@
 // intusph-gen --from-sphysics against the original SPHysicsGen_2D output in
-// ../shared/reference/sphysics2d: INDAT, IPART and matlabin must match value by value to
+// tests/reference/sphysics2d: INDAT, IPART and matlabin must match value by value to
 // the printed precision (here: as printed text, field by field).
 #include "sphysics_answers.hpp"
 #include "sphysics_format.hpp"
@@ -45,9 +45,9 @@ void compare_files(const fs::path& ours, const fs::path& reference) {
 
 TEST_CASE("SPHysicsGen_2D reference datasets are reproduced value by value",
           "[sphysics][reference]") {
-  const fs::path root = fs::path(INTUSPH_SHARED_DIR) / "reference" / "sphysics2d";
-  if (!fs::exists(root)) SKIP("reference data not found at " << root.string());
+  const fs::path root = fs::path(INTUSPH_REFERENCE_DIR) / "sphysics2d";
   const auto dir = test_support::temp_dir("sphysics-ref");
+  fs::create_directories(dir / "reference");
   for (const char* dataset :
        {"case1_dambreak", "case1_cubic_shepard", "case1_symplectic_laminar"}) {
     SECTION(dataset) {
@@ -59,18 +59,19 @@ TEST_CASE("SPHysicsGen_2D reference datasets are reproduced value by value",
       sphysics::write_part(sc.particles, 2, (dir / "IPART").string());
       sphysics::write_matlabin(sc.indat, (dir / "matlabin").string());
       compare_files(dir / "INDAT", ref / "INDAT");
-      compare_files(dir / "IPART", ref / "IPART");
+      const fs::path ref_ipart = test_support::plain_copy(ref / "IPART", dir / "reference");
+      compare_files(dir / "IPART", ref_ipart);
       compare_files(dir / "matlabin", ref / "matlabin");
       // Stronger still: the files are byte-identical.
-      CHECK(test_support::read_file(dir / "IPART") == test_support::read_file(ref / "IPART"));
+      CHECK(test_support::read_file(dir / "IPART") == test_support::read_file(ref_ipart));
       CHECK(test_support::read_file(dir / "INDAT") == test_support::read_file(ref / "INDAT"));
     }
   }
 }
 
 TEST_CASE("SPHysics INDAT maps onto native parameters", "[sphysics][reference]") {
-  const fs::path ref = fs::path(INTUSPH_SHARED_DIR) / "reference" / "sphysics2d" / "case1_dambreak";
-  if (!fs::exists(ref)) SKIP("reference data not found");
+  const fs::path ref = fs::path(INTUSPH_REFERENCE_DIR) / "sphysics2d" / "case1_dambreak";
+  const auto dir = test_support::temp_dir("indat-mapping");
   const sphysics::Indat d = sphysics::read_indat((ref / "INDAT").string());
   const Params prm = sphysics::params_from_indat(d, 2, "INDAT");
   CHECK(prm.kernel == KernelType::Wendland);
@@ -82,14 +83,14 @@ TEST_CASE("SPHysics INDAT maps onto native parameters", "[sphysics][reference]")
   CHECK(prm.total_particles == 5123);
   CHECK(prm.fixed_boundary_particles == 801);
   CHECK(std::abs(prm.phases[0].sound_speed - 44.2944679) < 1e-5);
-  const ParticleSet p = sphysics::read_part((ref / "IPART").string(), 2, 5123, 801, 801);
+  const ParticleSet p =
+      sphysics::read_part(test_support::plain_copy(ref / "IPART", dir).string(), 2, 5123, 801, 801);
   CHECK(p.count(ParticleKind::FixedBoundary) == 801);
   CHECK(p.count(ParticleKind::Fluid) == 4322);
 }
 
 TEST_CASE("The SPHysics 3-D Case 5 input loads", "[sphysics][reference]") {
-  const fs::path ref = fs::path(INTUSPH_SHARED_DIR) / "reference" / "sphysics3d" / "case5_input";
-  if (!fs::exists(ref)) SKIP("reference data not found");
+  const fs::path ref = fs::path(INTUSPH_REFERENCE_DIR) / "sphysics3d" / "case5_input";
   const auto dir = test_support::temp_dir("case5");
   REQUIRE(test_support::run("gzip -dc '" + (ref / "INDAT.gz").string() + "' > '" +
                             (dir / "INDAT").string() + "'")

@@ -37,6 +37,21 @@ inline CommandResult run(const std::string& command) {
   return result;
 }
 
+// A plain copy of a reference file that may be stored gzip-compressed (NAME or NAME.gz), in
+// `dir`; returns its path.
+inline std::filesystem::path plain_copy(const std::filesystem::path& file,
+                                        const std::filesystem::path& dir) {
+  std::filesystem::path gz = file;
+  gz += ".gz";
+  const std::filesystem::path out = dir / file.filename();
+  if (std::filesystem::exists(gz)) {
+    if (run("gzip -dc '" + gz.string() + "' > '" + out.string() + "'").status != 0) return {};
+  } else {
+    std::filesystem::copy_file(file, out, std::filesystem::copy_options::overwrite_existing);
+  }
+  return out;
+}
+
 inline void write_file(const std::filesystem::path& file, const std::string& text) {
   std::ofstream(file) << text;
 }

@@ -4,6 +4,7 @@
 #include "error.hpp"
 #include "free_surface.hpp"
 #include "gas_insertion.hpp"
+#include "install_layout.hpp"
 #include "interactions.hpp"
 #include "interface_forces.hpp"
 #include "kernel_correction.hpp"
@@ -22,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <omp.h>
 #include <unistd.h>
 
 namespace intusph {
@@ -459,7 +461,59 @@ private:
     } catch (const std::exception&) {
     }
     flush_diagnostics();
+    write_summary("broke down", message, time_);
     throw SimulationError(message + where);
+  }
+
+  // RUNDIR/summary.json, for scripts and batch studies: what ran, how far, how fast and why
+  // it ended. Written at every end of a run (finished, step limit, Ctrl-C, breakdown),
+  // through a temporary name so a reader never sees half of it.
+  void write_summary(const std::string& reason, const std::string& message,
+                     double last_good_time) const {
+    const auto quoted = [](const std::string& text) {
+      std::string out = "\"";
+      for (const char c : text) {
+        if (c == '"' || c == '\\')
+          out += '\\', out += c;
+        else if (static_cast<unsigned char>(c) < 0x20)
+          out += ' ';
+        else
+          out += c;
+      }
+      return out + "\"";
+    };
+    std::size_t fluid = 0, boundary = 0, inactive = 0;
+    for (std::size_t i = 0; i < s_.size(); ++i)
+      (s_.kind[i] == kFluid ? fluid : s_.kind[i] == kInactive ? inactive : boundary)++;
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+    const long steps = step_ - first_step_;
+    char numbers[768];
+    std::snprintf(numbers, sizeof numbers,
+                  "  \"dimension\": %d,\n"
+                  "  \"particles\": {\"total\": %zu, \"fluid\": %zu, \"boundary\": %zu, "
+                  "\"inactive\": %zu},\n"
+                  "  \"steps\": %ld,\n  \"steps_this_run\": %ld,\n"
+                  "  \"physical_time_s\": %.12g,\n  \"end_time_s\": %.12g,\n"
+                  "  \"wall_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n"
+                  "  \"threads\": %d,\n  \"last_good_time_s\": %.12g,\n",
+                  Dim, s_.size(), fluid, boundary, inactive, step_, steps, time_, prm_.time.end,
+                  wall, double(steps) * double(s_.size()) / std::max(wall, 1e-9),
+                  omp_get_max_threads(), last_good_time);
+    const fs::path file = run_path() / "summary.json", part = run_path() / "summary.json.part";
+    {
+      std::ofstream out(part);
+      out << "{\n  \"tool\": \"intusph-sph\",\n  \"version\": " << quoted(intusph_version())
+          << ",\n  \"commit\": " << quoted(intusph_commit())
+          << ",\n  \"case\": " << quoted(prm_.case_name)
+          << ",\n  \"run_directory\": " << quoted(opt_.run_dir) << ",\n"
+          << numbers << "  \"exit_reason\": " << quoted(reason)
+          << ",\n  \"message\": " << quoted(message) << "\n}\n";
+      out.flush();
+      if (!out) return; // the run's own outputs report the I/O failure
+    }
+    std::error_code ec;
+    fs::rename(part, file, ec);
   }
 
   void check_state() {
@@ -859,6 +913,8 @@ private:
   std::ofstream diagnostics_, sphysics_log_;
   std::vector<double> scratch_;
   std::size_t pairs_total_ = 0;
+  std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
+  long first_step_ = 0;
   long evaluations_ = 0;
 };
 
@@ -891,6 +947,8 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   const auto start = std::chrono::steady_clock::now();
+  wall_start_ = start;
+  first_step_ = step_;
   auto last_progress = start;
   const long start_step = step_;
   const double start_time = time_;
@@ -982,6 +1040,13 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
   // EPART: the final state, written like a snapshot (with its DT row).
   if (opt_.sphysics_output && finished) write_sphysics_part("EPART");
   flush_diagnostics();
+  write_summary(finished              ? "finished"
+                : summary.interrupted ? "interrupted"
+                                      : "step limit",
+                finished              ? ""
+                : summary.interrupted ? "stopped by a signal; continue with --restart"
+                                      : "stopped after --steps; continue with --restart",
+                time_);
 
   summary.steps = step_ - start_step;
   summary.time = time_;

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# An installed toolkit works on its own: from a folder outside the source tree, with only
+# PREFIX/bin on PATH, generate and run a shipped case, print the analytic tables and write
+# the quick validation report. ctest runs it on `cmake --install build --prefix TMP`; run it
+# as `tests/install_test.sh /usr` after installing the .deb.
+# usage: install_test.sh PREFIX [WORK_DIR]
+set -euo pipefail
+prefix=$(readlink -f "$1")
+work=${2:-$(mktemp -d /tmp/intusph-install-test.XXXXXX)}
+rm -rf "$work"
+mkdir -p "$work"
+cd "$work"
+unset INTUSPH_DATA INTUSPH_SHARE
+export PATH="$prefix/bin:/usr/bin:/bin"
+share="$prefix/share/intusph"
+for tool in intusph-gen intusph-sph intusph-analytic intusph-post; do
+  [ "$(command -v $tool)" = "$prefix/bin/$tool" ] || { echo "install test: $tool is not in $prefix/bin" >&2; exit 1; }
+done
+intusph-gen "$share/cases/hydrostatic_tank_2d/case.yaml" -o run > gen.log
+intusph-sph run --steps 5 --quiet > sph.log
+grep -q '"exit_reason": "step limit"' run/summary.json
+grep -q '"steps": 5,' run/summary.json
+intusph-analytic tables -o tables.csv 2> tables.log
+grep -q '^B08ISO,' tables.csv
+grep -q 'mean absolute percentage error' tables.log
+intusph-post report --quick -o report > report.log
+test -s report/index.html
+test -s report/report.md
+grep -q '| pass |' report/report.md
+echo "install test: $prefix works from $work"
+rm -rf "$work"
