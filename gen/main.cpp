@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "intusph-gen: generate an SPH run directory from a case file (the SPHysicsGen analogue).\n"
       "Writes RUNDIR/params.yaml (every solver parameter, resolved) and RUNDIR/particles.vtu\n"
-      "(initial particles, ParaView-readable). RUNDIR is replaced only when generation succeeds."};
+      "(initial particles, ParaView-readable). RUNDIR is replaced only when generation succeeds,\n"
+      "and only if it is an earlier intusph run directory (or with --force)."};
   std::string case_file, answers_file, run_dir, format = "native";
   app.add_option("case", case_file, "case file (cases/NAME/case.yaml)");
   app.add_option("--from-sphysics", answers_file,
@@ -51,13 +52,18 @@ int main(int argc, char** argv) {
                  "native: params.yaml + particles.vtu; sphysics: also INDAT, IPART, matlabin "
                  "(single-phase cases)")
       ->check(CLI::IsMember({"native", "sphysics"}));
+  bool force = false;
+  app.add_flag("--force", force,
+               "replace RUNDIR even if it is not an earlier intusph run directory (by default "
+               "only a folder intusph-gen wrote, marked by .intusph-run, is replaced)");
   CLI11_PARSE(app, argc, argv);
 
   try {
     if (case_file.empty() == answers_file.empty())
       throw InputError("give exactly one of CASE.yaml or --from-sphysics ANSWERS (see --help)");
     const auto start = std::chrono::steady_clock::now();
-    StagedDirectory out(run_dir);
+    // The input is read and checked first, so that a bad case is reported as such; the run
+    // directory is then staged (refused if it is something other than an earlier run).
     Params prm;
     ParticleSet particles;
     sphysics::Indat indat;
@@ -65,7 +71,6 @@ int main(int argc, char** argv) {
       gen::CaseSpec spec = gen::read_case(case_file);
       particles = gen::build_particles(spec);
       prm = spec.params;
-      std::filesystem::copy_file(case_file, out.file("case.yaml"));
       if (format == "sphysics") {
         if (prm.phases.size() != 1)
           throw InputError(
@@ -78,8 +83,12 @@ int main(int argc, char** argv) {
       prm = sc.params;
       prm.case_name = std::filesystem::path(answers_file).stem().string();
       indat = sc.indat;
-      std::filesystem::copy_file(answers_file, out.file("answers.txt"));
     }
+    StagedDirectory out(run_dir, force);
+    if (!case_file.empty())
+      std::filesystem::copy_file(case_file, out.file("case.yaml"));
+    else
+      std::filesystem::copy_file(answers_file, out.file("answers.txt"));
     write_params(prm, out.file("params.yaml"));
     write_particles_vtu(particles, out.file("particles.vtu"));
     if (format == "sphysics") {

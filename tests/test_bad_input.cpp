@@ -67,11 +67,55 @@ void expect_error(const GenRun& run, const std::string& fragment) {
 }
 } // namespace
 
-TEST_CASE("The good case generates and replaces the run directory", "[gen][bad-input]") {
-  const GenRun run = run_gen(kGoodCase, "good");
-  INFO(run.result.output);
-  CHECK(run.result.status == 0);
-  CHECK_THAT(run.result.output, ContainsSubstring("phase water"));
+TEST_CASE("The good case replaces an earlier run directory", "[gen][bad-input]") {
+  const fs::path dir = test_support::temp_dir("good");
+  const fs::path file = dir / "case.yaml", run = dir / "run";
+  test_support::write_file(file, kGoodCase);
+  const std::string gen = std::string(INTUSPH_GEN_EXE) + " '" + file.string() + "' -o '";
+  const auto first = test_support::run(gen + run.string() + "'");
+  INFO(first.output);
+  REQUIRE(first.status == 0);
+  CHECK_THAT(first.output, ContainsSubstring("phase water"));
+  CHECK(fs::exists(run / ".intusph-run"));
+  test_support::write_file(run / "notes.txt", "from the first run");
+  const auto second = test_support::run(gen + run.string() + "'");
+  INFO(second.output);
+  CHECK(second.status == 0);
+  CHECK_FALSE(fs::exists(run / "notes.txt")); // an earlier run is replaced whole
+}
+
+TEST_CASE("-o never replaces what is not an earlier run directory unless --force",
+          "[gen][bad-input]") {
+  const fs::path dir = test_support::temp_dir("gen-output-guard");
+  const fs::path file = dir / "case.yaml";
+  test_support::write_file(file, kGoodCase);
+  const std::string gen = std::string(INTUSPH_GEN_EXE) + " '" + file.string() + "' -o '";
+  // A folder of earlier runs (as `-o runs` once deleted every run under runs/).
+  const fs::path runs = dir / "runs";
+  REQUIRE(test_support::run(gen + (runs / "a").string() + "'").status == 0);
+  auto r = test_support::run(gen + runs.string() + "'");
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output,
+             ContainsSubstring("is not an intusph run directory") && ContainsSubstring("--force"));
+  CHECK(fs::exists(runs / "a" / "params.yaml"));
+  // The case's own folder, and an existing file.
+  r = test_support::run(gen + dir.string() + "'");
+  CHECK(r.status == 2);
+  CHECK(fs::exists(file));
+  const fs::path plain = dir / "results.csv";
+  test_support::write_file(plain, "keep me");
+  r = test_support::run(gen + plain.string() + "'");
+  CHECK(r.status == 2);
+  CHECK(test_support::read_file(plain) == "keep me");
+  std::size_t entries = 0; // and no staging folder left beside them
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir))
+    ++entries;
+  CHECK(entries == 3);
+  // --force replaces it, as asked.
+  r = test_support::run(gen + plain.string() + "' --force");
+  CHECK(r.status == 0);
+  CHECK(fs::is_directory(plain));
 }
 
 TEST_CASE("A misspelt key is rejected with the nearest valid key", "[gen][bad-input]") {

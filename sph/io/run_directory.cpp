@@ -2,6 +2,7 @@
 
 #include "error.hpp"
 
+#include <fstream>
 #include <system_error>
 #include <unistd.h>
 
@@ -20,15 +21,32 @@ std::string hidden_name(const fs::path& target, const char* tag) {
 }
 } // namespace
 
-StagedDirectory::StagedDirectory(const fs::path& target) : target_(fs::absolute(target)) {
+bool is_intusph_run_directory(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return false;
+  if (fs::exists(dir / kRunMarker, ec)) return true;
+  std::ifstream params(dir / "params.yaml");
+  std::string line;
+  for (int k = 0; k < 5 && std::getline(params, line); ++k)
+    if (line.rfind("format: intusph-params-", 0) == 0) return true;
+  return false;
+}
+
+StagedDirectory::StagedDirectory(const fs::path& target, bool replace_anything)
+    : target_(fs::absolute(target).lexically_normal()) {
+  if (target_.filename().empty()) target_ = target_.parent_path(); // "runs/" names "runs"
   const fs::path parent = target_.parent_path();
   std::error_code ec;
+  if (fs::exists(target_, ec) && !replace_anything && !is_intusph_run_directory(target_))
+    throw InputError(target.string() + ": exists and is not an intusph run directory (no " +
+                     kRunMarker + "); choose a new run directory, or pass --force to replace it");
   fs::create_directories(parent, ec);
   if (ec) throw InputError(parent.string() + ": cannot create directory (" + ec.message() + ")");
   staging_ = parent / hidden_name(target_, ".staging-");
   fs::remove_all(staging_, ec);
   fs::create_directory(staging_, ec);
   if (ec) throw InputError(staging_.string() + ": cannot create directory (" + ec.message() + ")");
+  std::ofstream(staging_ / kRunMarker) << "an intusph run directory (intusph-gen may replace it)\n";
 }
 
 StagedDirectory::~StagedDirectory() {

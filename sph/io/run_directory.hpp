@@ -1,6 +1,11 @@
 // Writing a run directory so that failure leaves nothing behind that looks complete:
 // everything goes into a staging directory beside the target, which replaces the target
 // only in commit(). Without commit() the staging directory is removed.
+//
+// Only an earlier intusph run directory is ever replaced: one holding the marker file
+// (kRunMarker) or, for runs made before the marker, a params.yaml of the intusph format.
+// Any other existing path (a file, a folder of other runs, the case's own folder) is refused
+// before anything is written, unless replace_anything is set (intusph-gen --force).
 #pragma once
 
 #include <filesystem>
@@ -8,9 +13,14 @@
 
 namespace intusph {
 
+inline constexpr const char* kRunMarker = ".intusph-run";
+
+// True when `dir` is a run directory an intusph tool wrote.
+bool is_intusph_run_directory(const std::filesystem::path& dir);
+
 class StagedDirectory {
 public:
-  explicit StagedDirectory(const std::filesystem::path& target);
+  explicit StagedDirectory(const std::filesystem::path& target, bool replace_anything = false);
   ~StagedDirectory();
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;
