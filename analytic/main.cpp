@@ -5,6 +5,7 @@
 // goes to standard output or to --output (written whole, then renamed).
 #include "bubble_growth.hpp"
 #include "coating.hpp"
+#include "command_line.hpp"
 #include "error.hpp"
 #include "expansion.hpp"
 #include "fire_curves.hpp"
@@ -341,7 +342,7 @@ int main(int argc, char** argv) {
                         "specimen table CSV (default analytic/data/specimens.csv)");
   calibrate->add_option("-o,--output", output, "CSV file (default: standard output)");
 
-  CLI11_PARSE(app, argc, argv);
+  if (const auto stop = parse_command_line(app, argc, argv, "intusph-analytic")) return *stop;
   try {
     std::ostringstream csv;
     csv.precision(10);

@@ -2,6 +2,7 @@
 // SPHysicsGen_2D answer file) and writes a run directory: params.yaml (INDAT analogue),
 // particles.vtu (IPART analogue), and with --format sphysics also INDAT, IPART, matlabin.
 #include "case_spec.hpp"
+#include "command_line.hpp"
 #include "error.hpp"
 #include "geometry.hpp"
 #include "run_directory.hpp"
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
   app.add_flag("--force", force,
                "replace RUNDIR even if it is not an earlier intusph run directory (by default "
                "only a folder intusph-gen wrote, marked by .intusph-run, is replaced)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto stop = parse_command_line(app, argc, argv, "intusph-gen")) return *stop;
 
   try {
     if (case_file.empty() == answers_file.empty())

@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 using Catch::Matchers::ContainsSubstring;
@@ -208,4 +211,25 @@ TEST_CASE("Shifting settings outside their ranges are named", "[gen][bad-input]"
   expect_error(run_gen(replace(with_shifting, "coefficient: 2", "concentration_gradient: lind"),
                        "shift-grad"),
                "concentration_gradient");
+}
+
+TEST_CASE("Command-line errors of every tool are one line and exit status 2; --help exits 0",
+          "[gen][sph][analytic][bad-input]") {
+  const std::string gen = INTUSPH_GEN_EXE, sph = INTUSPH_SPH_EXE, analytic = INTUSPH_ANALYTIC_EXE;
+  const std::vector<std::pair<std::string, std::string>> errors = {
+      {sph + " --bogus", "intusph-sph: error: The following argument was not expected: --bogus"},
+      {sph + " RUN --threads abc", "intusph-sph: error: Could not convert: --threads = abc"},
+      {gen + " case.yaml -o out --format xml", "intusph-gen: error: --format: xml not in"},
+      {gen + " case.yaml", "intusph-gen: error: --output is required"},
+      {analytic + " steel --nonsense", "intusph-analytic: error: The following argument was not"},
+  };
+  for (const auto& [command, message] : errors) {
+    const auto r = test_support::run(command);
+    INFO(command << "\n" << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, ContainsSubstring(message));
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  }
+  for (const std::string& tool : {gen, sph, analytic + " steel"})
+    CHECK(test_support::run(tool + " --help").status == 0);
 }

@@ -1,5 +1,6 @@
 // intusph-sph: weakly compressible (multiphase) SPH, the SPHysics main program.
 #include "benchmark.hpp"
+#include "command_line.hpp"
 #include "error.hpp"
 #include "run_input.hpp"
 #include "solver.hpp"
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
                "run the built-in performance benchmark (2-D and 3-D dam breaks, thread and size "
                "scaling, 3-D water-air bubble with surface tension on and off)");
   app.add_flag("--quick", quick, "with --benchmark: smaller cases and fewer steps");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto stop = parse_command_line(app, argc, argv, "intusph-sph")) return *stop;
   if (threads > 0) omp_set_num_threads(threads);
   options.clock = clock == "auto" ? -1 : clock == "sphysics" ? 1 : 0;
 
