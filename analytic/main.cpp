@@ -142,8 +142,9 @@ int main(int argc, char** argv) {
       "nucleation sites per m^3: Amon & Denson cell model (2.9-2.11); 0 = single bubble");
   patel->add_option("--shell-factor", shell,
                     "cell model growth factor: printed (2.11 as in the thesis) or reciprocal");
-  patel->add_option("--end", end, "end time, s (default 0.05)");
-  patel->add_option("--every", every, "output interval, s (default 0.001)");
+  patel->add_option("--end", end, "end time, s (default 0.05)")->check(finite_positive());
+  patel->add_option("--every", every, "output interval, s (default 0.001)")
+      ->check(finite_positive());
   patel
       ->add_option("--integrator", integrator,
                    "adaptive (Dormand-Prince 5(4)) or rk4 (fixed 1e-6 s, as the thesis)")
@@ -157,8 +158,8 @@ int main(int argc, char** argv) {
   fire->add_option(
       "curve", fire_name,
       "iso834 | hydrocarbon | smouldering | slow | fast | FILE.csv (time_s,temperature_C)");
-  fire->add_option("--end", fire_end, "end time, s (default 7200)");
-  fire->add_option("--every", fire_every, "interval, s (default 60)");
+  fire->add_option("--end", fire_end, "end time, s (default 7200)")->check(finite_positive());
+  fire->add_option("--every", fire_every, "interval, s (default 60)")->check(finite_positive());
   fire->add_option("-o,--output", output, "CSV file (default: standard output)");
 
   // ---- steel
@@ -180,8 +181,9 @@ int main(int argc, char** argv) {
                     "J/(kg K) (default 1000)");
   steel->add_flag("--fire-resistance", problem.fire_side_resistance,
                   "add the fire-side resistance 1/h, h = 25 + e sigma (...) (thesis 4.9-4.11)");
-  steel->add_option("--dt", problem.dt, "time step, s (default 10; at most 30)");
-  steel->add_option("--end", problem.end, "end time, s (default 7200)");
+  steel->add_option("--dt", problem.dt, "time step, s (default 10; at most 30)")
+      ->check(finite_positive());
+  steel->add_option("--end", problem.end, "end time, s (default 7200)")->check(finite_positive());
   steel->add_option("--limit", limit,
                     "report the time to reach this steel temperature, C (default 550)");
   std::string steel_model = "en1993";
@@ -219,8 +221,9 @@ int main(int argc, char** argv) {
   cell->add_option("--eta", cell_bubble.eta, "melt viscosity, Pa s (default 4000)");
   cell->add_option("--sigma", cell_bubble.sigma, "surface tension, N/m (default 0.028)");
   cell->add_option("--shell-factor", cell_shell, "printed (2.11 as printed) | reciprocal");
-  cell->add_option("--end", cell_end, "end time, s (default 0.05)");
-  cell->add_option("--every", cell_every, "output interval, s (default 0.001)");
+  cell->add_option("--end", cell_end, "end time, s (default 0.05)")->check(finite_positive());
+  cell->add_option("--every", cell_every, "output interval, s (default 0.001)")
+      ->check(finite_positive());
   cell->add_option("-o,--output", output, "CSV file (default: standard output)");
 
   // ---- expansion
@@ -243,7 +246,8 @@ int main(int argc, char** argv) {
   expansion->add_option("--dft", dft_mm, "dry film thickness, mm (default 1.0)");
   expansion->add_option("--model", expansion_model,
                         "coating heat transfer: one-layer | multi-layer (default)");
-  expansion->add_option("--end", expansion_end, "end time, s (default 7200 furnace, 3600 cone)");
+  expansion->add_option("--end", expansion_end, "end time, s (default 7200 furnace, 3600 cone)")
+      ->check(finite_positive());
   expansion->add_option("--T-end", expansion_T_end,
                         "--heating-rate: heat to this temperature, C (default 900)");
   expansion->add_option("--specimens", specimens_file,
@@ -319,7 +323,8 @@ int main(int argc, char** argv) {
   screen->add_option("--section-factor", screen_sf, "Ap/V, 1/m (default 200)");
   screen->add_option("--dft", screen_dft, "dry film thickness, mm (default 1.0)");
   screen->add_option("--limit", screen_limit, "steel temperature, C (default 550)");
-  screen->add_option("--end", screen_end, "longest time simulated, s (default 14400)");
+  screen->add_option("--end", screen_end, "longest time simulated, s (default 14400)")
+      ->check(finite_positive());
   screen->add_option("-o,--output", output, "CSV file (default: standard output)");
 
   // ---- calibrate
@@ -344,6 +349,21 @@ int main(int argc, char** argv) {
 
   if (const auto stop = parse_command_line(app, argc, argv, "intusph-analytic")) return *stop;
   try {
+    // A time series is written whole before it is renamed into place: refuse one of more
+    // than 10 million rows (a mistyped --end or --every) before spending memory on it.
+    const auto limit_rows = [](double span, double step, const char* options) {
+      if (span / step > 1e7) {
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "%s: %.3g rows asked for, more than the 10 million an output may hold",
+                      options, span / step);
+        throw InputError(text);
+      }
+    };
+    if (*patel) limit_rows(end, every, "--end / --every");
+    if (*fire) limit_rows(fire_end, fire_every, "--end / --every");
+    if (*steel) limit_rows(problem.end, problem.dt, "--end / --dt");
+    if (*cell) limit_rows(cell_end, cell_every, "--end / --every");
     std::ostringstream csv;
     csv.precision(10);
     if (*patel) {

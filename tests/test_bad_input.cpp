@@ -218,10 +218,20 @@ TEST_CASE("Command-line errors of every tool are one line and exit status 2; --h
   const std::string gen = INTUSPH_GEN_EXE, sph = INTUSPH_SPH_EXE, analytic = INTUSPH_ANALYTIC_EXE;
   const std::vector<std::pair<std::string, std::string>> errors = {
       {sph + " --bogus", "intusph-sph: error: The following argument was not expected: --bogus"},
-      {sph + " RUN --threads abc", "intusph-sph: error: Could not convert: --threads = abc"},
+      {sph + " RUN --threads abc", "intusph-sph: error: --threads: expected a whole number of at"},
       {gen + " case.yaml -o out --format xml", "intusph-gen: error: --format: xml not in"},
       {gen + " case.yaml", "intusph-gen: error: --output is required"},
       {analytic + " steel --nonsense", "intusph-analytic: error: The following argument was not"},
+      // Values a run cannot use: NaN, zero or negative times and counts, and outputs too
+      // large to hold (each of these once hung, ran without end or was ignored).
+      {sph + " RUN --end nan", "--end: expected a finite number above zero, got nan"},
+      {sph + " RUN --end -1", "--end: expected a finite number above zero, got -1"},
+      {sph + " RUN --threads 0", "--threads: expected a whole number of at least 1, got 0"},
+      {sph + " RUN --steps -1", "--steps: expected a whole number of at least 0, got -1"},
+      {sph + " RUN --diagnostics-every 0", "--diagnostics-every: expected a whole number of at"},
+      {analytic + " fire iso834 --every 0", "--every: expected a finite number above zero, got 0"},
+      {analytic + " patel --end inf", "--end: expected a finite number above zero, got inf"},
+      {analytic + " steel --end 1e9", "--end / --dt: 1e+08 rows asked for, more than the 10"},
   };
   for (const auto& [command, message] : errors) {
     const auto r = test_support::run(command);

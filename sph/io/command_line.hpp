@@ -6,10 +6,38 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
+#include <string>
 
 namespace intusph {
+
+// A number that must be finite and above zero (times, intervals, steps): NaN and infinity
+// pass CLI::PositiveNumber, so this check says what is expected for them too.
+inline CLI::Validator finite_positive() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || !(value > 0))
+          return "expected a finite number above zero, got " + text;
+        return {};
+      },
+      "POSITIVE");
+}
+
+// A whole number of at least `lower` (counts and intervals). CLI11's range checks print
+// their unbounded upper limit as a 300-digit number; this says what is expected instead.
+inline CLI::Validator at_least(long lower) {
+  return CLI::Validator(
+      [lower](std::string& text) -> std::string {
+        long value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || value < lower)
+          return "expected a whole number of at least " + std::to_string(lower) + ", got " + text;
+        return {};
+      },
+      "INT>=" + std::to_string(lower));
+}
 
 // Parses argv into app; returns the exit status when the tool must stop here.
 inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv,

@@ -26,17 +26,22 @@ int main(int argc, char** argv) {
   int threads = 0;
   bool benchmark = false, quick = false;
   app.add_option("rundir", options.run_dir, "run directory");
-  app.add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)");
+  app.add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+      ->check(at_least(1));
   app.add_flag("--restart", options.restart,
                "continue from RUNDIR/checkpoint/state.bin (bit-for-bit)");
   app.add_flag("--sphysics-output", options.sphysics_output,
                "also write PART_nnnn, EPART, DT, ENERGY (SPHysics formats)");
-  app.add_option("--end", options.end_time, "end time in s (overrides the case)");
-  app.add_option("--steps", options.max_steps, "stop after this many steps");
+  app.add_option("--end", options.end_time, "end time in s (overrides the case)")
+      ->check(finite_positive());
+  app.add_option("--steps", options.max_steps, "stop after this many steps")
+      ->check(at_least(0));
   app.add_option("--checkpoint-every", options.checkpoint_every,
-                 "outputs between checkpoints (default 10; 0: only at the end)");
+                 "outputs between checkpoints (default 10; 0: only at the end)")
+      ->check(at_least(0));
   app.add_option("--diagnostics-every", options.diagnostics_every,
-                 "steps between diagnostics.csv rows (default 1)");
+                 "steps between diagnostics.csv rows (default 1)")
+      ->check(at_least(1));
   app.add_option(
          "--clock", clock,
          "auto: SPHysics clock for SPHysics inputs, physical otherwise; physical: t += dt used; "
