@@ -36,13 +36,36 @@ void emit(const std::string& text, const std::string& file) {
     return;
   }
   const std::string temporary = file + ".part";
+  std::error_code ec;
   {
     std::ofstream out(temporary);
     if (!out) throw InputError(file + ": cannot write");
     out << text;
-    if (!out) throw InputError(file + ": write failed");
+    out.flush();
+    if (!out) {
+      out.close();
+      std::filesystem::remove(temporary, ec);
+      throw InputError(file + ": write failed (disk full?); nothing was written");
+    }
   }
-  std::filesystem::rename(temporary, file);
+  std::filesystem::rename(temporary, file, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    throw InputError(file + ": cannot be replaced (" + ec.message() + ")");
+  }
+}
+
+// -o names a file: refuse a folder (or a path under a missing folder) before any work.
+void check_output(const std::string& file) {
+  if (file.empty()) return;
+  const std::filesystem::path path(file);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(file + ": is a folder; -o expects the name of the CSV file to write");
+  const std::filesystem::path parent = path.parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
+    throw InputError(file + ": folder " + parent.string() + " does not exist");
 }
 
 // The material-data flags every coating command takes.
@@ -360,6 +383,7 @@ int main(int argc, char** argv) {
         throw InputError(text);
       }
     };
+    check_output(output);
     if (*patel) limit_rows(end, every, "--end / --every");
     if (*fire) limit_rows(fire_end, fire_every, "--end / --every");
     if (*steel) limit_rows(problem.end, problem.dt, "--end / --dt");
@@ -579,5 +603,8 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "intusph-analytic: error: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "intusph-analytic: failed: %s\n", e.what());
+    return 3;
   }
 }

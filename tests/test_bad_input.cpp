@@ -243,3 +243,26 @@ TEST_CASE("Command-line errors of every tool are one line and exit status 2; --h
   for (const std::string& tool : {gen, sph, analytic + " steel"})
     CHECK(test_support::run(tool + " --help").status == 0);
 }
+
+TEST_CASE("A full disk stops intusph-gen with one line and leaves no run behind",
+          "[gen][bad-input][io]") {
+  const fs::path dir = test_support::temp_dir("disk-full"), disk = dir / "disk";
+  fs::create_directories(disk);
+  // A 24 kB file system: too small for the case's particles.vtu.
+  if (test_support::run("mount -t tmpfs -o size=24k tmpfs '" + disk.string() + "'").status != 0)
+    SKIP("cannot mount a small tmpfs here (needs root): the disk-full test needs one");
+  const fs::path file = dir / "case.yaml";
+  test_support::write_file(file, replace(kGoodCase, "spacing: 0.1", "spacing: 0.005"));
+  const auto r = test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + file.string() + "' -o '" +
+                                   (disk / "run").string() + "'");
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(disk))
+    ++entries;
+  test_support::run("umount '" + disk.string() + "'");
+  INFO(r.output);
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, ContainsSubstring("intusph-gen: error: ") &&
+                           ContainsSubstring("No space left on device"));
+  CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1); // VTK's own log is silenced
+  CHECK(entries == 0); // neither a run nor a staging folder
+}

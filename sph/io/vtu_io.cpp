@@ -6,8 +6,12 @@
 #include <vtkCellType.h>
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkExecutive.h>
 #include <vtkIntArray.h>
+#include <vtkLogger.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
@@ -36,6 +40,31 @@ public:
   std::string message;
 };
 
+// VTK's pipeline objects (the executive, readers' parsers) report through the global output
+// window and vtkLogger, which print coloured multi-line entries ahead of our one-line message.
+// Those reports duplicate what ErrorCollector and the writer's error code already give us,
+// so the output window is replaced, once, by one that prints nothing.
+class SilentOutputWindow : public vtkOutputWindow {
+public:
+  static SilentOutputWindow* New();
+  vtkTypeMacro(SilentOutputWindow, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char*) override {}
+  void DisplayWarningText(const char*) override {}
+  void DisplayGenericWarningText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+};
+vtkStandardNewMacro(SilentOutputWindow);
+
+void silence_vtk_output_window() {
+  static const bool silenced = [] {
+    vtkOutputWindow::SetInstance(vtkSmartPointer<SilentOutputWindow>::New());
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // VTK 9 also logs errors itself
+    return true;
+  }();
+  (void)silenced;
+}
+
 vtkSmartPointer<vtkDoubleArray> scalar_array(const char* name, const std::vector<double>& values) {
   auto array = vtkSmartPointer<vtkDoubleArray>::New();
   array->SetName(name);
@@ -56,6 +85,7 @@ std::string first_line(std::string text) {
 
 void write_particles_vtu(const ParticleSet& particles, const std::string& file,
                          const std::vector<ExtraField>& extra) {
+  silence_vtk_output_window();
   const vtkIdType n = static_cast<vtkIdType>(particles.size());
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   auto points = vtkSmartPointer<vtkPoints>::New();
@@ -119,15 +149,27 @@ void write_particles_vtu(const ParticleSet& particles, const std::string& file,
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToZLib();
   writer->SetHeaderTypeToUInt64();
-  if (writer->Write() != 1 || !errors->message.empty()) {
+  // A full disk sets only the writer's error code (no error event), so check it as well.
+  const bool failed = writer->Write() != 1 || !errors->message.empty() ||
+                      writer->GetErrorCode() != vtkErrorCode::NoError;
+  if (failed) {
     std::remove(temporary.c_str());
-    throw InputError(file + ": cannot write VTU file (" + first_line(errors->message) + ")");
+    const std::string why = !errors->message.empty()
+                                ? first_line(errors->message)
+                                : vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode());
+    throw InputError(file + ": cannot write VTU file (" + why + ")");
   }
-  std::filesystem::rename(temporary, file);
+  std::error_code ec;
+  std::filesystem::rename(temporary, file, ec);
+  if (ec) {
+    std::remove(temporary.c_str());
+    throw InputError(file + ": cannot be replaced (" + ec.message() + ")");
+  }
 }
 
 ParticleSet read_particles_vtu(const std::string& file, int dimension) {
   if (!std::filesystem::exists(file)) throw InputError(file + ": particle file not found");
+  silence_vtk_output_window();
   auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
   auto errors = vtkSmartPointer<ErrorCollector>::New();
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
