@@ -15,7 +15,7 @@ target_compile_definitions(intusph_io PRIVATE
   INTUSPH_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   INTUSPH_VERSION="${PROJECT_VERSION}"
   INTUSPH_COMMIT="${INTUSPH_COMMIT}")
-target_link_libraries(intusph_io PUBLIC ${INTUSPH_YAML} ${VTK_LIBRARIES})
+target_link_libraries(intusph_io PUBLIC ${INTUSPH_YAML} ${VTK_LIBRARIES} ZLIB::ZLIB)
 vtk_module_autoinit(TARGETS intusph_io MODULES ${VTK_LIBRARIES})
 
 # intusph_solver: the SPH solver (physics modules in physics/, driver in solver/).

@@ -331,6 +331,51 @@ TEST_CASE("A restarted run is bit-for-bit the uninterrupted run", "[sph][restart
         read_text(dir / "b" / "output" / "particles.pvd"));
 }
 
+TEST_CASE("A corrupt or truncated checkpoint is refused with one line, never a crash",
+          "[sph][restart][bad-input]") {
+  const auto dir = test_support::temp_dir("corrupt-checkpoint");
+  generate(source("cases/taylor_green_2d/case.yaml"), dir / "run");
+  REQUIRE(solve(dir / "run", "--end 0.03 --steps 5 --no-vtu").status == 0);
+  const fs::path state = dir / "run" / "checkpoint" / "state.bin";
+  const std::string good = read_text(state),
+                    diagnostics = read_text(dir / "run" / "diagnostics.csv");
+  REQUIRE(good.size() > 1000);
+  const auto restart_with = [&](const std::string& bytes) {
+    std::ofstream(state, std::ios::binary) << bytes;
+    return solve(dir / "run", "--end 0.03 --restart --no-vtu");
+  };
+  // One flipped byte anywhere: the header, the counters, the sizes, the id array (whose
+  // corruption once gave a SIGSEGV), the positions, the CRC itself.
+  int k = 0;
+  for (const std::size_t at :
+       {std::size_t{0}, std::size_t{9}, std::size_t{20}, std::size_t{60}, std::size_t{100},
+        good.size() / 2, good.size() - 200, good.size() - 1}) {
+    std::string bad = good;
+    bad[at] = static_cast<char>(bad[at] ^ 0x5a);
+    const auto r = restart_with(bad);
+    INFO("byte " << at << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, ContainsSubstring("intusph-sph: error: ") &&
+                             ContainsSubstring("state.bin: checkpoint"));
+    ++k;
+  }
+  // Truncated, and with a huge particle count in its size field.
+  auto r = restart_with(good.substr(0, good.size() / 3));
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, ContainsSubstring("state.bin: checkpoint"));
+  std::string huge = good;
+  for (std::size_t b = 12; b < 20; ++b)
+    huge[b] = static_cast<char>(0x7f);
+  r = restart_with(huge);
+  CHECK(r.status == 2);
+  // The run's outputs were not touched by any of the refusals.
+  CHECK(read_text(dir / "run" / "diagnostics.csv") == diagnostics);
+  // And the good checkpoint still restarts.
+  r = restart_with(good);
+  INFO(r.output);
+  CHECK(r.status == 0);
+}
+
 TEST_CASE("Bad run input gives one line and exit status 2", "[sph][bad-input]") {
   const auto dir = test_support::temp_dir("sph-bad");
   auto r = solve(dir / "missing", "");

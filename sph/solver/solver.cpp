@@ -1,5 +1,6 @@
 #include "solver.hpp"
 
+#include "checkpoint_stream.hpp"
 #include "density_filter.hpp"
 #include "error.hpp"
 #include "free_surface.hpp"
@@ -763,11 +764,13 @@ private:
   }
 
   // ---- checkpoint -------------------------------------------------------------------------
-  template <class T> static void put(std::ofstream& out, const T& value) {
-    out.write(reinterpret_cast<const char*>(&value), sizeof value);
-  }
-  template <class T> static void get(std::ifstream& in, T& value) {
-    in.read(reinterpret_cast<char*>(&value), sizeof value);
+  // state.bin: the magic (format version), dimension, particle count, clock and counters, the
+  // sizes the text outputs had, the PVD list, the insertion states, every particle array in
+  // use, then a CRC-32 of all of it (checkpoint_stream.hpp).
+  static std::uint64_t size_or_zero(const fs::path& file) {
+    std::error_code ec;
+    const auto size = fs::file_size(file, ec);
+    return ec ? 0 : size;
   }
 
   void write_checkpoint() {
@@ -776,109 +779,117 @@ private:
     fs::create_directories(dir);
     const fs::path file = dir / "state.bin", temporary = dir / "state.bin.part";
     {
-      std::ofstream out(temporary, std::ios::binary);
-      put(out, kCheckpointMagic);
-      put(out, static_cast<std::int32_t>(Dim));
-      put(out, static_cast<std::uint64_t>(s_.size()));
-      put(out, time_), put(out, dt_), put(out, step_), put(out, nstep_dbc_), put(out, ngrab_),
-          put(out, grab_energy_);
-      put(out, next_dt_), put(out, static_cast<std::int32_t>(next_limit_));
-      const std::uint64_t diag_size = fs::exists(run_path() / "diagnostics.csv")
-                                          ? fs::file_size(run_path() / "diagnostics.csv")
-                                          : 0;
-      put(out, diag_size);
-      std::uint64_t dt_size = 0, energy_size = 0, log_size = 0;
-      if (opt_.sphysics_output) {
-        sphysics_log_.flush();
-        dt_size = fs::file_size(sphysics_dir() / "DT");
-        energy_size = fs::file_size(sphysics_dir() / "ENERGY");
-        log_size = fs::file_size(sphysics_dir() / "sph.out");
-      }
-      put(out, dt_size), put(out, energy_size), put(out, log_size);
-      const std::uint64_t bubble_size =
-          fs::exists(run_path() / "bubble.csv") ? fs::file_size(run_path() / "bubble.csv") : 0;
-      put(out, bubble_size);
-      put(out, static_cast<std::uint64_t>(pvd_.size()));
+      CheckpointWriter out(temporary);
+      out.put(kCheckpointMagic);
+      out.put(static_cast<std::int32_t>(Dim));
+      out.put(static_cast<std::uint64_t>(s_.size()));
+      out.put(time_), out.put(dt_), out.put(step_), out.put(nstep_dbc_), out.put(ngrab_),
+          out.put(grab_energy_);
+      out.put(next_dt_), out.put(static_cast<std::int32_t>(next_limit_));
+      out.put(size_or_zero(run_path() / "diagnostics.csv"));
+      if (opt_.sphysics_output) sphysics_log_.flush();
+      for (const char* name : {"DT", "ENERGY", "sph.out"})
+        out.put(opt_.sphysics_output ? size_or_zero(sphysics_dir() / name) : std::uint64_t{0});
+      out.put(size_or_zero(run_path() / "bubble.csv"));
+      out.put(static_cast<std::uint64_t>(pvd_.size()));
       for (const auto& [t, name] : pvd_) {
-        put(out, t);
-        put(out, static_cast<std::uint32_t>(name.size()));
-        out.write(name.data(), static_cast<std::streamsize>(name.size()));
+        out.put(t);
+        out.put_string(name);
       }
-      put(out, next_id_);
-      for (const auto& state : insertions_) {
-        const std::string insertion = state.serialise();
-        put(out, static_cast<std::uint32_t>(insertion.size()));
-        out.write(insertion.data(), static_cast<std::streamsize>(insertion.size()));
+      out.put(next_id_);
+      for (const auto& state : insertions_)
+        out.put_string(state.serialise());
+      s_.for_each_array([&](auto& a) { out.bytes(a.data(), a.size() * sizeof(a[0])); });
+      if (!out.finish()) {
+        std::error_code ec;
+        fs::remove(temporary, ec);
+        throw SimulationError(temporary.string() + ": checkpoint write failed (disk full?)");
       }
-      s_.for_each_array([&](auto& a) {
-        out.write(reinterpret_cast<const char*>(a.data()),
-                  static_cast<std::streamsize>(a.size() * sizeof(a[0])));
-      });
-      if (!out) throw SimulationError(temporary.string() + ": checkpoint write failed");
     }
     fs::rename(temporary, file);
   }
 
+  // Reads and checks the whole checkpoint before it changes anything: the run's files are
+  // truncated to their checkpointed sizes only once every field, the CRC and the particle
+  // indices have passed.
   void read_checkpoint() {
     const fs::path file = run_path() / "checkpoint" / "state.bin";
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw InputError(file.string() + ": no checkpoint to restart from");
+    CheckpointReader in(file);
     std::uint64_t magic = 0, n = 0;
     std::int32_t dim = 0, limit = 0;
-    get(in, magic), get(in, dim), get(in, n);
-    // Gas insertion only ever adds particles.
+    in.get(magic);
     if (magic != kCheckpointMagic)
-      throw InputError(file.string() +
-                       ": not a checkpoint of this intusph version (format ISPHCKP3 expected)");
+      in.fail("is not one of this intusph version (format ISPHCKP3 expected)");
+    in.get(dim), in.get(n);
+    // Gas insertion only ever adds particles.
     if (dim != Dim || n < s_.size() || (n != s_.size() && prm_.insertions.empty()))
-      throw InputError(
-          file.string() +
-          ": checkpoint does not belong to this run (dimension or particle count differ)");
-    get(in, time_), get(in, dt_), get(in, step_), get(in, nstep_dbc_), get(in, ngrab_),
-        get(in, grab_energy_);
-    get(in, next_dt_), get(in, limit);
+      in.fail("does not belong to this run (dimension or particle count differ)");
+    in.get(time_), in.get(dt_), in.get(step_), in.get(nstep_dbc_), in.get(ngrab_),
+        in.get(grab_energy_);
+    in.get(next_dt_), in.get(limit);
+    if (limit < 0 || limit > static_cast<std::int32_t>(DtLimit::Fixed) || step_ < 0 || ngrab_ < 0 ||
+        !std::isfinite(time_) || !(dt_ > 0))
+      in.fail("is corrupt (clock or counters out of range)");
     next_limit_ = static_cast<DtLimit>(limit);
-    std::uint64_t diag_size = 0, dt_size = 0, energy_size = 0, log_size = 0, entries = 0;
-    std::uint64_t bubble_size = 0;
-    get(in, diag_size), get(in, dt_size), get(in, energy_size), get(in, log_size),
-        get(in, bubble_size), get(in, entries);
-    if (fs::exists(run_path() / "bubble.csv"))
-      fs::resize_file(run_path() / "bubble.csv", bubble_size);
-    pvd_.clear();
+    std::uint64_t diag_size = 0, dt_size = 0, energy_size = 0, log_size = 0, bubble_size = 0,
+                  entries = 0;
+    in.get(diag_size), in.get(dt_size), in.get(energy_size), in.get(log_size), in.get(bubble_size),
+        in.get(entries);
+    if (entries > in.remaining() / (sizeof(double) + sizeof(std::uint32_t)))
+      in.fail("is corrupt (its snapshot list is longer than the file)");
+    std::vector<std::pair<double, std::string>> pvd;
     for (std::uint64_t k = 0; k < entries; ++k) {
       double t = 0;
-      std::uint32_t length = 0;
-      get(in, t), get(in, length);
-      std::string name(length, ' ');
-      in.read(name.data(), length);
-      pvd_.emplace_back(t, name);
+      in.get(t);
+      pvd.emplace_back(t, in.get_string(256));
     }
-    get(in, next_id_);
-    for (auto& state : insertions_) {
-      std::uint32_t insertion_length = 0;
-      get(in, insertion_length);
-      std::string insertion(insertion_length, ' ');
-      in.read(insertion.data(), insertion_length);
-      state.deserialise(insertion);
-    }
+    in.get(next_id_);
+    std::vector<std::string> insertion_states;
+    for (std::size_t k = 0; k < insertions_.size(); ++k)
+      insertion_states.push_back(in.get_string(1 << 16));
+    // The arrays in use, n entries each: their total must be exactly what is left.
+    std::uint64_t bytes_per_particle = 0;
+    s_.for_each_array([&](auto& a) {
+      if (!a.empty()) bytes_per_particle += sizeof(a[0]);
+    });
+    if (n > in.remaining() / std::max<std::uint64_t>(bytes_per_particle, 1) ||
+        n * bytes_per_particle != in.remaining())
+      in.fail("is corrupt (its particle arrays do not fill it: " + std::to_string(n) +
+              " particles expected)");
     const std::size_t n_initial = s_.size();
     s_.for_each_array([&](auto& a) {
       if (a.size() == n_initial) a.resize(static_cast<std::size_t>(n)); // unused fields stay empty
     });
-    s_.for_each_array([&](auto& a) {
-      in.read(reinterpret_cast<char*>(a.data()),
-              static_cast<std::streamsize>(a.size() * sizeof(a[0])));
-    });
-    if (!in) throw InputError(file.string() + ": checkpoint is truncated");
-    // Later rows belong to the interrupted continuation; drop them.
-    if (fs::exists(run_path() / "diagnostics.csv"))
-      fs::resize_file(run_path() / "diagnostics.csv", diag_size);
-    if (opt_.sphysics_output && fs::exists(sphysics_dir() / "DT")) {
-      fs::resize_file(sphysics_dir() / "DT", dt_size);
-      fs::resize_file(sphysics_dir() / "ENERGY", energy_size);
-      if (fs::exists(sphysics_dir() / "sph.out"))
-        fs::resize_file(sphysics_dir() / "sph.out", log_size);
+    s_.for_each_array([&](auto& a) { in.bytes(a.data(), a.size() * sizeof(a[0])); });
+    in.finish();
+    // Indices the outputs use: ids a permutation of 0..n-1, kinds and phases known.
+    std::vector<std::uint8_t> seen(static_cast<std::size_t>(n), 0);
+    for (std::size_t i = 0; i < s_.size(); ++i) {
+      const auto id = s_.id[i];
+      if (id < 0 || static_cast<std::uint64_t>(id) >= n || seen[static_cast<std::size_t>(id)]++)
+        in.fail("is corrupt (particle ids are not 0.." + std::to_string(n - 1) + ")");
+      if (s_.kind[i] > kInactive || s_.phase[i] < 0 ||
+          static_cast<std::size_t>(s_.phase[i]) >= prm_.phases.size())
+        in.fail("is corrupt (a particle kind or phase out of range)");
     }
+    for (std::size_t k = 0; k < insertions_.size(); ++k)
+      insertions_[k].deserialise(insertion_states[k]);
+    pvd_ = std::move(pvd);
+    // Later rows belong to the interrupted continuation; drop them. A file shorter than
+    // the checkpoint says was changed since, and is refused rather than padded.
+    std::vector<std::pair<fs::path, std::uint64_t>> outputs = {
+        {run_path() / "bubble.csv", bubble_size}, {run_path() / "diagnostics.csv", diag_size}};
+    if (opt_.sphysics_output)
+      outputs.insert(outputs.end(), {{sphysics_dir() / "DT", dt_size},
+                                     {sphysics_dir() / "ENERGY", energy_size},
+                                     {sphysics_dir() / "sph.out", log_size}});
+    for (const auto& [output, size] : outputs)
+      if (fs::exists(output) && fs::file_size(output) < size)
+        throw InputError(output.string() + ": shorter than the checkpoint says (" +
+                         std::to_string(fs::file_size(output)) + " < " + std::to_string(size) +
+                         " bytes); the run directory was changed after the checkpoint");
+    for (const auto& [output, size] : outputs)
+      if (fs::exists(output)) fs::resize_file(output, size);
     if (opt_.write_vtu) write_pvd((output_dir() / "particles.pvd").string(), pvd_);
   }
 
