@@ -4,6 +4,7 @@
 #include "error.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace intusph::gen {
@@ -47,7 +48,7 @@ bool in_plate(const Plate& plate, const std::array<double, 3>& c, const Axes& ax
 
 } // namespace
 
-ParticleSet build_particles(CaseSpec& spec) {
+ParticleSet build_particles(CaseSpec& spec, std::size_t max_particles) {
   Params& prm = spec.params;
   const int d = prm.dimension;
   const double dx = prm.spacing;
@@ -64,6 +65,20 @@ ParticleSet build_particles(CaseSpec& spec) {
       throw InputError(spec.source + ": 'domain': length along " + std::string(1, axis_name[a]) +
                        " (" + std::to_string(length) + ") is not a whole number of spacings (" +
                        std::to_string(dx) + ")");
+  }
+
+  // An upper bound on the particle count before anything is allocated: the domain's lattice
+  // sites (two per cell on the BCC lattice) plus two wall layers on every side.
+  double estimate = prm.lattice == LatticeType::BodyCentredCubic ? 2.0 : 1.0;
+  for (int a : axes.active)
+    estimate *= static_cast<double>(n[a] + 5);
+  if (estimate > static_cast<double>(max_particles)) {
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "'spacing': %g m gives up to %.3g particles, more than the limit of %.3g "
+                  "(raise it with --max-particles)",
+                  dx, estimate, static_cast<double>(max_particles));
+    throw InputError(spec.source + ": " + text);
   }
 
   // Every region and plate must lie inside the domain.

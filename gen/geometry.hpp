@@ -10,6 +10,9 @@ namespace intusph::gen {
 
 // Places all particles (boundary rows first, then fluid), fills in the derived values of
 // spec.params (masses, counts) and returns the particle set.
-ParticleSet build_particles(CaseSpec& spec);
+// Refuses (naming 'spacing') a case whose particle count, estimated from the domain before
+// anything is allocated, exceeds max_particles (intusph-gen --max-particles).
+inline constexpr std::size_t kDefaultMaxParticles = 50'000'000;
+ParticleSet build_particles(CaseSpec& spec, std::size_t max_particles = kDefaultMaxParticles);
 
 } // namespace intusph::gen

@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
                  "native: params.yaml + particles.vtu; sphysics: also INDAT, IPART, matlabin "
                  "(single-phase cases)")
       ->check(CLI::IsMember({"native", "sphysics"}));
+  std::size_t max_particles = gen::kDefaultMaxParticles;
+  app.add_option("--max-particles", max_particles,
+                 "refuse cases estimated above this many particles (default 50 million)")
+      ->check(at_least(1));
   bool force = false;
   app.add_flag("--force", force,
                "replace RUNDIR even if it is not an earlier intusph run directory (by default "
@@ -70,7 +74,7 @@ int main(int argc, char** argv) {
     sphysics::Indat indat;
     if (!case_file.empty()) {
       gen::CaseSpec spec = gen::read_case(case_file);
-      particles = gen::build_particles(spec);
+      particles = gen::build_particles(spec, max_particles);
       prm = spec.params;
       if (format == "sphysics") {
         if (prm.phases.size() != 1)
@@ -79,7 +83,7 @@ int main(int argc, char** argv) {
         indat = sphysics::indat_from_params(prm);
       }
     } else {
-      gen::SphysicsCase sc = gen::read_sphysics_answers(answers_file);
+      gen::SphysicsCase sc = gen::read_sphysics_answers(answers_file, max_particles);
       particles = std::move(sc.particles);
       prm = sc.params;
       prm.case_name = std::filesystem::path(answers_file).stem().string();

@@ -63,6 +63,10 @@ public:
   }
   float next_real4(const std::string& what) { return static_cast<float>(next(1, what)[0]); }
   int line() const { return static_cast<int>(line_); }
+  // The value just read must lie in its range; names this line otherwise.
+  void require(bool ok, const std::string& what) const {
+    if (!ok) throw InputError(file_ + ":" + std::to_string(line_) + ": expected " + what);
+  }
   const std::string& file() const { return file_; }
 
   [[noreturn]] void unsupported(const std::string& what) const {
@@ -109,7 +113,7 @@ struct Generator {
 
 } // namespace
 
-SphysicsCase read_sphysics_answers(const std::string& file) {
+SphysicsCase read_sphysics_answers(const std::string& file, std::size_t max_particles) {
   AnswerFile in(file);
   Generator gen;
   sphysics::Indat d;
@@ -142,6 +146,8 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   d[ix::viscosity] = in.next_int("viscosity treatment");
   from_this_line({ix::viscosity});
   const float viscos_val = in.next_real4("viscosity value");
+  in.require(std::isfinite(viscos_val) && viscos_val >= 0.0f,
+             "a viscosity value (alpha or kinematic viscosity) of zero or more");
   d[ix::viscosity_value] = viscos_val;
   from_this_line({ix::viscosity_value});
   d[ix::vorticity] = in.next_int("vorticity printing");
@@ -156,8 +162,10 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
                    "writes non-finite densities)");
   if (eos != 1 && eos != 3) in.unsupported("equation of state " + std::to_string(eos));
   gen.h_SWL = in.next_real4("maximum depth h_SWL");
+  in.require(std::isfinite(gen.h_SWL) && gen.h_SWL > 0.0f, "a positive depth h_SWL");
   from_this_line({ix::h_swl});
   gen.coef = in.next_real4("coefficient of speed of sound");
+  in.require(std::isfinite(gen.coef) && gen.coef > 0.0f, "a positive sound-speed coefficient");
   from_this_line({ix::coef, ix::B});
   const float coef2 = gen.coef * gen.coef;
   gen.rho0 = 1000.0f;
@@ -191,8 +199,11 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   const auto box = in.next(2, "box dimension LX,LZ");
   from_this_line({ix::vlx, ix::vly, ix::vlz});
   const float vlx = static_cast<float>(box[0]), vlz = static_cast<float>(box[1]);
+  in.require(std::isfinite(vlx) && std::isfinite(vlz) && vlx > 0.0f && vlz > 0.0f,
+             "a positive box size LX,LZ");
   const auto spacing = in.next(2, "spacing dx,dz");
   from_this_line({ix::dx, ix::dy, ix::dz});
+  const int spacing_line = in.line();
   gen.dx = spacing[0], gen.dz = spacing[1];
   if (!(gen.dx > 0) || !(gen.dz > 0))
     throw InputError(file + ":" + std::to_string(in.line()) + ": expected positive spacings dx,dz");
@@ -200,6 +211,13 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   if (beta_deg != 0.0f) in.unsupported("an inclined floor");
   const long N = fortran_nint(static_cast<double>(vlx) / gen.dx);
   const long L = fortran_nint(static_cast<double>(vlz) / gen.dz);
+  // An upper bound on the particle count (two per lattice cell plus the walls), before any
+  // particle is made.
+  if (2.0 * (static_cast<double>(N) + 5) * (static_cast<double>(L) + 5) >
+      static_cast<double>(max_particles))
+    throw InputError(file + ":" + std::to_string(spacing_line) + ": spacing " +
+                     std::to_string(gen.dx) + " gives more particles than the limit of " +
+                     std::to_string(max_particles) + " (raise it with --max-particles)");
   const auto periodic = in.next(3, "periodic boundaries in X, Y, Z");
   from_this_line({ix::periodic_x, ix::periodic_y, ix::periodic_z});
   int periodic_flags[3];
@@ -260,6 +278,12 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
     if (!(XXmax > XXmin) || !(ZZmax > ZZmin))
       throw InputError(file + ":" + std::to_string(in.line()) +
                        ": expected Xmax > XMin and Zmax > ZMin");
+    // The original fills a region past the box beyond its walls, where no wall holds it.
+    if (XXmin < 0 || XXmax > static_cast<double>(vlx) || ZZmin < 0 ||
+        ZZmax > static_cast<double>(vlz))
+      throw InputError(file + ":" + std::to_string(in.line() - 1) + "-" +
+                       std::to_string(in.line()) + ": expected a region inside the 0.." +
+                       std::to_string(vlx) + " x 0.." + std::to_string(vlz) + " box");
     const long N_end = fortran_nint(XXmax / dx);
     const long N_ini = fortran_nint(XXmin / dx);
     const double XXmin_initial = XXmin;
@@ -330,6 +354,8 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   from_this_line({ix::tmax, ix::out});
   d[ix::tmax] = static_cast<float>(times[0]);
   d[ix::out] = static_cast<float>(times[1]);
+  in.require(std::isfinite(times[0]) && std::isfinite(times[1]) && times[0] > 0 && times[1] > 0,
+             "a positive tmax and output interval");
   d[ix::trec_ini] = in.next_real4("initial time of output");
   from_this_line({ix::trec_ini});
   const auto detail = in.next(3, "detailed recording out_detail, start, end");
@@ -340,10 +366,15 @@ SphysicsCase read_sphysics_answers(const std::string& file) {
   const auto dt = in.next(2, "dt and i_var_dt");
   from_this_line({ix::dt, ix::variable_dt});
   d[ix::dt] = static_cast<float>(dt[0]);
+  in.require(std::isfinite(dt[0]) && dt[0] > 0 && (dt[1] == 0 || dt[1] == 1),
+             "a positive dt and i_var_dt 0 or 1");
   d[ix::variable_dt] = static_cast<int>(dt[1]);
   d[ix::cfl] = in.next_real4("CFL number");
+  in.require(std::isfinite(d[ix::cfl]) && d[ix::cfl] > 0 && d[ix::cfl] <= 1,
+             "a CFL number above 0 and at most 1");
   from_this_line({ix::cfl});
   const float coefficient = in.next_real4("h coefficient");
+  in.require(std::isfinite(coefficient) && coefficient > 0.0f, "a positive h coefficient");
   from_this_line({ix::h});
   d[ix::riemann] = in.next_int("Riemann solver");
   from_this_line({ix::riemann});

@@ -22,6 +22,7 @@ struct SphysicsCase {
   Params params;
 };
 
-SphysicsCase read_sphysics_answers(const std::string& file);
+// max_particles: refuse (naming the spacing line) a box estimated above this many particles.
+SphysicsCase read_sphysics_answers(const std::string& file, std::size_t max_particles = 50'000'000);
 
 } // namespace intusph::gen

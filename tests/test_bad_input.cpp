@@ -244,6 +244,21 @@ TEST_CASE("Command-line errors of every tool are one line and exit status 2; --h
     CHECK(test_support::run(tool + " --help").status == 0);
 }
 
+TEST_CASE("A spacing that would need more particles than the limit is refused before allocating",
+          "[gen][bad-input]") {
+  expect_error(run_gen(replace(kGoodCase, "spacing: 0.1", "spacing: 1.0e-6"), "huge"),
+               "'spacing': 1e-06 m gives up to 1e+12 particles, more than the limit of 5e+07 "
+               "(raise it with --max-particles)");
+  // The limit is the user's to raise.
+  const fs::path dir = test_support::temp_dir("max-particles");
+  test_support::write_file(dir / "case.yaml", kGoodCase);
+  const auto r =
+      test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
+                        "' -o '" + (dir / "run").string() + "' --max-particles 100");
+  CHECK(r.status == 2);
+  CHECK_THAT(r.output, ContainsSubstring("more than the limit of 100"));
+}
+
 TEST_CASE("A full disk stops intusph-gen with one line and leaves no run behind",
           "[gen][bad-input][io]") {
   const fs::path dir = test_support::temp_dir("disk-full"), disk = dir / "disk";

@@ -232,13 +232,29 @@ TEST_CASE("Answer-file refusals name the answer line, and the ideal gas is refus
   struct Refusal {
     std::string answers, where, what;
   };
-  const std::vector<Refusal> refusals = {
+  std::vector<Refusal> refusals = {
       {answer_lines(4, 1, 0, 1, 0), "answers.txt:3:", "time-stepping algorithm 4"},
       {answer_lines(1, 3, 0, 1, 0), "answers.txt:6:", "viscosity treatment 3"},
       {answer_lines(1, 1, 1, 1, 0), "answers.txt:5:", "kernel correction 1"},
       {answer_lines(1, 2, 0, 1, 1), "answers.txt:36:", "Riemann solver"},
       {answer_lines(1, 1, 0, 2, 0), "answers.txt:9:", "equation of state 2 (ideal gas"},
   };
+  // Values the original generator accepts but no run can use, and sizes no machine holds.
+  const auto edited = [&](int line, const std::string& value) {
+    std::string text = answer_lines(1, 1, 0, 1, 0);
+    std::size_t at = 0;
+    for (int k = 1; k < line; ++k)
+      at = text.find('\n', at) + 1;
+    return text.replace(at, text.find('\n', at) - at, value + "   answer");
+  };
+  const std::vector<Refusal> values = {
+      {edited(7, "-0.1"), "answers.txt:7:", "expected a viscosity value"},
+      {edited(34, "0"), "answers.txt:34:", "expected a CFL number above 0"},
+      {edited(30, "-1,0.0005"), "answers.txt:30:", "expected a positive tmax"},
+      {edited(27, "0.02,2.5"), "answers.txt:27-28:", "expected a region inside the 0..2"},
+      {edited(17, "1e-6,1e-6"), "answers.txt:17:", "raise it with --max-particles"},
+  };
+  refusals.insert(refusals.end(), values.begin(), values.end());
   int k = 0;
   for (const auto& refusal : refusals) {
     for (const char* format : {"sphysics", "native"}) {
