@@ -195,6 +195,14 @@ TEST_CASE("A SPHysics answer file that ends early is rejected", "[gen][bad-input
   CHECK_FALSE(fs::exists(run));
 }
 
+TEST_CASE("A key given twice is an error naming both lines, not a silent first-wins",
+          "[gen][bad-input]") {
+  expect_error(run_gen(replace(kGoodCase, "spacing: 0.1", "spacing: 0.1\nspacing: 0.05"), "dup"),
+               "case.yaml:4: duplicate key 'spacing' (first given on line 3)");
+  expect_error(run_gen(replace(kGoodCase, "end: 0.1,", "end: 0.1, end: 0.2,"), "dup-nested"),
+               "duplicate key 'time.end'");
+}
+
 TEST_CASE("A YAML syntax error names the line", "[gen][bad-input]") {
   expect_error(run_gen(replace(kGoodCase, "dimension: 2", "dimension: [2"), "syntax"),
                "YAML syntax error");

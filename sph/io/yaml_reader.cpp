@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace intusph {
@@ -177,8 +178,15 @@ std::string YamlMap::get_choice(const std::string& key, const std::vector<std::s
 }
 
 void YamlMap::check_keys() const {
+  // yaml-cpp keeps a repeated key and answers lookups with its first value, so a second
+  // setting would be ignored without a word: refuse it.
+  std::map<std::string, YAML::Mark> seen;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string key = it->first.Scalar();
+    if (const auto [first, fresh] = seen.emplace(key, it->first.Mark()); !fresh)
+      throw InputError(file_ + mark_text(it->first) + ": duplicate key '" +
+                       (path_.empty() ? key : path_ + "." + key) + "' (first given on line " +
+                       std::to_string(first->second.line + 1) + ")");
     if (std::find(allowed_.begin(), allowed_.end(), key) != allowed_.end()) continue;
     std::string best;
     std::size_t best_distance = 1000;
