@@ -27,6 +27,7 @@ const std::vector<std::string> kTopKeys = {"name",
                                            "no_penetration",
                                            "track_bubble",
                                            "free_surface_threshold",
+                                           "breakdown_checks",
                                            "boundary",
                                            "time",
                                            "density_filter",
@@ -189,6 +190,7 @@ CaseSpec read_case(const std::string& file) {
 
   if (auto fs_threshold = top.optional("free_surface_threshold"))
     prm.free_surface_threshold = fs_threshold->as_positive();
+  if (auto checks = top.optional("breakdown_checks")) read_breakdown_checks(*checks, prm.breakdown);
   if (auto tb = top.optional("track_bubble")) {
     const YamlMap m = tb->as_map({"phase"});
     prm.bubble_phase = phase_of(m.required("phase"));

@@ -426,6 +426,36 @@ TEST_CASE("A run that blows up names particle, step and field and keeps the last
         summary_field(dir / "run", "physical_time_s")); // the state restored and written
 }
 
+TEST_CASE("A finite blow-up is caught by the density and speed checks, naming phase and field",
+          "[sph][bad-input]") {
+  // A periodic Taylor-Green box stepped far beyond its stability limit: once it reached a
+  // density of -7e18 and 5e15 m/s and exited 0, with every value still finite.
+  const auto dir = test_support::temp_dir("sph-finite-blowup");
+  const fs::path file = variant(
+      "taylor_green_2d",
+      {{"dt_initial: 1.0e-5, cfl: 0.2", "dt_initial: 5.0e-3, variable_dt: false, cfl: 0.2"},
+       {"amplitude: 1.0", "amplitude: 4.0"},
+       {"shifting: {coefficient: 2, low_velocity_floor: 0.2, concentration_gradient: sum}", ""}},
+      dir);
+  generate(file, dir / "run");
+  const auto r = solve(dir / "run", "--end 0.5 --no-vtu");
+  INFO(r.output);
+  CHECK(r.status == 3);
+  CHECK_THAT(r.output, ContainsSubstring("(phase water) has density") ||
+                           ContainsSubstring("(phase water) moves at"));
+  CHECK_THAT(r.output, ContainsSubstring("breakdown_checks"));
+  CHECK(summary_field(dir / "run", "exit_reason") == "broke down");
+  // The bounds are the case's to set, within their meaning.
+  const fs::path bad =
+      variant("taylor_green_2d",
+              {{"gravity: [0, 0]", "gravity: [0, 0]\nbreakdown_checks: {density_min: 1.5}"}}, dir);
+  const auto g =
+      test_support::run(kGen + " '" + bad.string() + "' -o '" + (dir / "bad").string() + "'");
+  CHECK(g.status == 2);
+  CHECK_THAT(g.output, ContainsSubstring("breakdown_checks.density_min") &&
+                           ContainsSubstring("expected a fraction of rho0 below 1"));
+}
+
 TEST_CASE("Density summation (thesis 5.30) recovers rho0 on a periodic lattice", "[sph][physics]") {
   const auto dir = test_support::temp_dir("summation");
   const fs::path file = variant("taylor_green_2d",

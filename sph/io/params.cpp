@@ -181,6 +181,10 @@ void write_params(const Params& prm, const std::string& file) {
 
   out << YAML::Key << "no_penetration_xi" << YAML::Value << prm.no_penetration_xi;
   out << YAML::Key << "free_surface_threshold" << YAML::Value << prm.free_surface_threshold;
+  out << YAML::Key << "breakdown_checks" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "density_min" << YAML::Value << prm.breakdown.density_min << YAML::Key << "density_max"
+      << YAML::Value << prm.breakdown.density_max << YAML::Key << "speed" << YAML::Value
+      << prm.breakdown.speed << YAML::EndMap;
   out << YAML::Key << "track_bubble" << YAML::Value
       << (prm.bubble_phase >= 0 ? prm.phases[static_cast<std::size_t>(prm.bubble_phase)].name
                                 : std::string("none"));
@@ -350,6 +354,19 @@ void write_insertion(YAML::Emitter& out, const Params& prm) {
   out << YAML::EndSeq;
 }
 
+void read_breakdown_checks(const YamlValue& value, Params::BreakdownChecks& checks) {
+  const YamlMap m = value.as_map({"density_min", "density_max", "speed"});
+  if (auto v = m.optional("density_min")) {
+    checks.density_min = v->as_positive();
+    if (checks.density_min >= 1.0) v->fail("expected a fraction of rho0 below 1");
+  }
+  if (auto v = m.optional("density_max")) {
+    checks.density_max = v->as_positive();
+    if (checks.density_max <= 1.0) v->fail("expected a multiple of rho0 above 1");
+  }
+  if (auto v = m.optional("speed")) checks.speed = v->as_positive();
+}
+
 Params read_params(const std::string& file) {
   const YamlValue root = load_yaml_file(file);
   const YamlMap top = root.as_map({"format",
@@ -370,6 +387,7 @@ Params read_params(const std::string& file) {
                                    "no_penetration_xi",
                                    "track_bubble",
                                    "free_surface_threshold",
+                                   "breakdown_checks",
                                    "boundary",
                                    "time",
                                    "density_filter",
@@ -454,6 +472,7 @@ Params read_params(const std::string& file) {
 
   prm.no_penetration_xi = top.get_double("no_penetration_xi", 0.0);
   prm.free_surface_threshold = top.get_double("free_surface_threshold", 0.0);
+  if (auto checks = top.optional("breakdown_checks")) read_breakdown_checks(*checks, prm.breakdown);
   if (auto tb = top.optional("track_bubble")) {
     const std::string name = tb->as_string();
     if (name != "none") {

@@ -93,6 +93,12 @@ struct Params {
   int bubble_phase = -1;           // phase tracked as a bubble (thesis 6.8); -1: none
   double free_surface_threshold =
       0.0; // div r below it marks a surface particle (5.71); 0: 1.5 / 2.5
+  // A run has broken down (exit 3) when a liquid particle's density leaves
+  // [density_min, density_max] rho0 of its phase, or any fluid particle moves faster than
+  // speed times the largest phase sound speed. Gas and reservoir phases are not density-checked.
+  struct BreakdownChecks {
+    double density_min = 0.5, density_max = 2.0, speed = 5.0;
+  } breakdown;
 
   struct Time {
     TimeScheme scheme = TimeScheme::PredictorCorrector;
@@ -167,6 +173,8 @@ void read_shifting(const YamlMap& map, bool allow_enabled_key, Params::Shifting&
 class YamlValue;
 void read_insertions(const YamlValue& value, Params& params);
 void write_insertion(YAML::Emitter& out, const Params& params);
+// The `breakdown_checks` map {density_min, density_max, speed}, shared by both files.
+void read_breakdown_checks(const YamlValue& value, Params::BreakdownChecks& checks);
 Params read_params(const std::string& file);
 
 } // namespace intusph

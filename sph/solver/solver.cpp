@@ -133,6 +133,14 @@ private:
     for (const auto& ph : prm_.phases)
       c_max = std::max(c_max, ph.sound_speed);
     dt_floor_ = 1e-6 * prm_.time.cfl * prm_.h / c_max;
+    // Breakdown checks: density bounds for liquid phases (not gases, whose density follows
+    // the bubble, nor reservoirs), a speed bound for every fluid particle.
+    double rho_max = 0;
+    for (const auto& ph : prm_.phases)
+      rho_max = std::max(rho_max, ph.rho0);
+    for (const auto& ph : prm_.phases)
+      density_checked_.push_back(!ph.reservoir && ph.rho0 >= 0.1 * rho_max);
+    speed_limit_ = prm_.breakdown.speed * c_max;
     dt_ = prm_.time.dt_initial;
     dbc_interval_ = std::max(1, prm_.boundary.density_update_interval);
     insertions_.resize(prm_.insertions.size());
@@ -530,6 +538,7 @@ private:
       }
       if (!std::isfinite(s_.rho[i])) nan_failure(i, "density", s_.rho[i]);
       if (!std::isfinite(s_.p[i])) nan_failure(i, "pressure", s_.p[i]);
+      if (s_.kind[i] == kFluid) check_physical(i);
       // Under the SPHysics clock check_limits deactivates it at the start of the next step.
       if (s_.kind[i] != kFluid || sphysics_clock_) continue;
       for (int d = 0; d < Dim; ++d) {
@@ -550,6 +559,36 @@ private:
       std::snprintf(text, sizeof text,
                     "step %ld: time step %.3g s fell below the floor %.3g s (limited by %s)", step_,
                     next_dt_, dt_floor_, to_string(next_limit_));
+      fail(text);
+    }
+  }
+
+  // A finite state can still be a broken one (a blow-up grows for many steps before it
+  // overflows): refuse densities and speeds no physical run reaches.
+  void check_physical(std::size_t i) {
+    const auto phase = static_cast<std::size_t>(s_.phase[i]);
+    const Phase& ph = prm_.phases[phase];
+    char text[320];
+    if (density_checked_[phase]) {
+      const double lo = prm_.breakdown.density_min * ph.rho0,
+                   hi = prm_.breakdown.density_max * ph.rho0;
+      if (s_.rho[i] < lo || s_.rho[i] > hi) {
+        std::snprintf(text, sizeof text,
+                      "step %ld: particle %lld (phase %s) has density %.4g kg/m^3, outside "
+                      "%.4g..%.4g (breakdown_checks density_min / density_max times rho0)",
+                      step_, static_cast<long long>(s_.id[i]), ph.name.c_str(), s_.rho[i], lo, hi);
+        fail(text);
+      }
+    }
+    double v2 = 0;
+    for (int d = 0; d < Dim; ++d)
+      v2 += s_.v[d][i] * s_.v[d][i];
+    if (v2 > speed_limit_ * speed_limit_) {
+      std::snprintf(text, sizeof text,
+                    "step %ld: particle %lld (phase %s) moves at %.4g m/s, above %.4g m/s "
+                    "(breakdown_checks speed times the largest sound speed)",
+                    step_, static_cast<long long>(s_.id[i]), ph.name.c_str(), std::sqrt(v2),
+                    speed_limit_);
       fail(text);
     }
   }
@@ -909,7 +948,8 @@ private:
   ShiftingScratch shifting_scratch_;
   std::vector<InsertionState> insertions_;
   std::int64_t next_id_ = 0;
-  double dt_floor_ = 0;
+  double dt_floor_ = 0, speed_limit_ = 0;
+  std::vector<char> density_checked_; // per phase
   int dbc_interval_ = 1;
 
   double time_ = 0, dt_ = 0, dt_used_ = 0, next_dt_ = 0, step_visc_max_ = 0;
