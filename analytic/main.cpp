@@ -39,20 +39,20 @@ void emit(const std::string& text, const std::string& file) {
   std::error_code ec;
   {
     std::ofstream out(temporary);
-    if (!out) throw InputError(file + ": cannot write");
+    if (!out) throw OutputError(file + ": cannot write");
     out << text;
     out.flush();
     if (!out) {
       out.close();
       std::filesystem::remove(temporary, ec);
-      throw InputError(file + ": write failed (disk full?); nothing was written");
+      throw OutputError(file + ": write failed (disk full?); nothing was written");
     }
   }
   std::filesystem::rename(temporary, file, ec);
   if (ec) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);
-    throw InputError(file + ": cannot be replaced (" + ec.message() + ")");
+    throw OutputError(file + ": cannot be replaced (" + ec.message() + ")");
   }
 }
 
@@ -121,7 +121,8 @@ std::vector<double> parse_list(const std::string& text, const std::string& flag)
 int main(int argc, char** argv) {
   CLI::App app{
       "intusph-analytic: analytic models of intumescent coating expansion and protected steel\n"
-      "temperature (thesis Chapters 2-4, Appendix B). Each subcommand writes CSV."};
+      "temperature (thesis Chapters 2-4, Appendix B). Each subcommand writes CSV.\n"
+      "Exit status: 0 done, 2 bad input, 3 a computation failed, 4 the output could not be written."};
   app.require_subcommand(1);
   std::string output;
 
@@ -600,6 +601,9 @@ int main(int argc, char** argv) {
     }
     emit(csv.str(), output);
     return 0;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "intusph-analytic: error: %s\n", e.what());
+    return 4;
   } catch (const InputError& e) {
     std::fprintf(stderr, "intusph-analytic: error: %s\n", e.what());
     return 2;

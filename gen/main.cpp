@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
       "intusph-gen: generate an SPH run directory from a case file (the SPHysicsGen analogue).\n"
       "Writes RUNDIR/params.yaml (every solver parameter, resolved) and RUNDIR/particles.vtu\n"
       "(initial particles, ParaView-readable). RUNDIR is replaced only when generation succeeds,\n"
-      "and only if it is an earlier intusph run directory (or with --force)."};
+      "and only if it is an earlier intusph run directory (or with --force).\n"
+      "Exit status: 0 written, 2 bad input, 4 an output could not be written (nothing is left)."};
   std::string case_file, answers_file, run_dir, format = "native";
   app.add_option("case", case_file, "case file (cases/NAME/case.yaml)");
   app.add_option("--from-sphysics", answers_file,
@@ -107,6 +108,9 @@ int main(int argc, char** argv) {
     print_summary(prm, seconds);
     std::printf("  wrote %s\n", run_dir.c_str());
     return 0;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "intusph-gen: error: %s\n", e.what());
+    return 4;
   } catch (const InputError& e) {
     std::fprintf(stderr, "intusph-gen: error: %s\n", e.what());
     return 2;

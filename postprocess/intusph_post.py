@@ -42,8 +42,14 @@ def snapshots(run):
     pvd = os.path.join(run, "output", "particles.pvd")
     if not os.path.exists(pvd):
         raise PostError(f"{pvd}: not found (run intusph-sph on {run} first)")
-    root = ET.parse(pvd).getroot()
-    return [(float(d.get("timestep")), os.path.join(run, "output", d.get("file"))) for d in root.iter("DataSet")]
+    try:
+        root = ET.parse(pvd).getroot()
+        found = [(float(d.get("timestep")), os.path.join(run, "output", d.get("file"))) for d in root.iter("DataSet")]
+    except (ET.ParseError, TypeError, ValueError) as e:
+        raise PostError(f"{pvd}: not a readable PVD file ({e})")
+    if not found:
+        raise PostError(f"{pvd}: lists no snapshots")
+    return found
 
 
 def read_vtu(path):
@@ -1070,8 +1076,27 @@ def toolkit_layout():
     return os.path.join(root, "build", "bin"), os.path.join(root, "cases"), os.path.join(root, "tests", "reference")
 
 
+def plane_argument(text):
+    """--plane AXIS=VALUE, e.g. y=0.023."""
+    axis, sep, value = text.partition("=")
+    try:
+        if sep and axis in ("x", "y", "z"):
+            float(value)
+            return text
+    except ValueError:
+        pass
+    raise argparse.ArgumentTypeError(f"expected AXIS=VALUE with AXIS x, y or z (e.g. y=0.023), got '{text}'")
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """Bad options are one line and exit status 2, as for the other intusph tools."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="intusph-post", description=__doc__.split("\n")[0])
+    parser = OneLineParser(prog="intusph-post", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     c = sub.add_parser("compare-sphysics", help="differences against an original SPHysics run, per output time")
     c.add_argument("run")
@@ -1112,7 +1137,7 @@ def main(argv=None):
     f.set_defaults(func=front)
     s = sub.add_parser("slice", help="particle images of a slice")
     s.add_argument("run")
-    s.add_argument("--plane", default="y=0")
+    s.add_argument("--plane", default="y=0", type=plane_argument)
     s.add_argument("--times")
     s.add_argument("--field", default="phase", choices=["phase", "pressure", "density"])
     s.set_defaults(func=slice_images)
@@ -1151,6 +1176,9 @@ def main(argv=None):
     except OSError as e:
         print(f"intusph-post: error: {e}", file=sys.stderr)
         return 2
+    except Exception as e:  # a run this tool cannot read: one line, never a traceback
+        print(f"intusph-post: failed: {type(e).__name__}: {e}", file=sys.stderr)
+        return 3
     return 0
 
 

@@ -6,10 +6,14 @@
 #include <catch2/matchers/catch_matchers_string.hpp>
 
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using Catch::Matchers::ContainsSubstring;
@@ -87,7 +91,7 @@ TEST_CASE("The good case replaces an earlier run directory", "[gen][bad-input]")
   CHECK_FALSE(fs::exists(run / "notes.txt")); // an earlier run is replaced whole
 }
 
-TEST_CASE("-o never replaces what is not an earlier run directory unless --force",
+TEST_CASE("intusph-gen -o never replaces what is not an earlier run directory unless --force",
           "[gen][bad-input]") {
   const fs::path dir = test_support::temp_dir("gen-output-guard");
   const fs::path file = dir / "case.yaml";
@@ -283,9 +287,30 @@ TEST_CASE("A full disk stops intusph-gen with one line and leaves no run behind"
     ++entries;
   test_support::run("umount '" + disk.string() + "'");
   INFO(r.output);
-  CHECK(r.status == 2);
+  CHECK(r.status == 4); // an output that could not be written
   CHECK_THAT(r.output, ContainsSubstring("intusph-gen: error: ") &&
                            ContainsSubstring("No space left on device"));
   CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1); // VTK's own log is silenced
   CHECK(entries == 0); // neither a run nor a staging folder
+}
+
+TEST_CASE("Staging folders of killed generations are removed by the next one beside them",
+          "[gen][bad-input]") {
+  const fs::path dir = test_support::temp_dir("abandoned-staging");
+  test_support::write_file(dir / "case.yaml", kGoodCase);
+  long dead = 4190000; // a process id that does not run now
+  while (::kill(static_cast<pid_t>(dead), 0) == 0 || errno != ESRCH)
+    ++dead;
+  const fs::path abandoned = dir / (".run.staging-" + std::to_string(dead));
+  const fs::path alive = dir / (".other.staging-" + std::to_string(::getpid()));
+  fs::create_directories(abandoned);
+  fs::create_directories(alive);
+  test_support::write_file(abandoned / "particles.vtu", "half written");
+  const auto r =
+      test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
+                        "' -o '" + (dir / "run").string() + "'");
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK_FALSE(fs::exists(abandoned));
+  CHECK(fs::exists(alive)); // its process still runs: not ours to remove
 }

@@ -129,6 +129,20 @@ class PostTests(unittest.TestCase):
         self.assertIn("deactivated particles differ in EPART", result.stderr)
         self.assertIn("exceeds", result.stderr)
 
+    def test_bad_input_is_one_line_and_exit_2(self):
+        empty = os.path.join(self.tmp, "empty-run")
+        os.makedirs(os.path.join(empty, "output"))
+        with open(os.path.join(empty, "output", "particles.pvd"), "w") as f:
+            f.write('<VTKFile type="Collection"><Collection></Collection></VTKFile>\n')
+        for args, message in ((["slice", self.drop, "--plane", "q=1"], "expected AXIS=VALUE"),
+                              (["slice", empty], "lists no snapshots"),
+                              (["profile", self.drop], "the following arguments are required")):
+            result = subprocess.run([os.path.join(BIN, "intusph-post")] + args, capture_output=True, text=True)
+            self.assertEqual(result.returncode, 2, args)
+            self.assertIn(message, result.stderr)
+            self.assertEqual(result.stderr.count("\n"), 1, result.stderr)
+            self.assertNotIn("Traceback", result.stderr)
+
     def test_report(self):
         out = os.path.join(self.tmp, "report")
         text = run(os.path.join(BIN, "intusph-post"), "report", "--quick", "--bin", BIN, "--cases", os.path.join(SOURCE, "cases"),

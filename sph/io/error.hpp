@@ -15,6 +15,14 @@ public:
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
+// An output that could not be written (a full disk, an unwritable folder): the tools exit
+// with status 4, and what stood at the target before is kept (writes go to a temporary name
+// and are renamed into place only when complete).
+class OutputError : public std::runtime_error {
+public:
+  explicit OutputError(const std::string& message) : std::runtime_error(message) {}
+};
+
 // Levenshtein distance, used to suggest the nearest valid key for a misspelt one.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 

@@ -259,9 +259,9 @@ void write_params(const Params& prm, const std::string& file) {
   out << YAML::EndMap;
 
   std::ofstream stream(file);
-  if (!stream) throw InputError(file + ": cannot write");
+  if (!stream) throw OutputError(file + ": cannot write");
   stream << out.c_str() << "\n";
-  if (!stream) throw InputError(file + ": write failed");
+  if (!stream) throw OutputError(file + ": write failed");
 }
 
 void read_shifting(const YamlMap& m, bool allow_enabled_key, Params::Shifting& shifting) {

@@ -94,8 +94,9 @@ struct Params {
   double free_surface_threshold =
       0.0; // div r below it marks a surface particle (5.71); 0: 1.5 / 2.5
   // A run has broken down (exit 3) when a liquid particle's density leaves
-  // [density_min, density_max] rho0 of its phase, or any fluid particle moves faster than
-  // speed times the largest phase sound speed. Gas and reservoir phases are not density-checked.
+  // [density_min, density_max] rho0 of its phase, or it moves faster than speed times the
+  // largest phase sound speed. Gas and reservoir phases are not checked; nor are runs on the
+  // SPHysics clock (the original has no such check).
   struct BreakdownChecks {
     double density_min = 0.5, density_max = 2.0, speed = 5.0;
   } breakdown;

@@ -2,6 +2,8 @@
 
 #include "error.hpp"
 
+#include <cerrno>
+#include <csignal>
 #include <fstream>
 #include <system_error>
 #include <unistd.h>
@@ -18,6 +20,27 @@ std::string hidden_name(const fs::path& target, const char* tag) {
   name += tag;
   name += std::to_string(::getpid());
   return name;
+}
+// A generation killed by a signal cannot remove its staging folder; the next one beside it
+// does: hidden ".NAME.staging-PID" / ".NAME.old-PID" folders whose process no longer runs.
+void remove_abandoned_staging(const fs::path& parent) {
+  std::error_code ec;
+  for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.empty() || name[0] != '.' || !it->is_directory(ec)) continue;
+    for (const char* tag : {".staging-", ".old-"}) {
+      const auto at = name.rfind(tag);
+      if (at == std::string::npos) continue;
+      const std::string digits = name.substr(at + std::string(tag).size());
+      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos) break;
+      const long pid = std::stol(digits);
+      if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+        std::error_code ignored;
+        fs::remove_all(it->path(), ignored);
+      }
+      break;
+    }
+  }
 }
 } // namespace
 
@@ -41,11 +64,12 @@ StagedDirectory::StagedDirectory(const fs::path& target, bool replace_anything)
     throw InputError(target.string() + ": exists and is not an intusph run directory (no " +
                      kRunMarker + "); choose a new run directory, or pass --force to replace it");
   fs::create_directories(parent, ec);
-  if (ec) throw InputError(parent.string() + ": cannot create directory (" + ec.message() + ")");
+  if (ec) throw OutputError(parent.string() + ": cannot create directory (" + ec.message() + ")");
+  remove_abandoned_staging(parent);
   staging_ = parent / hidden_name(target_, ".staging-");
   fs::remove_all(staging_, ec);
   fs::create_directory(staging_, ec);
-  if (ec) throw InputError(staging_.string() + ": cannot create directory (" + ec.message() + ")");
+  if (ec) throw OutputError(staging_.string() + ": cannot create directory (" + ec.message() + ")");
   std::ofstream(staging_ / kRunMarker) << "an intusph run directory (intusph-gen may replace it)\n";
 }
 
@@ -63,11 +87,11 @@ void StagedDirectory::commit() {
     old = target_.parent_path() / hidden_name(target_, ".old-");
     fs::remove_all(old, ec);
     fs::rename(target_, old, ec);
-    if (ec) throw InputError(target_.string() + ": cannot replace (" + ec.message() + ")");
+    if (ec) throw OutputError(target_.string() + ": cannot replace (" + ec.message() + ")");
   }
   fs::rename(staging_, target_, ec);
   if (ec)
-    throw InputError(target_.string() + ": cannot move run into place (" + ec.message() + ")");
+    throw OutputError(target_.string() + ": cannot move run into place (" + ec.message() + ")");
   committed_ = true;
   if (!old.empty()) fs::remove_all(old, ec);
 }

@@ -123,9 +123,9 @@ void write_text_atomically(const std::string& file, const std::string& text) {
   const std::string temporary = file + ".part";
   {
     std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw InputError(file + ": cannot write");
+    if (!out) throw OutputError(file + ": cannot write");
     out << text;
-    if (!out) throw InputError(file + ": write failed");
+    if (!out) throw OutputError(file + ": write failed");
   }
   std::filesystem::rename(temporary, file);
 }

@@ -157,13 +157,13 @@ void write_particles_vtu(const ParticleSet& particles, const std::string& file,
     const std::string why = !errors->message.empty()
                                 ? first_line(errors->message)
                                 : vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode());
-    throw InputError(file + ": cannot write VTU file (" + why + ")");
+    throw OutputError(file + ": cannot write VTU file (" + why + ")");
   }
   std::error_code ec;
   std::filesystem::rename(temporary, file, ec);
   if (ec) {
     std::remove(temporary.c_str());
-    throw InputError(file + ": cannot be replaced (" + ec.message() + ")");
+    throw OutputError(file + ": cannot be replaced (" + ec.message() + ")");
   }
 }
 
@@ -222,7 +222,7 @@ void write_pvd(const std::string& file,
   const std::string temporary = file + ".part";
   {
     std::ofstream out(temporary);
-    if (!out) throw InputError(file + ": cannot write");
+    if (!out) throw OutputError(file + ": cannot write");
     out << "<?xml version=\"1.0\"?>\n"
            "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
            "  <Collection>\n";
@@ -231,7 +231,7 @@ void write_pvd(const std::string& file,
       out << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\"" << name
           << "\"/>\n";
     out << "  </Collection>\n</VTKFile>\n";
-    if (!out) throw InputError(file + ": write failed");
+    if (!out) throw OutputError(file + ": write failed");
   }
   std::filesystem::rename(temporary, file);
 }

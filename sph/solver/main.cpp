@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
       "particles.pvd (open in ParaView), RUNDIR/diagnostics.csv, RUNDIR/checkpoint/ and, with\n"
       "--sphysics-output, RUNDIR/sphysics/PART_nnnn, EPART, DT, ENERGY in the original formats.\n"
       "Exit status: 0 done, 2 bad input, 3 the run broke down (message names particle, step,\n"
-      "field; the last good state is written), 130 stopped by Ctrl-C (checkpoint written)."};
+      "field; the last good state is written), 4 an output could not be written (disk full,\n"
+      "unwritable folder), 130 stopped by Ctrl-C (checkpoint written)."};
   RunOptions options;
   std::string clock = "auto";
   int threads = 0;
@@ -79,6 +80,9 @@ int main(int argc, char** argv) {
       return 130;
     }
     return 0;
+  } catch (const OutputError& e) {
+    std::fprintf(stderr, "intusph-sph: error: %s\n", e.what());
+    return 4;
   } catch (const InputError& e) {
     std::fprintf(stderr, "intusph-sph: error: %s\n", e.what());
     return 2;

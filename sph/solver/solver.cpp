@@ -133,8 +133,10 @@ private:
     for (const auto& ph : prm_.phases)
       c_max = std::max(c_max, ph.sound_speed);
     dt_floor_ = 1e-6 * prm_.time.cfl * prm_.h / c_max;
-    // Breakdown checks: density bounds for liquid phases (not gases, whose density follows
-    // the bubble, nor reservoirs), a speed bound for every fluid particle.
+    // Breakdown checks, for liquid phases only: a gas's density follows its bubble and a
+    // light gas may jet far faster than its nominal sound speed (the orifice's reservoir air
+    // reaches 430 m/s); reservoirs have no EoS at all. Not under the SPHysics clock: the
+    // original has no such check, and its runs are compared step for step.
     double rho_max = 0;
     for (const auto& ph : prm_.phases)
       rho_max = std::max(rho_max, ph.rho0);
@@ -538,7 +540,7 @@ private:
       }
       if (!std::isfinite(s_.rho[i])) nan_failure(i, "density", s_.rho[i]);
       if (!std::isfinite(s_.p[i])) nan_failure(i, "pressure", s_.p[i]);
-      if (s_.kind[i] == kFluid) check_physical(i);
+      if (s_.kind[i] == kFluid && !sphysics_clock_) check_physical(i);
       // Under the SPHysics clock check_limits deactivates it at the start of the next step.
       if (s_.kind[i] != kFluid || sphysics_clock_) continue;
       for (int d = 0; d < Dim; ++d) {
@@ -564,21 +566,20 @@ private:
   }
 
   // A finite state can still be a broken one (a blow-up grows for many steps before it
-  // overflows): refuse densities and speeds no physical run reaches.
+  // overflows): refuse liquid densities and speeds no physical run reaches.
   void check_physical(std::size_t i) {
     const auto phase = static_cast<std::size_t>(s_.phase[i]);
+    if (!density_checked_[phase]) return;
     const Phase& ph = prm_.phases[phase];
     char text[320];
-    if (density_checked_[phase]) {
-      const double lo = prm_.breakdown.density_min * ph.rho0,
-                   hi = prm_.breakdown.density_max * ph.rho0;
-      if (s_.rho[i] < lo || s_.rho[i] > hi) {
-        std::snprintf(text, sizeof text,
-                      "step %ld: particle %lld (phase %s) has density %.4g kg/m^3, outside "
-                      "%.4g..%.4g (breakdown_checks density_min / density_max times rho0)",
-                      step_, static_cast<long long>(s_.id[i]), ph.name.c_str(), s_.rho[i], lo, hi);
-        fail(text);
-      }
+    const double lo = prm_.breakdown.density_min * ph.rho0,
+                 hi = prm_.breakdown.density_max * ph.rho0;
+    if (s_.rho[i] < lo || s_.rho[i] > hi) {
+      std::snprintf(text, sizeof text,
+                    "step %ld: particle %lld (phase %s) has density %.4g kg/m^3, outside "
+                    "%.4g..%.4g (breakdown_checks density_min / density_max times rho0)",
+                    step_, static_cast<long long>(s_.id[i]), ph.name.c_str(), s_.rho[i], lo, hi);
+      fail(text);
     }
     double v2 = 0;
     for (int d = 0; d < Dim; ++d)
@@ -749,7 +750,7 @@ private:
   void open_diagnostics(bool append) {
     const fs::path file = run_path() / "diagnostics.csv";
     diagnostics_.open(file, append ? std::ios::app : std::ios::trunc);
-    if (!diagnostics_) throw InputError(file.string() + ": cannot write");
+    if (!diagnostics_) throw OutputError(file.string() + ": cannot write");
     if (!append)
       diagnostics_
           << "step,time,dt,dt_limit,dt_force,dt_sound_viscous,total_mass,kinetic_energy,"
@@ -842,7 +843,7 @@ private:
       if (!out.finish()) {
         std::error_code ec;
         fs::remove(temporary, ec);
-        throw SimulationError(temporary.string() + ": checkpoint write failed (disk full?)");
+        throw OutputError(temporary.string() + ": checkpoint write failed (disk full?)");
       }
     }
     fs::rename(temporary, file);
@@ -949,7 +950,7 @@ private:
   std::vector<InsertionState> insertions_;
   std::int64_t next_id_ = 0;
   double dt_floor_ = 0, speed_limit_ = 0;
-  std::vector<char> density_checked_; // per phase
+  std::vector<char> density_checked_; // per phase: a liquid, checked for breakdown
   int dbc_interval_ = 1;
 
   double time_ = 0, dt_ = 0, dt_used_ = 0, next_dt_ = 0, step_visc_max_ = 0;
