@@ -17,6 +17,21 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra)
 endif()
 
+# Sanitizers (-DINTUSPH_SANITIZE=ON: AddressSanitizer + UndefinedBehaviorSanitizer for the
+# whole build and test suite) and the libFuzzer harnesses (-DINTUSPH_FUZZ=ON, clang only).
+option(INTUSPH_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(INTUSPH_FUZZ "build the libFuzzer harnesses of tests/fuzz (clang; implies sanitizers)" OFF)
+if(INTUSPH_SANITIZE OR INTUSPH_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(INTUSPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "INTUSPH_FUZZ needs clang (CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -73,3 +88,6 @@ include(CPack)
 
 enable_testing()
 add_subdirectory(tests)
+if(INTUSPH_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

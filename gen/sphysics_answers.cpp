@@ -56,7 +56,7 @@ public:
 
   int next_int(const std::string& what) {
     const double v = next(1, what)[0];
-    if (v != std::floor(v))
+    if (!std::isfinite(v) || v != std::floor(v) || std::fabs(v) > 1e9)
       throw InputError(file_ + ":" + std::to_string(line_) + ": expected an integer (" + what +
                        ")");
     return static_cast<int>(v);

@@ -1,6 +1,7 @@
 // Round trips of the files gen and sph exchange, and clear errors on damaged files.
 #include "error.hpp"
 #include "params.hpp"
+#include "sphysics_answers.hpp"
 #include "sphysics_format.hpp"
 #include "test_support.hpp"
 #include "vtu_io.hpp"
@@ -8,7 +9,10 @@
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
+#include <filesystem>
+
 using namespace intusph;
+namespace fs = std::filesystem;
 using Catch::Matchers::ContainsSubstring;
 
 namespace {
@@ -108,4 +112,18 @@ TEST_CASE("A truncated IPART is reported with the row count", "[io][sphysics][ba
   test_support::write_file(file, "  0.1E+00  0.2E+00  0.0E+00\n");
   CHECK_THROWS_WITH(sphysics::read_part(file, 2, 1, 0, 0),
                     ContainsSubstring("IPART:1: expected 7 columns"));
+}
+
+TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regressions)",
+          "[io][bad-input][fuzz]") {
+  const fs::path dir = fs::path(INTUSPH_SOURCE_DIR) / "tests" / "fuzz" / "regressions";
+  // An INDAT integer entry beyond int (was undefined behaviour in the cast).
+  CHECK_THROWS_AS(sphysics::params_from_indat(
+                      sphysics::read_indat((dir / "indat_huge_integer").string()), 2, "INDAT"),
+                  InputError);
+  // An answer-file integer beyond int (the same, in the answer reader).
+  CHECK_THROWS_AS(gen::read_sphysics_answers((dir / "answer_huge_integer.txt").string()),
+                  InputError);
+  // A VTU whose compression header declares a block of petabytes (was std::bad_alloc).
+  CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_corrupt_block_size.vtu").string(), 2), InputError);
 }

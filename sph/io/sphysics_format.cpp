@@ -160,6 +160,11 @@ Indat read_indat(const std::string& file) {
       throw InputError(file + ":" + std::to_string(k + 1) + ": expected a number, got '" + token +
                        "'");
     ++k;
+    // Integer entries (flags, counts, intervals) must be whole numbers an int holds.
+    if (k <= Indat::entries && indat::is_integer_entry(k) &&
+        (!std::isfinite(value) || value != std::floor(value) || std::fabs(value) > 1e9))
+      throw InputError(file + ":" + std::to_string(k) + ": expected an integer, got '" + token +
+                       "'");
     if (k <= Indat::entries)
       data[k] = value;
     else
@@ -341,6 +346,11 @@ Params params_from_indat(const Indat& d, int dimension, const std::string& sourc
       dimension == 2 ? d[indat::dx] * d[indat::dz] : d[indat::dx] * d[indat::dy] * d[indat::dz];
   water.particle_mass =
       water.rho0 * cell_volume * (prm.lattice == LatticeType::BodyCentredCubic ? 0.5 : 1.0);
+  if (!(d.integer(indat::np) > 0 && d.integer(indat::nb) >= 0 &&
+        d.integer(indat::nb) <= d.integer(indat::np) && d.integer(indat::nbf) >= 0 &&
+        d.integer(indat::nbf) <= d.integer(indat::nb)))
+    throw InputError(source + ":" + std::to_string(d.line_of(indat::np)) +
+                     ": expected particle counts 0 <= nbf <= nb <= np and np > 0");
   const auto np = static_cast<std::size_t>(d.integer(indat::np));
   const auto nb = static_cast<std::size_t>(d.integer(indat::nb));
   const auto nbf = static_cast<std::size_t>(d.integer(indat::nbf));

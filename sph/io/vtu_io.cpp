@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <new>
 
 namespace intusph {
 
@@ -175,7 +176,12 @@ ParticleSet read_particles_vtu(const std::string& file, int dimension) {
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   reader->SetFileName(file.c_str());
-  reader->Update();
+  try {
+    reader->Update();
+  } catch (const std::bad_alloc&) {
+    // A corrupted compression header declares a block of petabytes; VTK allocates it.
+    throw InputError(file + ": not a readable VTU particle file (a data block's size is corrupt)");
+  }
   vtkUnstructuredGrid* grid = reader->GetOutput();
   if (!errors->message.empty() || !grid || !grid->GetPoints())
     throw InputError(file + ": not a readable VTU particle file (" +

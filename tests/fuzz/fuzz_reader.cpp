@@ -1,0 +1,65 @@
+// libFuzzer harness for intusph's input readers, one executable per reader (the reader is
+// chosen by INTUSPH_FUZZ_READER at compile time). Each input is written to a file, as the
+// tools read files, and handed to the reader. A reader may refuse the input (InputError, or
+// another exception the tool turns into one line and an exit status); a crash, a hang, a
+// sanitizer report or a runaway allocation is a finding. Built by -DINTUSPH_FUZZ=ON with
+// clang, AddressSanitizer and UndefinedBehaviorSanitizer; tests/fuzz/run runs them.
+#include "case_spec.hpp"
+#include "error.hpp"
+#include "params.hpp"
+#include "sphysics_answers.hpp"
+#include "sphysics_format.hpp"
+#include "vtu_io.hpp"
+#include "xy_table.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+namespace {
+
+std::string input_file() {
+  static const std::string file = "/tmp/intusph-fuzz-" + std::to_string(::getpid()) + ".in";
+  return file;
+}
+
+void read_one(const std::string& file) {
+  using namespace intusph;
+#if INTUSPH_FUZZ_READER == 1
+  gen::read_case(file);
+#elif INTUSPH_FUZZ_READER == 2
+  read_params(file);
+#elif INTUSPH_FUZZ_READER == 3
+  gen::read_sphysics_answers(file, 200000);
+#elif INTUSPH_FUZZ_READER == 4
+  const sphysics::Indat d = sphysics::read_indat(file);
+  sphysics::params_from_indat(d, sphysics::indat_dimension(d), file);
+#elif INTUSPH_FUZZ_READER == 5
+  sphysics::read_part(file, 2, 64, 16, 8);
+#elif INTUSPH_FUZZ_READER == 6
+  read_particles_vtu(file, 2);
+#elif INTUSPH_FUZZ_READER == 7
+  analytic::XyTable::read_csv(file, "temperature_C", "value");
+#else
+#error "INTUSPH_FUZZ_READER must name a reader (1-7)"
+#endif
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string file = input_file();
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  try {
+    read_one(file);
+  } catch (const std::exception&) {
+    // refused: the tools report this as one line and an exit status
+  }
+  return 0;
+}
