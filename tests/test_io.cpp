@@ -126,4 +126,10 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
                   InputError);
   // A VTU whose compression header declares a block of petabytes (was std::bad_alloc).
   CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_corrupt_block_size.vtu").string(), 2), InputError);
+  // And one declaring 6.6 TB, refused from its header before VTK allocates anything.
+  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_out_of_memory_block.vtu").string(), 2),
+                    ContainsSubstring("a data block's size is corrupt"));
+  // One whose header the pre-check does not parse as ours: VTK's bad_alloc becomes one line.
+  CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_huge_compressed_block.vtu").string(), 2),
+                  InputError);
 }

@@ -21,10 +21,14 @@
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <new>
 
 namespace intusph {
@@ -168,8 +172,59 @@ void write_particles_vtu(const ParticleSet& particles, const std::string& file,
   }
 }
 
+// VTK allocates what an appended array's compression header declares before it reads a
+// byte of it, so a corrupted header can ask for terabytes. For the layout intusph writes
+// (appended raw data, UInt64 headers, zlib) check every header against the file first: the
+// compressed blocks must lie inside it and no block may claim more than zlib's largest
+// expansion (1032:1) of its compressed size.
+void check_appended_headers(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.find("header_type=\"UInt64\"") == std::string::npos ||
+      text.find("vtkZLibDataCompressor") == std::string::npos)
+    return; // not our layout: VTK reads it as it is
+  const auto marker = text.find("<AppendedData encoding=\"raw\">");
+  if (marker == std::string::npos) return;
+  const auto data = text.find('_', marker);
+  if (data == std::string::npos) return;
+  const std::size_t base = data + 1, size = text.size();
+  const auto u64 = [&](std::size_t at) {
+    std::uint64_t v = 0;
+    if (at + sizeof v > size) throw InputError(file + ": truncated appended data");
+    std::memcpy(&v, text.data() + at, sizeof v);
+    return v;
+  };
+  const auto corrupt = [&] {
+    throw InputError(file + ": not a readable VTU particle file (a data block's size is corrupt)");
+  };
+  for (std::size_t at = text.find("offset=\""); at != std::string::npos && at < marker;
+       at = text.find("offset=\"", at + 1)) {
+    const std::uint64_t offset = std::strtoull(text.c_str() + at + 8, nullptr, 10);
+    if (offset > size - base) corrupt();
+    const std::size_t header = base + static_cast<std::size_t>(offset);
+    const std::uint64_t blocks = u64(header), block_size = u64(header + 8),
+                        last_size = u64(header + 16);
+    if (blocks > (size - header) / 8) corrupt();
+    if (blocks == 0) continue; // an empty array
+    std::uint64_t compressed_total = 0, largest = 0;
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      const std::uint64_t c = u64(header + 24 + 8 * b);
+      if (c > size) corrupt();
+      compressed_total += c, largest = std::max(largest, c);
+    }
+    // block_size is the nominal size of a full block (32768), even when one shorter block
+    // holds everything; last_size is the last block's (0: full).
+    const std::uint64_t expanded = 1032 * largest + 64;
+    if (compressed_total > size || block_size > (std::uint64_t{1} << 30) ||
+        last_size > block_size || (blocks > 1 && block_size > expanded) ||
+        (last_size > 0 ? last_size : block_size) > expanded)
+      corrupt();
+  }
+}
+
 ParticleSet read_particles_vtu(const std::string& file, int dimension) {
   if (!std::filesystem::exists(file)) throw InputError(file + ": particle file not found");
+  check_appended_headers(file);
   silence_vtk_output_window();
   auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
   auto errors = vtkSmartPointer<ErrorCollector>::New();
