@@ -45,6 +45,10 @@ public:
       char* stop = nullptr;
       const double value = std::strtod(token.c_str(), &stop);
       if (stop == token.c_str() || *stop != '\0') break;
+      // The original reads REAL*4: anything beyond it (or inf / nan) is no answer.
+      if (!std::isfinite(value) || std::fabs(value) > 3.4e38)
+        throw InputError(file_ + ":" + std::to_string(line_) + ": expected a number a REAL*4 " +
+                         "holds (" + what + "), got '" + token + "'");
       values.push_back(value);
       pos = end;
     }
@@ -222,10 +226,10 @@ SphysicsCase read_sphysics_answers(const std::string& file, std::size_t max_part
   from_this_line({ix::periodic_x, ix::periodic_y, ix::periodic_z});
   int periodic_flags[3];
   for (int a = 0; a < 3; ++a) {
-    periodic_flags[a] = static_cast<int>(periodic[a]);
-    if (periodic_flags[a] != 0 && periodic_flags[a] != 1)
+    if (periodic[a] != 0 && periodic[a] != 1)
       throw InputError(file + ":" + std::to_string(in.line()) +
                        ": periodicity flags must be 0 or 1");
+    periodic_flags[a] = static_cast<int>(periodic[a]);
   }
   d[ix::periodic_x] = periodic_flags[0], d[ix::periodic_y] = periodic_flags[1],
   d[ix::periodic_z] = periodic_flags[2];
@@ -384,6 +388,7 @@ SphysicsCase read_sphysics_answers(const std::string& file, std::size_t max_part
                        ": a Riemann solver cannot be combined with artificial viscosity");
     const auto tvd = in.next(2, "iTVD, beta_lim");
     from_this_line({ix::tvd, ix::beta_lim});
+    in.require(tvd[0] == 0 || tvd[0] == 1, "an iTVD flag of 0 or 1");
     d[ix::tvd] = static_cast<int>(tvd[0]);
     d[ix::beta_lim] = static_cast<float>(tvd[1]);
     d[ix::density_filter] = 0; // the original disables the filter here

@@ -124,6 +124,10 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
   // An answer-file integer beyond int (the same, in the answer reader).
   CHECK_THROWS_AS(gen::read_sphysics_answers((dir / "answer_huge_integer.txt").string()),
                   InputError);
+  // A periodicity flag of 6.7e122 (the same, found in a 10-minute run).
+  CHECK_THROWS_AS(
+      gen::read_sphysics_answers((dir / "answer_periodic_flag_beyond_int.txt").string()),
+      InputError);
   // A VTU whose compression header declares a block of petabytes (was std::bad_alloc).
   CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_corrupt_block_size.vtu").string(), 2), InputError);
   // And one declaring 6.6 TB, refused from its header before VTK allocates anything.
