@@ -57,11 +57,8 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
                      const PhaseTable& phases, const Params::Shifting& options, double dt,
                      ShiftingScratch& scratch, double surface_threshold = 0.0) {
   if (surface_threshold <= 0) surface_threshold = Dim == 2 ? 1.5 : 2.5;
-  double rho_max = 0;
-  for (const auto& phase : phases.phase)
-    rho_max = std::max(rho_max, phase.rho0);
   auto is_gas = [&](std::int32_t phase) {
-    return phases.phase[static_cast<std::size_t>(phase)].rho0 < 0.1 * rho_max;
+    return phases.gas[static_cast<std::size_t>(phase)] != 0;
   };
   const double coefficient = options.coefficient, floor_h2 = options.low_velocity_floor;
   const bool taylor = options.taylor_correction, gradient_sum = options.gradient_sum;

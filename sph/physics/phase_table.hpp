@@ -5,6 +5,7 @@
 #include "equation_of_state.hpp"
 #include "params.hpp"
 
+#include <algorithm>
 #include <vector>
 
 namespace intusph {
@@ -13,11 +14,16 @@ struct PhaseTable {
   std::vector<Phase> phase;
   std::vector<double> alpha; // artificial viscosity coefficient (0 when laminar)
   std::vector<double> nu;    // kinematic viscosity (0 when artificial)
+  std::vector<char> gas;     // rho0 below a tenth of the densest phase's: a gas, not a liquid
 
   explicit PhaseTable(const std::vector<Phase>& phases) : phase(phases) {
+    double rho_max = 0;
+    for (const auto& ph : phases)
+      rho_max = std::max(rho_max, ph.rho0);
     for (const auto& ph : phases) {
       alpha.push_back(ph.viscosity_model == ViscosityModel::Artificial ? ph.viscosity : 0.0);
       nu.push_back(ph.viscosity_model == ViscosityModel::Laminar ? ph.viscosity : 0.0);
+      gas.push_back(ph.rho0 < 0.1 * rho_max);
     }
   }
   double pressure(int id, double rho) const {

@@ -137,11 +137,8 @@ private:
     // light gas may jet far faster than its nominal sound speed (the orifice's reservoir air
     // reaches 430 m/s); reservoirs have no EoS at all. Not under the SPHysics clock: the
     // original has no such check, and its runs are compared step for step.
-    double rho_max = 0;
-    for (const auto& ph : prm_.phases)
-      rho_max = std::max(rho_max, ph.rho0);
-    for (const auto& ph : prm_.phases)
-      density_checked_.push_back(!ph.reservoir && ph.rho0 >= 0.1 * rho_max);
+    for (std::size_t k = 0; k < prm_.phases.size(); ++k)
+      density_checked_.push_back(!prm_.phases[k].reservoir && !phases_.gas[k]);
     speed_limit_ = prm_.breakdown.speed * c_max;
     dt_ = prm_.time.dt_initial;
     dbc_interval_ = std::max(1, prm_.boundary.density_update_interval);
