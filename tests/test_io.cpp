@@ -1,4 +1,6 @@
 // Round trips of the files gen and sph exchange, and clear errors on damaged files.
+#include "checkpoint.hpp"
+#include "checkpoint_fuzz_run.hpp"
 #include "error.hpp"
 #include "params.hpp"
 #include "sphysics_answers.hpp"
@@ -10,6 +12,7 @@
 #include <catch2/matchers/catch_matchers_string.hpp>
 
 #include <filesystem>
+#include <fstream>
 
 using namespace intusph;
 namespace fs = std::filesystem;
@@ -136,4 +139,40 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
   // One whose header the pre-check does not parse as ours: VTK's bad_alloc becomes one line.
   CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_huge_compressed_block.vtu").string(), 2),
                   InputError);
+}
+
+TEST_CASE("The checkpoint fuzzer's seed is a valid checkpoint, and one flipped byte is refused",
+          "[io][checkpoint][fuzz]") {
+  const fs::path seed =
+      fs::path(INTUSPH_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "checkpoint" / "seed_2d_16.bin";
+  ParticleState<2> s = fuzz::checkpoint_state();
+  const Checkpoint c = read_checkpoint<2>(seed, fuzz::checkpoint_expectation(), s);
+  const Checkpoint expected = fuzz::checkpoint_seed();
+  CHECK(c.clock.step == expected.clock.step);
+  CHECK(c.pvd == expected.pvd);
+  CHECK(c.insertion_states == expected.insertion_states);
+  CHECK(s.id[0] == 15);
+  CHECK(s.rho[15] == 1015.0);
+  InsertionState insertion;
+  CHECK(insertion.deserialise(c.insertion_states.at(0)));
+  CHECK_FALSE(insertion.deserialise("1 2 nan"));
+
+  // The harness's writer reproduces the stored seed byte for byte.
+  const auto dir = test_support::temp_dir("checkpoint-seed");
+  write_checkpoint<2>(dir / "state.bin", expected, fuzz::checkpoint_state());
+  const auto bytes = [](const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::string image = bytes(dir / "state.bin");
+  CHECK(image == bytes(seed));
+  // A flip in the particle arrays is caught by the CRC; one in the count by the size check.
+  for (const std::size_t at : {image.size() / 2, std::size_t{12}}) {
+    std::string flipped = image;
+    flipped[at] = static_cast<char>(flipped[at] ^ 0x10);
+    test_support::write_file((dir / "flipped.bin").string(), flipped);
+    ParticleState<2> t = fuzz::checkpoint_state();
+    CHECK_THROWS_WITH(read_checkpoint<2>(dir / "flipped.bin", fuzz::checkpoint_expectation(), t),
+                      ContainsSubstring("flipped.bin: checkpoint"));
+  }
 }

@@ -93,7 +93,7 @@ public:
     std::vector<std::uint32_t> cursor(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
       order_[cursor[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-    state.for_each_array([this](auto& a) { permute(a); });
+    state.for_each_array([&](auto& a) { permute(a); });
     active_ = cell_start_[static_cast<std::size_t>(total_cells_)];
     // Which phases each cell holds (bit p for phase p; phases beyond 63 share bit 63), so a
     // pass that only matters where phases meet can skip whole cells.

@@ -50,9 +50,18 @@ struct InsertionState {
         << inserted_mass << ' ' << rng;
     return out.str();
   }
-  void deserialise(const std::string& text) {
+  // False (and the state unchanged) for text that is not a state serialise() wrote.
+  bool deserialise(const std::string& text) {
     std::istringstream in(text);
-    in >> owed_mass >> accrued_until >> next_event >> inserted >> inserted_mass >> rng;
+    InsertionState read;
+    in >> read.owed_mass >> read.accrued_until >> read.next_event >> read.inserted >>
+        read.inserted_mass >> read.rng;
+    if (!in || !(in >> std::ws).eof() || !std::isfinite(read.owed_mass) ||
+        !std::isfinite(read.accrued_until) || !std::isfinite(read.next_event) ||
+        !(read.inserted_mass >= 0) || !std::isfinite(read.inserted_mass))
+      return false;
+    *this = read;
+    return true;
   }
 };
 

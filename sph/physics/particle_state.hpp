@@ -46,16 +46,21 @@ template <int Dim> struct ParticleState {
     for_each_array([n](auto& a) { a.resize(n); });
   }
 
-  template <class F> void for_each_array(F&& f) {
+  template <class F> void for_each_array(F&& f) { visit_arrays(*this, f); }
+  template <class F> void for_each_array(F&& f) const { visit_arrays(*this, f); }
+
+private:
+  // One list for both the mutable and the const visit (Self is ParticleState or const of it).
+  template <class Self, class F> static void visit_arrays(Self& s, F& f) {
     for (int d = 0; d < Dim; ++d) {
-      f(x[d]), f(v[d]), f(x_old[d]), f(v_old[d]), f(acc[d]), f(xsph[d]);
+      f(s.x[d]), f(s.v[d]), f(s.x_old[d]), f(s.v_old[d]), f(s.acc[d]), f(s.xsph[d]);
     }
-    for (auto& component : correction)
+    for (auto& component : s.correction)
       f(component);
-    for (auto& component : surface_stress)
+    for (auto& component : s.surface_stress)
       f(component);
-    f(rho), f(p), f(cs), f(mass), f(phase), f(kind), f(id), f(rho_old), f(drho), f(visc_rate),
-        f(neighbour_count), f(on_interface);
+    f(s.rho), f(s.p), f(s.cs), f(s.mass), f(s.phase), f(s.kind), f(s.id), f(s.rho_old), f(s.drho),
+        f(s.visc_rate), f(s.neighbour_count), f(s.on_interface);
   }
 };
 

@@ -1,6 +1,6 @@
 #include "solver.hpp"
 
-#include "checkpoint_stream.hpp"
+#include "checkpoint.hpp"
 #include "density_filter.hpp"
 #include "error.hpp"
 #include "free_surface.hpp"
@@ -53,8 +53,6 @@ std::string format_seconds(double s) {
                 total % 60);
   return buffer;
 }
-
-constexpr std::uint64_t kCheckpointMagic = 0x33504b4348505349ULL; // "ISPHCKP3"
 
 template <int Dim> class Simulation {
 public:
@@ -801,9 +799,7 @@ private:
   }
 
   // ---- checkpoint -------------------------------------------------------------------------
-  // state.bin: the magic (format version), dimension, particle count, clock and counters, the
-  // sizes the text outputs had, the PVD list, the insertion states, every particle array in
-  // use, then a CRC-32 of all of it (checkpoint_stream.hpp).
+  // The format and its checks are in sph/io/checkpoint.hpp; here, what of the run goes in.
   static std::uint64_t size_or_zero(const fs::path& file) {
     std::error_code ec;
     const auto size = fs::file_size(file, ec);
@@ -811,115 +807,55 @@ private:
   }
 
   void write_checkpoint() {
-    flush_diagnostics();
+    flush_diagnostics(); // the sizes below are those of complete rows
     const fs::path dir = run_path() / "checkpoint";
     fs::create_directories(dir);
-    const fs::path file = dir / "state.bin", temporary = dir / "state.bin.part";
-    {
-      CheckpointWriter out(temporary);
-      out.put(kCheckpointMagic);
-      out.put(static_cast<std::int32_t>(Dim));
-      out.put(static_cast<std::uint64_t>(s_.size()));
-      out.put(time_), out.put(dt_), out.put(step_), out.put(nstep_dbc_), out.put(ngrab_),
-          out.put(grab_energy_);
-      out.put(next_dt_), out.put(static_cast<std::int32_t>(next_limit_));
-      out.put(size_or_zero(run_path() / "diagnostics.csv"));
-      if (opt_.sphysics_output) sphysics_log_.flush();
-      for (const char* name : {"DT", "ENERGY", "sph.out"})
-        out.put(opt_.sphysics_output ? size_or_zero(sphysics_dir() / name) : std::uint64_t{0});
-      out.put(size_or_zero(run_path() / "bubble.csv"));
-      out.put(static_cast<std::uint64_t>(pvd_.size()));
-      for (const auto& [t, name] : pvd_) {
-        out.put(t);
-        out.put_string(name);
-      }
-      out.put(next_id_);
-      for (const auto& state : insertions_)
-        out.put_string(state.serialise());
-      s_.for_each_array([&](auto& a) { out.bytes(a.data(), a.size() * sizeof(a[0])); });
-      if (!out.finish()) {
-        std::error_code ec;
-        fs::remove(temporary, ec);
-        throw OutputError(temporary.string() + ": checkpoint write failed (disk full?)");
-      }
-    }
-    fs::rename(temporary, file);
+    Checkpoint c;
+    c.clock = {time_,  dt_,          step_,    nstep_dbc_,
+               ngrab_, grab_energy_, next_dt_, static_cast<std::int32_t>(next_limit_)};
+    const auto sphysics_size = [&](const char* name) {
+      return opt_.sphysics_output ? size_or_zero(sphysics_dir() / name) : std::uint64_t{0};
+    };
+    c.sizes = {size_or_zero(run_path() / "diagnostics.csv"), sphysics_size("DT"),
+               sphysics_size("ENERGY"), sphysics_size("sph.out"),
+               size_or_zero(run_path() / "bubble.csv")};
+    c.pvd = pvd_;
+    c.next_id = next_id_;
+    for (const auto& state : insertions_)
+      c.insertion_states.push_back(state.serialise());
+    intusph::write_checkpoint<Dim>(dir / "state.bin", c, s_);
   }
 
-  // Reads and checks the whole checkpoint before it changes anything: the run's files are
-  // truncated to their checkpointed sizes only once every field, the CRC and the particle
-  // indices have passed.
+  // Reads and checks the whole checkpoint before it changes anything else: the run's files
+  // are truncated to their checkpointed sizes only once every field, the CRC and the
+  // particle indices have passed.
   void read_checkpoint() {
     const fs::path file = run_path() / "checkpoint" / "state.bin";
-    CheckpointReader in(file);
-    std::uint64_t magic = 0, n = 0;
-    std::int32_t dim = 0, limit = 0;
-    in.get(magic);
-    if (magic != kCheckpointMagic)
-      in.fail("is not one of this intusph version (format ISPHCKP3 expected)");
-    in.get(dim), in.get(n);
-    // Gas insertion only ever adds particles.
-    if (dim != Dim || n < s_.size() || (n != s_.size() && prm_.insertions.empty()))
-      in.fail("does not belong to this run (dimension or particle count differ)");
-    in.get(time_), in.get(dt_), in.get(step_), in.get(nstep_dbc_), in.get(ngrab_),
-        in.get(grab_energy_);
-    in.get(next_dt_), in.get(limit);
-    if (limit < 0 || limit > static_cast<std::int32_t>(DtLimit::Fixed) || step_ < 0 || ngrab_ < 0 ||
-        !std::isfinite(time_) || !(dt_ > 0))
-      in.fail("is corrupt (clock or counters out of range)");
-    next_limit_ = static_cast<DtLimit>(limit);
-    std::uint64_t diag_size = 0, dt_size = 0, energy_size = 0, log_size = 0, bubble_size = 0,
-                  entries = 0;
-    in.get(diag_size), in.get(dt_size), in.get(energy_size), in.get(log_size), in.get(bubble_size),
-        in.get(entries);
-    if (entries > in.remaining() / (sizeof(double) + sizeof(std::uint32_t)))
-      in.fail("is corrupt (its snapshot list is longer than the file)");
-    std::vector<std::pair<double, std::string>> pvd;
-    for (std::uint64_t k = 0; k < entries; ++k) {
-      double t = 0;
-      in.get(t);
-      pvd.emplace_back(t, in.get_string(256));
-    }
-    in.get(next_id_);
-    std::vector<std::string> insertion_states;
+    CheckpointExpectation expect;
+    expect.particles = s_.size();
+    expect.may_grow = !prm_.insertions.empty();
+    expect.insertions = insertions_.size();
+    expect.phases = prm_.phases.size();
+    expect.largest_limit = static_cast<std::int32_t>(DtLimit::Fixed);
+    Checkpoint c = intusph::read_checkpoint<Dim>(file, expect, s_);
+    time_ = c.clock.time, dt_ = c.clock.dt, step_ = c.clock.step;
+    nstep_dbc_ = c.clock.nstep_dbc, ngrab_ = c.clock.ngrab, grab_energy_ = c.clock.grab_energy;
+    next_dt_ = c.clock.next_dt, next_limit_ = static_cast<DtLimit>(c.clock.next_limit);
+    next_id_ = c.next_id;
     for (std::size_t k = 0; k < insertions_.size(); ++k)
-      insertion_states.push_back(in.get_string(1 << 16));
-    // The arrays in use, n entries each: their total must be exactly what is left.
-    std::uint64_t bytes_per_particle = 0;
-    s_.for_each_array([&](auto& a) {
-      if (!a.empty()) bytes_per_particle += sizeof(a[0]);
-    });
-    if (n > in.remaining() / std::max<std::uint64_t>(bytes_per_particle, 1) ||
-        n * bytes_per_particle != in.remaining())
-      in.fail("is corrupt (its particle arrays do not fill it: " + std::to_string(n) +
-              " particles expected)");
-    const std::size_t n_initial = s_.size();
-    s_.for_each_array([&](auto& a) {
-      if (a.size() == n_initial) a.resize(static_cast<std::size_t>(n)); // unused fields stay empty
-    });
-    s_.for_each_array([&](auto& a) { in.bytes(a.data(), a.size() * sizeof(a[0])); });
-    in.finish();
-    // Indices the outputs use: ids a permutation of 0..n-1, kinds and phases known.
-    std::vector<std::uint8_t> seen(static_cast<std::size_t>(n), 0);
-    for (std::size_t i = 0; i < s_.size(); ++i) {
-      const auto id = s_.id[i];
-      if (id < 0 || static_cast<std::uint64_t>(id) >= n || seen[static_cast<std::size_t>(id)]++)
-        in.fail("is corrupt (particle ids are not 0.." + std::to_string(n - 1) + ")");
-      if (s_.kind[i] > kInactive || s_.phase[i] < 0 ||
-          static_cast<std::size_t>(s_.phase[i]) >= prm_.phases.size())
-        in.fail("is corrupt (a particle kind or phase out of range)");
-    }
-    for (std::size_t k = 0; k < insertions_.size(); ++k)
-      insertions_[k].deserialise(insertion_states[k]);
-    pvd_ = std::move(pvd);
+      if (!insertions_[k].deserialise(c.insertion_states[k]))
+        throw InputError(file.string() + ": checkpoint is corrupt (gas insertion " +
+                         std::to_string(k + 1) + "'s state)");
+    pvd_ = std::move(c.pvd);
     // Later rows belong to the interrupted continuation; drop them. A file shorter than
     // the checkpoint says was changed since, and is refused rather than padded.
     std::vector<std::pair<fs::path, std::uint64_t>> outputs = {
-        {run_path() / "bubble.csv", bubble_size}, {run_path() / "diagnostics.csv", diag_size}};
+        {run_path() / "bubble.csv", c.sizes.bubble},
+        {run_path() / "diagnostics.csv", c.sizes.diagnostics}};
     if (opt_.sphysics_output)
-      outputs.insert(outputs.end(), {{sphysics_dir() / "DT", dt_size},
-                                     {sphysics_dir() / "ENERGY", energy_size},
-                                     {sphysics_dir() / "sph.out", log_size}});
+      outputs.insert(outputs.end(), {{sphysics_dir() / "DT", c.sizes.dt},
+                                     {sphysics_dir() / "ENERGY", c.sizes.energy},
+                                     {sphysics_dir() / "sph.out", c.sizes.log}});
     for (const auto& [output, size] : outputs)
       if (fs::exists(output) && fs::file_size(output) < size)
         throw InputError(output.string() + ": shorter than the checkpoint says (" +

@@ -3,8 +3,11 @@
 // tools read files, and handed to the reader. A reader may refuse the input (InputError, or
 // another exception the tool turns into one line and an exit status); a crash, a hang, a
 // sanitizer report or a runaway allocation is a finding. Built by -DINTUSPH_FUZZ=ON with
-// clang, AddressSanitizer and UndefinedBehaviorSanitizer; tests/fuzz/run runs them.
+// clang, AddressSanitizer and UndefinedBehaviorSanitizer; tests/fuzz/run runs them. The
+// checkpoint harness reads into a small fixed run (checkpoint_fuzz_state), as --restart does.
 #include "case_spec.hpp"
+#include "checkpoint.hpp"
+#include "checkpoint_fuzz_run.hpp"
 #include "error.hpp"
 #include "params.hpp"
 #include "sphysics_answers.hpp"
@@ -14,6 +17,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <fstream>
 #include <string>
@@ -43,12 +47,30 @@ void read_one(const std::string& file) {
   read_particles_vtu(file, 2);
 #elif INTUSPH_FUZZ_READER == 7
   analytic::XyTable::read_csv(file, "temperature_C", "value");
+#elif INTUSPH_FUZZ_READER == 8
+  ParticleState<2> state = fuzz::checkpoint_state();
+  const Checkpoint c = read_checkpoint<2>(file, fuzz::checkpoint_expectation(), state);
+  InsertionState insertion;
+  if (!insertion.deserialise(c.insertion_states.at(0))) throw InputError("insertion state");
 #else
-#error "INTUSPH_FUZZ_READER must name a reader (1-7)"
+#error "INTUSPH_FUZZ_READER must name a reader (1-8)"
 #endif
 }
 
 } // namespace
+
+#if INTUSPH_FUZZ_READER == 8
+// INTUSPH_FUZZ_WRITE_SEED=FILE writes a valid checkpoint of the harness's run to FILE and
+// exits: the seed of tests/fuzz/corpus/checkpoint.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  if (const char* seed = std::getenv("INTUSPH_FUZZ_WRITE_SEED")) {
+    intusph::write_checkpoint<2>(seed, intusph::fuzz::checkpoint_seed(),
+                                 intusph::fuzz::checkpoint_state());
+    std::exit(0);
+  }
+  return 0;
+}
+#endif
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string file = input_file();
