@@ -39,6 +39,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOXML)
 find_package(Catch2 3 REQUIRED)
 find_package(ZLIB REQUIRED) # CRC-32 of the checkpoint
+find_package(Threads REQUIRED) # the interrupt watcher (interrupt_cleanup.hpp)
 find_package(Python3 COMPONENTS Interpreter)
 
 # yaml-cpp 0.7 on Debian exports the plain target name.

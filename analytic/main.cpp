@@ -9,6 +9,7 @@
 #include "error.hpp"
 #include "expansion.hpp"
 #include "fire_curves.hpp"
+#include "interrupt_cleanup.hpp"
 #include "specimens.hpp"
 #include "steel.hpp"
 #include "studies.hpp"
@@ -36,6 +37,7 @@ void emit(const std::string& text, const std::string& file) {
     return;
   }
   const std::string temporary = file + ".part";
+  RemovedOnInterrupt removed(temporary);
   std::error_code ec;
   {
     std::ofstream out(temporary);
@@ -48,7 +50,11 @@ void emit(const std::string& text, const std::string& file) {
       throw OutputError(file + ": write failed (disk full?); nothing was written");
     }
   }
-  std::filesystem::rename(temporary, file, ec);
+  {
+    std::lock_guard<std::mutex> hold(RemovedOnInterrupt::commit_lock());
+    std::filesystem::rename(temporary, file, ec);
+    if (!ec) removed.release();
+  }
   if (ec) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);
@@ -119,10 +125,13 @@ std::vector<double> parse_list(const std::string& text, const std::string& flag)
 } // namespace
 
 int main(int argc, char** argv) {
+  clean_up_on_interrupt("intusph-analytic");
   CLI::App app{
       "intusph-analytic: analytic models of intumescent coating expansion and protected steel\n"
       "temperature (thesis Chapters 2-4, Appendix B). Each subcommand writes CSV.\n"
-      "Exit status: 0 done, 2 bad input, 3 a computation failed, 4 the output could not be written."};
+      "Exit status: 0 done, 2 bad input, 3 a computation failed, 4 the output could not be "
+      "written,\n"
+      "130 interrupted (an -o file is then left as it was)."};
   app.require_subcommand(1);
   std::string output;
 

@@ -39,12 +39,14 @@ void print_summary(const Params& prm, double seconds) {
 } // namespace
 
 int main(int argc, char** argv) {
+  clean_up_on_interrupt("intusph-gen");
   CLI::App app{
       "intusph-gen: generate an SPH run directory from a case file (the SPHysicsGen analogue).\n"
       "Writes RUNDIR/params.yaml (every solver parameter, resolved) and RUNDIR/particles.vtu\n"
       "(initial particles, ParaView-readable). RUNDIR is replaced only when generation succeeds,\n"
       "and only if it is an earlier intusph run directory (or with --force).\n"
-      "Exit status: 0 written, 2 bad input, 4 an output could not be written (nothing is left)."};
+      "Exit status: 0 written, 2 bad input, 4 an output could not be written, 130 interrupted\n"
+      "(in each failure RUNDIR is left as it was and no staging folder remains)."};
   std::string case_file, answers_file, run_dir, format = "native";
   app.add_option("case", case_file, "case file (cases/NAME/case.yaml)");
   app.add_option("--from-sphysics", answers_file,

@@ -7,7 +7,8 @@ add_library(intusph_io STATIC
   io/vtu_io.cpp
   io/sphysics_format.cpp
   io/run_directory.cpp
-  io/install_layout.cpp)
+  io/install_layout.cpp
+  io/interrupt_cleanup.cpp)
 target_include_directories(intusph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 # The build tree's bin folder (to tell a build-tree executable from an installed one), the
 # version and the commit, for the installed-data lookup and summary.json.
@@ -15,7 +16,7 @@ target_compile_definitions(intusph_io PRIVATE
   INTUSPH_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   INTUSPH_VERSION="${PROJECT_VERSION}"
   INTUSPH_COMMIT="${INTUSPH_COMMIT}")
-target_link_libraries(intusph_io PUBLIC ${INTUSPH_YAML} ${VTK_LIBRARIES} ZLIB::ZLIB)
+target_link_libraries(intusph_io PUBLIC ${INTUSPH_YAML} ${VTK_LIBRARIES} ZLIB::ZLIB Threads::Threads)
 vtk_module_autoinit(TARGETS intusph_io MODULES ${VTK_LIBRARIES})
 
 # intusph_solver: the SPH solver (physics modules in physics/, driver in solver/).

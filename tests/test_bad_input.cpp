@@ -314,3 +314,50 @@ TEST_CASE("Staging folders of killed generations are removed by the next one bes
   CHECK_FALSE(fs::exists(abandoned));
   CHECK(fs::exists(alive)); // its process still runs: not ours to remove
 }
+
+TEST_CASE("Ctrl-C while intusph-gen writes leaves the earlier run as it was and no staging folder",
+          "[gen][bad-input][io]") {
+  const fs::path dir = test_support::temp_dir("gen-interrupt");
+  test_support::write_file(dir / "small.yaml", kGoodCase);
+  // Half a million particles: their particles.vtu takes about a second to write.
+  test_support::write_file(dir / "large.yaml",
+                           replace(kGoodCase, "spacing: 0.1", "spacing: 0.001"));
+  const std::string gen = std::string(INTUSPH_GEN_EXE) + " '" + dir.string();
+  REQUIRE(test_support::run(gen + "/small.yaml' -o '" + (dir / "run").string() + "'").status == 0);
+  const std::string before = test_support::read_file(dir / "run" / "params.yaml");
+  // Interrupt once the staging folder holds params.yaml, i.e. while particles.vtu is written.
+  const auto r = test_support::run(
+      "sh -c \"" + gen + "/large.yaml' -o '" + (dir / "run").string() +
+      "' & pid=\\$!; n=0; while [ ! -e '" + dir.string() +
+      "/.run.staging-'\\$pid/params.yaml ] && [ \\$n -lt 1000 ]; do sleep 0.01; n=\\$((n+1)); "
+      "done; kill -INT \\$pid; wait \\$pid\"");
+  INFO(r.output);
+  CHECK(r.status == 130);
+  CHECK_THAT(r.output, ContainsSubstring("intusph-gen: interrupted"));
+  CHECK(test_support::read_file(dir / "run" / "params.yaml") == before);
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir))
+    left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  CHECK(left == std::vector<std::string>{"large.yaml", "run", "small.yaml"});
+}
+
+TEST_CASE("A generation killed between its two renames gets its earlier run back next time",
+          "[gen][bad-input]") {
+  const fs::path dir = test_support::temp_dir("killed-commit");
+  test_support::write_file(dir / "case.yaml", kGoodCase);
+  long dead = 4190000; // a process id that does not run now
+  while (::kill(static_cast<pid_t>(dead), 0) == 0 || errno != ESRCH)
+    ++dead;
+  // The earlier "first" was moved aside and the new run not yet moved in.
+  const fs::path moved_aside = dir / (".first.old-" + std::to_string(dead));
+  fs::create_directories(moved_aside);
+  test_support::write_file(moved_aside / "notes.txt", "the earlier run");
+  const auto r =
+      test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
+                        "' -o '" + (dir / "second").string() + "'");
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK_FALSE(fs::exists(moved_aside));
+  CHECK(test_support::read_file(dir / "first" / "notes.txt") == "the earlier run");
+}

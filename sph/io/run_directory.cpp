@@ -21,8 +21,10 @@ std::string hidden_name(const fs::path& target, const char* tag) {
   name += std::to_string(::getpid());
   return name;
 }
-// A generation killed by a signal cannot remove its staging folder; the next one beside it
+// A generation killed by SIGKILL cannot remove its staging folder; the next one beside it
 // does: hidden ".NAME.staging-PID" / ".NAME.old-PID" folders whose process no longer runs.
+// An ".old-" folder whose NAME is missing is the earlier run of a generation killed between
+// its two renames: it is put back as NAME, not removed.
 void remove_abandoned_staging(const fs::path& parent) {
   std::error_code ec;
   for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
@@ -36,7 +38,11 @@ void remove_abandoned_staging(const fs::path& parent) {
       const long pid = std::stol(digits);
       if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
         std::error_code ignored;
-        fs::remove_all(it->path(), ignored);
+        const fs::path target = parent / name.substr(1, at - 1);
+        if (std::string(tag) == ".old-" && !fs::exists(target, ignored))
+          fs::rename(it->path(), target, ignored);
+        else
+          fs::remove_all(it->path(), ignored);
       }
       break;
     }
@@ -67,6 +73,7 @@ StagedDirectory::StagedDirectory(const fs::path& target, bool replace_anything)
   if (ec) throw OutputError(parent.string() + ": cannot create directory (" + ec.message() + ")");
   remove_abandoned_staging(parent);
   staging_ = parent / hidden_name(target_, ".staging-");
+  removed_on_interrupt_ = std::make_unique<RemovedOnInterrupt>(staging_);
   fs::remove_all(staging_, ec);
   fs::create_directory(staging_, ec);
   if (ec) throw OutputError(staging_.string() + ": cannot create directory (" + ec.message() + ")");
@@ -81,6 +88,8 @@ StagedDirectory::~StagedDirectory() {
 }
 
 void StagedDirectory::commit() {
+  // An interrupt waits until both renames are done: it never finds the target moved away.
+  std::lock_guard<std::mutex> hold(RemovedOnInterrupt::commit_lock());
   std::error_code ec;
   fs::path old;
   if (fs::exists(target_)) {
@@ -93,6 +102,7 @@ void StagedDirectory::commit() {
   if (ec)
     throw OutputError(target_.string() + ": cannot move run into place (" + ec.message() + ")");
   committed_ = true;
+  removed_on_interrupt_->release();
   if (!old.empty()) fs::remove_all(old, ec);
 }
 

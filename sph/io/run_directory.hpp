@@ -1,6 +1,7 @@
 // Writing a run directory so that failure leaves nothing behind that looks complete:
 // everything goes into a staging directory beside the target, which replaces the target
-// only in commit(). Without commit() the staging directory is removed.
+// only in commit(). Without commit() the staging directory is removed, also on Ctrl-C or
+// SIGTERM in a tool that called clean_up_on_interrupt().
 //
 // Only an earlier intusph run directory is ever replaced: one holding the marker file
 // (kRunMarker) or, for runs made before the marker, a params.yaml of the intusph format.
@@ -8,7 +9,10 @@
 // before anything is written, unless replace_anything is set (intusph-gen --force).
 #pragma once
 
+#include "interrupt_cleanup.hpp"
+
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace intusph {
@@ -33,6 +37,7 @@ private:
   std::filesystem::path target_;
   std::filesystem::path staging_;
   bool committed_ = false;
+  std::unique_ptr<RemovedOnInterrupt> removed_on_interrupt_; // the staging folder
 };
 
 } // namespace intusph
