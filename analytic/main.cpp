@@ -90,7 +90,8 @@ struct CoatingFlags {
         "--surface-tension", surface_tension,
         "CSV temperature_C,surface_tension_N_per_m (default analytic/data/surface_tension.csv)");
     app->add_option("--viscosity-scale", viscosity_scale,
-                    "multiply the viscosity curve by this (default 1)");
+                    "multiply the viscosity curve by this (default 1)")
+        ->check(finite_positive());
     app->add_option(
         "--profile", profile,
         "temperature profile through the coating: upper | realistic | lower (Fig. 3.7)");
@@ -143,36 +144,53 @@ int main(int argc, char** argv) {
   double end = 0.05, every = 0.001, atm_pg0 = 1.35;
   patel->add_option("--R0", bubble.R0, "initial radius, m (default 0.01)");
   patel->add_option("--Pg0", atm_pg0, "initial gas pressure, atm (default 1.35)");
-  patel->add_option("--eta", bubble.eta, "melt viscosity, Pa s (default 4000)");
-  patel->add_option("--sigma", bubble.sigma, "surface tension, N/m (default 0.028)");
+  patel->add_option("--eta", bubble.eta, "melt viscosity, Pa s (default 4000)")
+      ->check(finite_positive());
+  patel->add_option("--sigma", bubble.sigma, "surface tension, N/m (default 0.028)")
+      ->check(finite_non_negative());
   patel->add_option(
       "--gas", gas,
       "gas closure: closed (Pg R^3 fixed), constant_pressure, mass_supply (default closed)");
-  patel->add_option("--supply-mass", bubble.supply_mass, "mass_supply: gas mass added, kg");
-  patel->add_option("--supply-time", bubble.supply_time, "mass_supply: over this time, s");
-  patel->add_option("--supply-start", bubble.supply_start,
-                    "mass_supply: starting at this time, s (default 0)");
+  patel->add_option("--supply-mass", bubble.supply_mass, "mass_supply: gas mass added, kg")
+      ->check(finite_non_negative());
+  patel->add_option("--supply-time", bubble.supply_time, "mass_supply: over this time, s")
+      ->check(finite_positive());
+  patel
+      ->add_option("--supply-start", bubble.supply_start,
+                   "mass_supply: starting at this time, s (default 0)")
+      ->check(finite_non_negative());
   std::string gas_eos = "ideal";
   patel->add_option(
       "--gas-eos", gas_eos,
       "mass_supply: ideal (isothermal ideal gas) or linear (Pg = c^2 (rho - rho0), the SPH "
       "gas's Morris EoS)");
-  patel->add_option("--gas-sound-speed", bubble.gas_sound_speed,
-                    "linear gas EoS: c, m/s (default 30)");
+  patel
+      ->add_option("--gas-sound-speed", bubble.gas_sound_speed,
+                   "linear gas EoS: c, m/s (default 30)")
+      ->check(finite_positive());
   patel->add_option("--gas-rho0", bubble.gas_rho0, "linear gas EoS: rho0, kg/m^3 (default 1.9)");
-  patel->add_option("--gas-mass", bubble.initial_gas_mass,
-                    "mass_supply: initial gas mass, kg (kg/m in 2-D; default from Pg0 and R0)");
-  patel->add_option("--Pa", bubble.Pa, "ambient (liquid) pressure, Pa (default 101325)");
+  patel
+      ->add_option("--gas-mass", bubble.initial_gas_mass,
+                   "mass_supply: initial gas mass, kg (kg/m in 2-D; default from Pg0 and R0)")
+      ->check(finite_non_negative());
+  patel->add_option("--Pa", bubble.Pa, "ambient (liquid) pressure, Pa (default 101325)")
+      ->check(finite_non_negative());
   patel->add_option("--dimension", bubble.dimension,
                     "3 (sphere, default) or 2 (cylinder per unit depth)");
-  patel->add_option("--gas-temperature", bubble.gas_temperature,
-                    "mass_supply: gas temperature, K (default 293.15)");
-  patel->add_option("--molar-mass", bubble.molar_mass,
-                    "mass_supply: gas molar mass, kg/mol (default 0.029)");
+  patel
+      ->add_option("--gas-temperature", bubble.gas_temperature,
+                   "mass_supply: gas temperature, K (default 293.15)")
+      ->check(finite_positive());
+  patel
+      ->add_option("--molar-mass", bubble.molar_mass,
+                   "mass_supply: gas molar mass, kg/mol (default 0.029)")
+      ->check(finite_positive());
   std::string shell = "printed";
-  patel->add_option(
-      "--cells", bubble.cell_density,
-      "nucleation sites per m^3: Amon & Denson cell model (2.9-2.11); 0 = single bubble");
+  patel
+      ->add_option(
+          "--cells", bubble.cell_density,
+          "nucleation sites per m^3: Amon & Denson cell model (2.9-2.11); 0 = single bubble")
+      ->check(finite_non_negative());
   patel->add_option("--shell-factor", shell,
                     "cell model growth factor: printed (2.11 as in the thesis) or reciprocal");
   patel->add_option("--end", end, "end time, s (default 0.05)")->check(finite_positive());
@@ -203,15 +221,22 @@ int main(int argc, char** argv) {
   double lambda = 0.1, limit = 550.0;
   steel->add_option("--fire", steel_fire,
                     "iso834 | hydrocarbon | smouldering | slow | fast | FILE.csv (default iso834)");
-  steel->add_option("--section-factor", problem.section_factor, "Ap/V, 1/m (default 200)");
-  steel->add_option("--dft", problem.thickness, "coating thickness, m (default 0.001)");
-  steel->add_option("--lambda", lambda, "coating conductivity, W/(m K), constant (default 0.1)");
+  steel->add_option("--section-factor", problem.section_factor, "Ap/V, 1/m (default 200)")
+      ->check(finite_positive());
+  steel->add_option("--dft", problem.thickness, "coating thickness, m (default 0.001)")
+      ->check(finite_positive());
+  steel->add_option("--lambda", lambda, "coating conductivity, W/(m K), constant (default 0.1)")
+      ->check(finite_positive());
   steel->add_option("--lambda-table", lambda_file,
                     "CSV T_C,lambda: conductivity against coating temperature");
-  steel->add_option("--coating-density", problem.coating_density,
-                    "kg/m^3 (default 0: heat capacity neglected)");
-  steel->add_option("--coating-specific-heat", problem.coating_specific_heat,
-                    "J/(kg K) (default 1000)");
+  steel
+      ->add_option("--coating-density", problem.coating_density,
+                   "kg/m^3 (default 0: heat capacity neglected)")
+      ->check(finite_non_negative());
+  steel
+      ->add_option("--coating-specific-heat", problem.coating_specific_heat,
+                   "J/(kg K) (default 1000)")
+      ->check(finite_non_negative());
   steel->add_flag("--fire-resistance", problem.fire_side_resistance,
                   "add the fire-side resistance 1/h, h = 25 + e sigma (...) (thesis 4.9-4.11)");
   steel->add_option("--dt", problem.dt, "time step, s (default 10; at most 30)")
@@ -238,8 +263,9 @@ int main(int argc, char** argv) {
   double conductivity_T_end = 900.0;
   conductivity->add_option("--rates", rates_text,
                            "heating rates, C/min (default 2,5,10,20,50,100)");
-  conductivity->add_option("--T-end", conductivity_T_end,
-                           "heat to this temperature, C (default 900)");
+  conductivity
+      ->add_option("--T-end", conductivity_T_end, "heat to this temperature, C (default 900)")
+      ->check(finite_positive());
   conductivity->add_option("-o,--output", output, "CSV file (default: standard output)");
 
   // ---- cell
@@ -251,8 +277,10 @@ int main(int argc, char** argv) {
   cell->add_option("--R0", cell_bubble.R0, "initial bubble radius, m (default 0.01)");
   cell->add_option("--S0", cell_S0, "initial shell radius, m (default 0.02; N = 3/(4 pi S0^3))");
   cell->add_option("--Pg0", cell_pg0, "initial gas pressure, atm (default 1.35; closed bubble)");
-  cell->add_option("--eta", cell_bubble.eta, "melt viscosity, Pa s (default 4000)");
-  cell->add_option("--sigma", cell_bubble.sigma, "surface tension, N/m (default 0.028)");
+  cell->add_option("--eta", cell_bubble.eta, "melt viscosity, Pa s (default 4000)")
+      ->check(finite_positive());
+  cell->add_option("--sigma", cell_bubble.sigma, "surface tension, N/m (default 0.028)")
+      ->check(finite_non_negative());
   cell->add_option("--shell-factor", cell_shell, "printed (2.11 as printed) | reciprocal");
   cell->add_option("--end", cell_end, "end time, s (default 0.05)")->check(finite_positive());
   cell->add_option("--every", cell_every, "output interval, s (default 0.001)")
@@ -272,17 +300,23 @@ int main(int argc, char** argv) {
                         "a specimen of Tables 3.1-3.5 (e.g. B08ISO, C12L1)");
   expansion->add_option("--fire", expansion_fire,
                         "furnace: slow | iso834 | fast | hydrocarbon | smouldering | FILE.csv");
-  expansion->add_option("--cone", cone_flux, "cone calorimeter heat flux, kW/m^2 (3.6)");
-  expansion->add_option("--heating-rate", heating_rate,
-                        "uniform heating at this rate, C/min (Fig. 4.1)");
-  expansion->add_option("--steel", steel_mm, "steel plate thickness, mm (default 10)");
-  expansion->add_option("--dft", dft_mm, "dry film thickness, mm (default 1.0)");
+  expansion->add_option("--cone", cone_flux, "cone calorimeter heat flux, kW/m^2 (3.6)")
+      ->check(finite_non_negative());
+  expansion
+      ->add_option("--heating-rate", heating_rate, "uniform heating at this rate, C/min (Fig. 4.1)")
+      ->check(finite_non_negative());
+  expansion->add_option("--steel", steel_mm, "steel plate thickness, mm (default 10)")
+      ->check(finite_positive());
+  expansion->add_option("--dft", dft_mm, "dry film thickness, mm (default 1.0)")
+      ->check(finite_positive());
   expansion->add_option("--model", expansion_model,
                         "coating heat transfer: one-layer | multi-layer (default)");
   expansion->add_option("--end", expansion_end, "end time, s (default 7200 furnace, 3600 cone)")
       ->check(finite_positive());
-  expansion->add_option("--T-end", expansion_T_end,
-                        "--heating-rate: heat to this temperature, C (default 900)");
+  expansion
+      ->add_option("--T-end", expansion_T_end,
+                   "--heating-rate: heat to this temperature, C (default 900)")
+      ->check(finite_positive());
   expansion->add_option("--specimens", specimens_file,
                         "specimen table CSV (default analytic/data/specimens.csv)");
   expansion->add_option("-o,--output", output, "CSV file (default: standard output)");
@@ -316,12 +350,17 @@ int main(int argc, char** argv) {
   double inverse_sf = 200, inverse_dft = 1e-3;
   inverse->add_option("history", inverse_file, "CSV time_s,gas_C,steel_C (e.g. from steel)")
       ->required();
-  inverse->add_option("--section-factor", inverse_sf, "Ap/V, 1/m (default 200)");
-  inverse->add_option("--dft", inverse_dft, "coating thickness, m (default 0.001)");
+  inverse->add_option("--section-factor", inverse_sf, "Ap/V, 1/m (default 200)")
+      ->check(finite_positive());
+  inverse->add_option("--dft", inverse_dft, "coating thickness, m (default 0.001)")
+      ->check(finite_positive());
   double inverse_rho = 0, inverse_cp = 0;
-  inverse->add_option("--coating-density", inverse_rho,
-                      "kg/m^3, for phi (default 0: heat capacity neglected)");
-  inverse->add_option("--coating-specific-heat", inverse_cp, "J/(kg K), for phi (default 0)");
+  inverse
+      ->add_option("--coating-density", inverse_rho,
+                   "kg/m^3, for phi (default 0: heat capacity neglected)")
+      ->check(finite_non_negative());
+  inverse->add_option("--coating-specific-heat", inverse_cp, "J/(kg K), for phi (default 0)")
+      ->check(finite_non_negative());
   inverse->add_option("-o,--output", output, "CSV file (default: standard output)");
 
   // ---- parametric
@@ -353,8 +392,10 @@ int main(int argc, char** argv) {
                    "coating YAML files (each may name its own curves)")
       ->required();
   screen->add_option("--fire", screen_fire, "fire (default iso834)");
-  screen->add_option("--section-factor", screen_sf, "Ap/V, 1/m (default 200)");
-  screen->add_option("--dft", screen_dft, "dry film thickness, mm (default 1.0)");
+  screen->add_option("--section-factor", screen_sf, "Ap/V, 1/m (default 200)")
+      ->check(finite_positive());
+  screen->add_option("--dft", screen_dft, "dry film thickness, mm (default 1.0)")
+      ->check(finite_positive());
   screen->add_option("--limit", screen_limit, "steel temperature, C (default 550)");
   screen->add_option("--end", screen_end, "longest time simulated, s (default 14400)")
       ->check(finite_positive());
@@ -372,10 +413,13 @@ int main(int argc, char** argv) {
                         "viscosity_scale | gas_retained (default viscosity_scale)");
   calibrate->add_option("--train", train_text, "training specimen ids, comma-separated")
       ->required();
-  calibrate->add_option("--lo", calibrate_lo,
-                        "smallest value searched (default 1e-2; gas_retained: 1e-3)");
-  calibrate->add_option("--hi", calibrate_hi,
-                        "largest value searched (default 1e6; gas_retained: 1)");
+  calibrate
+      ->add_option("--lo", calibrate_lo,
+                   "smallest value searched (default 1e-2; gas_retained: 1e-3)")
+      ->check(finite_positive());
+  calibrate
+      ->add_option("--hi", calibrate_hi, "largest value searched (default 1e6; gas_retained: 1)")
+      ->check(finite_positive());
   calibrate->add_option("--specimens", calibrate_specimens,
                         "specimen table CSV (default analytic/data/specimens.csv)");
   calibrate->add_option("-o,--output", output, "CSV file (default: standard output)");

@@ -244,6 +244,13 @@ TEST_CASE("Command-line errors of every tool are one line and exit status 2; --h
       {analytic + " fire iso834 --every 0", "--every: expected a finite number above zero, got 0"},
       {analytic + " patel --end inf", "--end: expected a finite number above zero, got inf"},
       {analytic + " steel --end 1e9", "--end / --dt: 1e+08 rows asked for, more than the 10"},
+      // Physical quantities: a range check where one applies, and NaN / infinity refused in
+      // every number option by parse_command_line even where none does (--limit).
+      {analytic + " patel --Pa nan", "--Pa: expected a finite number >= 0, got nan"},
+      {analytic + " patel --gas-sound-speed -5", "--gas-sound-speed: expected a finite number"},
+      {analytic + " patel --molar-mass 0", "--molar-mass: expected a finite number above zero"},
+      {analytic + " steel --limit nan", "--limit: expected a finite number, got nan"},
+      {analytic + " expansion --specimen B08ISO --cone -1", "--cone: expected a finite number >="},
   };
   for (const auto& [command, message] : errors) {
     const auto r = test_support::run(command);

@@ -26,6 +26,18 @@ inline CLI::Validator finite_positive() {
       "POSITIVE");
 }
 
+// A finite number of at least zero (densities, masses, heat capacities, delays).
+inline CLI::Validator finite_non_negative() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || !(value >= 0))
+          return "expected a finite number >= 0, got " + text;
+        return {};
+      },
+      "NONNEGATIVE");
+}
+
 // A whole number of at least `lower` (counts and intervals). CLI11's range checks print
 // their unbounded upper limit as a 300-digit number; this says what is expected instead.
 inline CLI::Validator at_least(long lower) {
@@ -39,11 +51,30 @@ inline CLI::Validator at_least(long lower) {
       "INT>=" + std::to_string(lower));
 }
 
+namespace detail {
+// NaN and infinity convert to a double without complaint: refuse them in every number option
+// of APP and its subcommands, so no option (including one added later without a check)
+// carries them into a computation.
+inline void refuse_non_finite_numbers(const CLI::App& app) {
+  for (const CLI::Option* option : app.get_options()) {
+    if (option->count() == 0 || option->get_type_name().rfind("FLOAT", 0) != 0) continue;
+    for (const std::string& text : option->results()) {
+      double value = 0;
+      if (CLI::detail::lexical_cast(text, value) && !std::isfinite(value))
+        throw CLI::ValidationError(option->get_name(), "expected a finite number, got " + text);
+    }
+  }
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    refuse_non_finite_numbers(*sub);
+}
+} // namespace detail
+
 // Parses argv into app; returns the exit status when the tool must stop here.
 inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv,
                                              const char* tool) {
   try {
     app.parse(argc, argv);
+    detail::refuse_non_finite_numbers(app);
     return std::nullopt;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
