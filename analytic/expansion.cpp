@@ -123,7 +123,13 @@ CharConductivity char_conductivity(const CharModel& m, double E, double E_max, d
 
 std::vector<HeatingRow> uniform_heating(const CoatingData& coating, double rate, double T_end,
                                         double sample_C, double dft) {
-  if (!(rate > 0)) throw InputError("heating rate: expected a positive rate (C/min)");
+  // The model's material curves span 20-1000 C, and the time step follows the rate: outside
+  // these bounds a run means nothing (or, for an absurd T_end, never ends).
+  if (!(rate >= 0.01 && rate <= 1.0e4))
+    throw InputError("heating rate: expected 0.01 to 10000 C/min, got " + std::to_string(rate));
+  if (!(T_end > 20.0 && T_end <= 2000.0))
+    throw InputError("--T-end: expected a temperature above 20 C and at most 2000 C, got " +
+                     std::to_string(T_end));
   CoatingData one = coating;
   one.layers = 1; // a uniform temperature: every layer grows alike
   one.sites_in_plane = coating.sites_in_plane * coating.layers; // same cell size

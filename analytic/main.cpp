@@ -36,6 +36,17 @@ void emit(const std::string& text, const std::string& file) {
     std::cout << text;
     return;
   }
+  // A device or pipe (-o /dev/stdout, a FIFO) is written in place: renaming a file over it
+  // would replace the device node itself.
+  std::error_code status_ec;
+  if (std::filesystem::exists(file, status_ec) &&
+      !std::filesystem::is_regular_file(file, status_ec)) {
+    std::ofstream out(file);
+    out << text;
+    out.flush();
+    if (!out) throw OutputError(file + ": write failed");
+    return;
+  }
   const std::string temporary = file + ".part";
   RemovedOnInterrupt removed(temporary);
   std::error_code ec;
@@ -114,7 +125,7 @@ std::vector<double> parse_list(const std::string& text, const std::string& flag)
   for (std::string item; std::getline(s, item, ',');) {
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
-    if (end == item.c_str() || *end != '\0' || !(v > 0))
+    if (end == item.c_str() || *end != '\0' || !(v > 0) || !std::isfinite(v))
       throw InputError(flag + ": expected positive numbers separated by commas, got '" + item +
                        "'");
     out.push_back(v);

@@ -29,6 +29,12 @@ catch_discover_tests(intusph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME intusph_post_subcommands
          COMMAND ${INTUSPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_post.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 
+# The hostile-input corpus: about 2,000 bad inputs and faults against the four tools, each
+# checked against the README's error policy (tests/hostile/run_corpus.py says what it builds).
+add_test(NAME hostile_input_corpus
+         COMMAND ${INTUSPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/run_corpus.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(hostile_input_corpus PROPERTIES LABELS "hostile;bad-input" TIMEOUT 1200)
+
 # The SPHysics reference matrix: one test per cell (README in the folder says how the data
 # were made with the original code).
 file(GLOB matrix_cells LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/reference/sphysics2d-matrix/c*)

@@ -368,3 +368,40 @@ TEST_CASE("A generation killed between its two renames gets its earlier run back
   CHECK_FALSE(fs::exists(moved_aside));
   CHECK(test_support::read_file(dir / "first" / "notes.txt") == "the earlier run");
 }
+
+TEST_CASE("A disk that fills during a run stops intusph-sph at once with exit 4",
+          "[sph][bad-input][io]") {
+  const fs::path dir = test_support::temp_dir("sph-disk-full"), disk = dir / "disk";
+  fs::create_directories(disk);
+  // 64 kB: the run's inputs fit (about 20 kB), a few hundred diagnostics rows do not.
+  if (test_support::run("mount -t tmpfs -o size=64k tmpfs '" + disk.string() + "'").status != 0)
+    SKIP("cannot mount a small tmpfs here (needs root): the disk-full test needs one");
+  test_support::write_file(dir / "case.yaml", kGoodCase);
+  const auto gen =
+      test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
+                        "' -o '" + (disk / "run").string() + "'");
+  const auto r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + (disk / "run").string() +
+                                   "' --quiet --no-vtu --checkpoint-every 0 --end 10");
+  test_support::run("umount '" + disk.string() + "'");
+  INFO(gen.output << r.output);
+  REQUIRE(gen.status == 0);
+  CHECK(r.status == 4);
+  // The row that did not fit is reported when it fails, not at the end of the run.
+  CHECK_THAT(r.output, ContainsSubstring("diagnostics.csv: write failed (disk full?)"));
+  CHECK_THAT(r.output, !ContainsSubstring("finished"));
+}
+
+TEST_CASE("intusph-analytic -o a device writes through it, never renames a file over it",
+          "[analytic][bad-input][io]") {
+  const std::string fire = std::string(INTUSPH_ANALYTIC_EXE) + " fire iso834 --end 600";
+  const auto to_stdout = test_support::run(fire + " -o /dev/stdout");
+  CHECK(to_stdout.status == 0);
+  CHECK_THAT(to_stdout.output, ContainsSubstring("time_s,"));
+  CHECK(fs::is_symlink("/dev/stdout"));
+  const auto full = test_support::run(fire + " -o /dev/full");
+  INFO(full.output);
+  CHECK(full.status == 4);
+  CHECK_THAT(full.output, ContainsSubstring("/dev/full: write failed"));
+  CHECK(fs::is_character_file("/dev/full"));
+  CHECK_FALSE(fs::exists("/dev/full.part"));
+}

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -13,6 +14,12 @@
 namespace intusph {
 
 namespace {
+
+std::string format_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
 template <class E> struct EnumNames;
 template <> struct EnumNames<KernelType> {
   static inline const std::vector<std::pair<KernelType, std::string>> items = {
@@ -413,6 +420,13 @@ Params read_params(const std::string& file) {
   prm.h = top.required("smoothing_length").as_positive();
   prm.h_coefficient = top.get_double("h_coefficient", 0.0);
   prm.spacing = top.required("spacing").as_positive();
+  // h is derived from the spacing (h_coefficient dx, or SPHysics's coefficient times the
+  // lattice diagonal); a ratio far outside that is an edited or corrupt file, and would give
+  // one cell holding every particle or no neighbours at all.
+  if (!(prm.h >= 0.5 * prm.spacing && prm.h <= 5.0 * prm.spacing))
+    top.required("smoothing_length")
+        .fail("expected between 0.5 and 5 times the spacing (" + format_number(prm.spacing) +
+              " m), got " + format_number(prm.h) + " m");
   prm.lattice = parse_enum<LatticeType>(top.required("lattice"));
   prm.cell_size = top.required("cell_size").as_positive();
   {

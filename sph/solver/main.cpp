@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
       "--sphysics-output, RUNDIR/sphysics/PART_nnnn, EPART, DT, ENERGY in the original formats.\n"
       "Exit status: 0 done, 2 bad input, 3 the run broke down (message names particle, step,\n"
       "field; the last good state is written), 4 an output could not be written (disk full,\n"
-      "unwritable folder), 130 stopped by Ctrl-C (checkpoint written)."};
+      "unwritable folder), 130 stopped by Ctrl-C (checkpoint written; a second Ctrl-C stops at once)."};
   RunOptions options;
   std::string clock = "auto";
   int threads = 0;

@@ -34,8 +34,13 @@ namespace fs = std::filesystem;
 namespace {
 
 std::atomic<bool> g_stop_requested{false};
-extern "C" void request_stop(int) {
-  g_stop_requested = true;
+// The first Ctrl-C or SIGTERM lets the step finish and a checkpoint be written; a second one
+// (a step that does not finish, or a user who will not wait) ends the process at once.
+extern "C" void request_stop(int signal) {
+  if (g_stop_requested.exchange(true)) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+  }
 }
 
 // Physical axis of each solver axis: 2-D runs in the x-z plane, as SPHysics 2-D does.
@@ -316,7 +321,10 @@ private:
   // also go to stdout.
   void log_line(const std::string& text, bool to_stdout = true) {
     if (to_stdout) std::printf("%s\n", text.c_str());
-    if (sphysics_log_.is_open()) sphysics_log_ << text << "\n";
+    if (sphysics_log_.is_open()) {
+      sphysics_log_ << text << "\n";
+      check_written(sphysics_log_, sphysics_dir() / "sph.out");
+    }
   }
 
   void advance_dbc_counter() {
@@ -607,6 +615,14 @@ private:
     return run_path() / "sphysics";
   }
 
+  // A text output that could not take a row (a full disk) stops the run with exit 4 at
+  // once, rather than carrying on with rows silently lost. (A buffered stream reports the
+  // failure when its buffer is written, within a few kilobytes.)
+  static void check_written(const std::ostream& out, const fs::path& file) {
+    if (!out)
+      throw OutputError(file.string() + ": write failed (disk full?); the run stopped here");
+  }
+
   ParticleSet to_particle_set() const {
     const auto ax = physical_axes<Dim>();
     const std::size_t n = s_.size();
@@ -681,6 +697,8 @@ private:
     std::snprintf(line, sizeof line, "%.12g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu\n", time_, c3[0],
                   c3[1], c3[2], r_interface, r_volume, mass, count, interface);
     out << line;
+    out.flush();
+    check_written(out, file);
   }
 
   void write_snapshot(int index) {
@@ -720,6 +738,8 @@ private:
             << sphysics::list_real4(static_cast<float>(last_estimate_.dt_force))
             << sphysics::list_real4(static_cast<float>(last_estimate_.dt_sound_viscous))
             << sphysics::list_real4(static_cast<float>(last_estimate_.dt_new)) << "\n";
+    dt_file.flush();
+    check_written(dt_file, sphysics_dir() / "DT");
   }
 
   void write_energy_row() {
@@ -740,6 +760,8 @@ private:
     for (double value : {time_, ek_f, ep_f, 0.0, ek_b, ep_b, 0.0})
       out << sphysics::e16_8(value);
     out << "\n";
+    out.flush();
+    check_written(out, sphysics_dir() / "ENERGY");
   }
 
   void open_diagnostics(bool append) {
@@ -791,6 +813,7 @@ private:
                   fluid, boundary, inactive, static_cast<unsigned long long>(inserted),
                   inserted_mass);
     diagnostics_ << line;
+    check_written(diagnostics_, run_path() / "diagnostics.csv");
   }
 
   void flush_diagnostics() {
@@ -970,9 +993,16 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
         sphysics_clock_ ? sphysics_output_due : time_ >= first + (ngrab_ + 1) * out - 1e-9 * out;
     if (output_due) {
       ++ngrab_;
-      if (!sphysics_clock_)
-        while (time_ >= first + (ngrab_ + 1) * out - 1e-9 * out)
-          ++ngrab_;
+      // Output times a long step passed over are skipped, not written late; a step past
+      // millions of them (a corrupt or extreme time step) jumps, rather than counting.
+      if (!sphysics_clock_) {
+        const double passed = (time_ - first) / out;
+        if (passed - ngrab_ > 1e6)
+          ngrab_ = static_cast<int>(std::min(std::floor(passed), 2.0e9));
+        else
+          while (time_ >= first + (ngrab_ + 1) * out - 1e-9 * out)
+            ++ngrab_;
+      }
       write_snapshot(ngrab_);
       write_bubble_row();
       if (opt_.sphysics_output) {
