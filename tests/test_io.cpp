@@ -139,6 +139,9 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
   // One whose header the pre-check does not parse as ours: VTK's bad_alloc becomes one line.
   CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_huge_compressed_block.vtu").string(), 2),
                   InputError);
+  // A compression header whose block size is 0 (VTK divides by it: SIGFPE, before the check).
+  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_zero_block_size.vtu").string(), 2),
+                    ContainsSubstring("a data block's size is corrupt"));
   // A damaged piece on which VTK 9.1 leaks an array (suppressed in tests/fuzz/lsan.supp).
   CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_vtk_leak_damaged_piece.vtu").string(), 2),
                   InputError);

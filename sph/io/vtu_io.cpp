@@ -22,6 +22,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -172,27 +173,51 @@ void write_particles_vtu(const ParticleSet& particles, const std::string& file,
   }
 }
 
-// VTK allocates what an appended array's compression header declares before it reads a
-// byte of it, so a corrupted header can ask for terabytes. For the layout intusph writes
-// (appended raw data, UInt64 headers, zlib) check every header against the file first: the
-// compressed blocks must lie inside it and no block may claim more than zlib's largest
-// expansion (1032:1) of its compressed size.
+// VTK trusts an array's compression header: it allocates what the header declares before
+// it reads a byte (a corrupted header asks for terabytes) and divides by its block size (a
+// zero is a SIGFPE). So every compressed file is checked first, whatever compressor it
+// names: the data must be appended raw (the layout intusph writes; UInt32 or UInt64 header
+// words), the compressed blocks must lie inside the file, the block size must be non-zero
+// and no block may claim more than zlib's largest expansion (1032:1) of its compressed size.
+// Compressed data in another encoding (base64, inline binary) is refused: it cannot be
+// checked before VTK reads it. Uncompressed files go to VTK as they are.
 void check_appended_headers(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.find("header_type=\"UInt64\"") == std::string::npos ||
-      text.find("vtkZLibDataCompressor") == std::string::npos)
-    return; // not our layout: VTK reads it as it is
   const auto marker = text.find("<AppendedData encoding=\"raw\">");
-  if (marker == std::string::npos) return;
+  const std::size_t head_end = marker == std::string::npos ? text.size() : marker;
+  // An attribute of the <VTKFile> tag, as VTK's parser reads it (name="value" after white
+  // space: "versionheader_type" is not "header_type"). Empty when absent.
+  const std::size_t tag_begin = std::min(text.find("<VTKFile"), head_end);
+  const std::string file_tag =
+      text.substr(tag_begin, std::min(text.find('>', tag_begin), head_end) - tag_begin);
+  const auto attribute = [&](const std::string& name) -> std::string {
+    for (auto at = file_tag.find(name + "=\""); at != std::string::npos;
+         at = file_tag.find(name + "=\"", at + 1)) {
+      if (at == 0 || !std::isspace(static_cast<unsigned char>(file_tag[at - 1]))) continue;
+      const auto begin = at + name.size() + 2, end = file_tag.find('"', begin);
+      return file_tag.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    }
+    return {};
+  };
+  if (attribute("compressor").empty()) return; // not compressed: VTK reads it as it is
+  if (marker == std::string::npos || text.find("format=\"binary\"") < head_end)
+    throw InputError(file + ": compressed VTU data that is not appended raw (intusph reads "
+                            "compressed files in the layout it writes; save this one uncompressed)");
   const auto data = text.find('_', marker);
-  if (data == std::string::npos) return;
+  if (data == std::string::npos) throw InputError(file + ": truncated appended data");
   const std::size_t base = data + 1, size = text.size();
-  const auto u64 = [&](std::size_t at) {
-    std::uint64_t v = 0;
-    if (at + sizeof v > size) throw InputError(file + ": truncated appended data");
+  const std::size_t w = attribute("header_type") == "UInt64" ? 8 : 4; // VTK's default: UInt32
+  const auto word = [&](std::size_t at) {
+    if (at > size || size - at < w) throw InputError(file + ": truncated appended data");
+    if (w == 8) {
+      std::uint64_t v = 0;
+      std::memcpy(&v, text.data() + at, sizeof v);
+      return v;
+    }
+    std::uint32_t v = 0;
     std::memcpy(&v, text.data() + at, sizeof v);
-    return v;
+    return std::uint64_t{v};
   };
   const auto corrupt = [&] {
     throw InputError(file + ": not a readable VTU particle file (a data block's size is corrupt)");
@@ -202,20 +227,20 @@ void check_appended_headers(const std::string& file) {
     const std::uint64_t offset = std::strtoull(text.c_str() + at + 8, nullptr, 10);
     if (offset > size - base) corrupt();
     const std::size_t header = base + static_cast<std::size_t>(offset);
-    const std::uint64_t blocks = u64(header), block_size = u64(header + 8),
-                        last_size = u64(header + 16);
-    if (blocks > (size - header) / 8) corrupt();
+    const std::uint64_t blocks = word(header), block_size = word(header + w),
+                        last_size = word(header + 2 * w);
+    if (blocks > (size - header) / w) corrupt();
     if (blocks == 0) continue; // an empty array
     std::uint64_t compressed_total = 0, largest = 0;
     for (std::uint64_t b = 0; b < blocks; ++b) {
-      const std::uint64_t c = u64(header + 24 + 8 * b);
+      const std::uint64_t c = word(header + 3 * w + w * b);
       if (c > size) corrupt();
       compressed_total += c, largest = std::max(largest, c);
     }
     // block_size is the nominal size of a full block (32768), even when one shorter block
     // holds everything; last_size is the last block's (0: full).
     const std::uint64_t expanded = 1032 * largest + 64;
-    if (compressed_total > size || block_size > (std::uint64_t{1} << 30) ||
+    if (block_size == 0 || compressed_total > size || block_size > (std::uint64_t{1} << 30) ||
         last_size > block_size || (blocks > 1 && block_size > expanded) ||
         (last_size > 0 ? last_size : block_size) > expanded)
       corrupt();

@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
       "--sphysics-output, RUNDIR/sphysics/PART_nnnn, EPART, DT, ENERGY in the original formats.\n"
       "Exit status: 0 done, 2 bad input, 3 the run broke down (message names particle, step,\n"
       "field; the last good state is written), 4 an output could not be written (disk full,\n"
-      "unwritable folder), 130 stopped by Ctrl-C (checkpoint written; a second Ctrl-C stops at once)."};
+      "unwritable folder), 130 stopped by Ctrl-C (checkpoint written; a second Ctrl-C stops\n"
+      "at once)."};
   RunOptions options;
   std::string clock = "auto";
   int threads = 0;
@@ -35,8 +36,7 @@ int main(int argc, char** argv) {
                "also write PART_nnnn, EPART, DT, ENERGY (SPHysics formats)");
   app.add_option("--end", options.end_time, "end time in s (overrides the case)")
       ->check(finite_positive());
-  app.add_option("--steps", options.max_steps, "stop after this many steps")
-      ->check(at_least(0));
+  app.add_option("--steps", options.max_steps, "stop after this many steps")->check(at_least(0));
   app.add_option("--checkpoint-every", options.checkpoint_every,
                  "outputs between checkpoints (default 10; 0: only at the end)")
       ->check(at_least(0));
