@@ -142,6 +142,9 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
   // A compression header whose block size is 0 (VTK divides by it: SIGFPE, before the check).
   CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_zero_block_size.vtu").string(), 2),
                     ContainsSubstring("a data block's size is corrupt"));
+  // An array header declaring no blocks but a block size of exabytes (VTK allocates it).
+  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_empty_array_huge_block.vtu").string(), 2),
+                    ContainsSubstring("a data block's size is corrupt"));
   // A damaged piece on which VTK 9.1 leaks an array (suppressed in tests/fuzz/lsan.supp).
   CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_vtk_leak_damaged_piece.vtu").string(), 2),
                   InputError);

@@ -200,10 +200,22 @@ void check_appended_headers(const std::string& file) {
     }
     return {};
   };
+  // VTK allocates NumberOfPoints / NumberOfCells entries before it reads them: a count the
+  // file cannot hold (24 bytes of coordinates a point, at most 1032:1 compressed) is refused.
+  for (const char* name : {"NumberOfPoints=\"", "NumberOfCells=\""})
+    for (auto at = text.find(name); at != std::string::npos && at < head_end;
+         at = text.find(name, at + 1)) {
+      const double count = std::strtod(text.c_str() + at + std::strlen(name), nullptr);
+      if (count > 43.0 * double(text.size()) + 1000.0)
+        throw InputError(file + ": not a readable VTU particle file (" +
+                         std::string(name, std::strlen(name) - 2) +
+                         " is more than the file can hold)");
+    }
   if (attribute("compressor").empty()) return; // not compressed: VTK reads it as it is
   if (marker == std::string::npos || text.find("format=\"binary\"") < head_end)
-    throw InputError(file + ": compressed VTU data that is not appended raw (intusph reads "
-                            "compressed files in the layout it writes; save this one uncompressed)");
+    throw InputError(file +
+                     ": compressed VTU data that is not appended raw (intusph reads "
+                     "compressed files in the layout it writes; save this one uncompressed)");
   const auto data = text.find('_', marker);
   if (data == std::string::npos) throw InputError(file + ": truncated appended data");
   const std::size_t base = data + 1, size = text.size();
@@ -230,6 +242,9 @@ void check_appended_headers(const std::string& file) {
     const std::uint64_t blocks = word(header), block_size = word(header + w),
                         last_size = word(header + 2 * w);
     if (blocks > (size - header) / w) corrupt();
+    // VTK sizes its block buffer from these even for an empty array.
+    if (block_size == 0 || block_size > (std::uint64_t{1} << 30) || last_size > block_size)
+      corrupt();
     if (blocks == 0) continue; // an empty array
     std::uint64_t compressed_total = 0, largest = 0;
     for (std::uint64_t b = 0; b < blocks; ++b) {
@@ -240,8 +255,7 @@ void check_appended_headers(const std::string& file) {
     // block_size is the nominal size of a full block (32768), even when one shorter block
     // holds everything; last_size is the last block's (0: full).
     const std::uint64_t expanded = 1032 * largest + 64;
-    if (block_size == 0 || compressed_total > size || block_size > (std::uint64_t{1} << 30) ||
-        last_size > block_size || (blocks > 1 && block_size > expanded) ||
+    if (compressed_total > size || (blocks > 1 && block_size > expanded) ||
         (last_size > 0 ? last_size : block_size) > expanded)
       corrupt();
   }
