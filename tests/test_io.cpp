@@ -145,6 +145,9 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
   // An array header declaring no blocks but a block size of exabytes (VTK allocates it).
   CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_empty_array_huge_block.vtu").string(), 2),
                     ContainsSubstring("a data block's size is corrupt"));
+  // A byte before the appended data's '_' (VTK then reads every header one byte off).
+  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_appended_data_misaligned.vtu").string(), 2),
+                    ContainsSubstring("does not start with '_'"));
   // A damaged piece on which VTK 9.1 leaks an array (suppressed in tests/fuzz/lsan.supp).
   CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_vtk_leak_damaged_piece.vtu").string(), 2),
                   InputError);

@@ -216,8 +216,14 @@ void check_appended_headers(const std::string& file) {
     throw InputError(file +
                      ": compressed VTU data that is not appended raw (intusph reads "
                      "compressed files in the layout it writes; save this one uncompressed)");
-  const auto data = text.find('_', marker);
-  if (data == std::string::npos) throw InputError(file + ": truncated appended data");
+  // Where VTK starts the data: past white space after the tag, one character further (the
+  // '_' that must stand there; VTK skips whatever does).
+  std::size_t data = marker + std::strlen("<AppendedData encoding=\"raw\">");
+  while (data < text.size() && std::strchr(" \t\n\r", text[data]) != nullptr)
+    ++data;
+  if (data >= text.size() || text[data] != '_')
+    throw InputError(file + ": not a readable VTU particle file (its appended data does not "
+                            "start with '_')");
   const std::size_t base = data + 1, size = text.size();
   const std::size_t w = attribute("header_type") == "UInt64" ? 8 : 4; // VTK's default: UInt32
   const auto word = [&](std::size_t at) {
