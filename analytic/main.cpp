@@ -10,6 +10,7 @@
 #include "expansion.hpp"
 #include "fire_curves.hpp"
 #include "interrupt_cleanup.hpp"
+#include "reconstruct.hpp"
 #include "specimens.hpp"
 #include "steel.hpp"
 #include "studies.hpp"
@@ -435,6 +436,39 @@ int main(int argc, char** argv) {
                         "specimen table CSV (default analytic/data/specimens.csv)");
   calibrate->add_option("-o,--output", output, "CSV file (default: standard output)");
 
+  // ---- reconstruct
+  auto* reconstruct = app.add_subcommand(
+      "reconstruct",
+      "recover the viscosity curve (Fig. 3.5) from the thesis's own predictions: an explicit "
+      "Levenberg-Marquardt fit on training tables, reported on the others");
+  CoatingFlags reconstruct_flags;
+  reconstruct_flags.add_to(reconstruct);
+  ReconstructionOptions reconstruction;
+  std::string train_tables = "slow,iso834,cone50", validate_tables = "fast,cone65",
+              reconstruct_specimens, reconstruct_dir, window_text = "150,600";
+  reconstruct->add_option("--train", train_tables,
+                          "training tables (default slow,iso834,cone50; of slow, iso834, fast, "
+                          "cone50, cone65)");
+  reconstruct->add_option("--validate", validate_tables,
+                          "validation tables (default fast,cone65; 'none' for none)");
+  reconstruct->add_option("--order", reconstruction.order,
+                          "order of the log10 viscosity polynomial, 1-7 (default 3)");
+  reconstruct->add_option("--window", window_text,
+                          "temperatures lo,hi (C) the polynomial spans; held outside (default "
+                          "150,600)");
+  reconstruct->add_flag("--fit-gas-retained", reconstruction.fit_gas_retained,
+                        "also fit the retained fraction of the converted gas (written as a "
+                        "scaled TGA curve)");
+  reconstruct
+      ->add_option("--max-evaluations", reconstruction.max_evaluations,
+                   "evaluations of the training set before the fit gives up (default 600)")
+      ->check(at_least(2));
+  reconstruct->add_option("--specimens", reconstruct_specimens,
+                          "specimen table CSV (default analytic/data/specimens.csv)");
+  reconstruct->add_option("-o,--output", reconstruct_dir,
+                          "existing folder to write viscosity.csv (and tga_conversion.csv) into "
+                          "(default: print the scores only)");
+
   if (const auto stop = parse_command_line(app, argc, argv, "intusph-analytic")) return *stop;
   try {
     // A time series is written whole before it is renamed into place: refuse one of more
@@ -623,6 +657,39 @@ int main(int argc, char** argv) {
     } else if (*screen) {
       run_screen(formulations, screen_fire, screen_sf, screen_dft * 1e-3, screen_limit, screen_end,
                  csv);
+    } else if (*reconstruct) {
+      if (train_tables.empty()) throw InputError("--train: expected at least one table");
+      if (validate_tables.empty())
+        throw InputError("--validate: expected tables, or 'none' for no validation");
+      reconstruction.train = split_names(train_tables);
+      reconstruction.validate =
+          validate_tables == "none" ? std::vector<std::string>{} : split_names(validate_tables);
+      const std::vector<double> window = parse_list(window_text, "--window");
+      if (window.size() != 2) throw InputError("--window: expected two temperatures lo,hi");
+      reconstruction.T_lo = window[0], reconstruction.T_hi = window[1];
+      if (!reconstruct_dir.empty() && !std::filesystem::is_directory(reconstruct_dir))
+        throw InputError(reconstruct_dir + ": expected an existing folder for the fitted files");
+      const CoatingData base = reconstruct_flags.load();
+      const Reconstruction r =
+          reconstruct_viscosity(base, read_specimens(reconstruct_specimens), reconstruction);
+      csv << "# intusph-analytic reconstruct: " << r.evaluations << " evaluations, "
+          << r.stop_reason << "; rms ln(E_ours/E_thesis) on training " << r.rms_log_residual
+          << "\n";
+      print_scores(r.scores, csv);
+      if (!r.converged) {
+        std::fprintf(stderr, "%s", csv.str().c_str());
+        throw std::runtime_error("reconstruct: the fit did not converge (" + r.stop_reason +
+                                 "; last rms of ln(E_ours/E_thesis) " +
+                                 std::to_string(r.rms_log_residual) + "); nothing was written");
+      }
+      if (!reconstruct_dir.empty()) {
+        std::string command = "intusph-analytic";
+        for (int k = 1; k < argc; ++k)
+          command += std::string(" ") + argv[k];
+        write_reconstruction(r, base, reconstruction, command, reconstruct_dir);
+        csv << "# wrote " << reconstruct_dir << "/viscosity.csv"
+            << (reconstruction.fit_gas_retained ? " and tga_conversion.csv" : "") << "\n";
+      }
     } else if (*calibrate) {
       const CoatingData coating = calibrate_flags.load();
       run_calibration(coating, calibrate_parameter, split_names(train_text), calibrate_lo,

@@ -6,7 +6,8 @@ name: zhang2012  # the coating of Zhang et al. (2012a; 2012b), as the thesis mod
 density: 1300             # kg/m^3, dry film / melt. RECONSTRUCTED (typical 1200-1500)
 specific_heat: 1500       # J/(kg K). RECONSTRUCTED; used only where phi != 0
 gas_molar_mass: 0.030     # kg/mol of the released gas (NH3, H2O, CO2 mix). RECONSTRUCTED
-gas_retained: 1.0         # fraction of the converted mass kept in the bubbles (thesis 3.2: all)
+gas_retained: 1.0         # fraction of the converted mass kept in the bubbles (thesis 3.2: all; the
+                          # shipped tga_conversion.csv already carries the fitted 0.555, see README)
 ambient_pressure: 101325  # Pa
 sites_in_plane: 3600      # nucleation sites per 100 mm x 100 mm (60 x 60, thesis 3.5.1)
 plane_area: 0.01          # m^2 those sites share (the 100 mm x 100 mm plates)
