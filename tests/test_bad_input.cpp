@@ -34,6 +34,14 @@ walls:
   container: [x-, x+, z-]
 )";
 
+// A process id that does not run now (for staging folders a killed generation left).
+long dead_process_id() {
+  long pid = 4190000;
+  while (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)
+    ++pid;
+  return pid;
+}
+
 struct GenRun {
   test_support::CommandResult result;
   bool untouched = false;
@@ -305,9 +313,7 @@ TEST_CASE("Staging folders of killed generations are removed by the next one bes
           "[gen][bad-input]") {
   const fs::path dir = test_support::temp_dir("abandoned-staging");
   test_support::write_file(dir / "case.yaml", kGoodCase);
-  long dead = 4190000; // a process id that does not run now
-  while (::kill(static_cast<pid_t>(dead), 0) == 0 || errno != ESRCH)
-    ++dead;
+  const long dead = dead_process_id();
   const fs::path abandoned = dir / (".run.staging-" + std::to_string(dead));
   const fs::path alive = dir / (".other.staging-" + std::to_string(::getpid()));
   fs::create_directories(abandoned);
@@ -353,9 +359,7 @@ TEST_CASE("A generation killed between its two renames gets its earlier run back
           "[gen][bad-input]") {
   const fs::path dir = test_support::temp_dir("killed-commit");
   test_support::write_file(dir / "case.yaml", kGoodCase);
-  long dead = 4190000; // a process id that does not run now
-  while (::kill(static_cast<pid_t>(dead), 0) == 0 || errno != ESRCH)
-    ++dead;
+  const long dead = dead_process_id();
   // The earlier "first" was moved aside and the new run not yet moved in.
   const fs::path moved_aside = dir / (".first.old-" + std::to_string(dead));
   fs::create_directories(moved_aside);

@@ -171,12 +171,18 @@ def case_mutations(c, rng):
     return jobs
 
 
+def scratch_file(c, name, text):
+    """A fresh folder under the corpus's work folder holding NAME with TEXT."""
+    d = tempfile.mkdtemp(dir=c.work)
+    path = os.path.join(d, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return d, path
+
+
 def run_case_mutation(c, job):
     label, text = job
-    d = tempfile.mkdtemp(dir=c.work)
-    case = os.path.join(d, "case.yaml")
-    with open(case, "w") as f:
-        f.write(text)
+    d, case = scratch_file(c, "case.yaml", text)
     run = os.path.join(d, "run")
     os.makedirs(run)
     with open(os.path.join(run, ".intusph-run"), "w") as f:
@@ -343,10 +349,7 @@ def answer_jobs(c, rng):
 
 def run_answer(c, job):
     label, text = job
-    d = tempfile.mkdtemp(dir=c.work)
-    answers = os.path.join(d, "answers.txt")
-    with open(answers, "w") as f:
-        f.write(text)
+    d, answers = scratch_file(c, "answers.txt", text)
     status = c.check("answer files", label, [c.tool("intusph-gen"), "--from-sphysics", answers,
                                               "-o", os.path.join(d, "run")])
     if status == 0:
