@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace intusph::analytic {
 
@@ -182,6 +183,10 @@ ConductivityTable ConductivityTable::build(const CoatingData& coating,
 
 double ConductivityTable::effective(double T, double rate) const {
   auto bracket = [](const std::vector<double>& x, double v, std::size_t& k, double& f, bool log) {
+    // A non-finite rate or temperature (a run that has already failed) must not index past
+    // the table: NaN passes neither end test below.
+    if (!std::isfinite(v))
+      throw std::runtime_error("char conductivity asked at a non-finite temperature or rate");
     if (x.size() == 1 || v <= x.front()) {
       k = 0, f = 0;
       return;

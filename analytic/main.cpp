@@ -651,9 +651,20 @@ int main(int argc, char** argv) {
         csv << r.t << "," << r.T_mean << "," << r.T_steel << "," << r.lambda << "\n";
     } else if (*parametric) {
       const CoatingData coating = parametric_flags.load();
-      run_parametric(coating, parse_list(sf_text, "--section-factors"),
-                     parse_list(dft_text, "--dfts"), split_names(fires_text), parametric_limit,
-                     csv);
+      // Steel sections span Ap/V of about 10-1000 1/m and coatings a few mm at most.
+      const auto within = [](std::vector<double> values, double hi, const char* flag) {
+        for (double v : values)
+          if (v > hi) {
+            char text[160];
+            std::snprintf(text, sizeof text, "%s: expected values up to %g, got %g", flag, hi, v);
+            throw InputError(text);
+          }
+        return values;
+      };
+      run_parametric(coating,
+                     within(parse_list(sf_text, "--section-factors"), 5000, "--section-factors"),
+                     within(parse_list(dft_text, "--dfts"), 100, "--dfts"), split_names(fires_text),
+                     parametric_limit, csv);
     } else if (*screen) {
       run_screen(formulations, screen_fire, screen_sf, screen_dft * 1e-3, screen_limit, screen_end,
                  csv);

@@ -222,6 +222,7 @@ CaseSpec read_case(const std::string& file) {
     prm.time.dt_initial = t.optional("dt_initial") ? t.required("dt_initial").as_positive() : 1e-5;
     prm.time.variable_dt = t.get_bool("variable_dt", true);
     prm.time.cfl = t.optional("cfl") ? t.required("cfl").as_positive() : 0.2;
+    if (prm.time.cfl > 1.0) t.required("cfl").fail("expected a CFL number in (0, 1]");
     prm.time.first_output = t.get_double("first_output", 0.0);
   }
   if (auto f = top.optional("density_filter")) {

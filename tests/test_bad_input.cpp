@@ -152,6 +152,15 @@ TEST_CASE("A missing required key is named", "[gen][bad-input]") {
                "'time': missing required key 'end'");
 }
 
+TEST_CASE("A CFL number above 1 is rejected (1e300 once overflowed the cell grid)",
+          "[gen][bad-input]") {
+  const auto r =
+      run_gen(replace(kGoodCase, "time: {end: 0.1,", "time: {cfl: 1.0e300, end: 0.1,"), "cfl");
+  CHECK(r.result.status == 2);
+  CHECK_THAT(r.result.output, ContainsSubstring("'time.cfl': expected a CFL number in (0, 1]"));
+  CHECK(r.untouched);
+}
+
 TEST_CASE("A non-positive spacing is rejected", "[gen][bad-input]") {
   expect_error(run_gen(replace(kGoodCase, "spacing: 0.1", "spacing: -0.1"), "spacing"),
                "'spacing': expected a positive number, got -0.1");
@@ -259,6 +268,7 @@ TEST_CASE("Command-line errors of every tool are one line and exit status 2; --h
       {analytic + " patel --molar-mass 0", "--molar-mass: expected a finite number above zero"},
       {analytic + " steel --limit nan", "--limit: expected a finite number, got nan"},
       {analytic + " expansion --specimen B08ISO --cone -1", "--cone: expected a finite number >="},
+      {analytic + " parametric --dfts 1e308", "--dfts: expected values up to 100, got 1e+308"},
   };
   for (const auto& [command, message] : errors) {
     const auto r = test_support::run(command);

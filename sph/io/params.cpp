@@ -512,6 +512,7 @@ Params read_params(const std::string& file) {
     prm.time.dt_initial = t.required("dt_initial").as_positive();
     prm.time.variable_dt = t.required("variable_dt").as_bool();
     prm.time.cfl = t.required("cfl").as_positive();
+    if (prm.time.cfl > 1.0) t.required("cfl").fail("expected a CFL number in (0, 1]");
     prm.time.end = t.required("end").as_positive();
     prm.time.output_interval = t.required("output_interval").as_positive();
     prm.time.first_output = t.get_double("first_output", 0.0);

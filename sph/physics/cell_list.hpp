@@ -62,8 +62,15 @@ public:
       } else {
         origin_[d] = lo[d] - 0.1 * support_;
         size_[d] = support_;
-        count_[d] = static_cast<long>((hi[d] - origin_[d]) / support_) + 1;
+        // Checked before the cast and the product: particles thrown far out (a blown-up
+        // run) would overflow them.
+        const double cells = (hi[d] - origin_[d]) / support_ + 1.0;
+        if (!(cells < 4.0e8))
+          throw std::runtime_error("cell grid too large (particles far outside the domain)");
+        count_[d] = static_cast<long>(cells);
       }
+      if (total_cells_ > 400'000'000L / count_[d])
+        throw std::runtime_error("cell grid too large (particles far outside the domain)");
       stride_[d] = total_cells_;
       total_cells_ *= count_[d];
     }
