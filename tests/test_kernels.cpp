@@ -162,7 +162,8 @@ TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice
   options.low_velocity_floor = 0.001;
   auto spread = [&]() {
     cells.rebuild(s);
-    shift_particles<2>(s, cells, kernel, phases, options, 0.0, scratch); // measure (tiny D)
+    shift_particles<2>(s, cells, kernel, phases, options, 0.0, scratch,
+                       free_surface_threshold(2, 0)); // measure
     double mean = 0, var = 0;
     for (double c : scratch.concentration)
       mean += c;
@@ -174,7 +175,8 @@ TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice
   const double before = spread();
   for (int step = 0; step < 40; ++step) {
     cells.rebuild(s);
-    shift_particles<2>(s, cells, kernel, phases, options, 2e-3, scratch);
+    shift_particles<2>(s, cells, kernel, phases, options, 2e-3, scratch,
+                       free_surface_threshold(2, 0));
     for (int d = 0; d < 2; ++d)
       for (auto& x : s.x[d])
         x = x - std::floor(x); // periodic wrap
@@ -211,7 +213,8 @@ TEST_CASE("Shifting with the sum gradient repairs a slid lattice the difference 
     ShiftingScratch scratch;
     for (int step = 0; step < 200; ++step) {
       cells.rebuild(s);
-      shift_particles<2>(s, cells, kernel, phases, options, 0.0, scratch);
+      shift_particles<2>(s, cells, kernel, phases, options, 0.0, scratch,
+                         free_surface_threshold(2, 0));
       for (auto& x : s.x[0])
         x = x - std::floor(x);
     }

@@ -605,3 +605,26 @@ TEST_CASE("Divergence of position (5.71) marks the free surface in the VTU outpu
   CHECK(std::fabs(mid_div - lattice) < 1e-3);
   CHECK(std::fabs(mid_div - 2.0) < 0.1);
 }
+
+// The run's threshold is the one the shifting's interface form 5.70 uses (it once reached only
+// the VTU field, and shifting kept its own default): the default written out is the same run,
+// bit for bit, and a threshold that makes every melt particle a surface one changes it.
+TEST_CASE("free_surface_threshold reaches the shifting's interface treatment (5.70)",
+          "[sph][free-surface][shifting]") {
+  const auto dir = test_support::temp_dir("surface-threshold");
+  const auto state_after_steps = [&](const std::string& name, const std::string& threshold) {
+    const std::string extra = threshold.empty() ? "" : "\nfree_surface_threshold: " + threshold;
+    const fs::path file =
+        variant("bubble_growth_2d_dxR020", {{"seed: 2015", "seed: 2015" + extra}}, dir / name);
+    generate(file, dir / name / "run");
+    const auto r = solve(dir / name / "run", "--steps 20 --no-vtu");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    return read_text(dir / name / "run" / "checkpoint" / "state.bin");
+  };
+  fs::create_directories(dir / "default"), fs::create_directories(dir / "explicit"),
+      fs::create_directories(dir / "all");
+  const std::string by_default = state_after_steps("default", "");
+  CHECK(state_after_steps("explicit", "1.5") == by_default);
+  CHECK(state_after_steps("all", "3.0") != by_default);
+}

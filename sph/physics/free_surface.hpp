@@ -16,6 +16,24 @@
 
 namespace intusph {
 
+// The pair term of 5.71 and the neighbours it sums over: shared by the output field below and
+// the shifting's surface test (particle_shifting.hpp), so the two cannot drift apart.
+template <int Dim>
+inline bool counts_for_divergence(const ParticleState<Dim>& s, std::uint32_t i, std::uint32_t j) {
+  return s.kind[j] != kFluid || s.phase[j] == s.phase[i];
+}
+inline double divergence_of_position_term(double volume_j, double grad_factor, double r2) {
+  return -volume_j * grad_factor * r2;
+}
+
+// The threshold below which div r marks a surface particle: the run's
+// `free_surface_threshold` when set (> 0), else 1.5 in 2-D and 2.5 in 3-D. The shifting's
+// surface treatment (5.70) and the VTU's free_surface field both use it.
+inline double free_surface_threshold(int dimension, double configured) {
+  if (configured > 0) return configured;
+  return dimension == 2 ? 1.5 : 2.5;
+}
+
 template <int Dim, class Kernel>
 void divergence_of_position(const ParticleState<Dim>& s, const CellList<Dim>& cells,
                             const Kernel& kernel, std::vector<double>& out) {
@@ -23,11 +41,11 @@ void divergence_of_position(const ParticleState<Dim>& s, const CellList<Dim>& ce
   for_each_particle<Dim>(
       cells, s, 4.0 * kernel.h * kernel.h, [&](std::uint32_t i, const Neighbours<Dim>& nb) {
         double sum = 0.0;
-        nb.for_each_if(
-            [&](std::uint32_t j) { return s.kind[j] != kFluid || s.phase[j] == s.phase[i]; },
-            [&](std::uint32_t j, const double*, double r2) {
-              sum -= s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2)) * r2;
-            });
+        nb.for_each_if([&](std::uint32_t j) { return counts_for_divergence<Dim>(s, i, j); },
+                       [&](std::uint32_t j, const double*, double r2) {
+                         sum += divergence_of_position_term(s.mass[j] / s.rho[j],
+                                                            kernel.grad_factor(std::sqrt(r2)), r2);
+                       });
         out[i] = sum;
       });
 }
@@ -48,10 +66,6 @@ void flag_phase_interface(const ParticleState<Dim>& s, const CellList<Dim>& cell
     });
     flags[i] = other;
   });
-}
-
-inline double default_free_surface_threshold(int dimension) {
-  return dimension == 2 ? 1.5 : 2.5;
 }
 
 } // namespace intusph

@@ -32,6 +32,7 @@
 #pragma once
 
 #include "cell_list.hpp"
+#include "free_surface.hpp"
 #include "neighbour_loop.hpp"
 #include "params.hpp"
 #include "particle_state.hpp"
@@ -55,8 +56,7 @@ struct ShiftingScratch {
 template <int Dim, class Kernel>
 void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
                      const PhaseTable& phases, const Params::Shifting& options, double dt,
-                     ShiftingScratch& scratch, double surface_threshold = 0.0) {
-  if (surface_threshold <= 0) surface_threshold = Dim == 2 ? 1.5 : 2.5;
+                     ShiftingScratch& scratch, double surface_threshold) {
   auto is_gas = [&](std::int32_t phase) {
     return phases.gas[static_cast<std::size_t>(phase)] != 0;
   };
@@ -71,19 +71,19 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
   scratch.drho.assign(n, 0.0);
 
   // Pass 1: concentration of fluid particles (boundary particles count as C = 1).
-  for_each_particle<Dim>(cells, s, support2,
-                         [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
-                           if (s.kind[i] != kFluid) return;
-                           double sum = s.mass[i] / s.rho[i] * w0, divergence = 0;
-                           neighbours.for_each([&](std::uint32_t j, const double*, double r2) {
-                             const double r = std::sqrt(r2), volume = s.mass[j] / s.rho[j];
-                             sum += volume * kernel.w(r);
-                             if (s.kind[j] != kFluid || s.phase[j] == s.phase[i])
-                               divergence -= volume * kernel.grad_factor(r) * r2; // 5.71
-                           });
-                           scratch.concentration[i] = sum;
-                           scratch.divergence[i] = divergence;
-                         });
+  for_each_particle<Dim>(
+      cells, s, support2, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
+        if (s.kind[i] != kFluid) return;
+        double sum = s.mass[i] / s.rho[i] * w0, divergence = 0;
+        neighbours.for_each([&](std::uint32_t j, const double*, double r2) {
+          const double r = std::sqrt(r2), volume = s.mass[j] / s.rho[j];
+          sum += volume * kernel.w(r);
+          if (counts_for_divergence<Dim>(s, i, j))
+            divergence += divergence_of_position_term(volume, kernel.grad_factor(r), r2);
+        });
+        scratch.concentration[i] = sum;
+        scratch.divergence[i] = divergence;
+      });
 
   // Pass 2: gradients of C (and of v, rho for the Taylor correction), then the shift.
   for_each_particle<Dim>(

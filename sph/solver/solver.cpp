@@ -439,7 +439,8 @@ private:
   void apply_shifting() {
     cells_.rebuild(s_);
     kernels::with_kernel<Dim>(prm_.kernel, prm_.h, [&](const auto& kernel) {
-      shift_particles<Dim>(s_, cells_, kernel, phases_, prm_.shifting, dt_used_, shifting_scratch_);
+      shift_particles<Dim>(s_, cells_, kernel, phases_, prm_.shifting, dt_used_, shifting_scratch_,
+                           free_surface_threshold(Dim, prm_.free_surface_threshold));
       return 0;
     });
     wrap_periodic();
@@ -711,8 +712,7 @@ private:
       divergence_of_position<Dim>(s_, cells_, kernel, scratch_);
       return 0;
     });
-    const double threshold = prm_.free_surface_threshold > 0 ? prm_.free_surface_threshold
-                                                             : default_free_surface_threshold(Dim);
+    const double threshold = free_surface_threshold(Dim, prm_.free_surface_threshold);
     std::vector<double> div_r(s_.size()), surface(s_.size());
     for (std::size_t i = 0; i < s_.size(); ++i) {
       const auto row = static_cast<std::size_t>(s_.id[i]);
