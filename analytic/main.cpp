@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include <cstdio>
 #include <filesystem>
@@ -528,7 +529,7 @@ int main(int argc, char** argv) {
     } else if (*cell) {
       if (!(cell_S0 > cell_bubble.R0))
         throw InputError("--S0: expected a shell radius larger than --R0");
-      cell_bubble.cell_density = 3.0 / (4.0 * M_PI * cell_S0 * cell_S0 * cell_S0);
+      cell_bubble.cell_density = 3.0 / (4.0 * std::numbers::pi * cell_S0 * cell_S0 * cell_S0);
       cell_bubble.Pg0 = cell_pg0 * 101325.0;
       cell_bubble.shell_factor = parse_shell_factor(cell_shell);
       const BubbleRun run =

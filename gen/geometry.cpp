@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 namespace intusph::gen {
@@ -204,7 +205,7 @@ ParticleSet build_particles(CaseSpec& spec, std::size_t max_particles) {
     if (spec.initial_velocity.type == InitialVelocity::Type::TaylorGreen) {
       if (d != 2) throw InputError(spec.source + ": 'initial_velocity': taylor_green is 2-D only");
       const double length = prm.domain_max[0] - prm.domain_min[0];
-      const double k = 2.0 * M_PI / length, U = spec.initial_velocity.amplitude;
+      const double k = 2.0 * std::numbers::pi / length, U = spec.initial_velocity.amplitude;
       const double x = s.c[0] - prm.domain_min[0], z = s.c[2] - prm.domain_min[2];
       u[0] = U * std::sin(k * x) * std::cos(k * z);
       u[2] = -U * std::cos(k * x) * std::sin(k * z);

@@ -20,7 +20,7 @@ target_link_libraries(intusph_io PUBLIC ${INTUSPH_YAML} ${VTK_LIBRARIES} ZLIB::Z
 vtk_module_autoinit(TARGETS intusph_io MODULES ${VTK_LIBRARIES})
 
 # intusph_solver: the SPH solver (physics modules in physics/, driver in solver/).
-add_library(intusph_solver STATIC solver/solver.cpp solver/run_input.cpp)
+add_library(intusph_solver STATIC solver/solver.cpp solver/run_input.cpp io/run_outputs.cpp)
 target_include_directories(intusph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/physics ${CMAKE_CURRENT_SOURCE_DIR}/solver)
 target_link_libraries(intusph_solver PUBLIC intusph_io Eigen3::Eigen OpenMP::OpenMP_CXX)
 

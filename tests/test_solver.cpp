@@ -14,6 +14,7 @@
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -627,4 +628,23 @@ TEST_CASE("free_surface_threshold reaches the shifting's interface treatment (5.
   const std::string by_default = state_after_steps("default", "");
   CHECK(state_after_steps("explicit", "1.5") == by_default);
   CHECK(state_after_steps("all", "3.0") != by_default);
+}
+
+// The writers take a const view of the state (sph/io/run_outputs.hpp): whatever a run writes,
+// it computes the same trajectory.
+TEST_CASE("A run computes the same trajectory with or without its VTU and SPHysics outputs",
+          "[sph][output]") {
+  const auto dir = test_support::temp_dir("outputs-const");
+  const fs::path file = source("cases/bubble_growth_2d_dxR020/case.yaml");
+  generate(file, dir / "all");
+  generate(file, dir / "none");
+  REQUIRE(solve(dir / "all", "--end 0.005 --sphysics-output").status == 0);
+  REQUIRE(solve(dir / "none", "--end 0.005 --no-vtu").status == 0);
+  REQUIRE(fs::exists(dir / "all" / "output" / "PART_0005.vtu"));
+  REQUIRE(fs::exists(dir / "all" / "sphysics" / "PART_0005"));
+  CHECK_FALSE(fs::exists(dir / "none" / "output"));
+  CHECK(read_text(dir / "all" / "diagnostics.csv") == read_text(dir / "none" / "diagnostics.csv"));
+  CHECK(read_text(dir / "all" / "bubble.csv") == read_text(dir / "none" / "bubble.csv"));
+  const std::string rows = read_text(dir / "all" / "bubble.csv");
+  CHECK(std::count(rows.begin(), rows.end(), '\n') == 7); // header, t = 0 and five outputs
 }

@@ -21,6 +21,7 @@
 // particle takes the velocity of its nearest gas particle.
 #pragma once
 
+#include "bubble_tracking.hpp"
 #include "free_surface.hpp"
 #include "params.hpp"
 #include "particle_state.hpp"
@@ -81,22 +82,13 @@ std::size_t insert_gas(ParticleState<Dim>& s, CellList<Dim>& cells, const PhaseT
   st.accrued_until = std::max(st.accrued_until, to);
 
   const std::size_t n0 = s.size();
-  double particle_mass = 0, gas_mass = 0, gas_volume = 0, centre[Dim] = {};
-  for (std::size_t i = 0; i < n0; ++i) {
-    if (s.kind[i] != kFluid || s.phase[i] != ins.phase) continue;
-    particle_mass = s.mass[i];
-    gas_mass += s.mass[i];
-    gas_volume += s.mass[i] / s.rho[i];
-    for (int d = 0; d < Dim; ++d)
-      centre[d] += s.mass[i] * s.x[d][i];
-  }
-  if (gas_mass <= 0) return 0; // no bubble to feed
-  for (int d = 0; d < Dim; ++d)
-    centre[d] /= gas_mass;
+  const PhaseMoments<Dim> gas = phase_moments<Dim>(s, ins.phase);
+  if (gas.mass <= 0) return 0; // no bubble to feed
+  const std::array<double, Dim>& centre = gas.centre;
+  const double particle_mass = gas.particle_mass;
   const int wanted = static_cast<int>(std::floor(st.owed_mass / particle_mass + 1e-9));
   if (wanted <= 0) return 0;
-  const double radius =
-      Dim == 2 ? std::sqrt(gas_volume / M_PI) : std::cbrt(3.0 * gas_volume / (4.0 * M_PI));
+  const double radius = volume_equivalent_radius<Dim>(gas.volume);
 
   // Particles near the bubble: the only ones a candidate can come close to.
   const double support = 2.0 * kernel.h;
@@ -183,8 +175,7 @@ std::size_t insert_gas(ParticleState<Dim>& s, CellList<Dim>& cells, const PhaseT
       for (const auto& [j, w] : touched) {
         s.rho[j] += continuity == ContinuityForm::Multiphase ? s.rho[j] * volume_new * w
                                                              : particle_mass * w;
-        s.p[j] = phases.pressure(s.phase[j], s.rho[j]);
-        s.cs[j] = phases.sound_speed(s.phase[j], s.rho[j]);
+        phases.refresh_pressure(s, j);
       }
     const std::size_t n = s.size();
     s.for_each_array([n](auto& a) {
@@ -195,10 +186,9 @@ std::size_t insert_gas(ParticleState<Dim>& s, CellList<Dim>& cells, const PhaseT
       s.v[d][n] = s.v_old[d][n] = s.v[d][nearest];
     }
     s.rho[n] = s.rho_old[n] = rho_new;
-    s.p[n] = phases.pressure(ins.phase, s.rho[n]);
-    s.cs[n] = phases.sound_speed(ins.phase, s.rho[n]);
     s.mass[n] = particle_mass;
     s.phase[n] = ins.phase;
+    phases.refresh_pressure(s, n);
     s.kind[n] = kFluid;
     s.id[n] = next_id++;
     near.push_back(n);

@@ -163,8 +163,7 @@ void density_summation(ParticleState<Dim>& s, const CellList<Dim>& cells, const 
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.kind[i] != kFluid) continue;
     s.rho[i] = s.drho[i];
-    s.p[i] = phases.pressure(s.phase[i], s.rho[i]);
-    s.cs[i] = phases.sound_speed(s.phase[i], s.rho[i]);
+    phases.refresh_pressure(s, i);
   }
 }
 

@@ -11,10 +11,11 @@
 #include "params.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace intusph::kernels {
 
-inline constexpr double pi = 3.14159265358979323846;
+inline constexpr double pi = std::numbers::pi;
 
 template <int Dim> struct CubicSpline {
   double h, alpha, inv_h;

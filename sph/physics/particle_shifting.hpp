@@ -147,8 +147,7 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
     }
     if (taylor) {
       s.rho[i] += scratch.drho[i];
-      s.p[i] = phases.pressure(s.phase[i], s.rho[i]);
-      s.cs[i] = phases.sound_speed(s.phase[i], s.rho[i]);
+      phases.refresh_pressure(s, i);
     }
   }
 }

@@ -32,6 +32,12 @@ struct PhaseTable {
   double sound_speed(int id, double rho) const {
     return eos_sound_speed(phase[static_cast<std::size_t>(id)], rho);
   }
+  // Particle i's pressure and sound speed from its density: after every change of density
+  // (integration, shifting's Taylor correction, a density filter or summation, insertion).
+  template <class State> void refresh_pressure(State& s, std::size_t i) const {
+    s.p[i] = pressure(s.phase[i], s.rho[i]);
+    s.cs[i] = sound_speed(s.phase[i], s.rho[i]);
+  }
 };
 
 } // namespace intusph

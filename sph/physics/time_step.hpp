@@ -8,7 +8,9 @@
 // visc_dt: the largest v_ij . r_ij / (r^2 + eta^2) over the step's interaction passes so far.
 #pragma once
 
+#include "kernels.hpp"
 #include "particle_state.hpp"
+#include "phase_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -46,6 +48,51 @@ struct DtLimits {
   double surface_tension_dt = 0; // 5.84 before the CFL factor, 0 when there is none
   double laminar_dt = 0;         // 0.125 h^2 / nu_max, 0 when there is none
 };
+
+// The run's fixed limits: 5.84 for each surface-tension pair (mean reference density of the
+// pair), the laminar limit from the largest kinematic viscosity, the CFL factor 5.85.
+inline DtLimits dt_limits_for(const Params& prm, const PhaseTable& phases) {
+  DtLimits limits;
+  limits.h = prm.h;
+  limits.cfl = prm.time.cfl;
+  for (const auto& pair : prm.surface_tension) {
+    if (pair.sigma <= 0) continue;
+    const double rho = 0.5 * (prm.phases[pair.phase_a].rho0 + prm.phases[pair.phase_b].rho0);
+    const double dt = std::sqrt(rho * prm.h * prm.h * prm.h / (2.0 * kernels::pi * pair.sigma));
+    limits.surface_tension_dt =
+        limits.surface_tension_dt > 0 ? std::min(limits.surface_tension_dt, dt) : dt;
+  }
+  double nu_max = 0;
+  for (double nu : phases.nu)
+    nu_max = std::max(nu_max, nu);
+  if (nu_max > 0) limits.laminar_dt = 0.125 * prm.h * prm.h / nu_max;
+  return limits;
+}
+
+// The largest nominal sound speed of the run's phases.
+inline double largest_sound_speed(const Params& prm) {
+  double c_max = 0;
+  for (const auto& ph : prm.phases)
+    c_max = std::max(c_max, ph.sound_speed);
+  return c_max;
+}
+
+// A time step a millionth of the CFL sound-speed step means the run has broken down.
+inline double dt_floor(const Params& prm) {
+  return 1e-6 * prm.time.cfl * prm.h / largest_sound_speed(prm);
+}
+
+// SPHysics takes the smaller of the predictor- and corrector-stage estimates (the predictor's
+// on a tie); a fixed step keeps its own value.
+inline DtEstimate next_time_step(const DtEstimate& predicted, const DtEstimate& corrected,
+                                 bool variable_dt, double dt) {
+  if (!variable_dt) {
+    DtEstimate fixed = corrected;
+    fixed.dt_new = dt, fixed.limit = DtLimit::Fixed;
+    return fixed;
+  }
+  return predicted.dt_new <= corrected.dt_new ? predicted : corrected;
+}
 
 template <int Dim>
 DtEstimate variable_time_step(const ParticleState<Dim>& s, const std::array<double, Dim>& gravity,

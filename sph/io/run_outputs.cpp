@@ -1,0 +1,326 @@
+#include "run_outputs.hpp"
+
+#include "error.hpp"
+#include "install_layout.hpp"
+#include "sphysics_format.hpp"
+#include "vtu_io.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <omp.h>
+
+namespace intusph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// A text output that could not take a row (a full disk) stops the run with exit 4 at once,
+// rather than carrying on with rows silently lost. (A buffered stream reports the failure
+// when its buffer is written, within a few kilobytes.)
+void check_written(const std::ostream& out, const fs::path& file) {
+  if (!out) throw OutputError(file.string() + ": write failed (disk full?); the run stopped here");
+}
+
+std::uint64_t size_or_zero(const fs::path& file) {
+  std::error_code ec;
+  const auto size = fs::file_size(file, ec);
+  return ec ? 0 : size;
+}
+
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\')
+      out += '\\', out += c;
+    else if (static_cast<unsigned char>(c) < 0x20)
+      out += ' ';
+    else
+      out += c;
+  }
+  return out + "\"";
+}
+
+} // namespace
+
+template <int Dim> ParticleSet to_particle_set(const ParticleState<Dim>& s) {
+  const auto ax = physical_axes<Dim>();
+  const std::size_t n = s.size();
+  std::vector<std::size_t> by_id(n);
+  for (std::size_t i = 0; i < n; ++i)
+    by_id[static_cast<std::size_t>(s.id[i])] = i;
+  ParticleSet out;
+  out.dimension = Dim;
+  out.reserve(n);
+  for (std::size_t row = 0; row < n; ++row) {
+    const std::size_t i = by_id[row];
+    double pos[3] = {0, 0, 0}, vel[3] = {0, 0, 0};
+    for (int d = 0; d < Dim; ++d)
+      pos[ax[d]] = s.x[d][i], vel[ax[d]] = s.v[d][i];
+    const std::uint8_t kind = s.kind[i] == kInactive ? std::uint8_t{kFluid} : s.kind[i];
+    out.push_back(pos[0], pos[1], pos[2], vel[0], vel[1], vel[2], s.rho[i], s.p[i], s.mass[i],
+                  s.phase[i], static_cast<ParticleKind>(kind));
+    out.id.back() = s.id[i];
+  }
+  return out;
+}
+
+template <int Dim>
+RunOutputs<Dim>::RunOutputs(OutputSelection selection, const Params& prm)
+    : selection_(std::move(selection)), case_name_(prm.case_name),
+      track_bubble_(prm.bubble_phase >= 0) {
+  const auto ax = physical_axes<Dim>();
+  for (int d = 0; d < Dim; ++d)
+    gravity_[d] = prm.gravity[static_cast<std::size_t>(ax[d])];
+}
+
+template <int Dim> void RunOutputs<Dim>::open(bool restart) {
+  if (selection_.vtu) fs::create_directories(output_dir());
+  if (selection_.sphysics) fs::create_directories(sphysics_dir());
+  const fs::path file = run_path() / "diagnostics.csv";
+  diagnostics_.open(file, restart ? std::ios::app : std::ios::trunc);
+  if (!diagnostics_) throw OutputError(file.string() + ": cannot write");
+  if (restart) {
+    if (selection_.sphysics) sphysics_log_.open(sphysics_dir() / "sph.out", std::ios::app);
+    return;
+  }
+  diagnostics_ << "step,time,dt,dt_limit,dt_force,dt_sound_viscous,total_mass,kinetic_energy,"
+                  "potential_energy,"
+                  "max_speed,rho_min,rho_max,p_min,p_max,fluid,boundary,inactive,inserted_"
+                  "particles,inserted_mass\n";
+  if (selection_.sphysics) {
+    std::ofstream(sphysics_dir() / "DT") << " time dt1 dt2 dt_new\n";
+    std::ofstream(sphysics_dir() / "ENERGY", std::ios::trunc);
+    sphysics_log_.open(sphysics_dir() / "sph.out", std::ios::trunc);
+  }
+  if (track_bubble_) fs::remove(run_path() / "bubble.csv");
+}
+
+template <int Dim>
+void RunOutputs<Dim>::snapshot(const ParticleState<Dim>& s,
+                               const std::vector<double>& divergence_of_position,
+                               double surface_threshold, double time, int index) {
+  if (!selection_.vtu) return;
+  char name[32];
+  std::snprintf(name, sizeof name, "PART_%04d.vtu", index);
+  // The divergence of position (5.71) and the surface flag it implies, in output (id) order.
+  std::vector<double> div_r(s.size()), surface(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const auto row = static_cast<std::size_t>(s.id[i]);
+    div_r[row] = divergence_of_position[i];
+    surface[row] = s.kind[i] == kFluid && divergence_of_position[i] < surface_threshold ? 1.0 : 0.0;
+  }
+  write_particles_vtu(to_particle_set(s), (output_dir() / name).string(),
+                      {{"divergence_of_position", &div_r}, {"free_surface", &surface}});
+  pvd_.emplace_back(time, name);
+  write_pvd((output_dir() / "particles.pvd").string(), pvd_);
+}
+
+template <int Dim>
+void RunOutputs<Dim>::bubble_row(const BubbleMeasurement<Dim>& bubble, double time) {
+  if (!track_bubble_) return;
+  const fs::path file = run_path() / "bubble.csv";
+  const bool fresh = !fs::exists(file);
+  std::ofstream out(file, std::ios::app);
+  if (fresh)
+    out << "time,centre_x,centre_y,centre_z,radius_interface,radius_volume,gas_mass,gas_"
+           "particles,interface_particles\n";
+  const auto ax = physical_axes<Dim>();
+  double c3[3] = {0, 0, 0};
+  for (int d = 0; d < Dim; ++d)
+    c3[ax[d]] = bubble.gas.centre[d];
+  char line[320];
+  std::snprintf(line, sizeof line, "%.12g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%zu,%zu\n", time, c3[0],
+                c3[1], c3[2], bubble.radius_interface, bubble.radius_volume, bubble.gas.mass,
+                bubble.gas.count, bubble.interface_particles);
+  out << line;
+  out.flush();
+  check_written(out, file);
+}
+
+template <int Dim>
+void RunOutputs<Dim>::diagnostics_row(const ParticleState<Dim>& s, const StepRecord& step) {
+  double mass = 0, ek = 0, ep = 0, vmax = 0, rmin = 1e300, rmax = -1e300, pmin = 1e300,
+         pmax = -1e300;
+  std::size_t fluid = 0, boundary = 0, inactive = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] == kInactive) {
+      ++inactive;
+      continue;
+    }
+    if (s.kind[i] != kFluid) {
+      ++boundary;
+      continue;
+    }
+    ++fluid;
+    double v2 = 0, gz = 0;
+    for (int d = 0; d < Dim; ++d)
+      v2 += s.v[d][i] * s.v[d][i], gz -= gravity_[d] * s.x[d][i];
+    mass += s.mass[i];
+    ek += 0.5 * s.mass[i] * v2;
+    ep += s.mass[i] * gz;
+    vmax = std::max(vmax, std::sqrt(v2));
+    rmin = std::min(rmin, s.rho[i]), rmax = std::max(rmax, s.rho[i]);
+    pmin = std::min(pmin, s.p[i]), pmax = std::max(pmax, s.p[i]);
+  }
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%ld,%.12g,%.6g,%s,%.6g,%.6g,%.12g,%.9g,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%"
+                "zu,%llu,%.9g\n",
+                step.step, step.time, step.dt_used, to_string(step.limit), step.estimate.dt_force,
+                step.estimate.dt_sound_viscous, mass, ek, ep, vmax, rmin, rmax, pmin, pmax, fluid,
+                boundary, inactive, static_cast<unsigned long long>(step.inserted_particles),
+                step.inserted_mass);
+  diagnostics_ << line;
+  check_written(diagnostics_, run_path() / "diagnostics.csv");
+}
+
+template <int Dim> void RunOutputs<Dim>::energy_row(const ParticleState<Dim>& s, double time) {
+  if (!selection_.sphysics) return;
+  const double g =
+      std::sqrt(std::inner_product(gravity_.begin(), gravity_.end(), gravity_.begin(), 0.0));
+  double ek_f = 0, ep_f = 0, ek_b = 0, ep_b = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double v2 = 0;
+    for (int d = 0; d < Dim; ++d)
+      v2 += s.v[d][i] * s.v[d][i];
+    const double ek = 0.5 * s.mass[i] * v2, ep = g * s.mass[i] * s.x[Dim - 1][i];
+    if (s.kind[i] == kFluid)
+      ek_f += ek, ep_f += ep;
+    else if (s.kind[i] != kInactive)
+      ek_b += ek, ep_b += ep;
+  }
+  std::ofstream out(sphysics_dir() / "ENERGY", std::ios::app);
+  for (double value : {time, ek_f, ep_f, 0.0, ek_b, ep_b, 0.0})
+    out << sphysics::e16_8(value);
+  out << "\n";
+  out.flush();
+  check_written(out, sphysics_dir() / "ENERGY");
+}
+
+template <int Dim>
+void RunOutputs<Dim>::sphysics_part(const ParticleState<Dim>& s, const std::string& name, long step,
+                                    double time, double dt, const DtEstimate& estimate) {
+  if (!selection_.sphysics) return;
+  sphysics::write_part(to_particle_set(s), Dim, (sphysics_dir() / name).string());
+  // poute's log lines: the snapshot, the step count after the step, the time and new dt.
+  if (name != "EPART") log_line(" " + name, false);
+  log_line(" In poute_2D, itime = " + sphysics::list_int(step), false);
+  log_line(" time, dt  " + sphysics::list_real4(static_cast<float>(time)) +
+               sphysics::list_real4(static_cast<float>(dt)),
+           false);
+  std::ofstream dt_file(sphysics_dir() / "DT", std::ios::app);
+  dt_file << sphysics::list_real4(static_cast<float>(time))
+          << sphysics::list_real4(static_cast<float>(estimate.dt_force))
+          << sphysics::list_real4(static_cast<float>(estimate.dt_sound_viscous))
+          << sphysics::list_real4(static_cast<float>(estimate.dt_new)) << "\n";
+  dt_file.flush();
+  check_written(dt_file, sphysics_dir() / "DT");
+}
+
+template <int Dim> void RunOutputs<Dim>::log_line(const std::string& text, bool to_stdout) {
+  if (to_stdout) std::printf("%s\n", text.c_str());
+  if (sphysics_log_.is_open()) {
+    sphysics_log_ << text << "\n";
+    check_written(sphysics_log_, sphysics_dir() / "sph.out");
+  }
+}
+
+template <int Dim>
+std::string RunOutputs<Dim>::last_good(const ParticleState<Dim>& s, double time) noexcept {
+  try {
+    if (!selection_.vtu) return "";
+    fs::create_directories(output_dir());
+    const std::string file = (output_dir() / "last_good.vtu").string();
+    write_particles_vtu(to_particle_set(s), file);
+    return "; last good state (t = " + std::to_string(time) + " s) written to " + file;
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
+// RUNDIR/summary.json, for scripts and batch studies: what ran, how far, how fast and why
+// it ended. Written at every end of a run (finished, step limit, Ctrl-C, breakdown), through
+// a temporary name so a reader never sees half of it.
+template <int Dim>
+void RunOutputs<Dim>::summary(const ParticleState<Dim>& s, const RunEnd& end) const {
+  std::size_t fluid = 0, boundary = 0, inactive = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    (s.kind[i] == kFluid ? fluid : s.kind[i] == kInactive ? inactive : boundary)++;
+  char numbers[768];
+  std::snprintf(numbers, sizeof numbers,
+                "  \"dimension\": %d,\n"
+                "  \"particles\": {\"total\": %zu, \"fluid\": %zu, \"boundary\": %zu, "
+                "\"inactive\": %zu},\n"
+                "  \"steps\": %ld,\n  \"steps_this_run\": %ld,\n"
+                "  \"physical_time_s\": %.12g,\n  \"end_time_s\": %.12g,\n"
+                "  \"wall_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n"
+                "  \"threads\": %d,\n  \"last_good_time_s\": %.12g,\n",
+                Dim, s.size(), fluid, boundary, inactive, end.steps, end.steps_this_run, end.time,
+                end.end_time, end.wall_seconds,
+                double(end.steps_this_run) * double(s.size()) / std::max(end.wall_seconds, 1e-9),
+                omp_get_max_threads(), end.last_good_time);
+  const fs::path file = run_path() / "summary.json", part = run_path() / "summary.json.part";
+  {
+    std::ofstream out(part);
+    out << "{\n  \"tool\": \"intusph-sph\",\n  \"version\": " << json_string(intusph_version())
+        << ",\n  \"commit\": " << json_string(intusph_commit())
+        << ",\n  \"case\": " << json_string(case_name_)
+        << ",\n  \"run_directory\": " << json_string(selection_.run_dir) << ",\n"
+        << numbers << "  \"exit_reason\": " << json_string(end.reason)
+        << ",\n  \"message\": " << json_string(end.message) << "\n}\n";
+    out.flush();
+    if (!out) return; // the run's own outputs report the I/O failure
+  }
+  std::error_code ec;
+  fs::rename(part, file, ec);
+}
+
+template <int Dim> void RunOutputs<Dim>::flush() {
+  if (diagnostics_.is_open()) diagnostics_.flush();
+  if (sphysics_log_.is_open()) sphysics_log_.flush();
+}
+
+template <int Dim> CheckpointOutputSizes RunOutputs<Dim>::sizes() {
+  flush(); // the sizes are those of complete rows
+  const auto sphysics_size = [&](const char* name) {
+    return selection_.sphysics ? size_or_zero(sphysics_dir() / name) : std::uint64_t{0};
+  };
+  return {size_or_zero(run_path() / "diagnostics.csv"), sphysics_size("DT"),
+          sphysics_size("ENERGY"), sphysics_size("sph.out"),
+          size_or_zero(run_path() / "bubble.csv")};
+}
+
+// A file shorter than the checkpoint says was changed since, and is refused rather than
+// padded; nothing is cut until every file has passed.
+template <int Dim>
+void RunOutputs<Dim>::resume(const CheckpointOutputSizes& sizes,
+                             std::vector<std::pair<double, std::string>> pvd) {
+  std::vector<std::pair<fs::path, std::uint64_t>> outputs = {
+      {run_path() / "bubble.csv", sizes.bubble},
+      {run_path() / "diagnostics.csv", sizes.diagnostics}};
+  if (selection_.sphysics)
+    outputs.insert(outputs.end(), {{sphysics_dir() / "DT", sizes.dt},
+                                   {sphysics_dir() / "ENERGY", sizes.energy},
+                                   {sphysics_dir() / "sph.out", sizes.log}});
+  for (const auto& [output, size] : outputs)
+    if (fs::exists(output) && fs::file_size(output) < size)
+      throw InputError(output.string() + ": shorter than the checkpoint says (" +
+                       std::to_string(fs::file_size(output)) + " < " + std::to_string(size) +
+                       " bytes); the run directory was changed after the checkpoint");
+  for (const auto& [output, size] : outputs)
+    if (fs::exists(output)) fs::resize_file(output, size);
+  pvd_ = std::move(pvd);
+  if (selection_.vtu) {
+    fs::create_directories(output_dir());
+    write_pvd((output_dir() / "particles.pvd").string(), pvd_);
+  }
+}
+
+template ParticleSet to_particle_set<2>(const ParticleState<2>&);
+template ParticleSet to_particle_set<3>(const ParticleState<3>&);
+template class RunOutputs<2>;
+template class RunOutputs<3>;
+
+} // namespace intusph

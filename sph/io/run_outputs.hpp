@@ -1,0 +1,110 @@
+// A run's outputs (replaces SPHysics poute / ini_output / energy and the PART, DT, ENERGY
+// files, plus intusph's own): the VTU snapshots and their PVD, diagnostics.csv, bubble.csv,
+// summary.json, last_good.vtu, and under --sphysics-output the original's PART_nnnn, EPART,
+// DT, ENERGY and sph.out in their formats.
+//
+// Every writer takes a const view of the particle state: output never reorders, moves or
+// refreshes anything, so a run writes the same trajectory with or without its outputs. The
+// fields computed for output (divergence of position, bubble radii) come in ready-made from
+// the driver, which computes them on a current cell list.
+#pragma once
+
+#include "bubble_tracking.hpp"
+#include "checkpoint.hpp"
+#include "params.hpp"
+#include "particle_state.hpp"
+#include "particles.hpp"
+#include "time_step.hpp"
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace intusph {
+
+// Which outputs a run writes, and where.
+struct OutputSelection {
+  std::string run_dir;
+  bool vtu = true;       // output/PART_nnnn.vtu and particles.pvd
+  bool sphysics = false; // sphysics/: PART_nnnn, EPART, DT, ENERGY, sph.out
+};
+
+// One step as diagnostics.csv records it.
+struct StepRecord {
+  long step = 0;
+  double time = 0, dt_used = 0;
+  DtLimit limit = DtLimit::Initial;
+  DtEstimate estimate; // the corrector-stage criteria of the step
+  std::uint64_t inserted_particles = 0;
+  double inserted_mass = 0;
+};
+
+// How a run ended, for summary.json.
+struct RunEnd {
+  std::string reason, message;
+  long steps = 0, steps_this_run = 0;
+  double time = 0, end_time = 0, last_good_time = 0, wall_seconds = 0;
+};
+
+// Physical axis of each solver axis: 2-D runs in the x-z plane, as SPHysics 2-D does.
+template <int Dim> constexpr std::array<int, Dim> physical_axes() {
+  if constexpr (Dim == 2)
+    return {0, 2};
+  else
+    return {0, 1, 2};
+}
+
+// The state in the file layout: rows in id order, 3-D positions (deactivated particles
+// are written as fluid, as SPHysics's PART files do).
+template <int Dim> ParticleSet to_particle_set(const ParticleState<Dim>& s);
+
+template <int Dim> class RunOutputs {
+public:
+  RunOutputs(OutputSelection selection, const Params& prm);
+
+  // Creates the output folders and starts the text files (headers) for a fresh run, or
+  // appends to them for a restart (after resume()).
+  void open(bool restart);
+
+  void snapshot(const ParticleState<Dim>& s, const std::vector<double>& divergence_of_position,
+                double surface_threshold, double time, int index);
+  void bubble_row(const BubbleMeasurement<Dim>& bubble, double time);
+  void diagnostics_row(const ParticleState<Dim>& s, const StepRecord& step);
+  void energy_row(const ParticleState<Dim>& s, double time);
+  // A SPHysics PART file (or EPART) and poute's log lines and DT row.
+  void sphysics_part(const ParticleState<Dim>& s, const std::string& name, long step, double time,
+                     double dt, const DtEstimate& estimate);
+  // sphysics/sph.out (when SPHysics output is on) and, by default, stdout.
+  void log_line(const std::string& text, bool to_stdout = true);
+  // output/last_good.vtu; returns the message's tail naming it, or "" when not written.
+  std::string last_good(const ParticleState<Dim>& s, double time) noexcept;
+  void summary(const ParticleState<Dim>& s, const RunEnd& end) const;
+  void flush();
+
+  // The checkpoint's record of the outputs, and a restart's return to it: later rows of
+  // the text files belong to the interrupted continuation and are cut off.
+  CheckpointOutputSizes sizes();
+  const std::vector<std::pair<double, std::string>>& pvd() const { return pvd_; }
+  void resume(const CheckpointOutputSizes& sizes, std::vector<std::pair<double, std::string>> pvd);
+  bool written_at(double time) const { return !pvd_.empty() && pvd_.back().first == time; }
+
+  std::filesystem::path run_path() const { return selection_.run_dir; }
+
+private:
+  std::filesystem::path output_dir() const { return run_path() / "output"; }
+  std::filesystem::path sphysics_dir() const { return run_path() / "sphysics"; }
+
+  OutputSelection selection_;
+  std::string case_name_;
+  bool track_bubble_ = false;
+  std::array<double, Dim> gravity_{}; // in solver axes
+  std::vector<std::pair<double, std::string>> pvd_;
+  std::ofstream diagnostics_, sphysics_log_;
+};
+
+} // namespace intusph

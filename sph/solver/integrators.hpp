@@ -1,0 +1,124 @@
+// The two SPHysics time integrators (step_predictor_corrector, step_symplectic), as updates
+// of the particle state from the rates of one interaction pass; the driver (solver.cpp)
+// orders the passes around them.
+//
+// Predictor-corrector, thesis 5.75-5.77: the half step to t + dt/2 from the predictor's rates,
+// then from the corrector's, x^{n+1} = 2 x^{n+1/2} - x^n (and v, rho alike).
+// Symplectic (Leimkuhler's position Verlet with Monaghan's 2005 density update), 5.78-5.80:
+// the same half step, then v^{n+1} = v^n + dt a^{n+1/2}, x^{n+1} = x^n + dt/2 (v^n + v^{n+1}),
+// rho^{n+1} = rho^n (2 - eps dt) / (2 + eps dt), eps = -(drho/dt) / rho^{n+1/2}.
+// Positions move with XSPH (epsilon) in the predictor-corrector, as in SPHysics. Boundary
+// particles take density on DBC steps only (Hughes & Graham 2009), never below rho0.
+#pragma once
+
+#include "particle_state.hpp"
+#include "phase_table.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+
+namespace intusph {
+
+template <int Dim> struct IntegratorContext {
+  const PhaseTable& phases;
+  std::array<double, Dim> gravity{};
+  double xsph_epsilon = 0;
+  bool update_boundary_density = false; // a DBC step
+
+  double clamp_boundary(const ParticleState<Dim>& s, std::size_t i, double rho) const {
+    const double rho0 = phases.phase[static_cast<std::size_t>(s.phase[i])].rho0;
+    return rho < rho0 ? rho0 : rho;
+  }
+  bool integrates_boundary(const ParticleState<Dim>& s, std::size_t i) const {
+    return update_boundary_density && s.kind[i] != kInactive;
+  }
+};
+
+template <int Dim> void save_start_of_step(ParticleState<Dim>& s) {
+  for (int d = 0; d < Dim; ++d)
+    std::copy(s.x[d].begin(), s.x[d].end(), s.x_old[d].begin()),
+        std::copy(s.v[d].begin(), s.v[d].end(), s.v_old[d].begin());
+  std::copy(s.rho.begin(), s.rho.end(), s.rho_old.begin());
+}
+
+// Back to the start of the step (a failed step keeps its last good state).
+template <int Dim> void restore_start_of_step(ParticleState<Dim>& s, const PhaseTable& phases) {
+  for (int d = 0; d < Dim; ++d)
+    s.x[d] = s.x_old[d], s.v[d] = s.v_old[d];
+  s.rho = s.rho_old;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    phases.refresh_pressure(s, i);
+}
+
+// The first half of both schemes: rho, x, v to t + dt/2.
+template <int Dim>
+void half_step(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, double half) {
+  const double eps = c.xsph_epsilon;
+  const std::size_t n = s.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.kind[i] == kFluid) {
+      s.rho[i] = s.rho_old[i] + half * s.drho[i];
+      c.phases.refresh_pressure(s, i);
+      for (int d = 0; d < Dim; ++d) {
+        s.x[d][i] = s.x_old[d][i] + half * (s.v[d][i] + eps * s.xsph[d][i]);
+        s.v[d][i] = s.v_old[d][i] + half * (s.acc[d][i] + c.gravity[d]);
+      }
+    } else if (c.integrates_boundary(s, i)) {
+      s.rho[i] = c.clamp_boundary(s, i, s.rho_old[i] + half * s.drho[i]);
+      c.phases.refresh_pressure(s, i);
+    }
+  }
+}
+
+// The predictor-corrector's final update, from the corrector pass's rates.
+template <int Dim>
+void predictor_corrector_update(ParticleState<Dim>& s, const IntegratorContext<Dim>& c,
+                                double half) {
+  const double eps = c.xsph_epsilon;
+  const std::size_t n = s.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.kind[i] == kFluid) {
+      s.rho[i] = s.rho_old[i] + half * s.drho[i];
+      s.rho[i] = 2.0 * s.rho[i] - s.rho_old[i];
+      c.phases.refresh_pressure(s, i);
+      for (int d = 0; d < Dim; ++d) {
+        const double x_half = s.x_old[d][i] + half * (s.v[d][i] + eps * s.xsph[d][i]);
+        const double v_half = s.v_old[d][i] + half * (s.acc[d][i] + c.gravity[d]);
+        s.x[d][i] = 2.0 * x_half - s.x_old[d][i];
+        s.v[d][i] = 2.0 * v_half - s.v_old[d][i];
+      }
+    } else if (c.integrates_boundary(s, i)) {
+      const double rho_half = c.clamp_boundary(s, i, s.rho_old[i] + half * s.drho[i]);
+      s.rho[i] = c.clamp_boundary(s, i, 2.0 * rho_half - s.rho_old[i]);
+      c.phases.refresh_pressure(s, i);
+    }
+  }
+}
+
+// The symplectic scheme's final update, from the corrector pass's rates.
+template <int Dim>
+void symplectic_update(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, double dt) {
+  const double half = 0.5 * dt;
+  const std::size_t n = s.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool fluid = s.kind[i] == kFluid;
+    if (fluid || c.integrates_boundary(s, i)) {
+      const double eps_rdot = -s.drho[i] / s.rho[i];
+      const double rho = s.rho_old[i] * (2.0 - eps_rdot * dt) / (2.0 + eps_rdot * dt);
+      s.rho[i] = fluid ? rho : c.clamp_boundary(s, i, rho);
+      c.phases.refresh_pressure(s, i);
+    }
+    if (fluid) {
+      for (int d = 0; d < Dim; ++d) {
+        s.v[d][i] = s.v_old[d][i] + dt * (s.acc[d][i] + c.gravity[d]);
+        s.x[d][i] = s.x_old[d][i] + half * (s.v_old[d][i] + s.v[d][i]);
+      }
+    }
+  }
+}
+
+} // namespace intusph

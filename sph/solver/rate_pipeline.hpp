@@ -1,0 +1,140 @@
+// The neighbour passes of one force evaluation, in order (SPHysics ac and its callers made one
+// object), and the other neighbour passes of a step: shifting, the density filter and the
+// divergence of position for output.
+//
+// One evaluation: the cell list is rebuilt (particles sorted by cell), then
+//   density summation 5.30 (continuity: summation) ->
+//   kernel gradient correction (kernel_gradient_correction) ->
+//   Hu & Adams surface stress 5.58-5.63 (surface tension) ->
+//   continuity, momentum, viscosity, XSPH 5.33/5.34, 5.43, 5.50-5.57 ->
+//   interface forces 5.64, 5.86 (surface tension, no-penetration).
+// The run's options (kernel, viscosity model, continuity form, correction) are compile-time
+// arguments of the passes; the constructor chooses the compiled configuration once, so no
+// option is switched on per evaluation or per pair.
+#pragma once
+
+#include "cell_list.hpp"
+#include "density_filter.hpp"
+#include "free_surface.hpp"
+#include "interactions.hpp"
+#include "interface_forces.hpp"
+#include "kernel_correction.hpp"
+#include "kernels.hpp"
+#include "params.hpp"
+#include "particle_shifting.hpp"
+#include "particle_state.hpp"
+#include "phase_table.hpp"
+#include "surface_tension.hpp"
+
+#include <variant>
+#include <vector>
+
+namespace intusph {
+
+template <int Dim> class RatePipeline {
+public:
+  using Kernel = std::variant<kernels::Wendland<Dim>, kernels::CubicSpline<Dim>,
+                              kernels::Quadratic<Dim>, kernels::Gaussian<Dim>>;
+
+  RatePipeline(const Params& prm, const PhaseTable& phases)
+      : prm_(prm), phases_(phases),
+        kernel_(
+            kernels::with_kernel<Dim>(prm.kernel, prm.h, [](const auto& k) { return Kernel(k); })) {
+    for (const auto& pair : prm.surface_tension)
+      if (pair.sigma > 0) tension_.push_back({pair.phase_a, pair.phase_b, pair.sigma});
+    std::visit([this](const auto& k) { choose<std::decay_t<decltype(k)>>(); }, kernel_);
+  }
+
+  // Fields of options not in use stay empty, so the per-rebuild reorder does not move them.
+  void release_unused_fields(ParticleState<Dim>& s) const {
+    if (!prm_.kernel_gradient_correction)
+      for (auto& component : s.correction)
+        std::vector<double>().swap(component);
+    if (tension_.empty())
+      for (auto& component : s.surface_stress)
+        std::vector<double>().swap(component);
+  }
+
+  // One force evaluation: rates (acc, drho, xsph, visc_rate) at the state's positions.
+  RateSummary evaluate(ParticleState<Dim>& s, CellList<Dim>& cells) const {
+    cells.rebuild(s);
+    return (this->*evaluate_)(s, cells);
+  }
+
+  // Particle shifting (5.66-5.70), between steps, on the state a step produced.
+  void shift(ParticleState<Dim>& s, CellList<Dim>& cells, double dt,
+             ShiftingScratch& scratch) const {
+    cells.rebuild(s);
+    std::visit(
+        [&](const auto& kernel) {
+          shift_particles<Dim>(s, cells, kernel, phases_, prm_.shifting, dt, scratch,
+                               free_surface_threshold(Dim, prm_.free_surface_threshold));
+        },
+        kernel_);
+  }
+
+  void filter_density(ParticleState<Dim>& s, CellList<Dim>& cells,
+                      std::vector<double>& scratch) const {
+    cells.rebuild(s);
+    std::visit(
+        [&](const auto& kernel) {
+          density_filter<Dim>(s, cells, kernel, phases_, prm_.density_filter.type, scratch);
+        },
+        kernel_);
+  }
+
+  // 5.71 for output; `cells` must be current for `s`.
+  void divergence_of_position(const ParticleState<Dim>& s, const CellList<Dim>& cells,
+                              std::vector<double>& out) const {
+    std::visit(
+        [&](const auto& kernel) { intusph::divergence_of_position<Dim>(s, cells, kernel, out); },
+        kernel_);
+  }
+
+  template <class F> decltype(auto) visit_kernel(F&& f) const {
+    return std::visit(std::forward<F>(f), kernel_);
+  }
+
+private:
+  using Evaluate = RateSummary (RatePipeline::*)(ParticleState<Dim>&, const CellList<Dim>&) const;
+
+  // Summation densities use the multiphase form of the rates (its drho is then discarded).
+  template <class K> void choose() {
+    const bool standard = prm_.continuity == ContinuityForm::Standard;
+    if (prm_.phases.front().viscosity_model == ViscosityModel::Artificial)
+      standard ? choose<K, ViscosityModel::Artificial, ContinuityForm::Standard>()
+               : choose<K, ViscosityModel::Artificial, ContinuityForm::Multiphase>();
+    else
+      standard ? choose<K, ViscosityModel::Laminar, ContinuityForm::Standard>()
+               : choose<K, ViscosityModel::Laminar, ContinuityForm::Multiphase>();
+  }
+  template <class K, ViscosityModel V, ContinuityForm C> void choose() {
+    evaluate_ = prm_.kernel_gradient_correction ? &RatePipeline::evaluate_with<K, V, C, true>
+                                                : &RatePipeline::evaluate_with<K, V, C, false>;
+  }
+
+  template <class K, ViscosityModel V, ContinuityForm C, bool Corrected>
+  RateSummary evaluate_with(ParticleState<Dim>& s, const CellList<Dim>& cells) const {
+    const K& kernel = std::get<K>(kernel_);
+    const bool summation = prm_.continuity == ContinuityForm::Summation;
+    if (summation) density_summation<Dim>(s, cells, kernel, phases_);
+    if (Corrected) compute_gradient_correction<Dim>(s, cells, kernel);
+    if (!tension_.empty())
+      compute_surface_stress<Dim>(s, cells, kernel, tension_, prm_.surface_tension_wu);
+    const RateSummary rates = compute_rates<Dim, K, V, C, Corrected>(s, cells, kernel, phases_);
+    if (!tension_.empty() || prm_.no_penetration_xi > 0)
+      add_interface_forces<Dim, K, Corrected>(s, cells, kernel, prm_.no_penetration_xi);
+    if (summation)
+      for (std::size_t i = 0; i < s.size(); ++i)
+        if (s.kind[i] == kFluid) s.drho[i] = 0.0; // density is summed, not integrated
+    return rates;
+  }
+
+  const Params& prm_;
+  const PhaseTable& phases_;
+  Kernel kernel_;
+  std::vector<SurfaceTensionTerm> tension_;
+  Evaluate evaluate_ = nullptr;
+};
+
+} // namespace intusph

@@ -1,0 +1,94 @@
+// When a run advances its clock and writes its outputs (SPHysics's main-loop bookkeeping:
+// grab_P, ngrab, grab_E), as one object.
+//
+// Two clocks. The physical one advances time by the step just taken and writes a snapshot
+// at every multiple of output_interval after first_output (times a long step passes over are
+// skipped, not written late). The SPHysics clock reproduces the original exactly, with its
+// quirks: it advances time by the *new* step, decides at the start of a step whether the
+// state after it is written, writes ENERGY rows on its own counter, and (see
+// breakdown_checks.hpp) deactivates particles that leave instead of stopping.
+#pragma once
+
+#include "params.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace intusph {
+
+class OutputSchedule {
+public:
+  OutputSchedule(const Params::Time& time, bool sphysics_clock)
+      : first_(time.first_output), interval_(time.output_interval),
+        sphysics_clock_(sphysics_clock) {}
+
+  bool sphysics_clock() const { return sphysics_clock_; }
+
+  // Called before each step, at the step's start time.
+  void begin_step(double time) {
+    sphysics_output_due_ = (time - first_) - interval_ * snapshots_ >= interval_;
+  }
+
+  // After the step: the clock moves on; dt becomes the next step's.
+  void advance(double& time, double& dt, double dt_used, double next_dt) const {
+    if (sphysics_clock_) {
+      dt = next_dt;
+      time += dt; // SPHysics advances the clock by the new step
+    } else {
+      time += dt_used;
+      dt = next_dt;
+    }
+  }
+
+  // Whether a snapshot is due at `time` (after advance); if so, counts it: index() is then
+  // the snapshot's number.
+  bool snapshot_due(double time) {
+    const bool due = sphysics_clock_ ? sphysics_output_due_ : passed(time, snapshots_ + 1);
+    if (!due) return false;
+    ++snapshots_;
+    // A step past millions of output times (a corrupt or extreme time step) jumps, rather
+    // than counting.
+    if (!sphysics_clock_) {
+      const double count = (time - first_) / interval_;
+      if (count - snapshots_ > 1e6)
+        snapshots_ = static_cast<int>(std::min(std::floor(count), 2.0e9));
+      else
+        while (passed(time, snapshots_ + 1))
+          ++snapshots_;
+    }
+    return true;
+  }
+
+  // SPHysics's ENERGY rows: one when the energy counter has passed output_interval (and at
+  // the first output time), counted in the new dt.
+  bool energy_row_due(double time, double dt) {
+    if (energy_clock_ > interval_ || time == first_) {
+      energy_clock_ = 0;
+      return true;
+    }
+    energy_clock_ += dt;
+    return false;
+  }
+
+  int index() const { return snapshots_; }
+
+  // For the checkpoint.
+  int snapshots() const { return snapshots_; }
+  double energy_clock() const { return energy_clock_; }
+  void restore(int snapshots, double energy_clock) {
+    snapshots_ = snapshots, energy_clock_ = energy_clock;
+  }
+
+private:
+  bool passed(double time, int k) const {
+    return time >= first_ + k * interval_ - 1e-9 * interval_;
+  }
+
+  double first_, interval_;
+  bool sphysics_clock_;
+  bool sphysics_output_due_ = false;
+  int snapshots_ = 0;       // ngrab
+  double energy_clock_ = 0; // grab_E
+};
+
+} // namespace intusph
