@@ -4,6 +4,7 @@
 Subcommands (each writes CSV and PNG into --output, default RUNDIR/post):
   compare-sphysics RUNDIR REFDIR   field-by-field differences against an original SPHysics run
   laplace RUNDIR...                pressure jump of static drops / bubbles against Young-Laplace
+                                   (drop phase, sigma, centre, radius read from each run)
   orifice RUNDIR                   bubble at a submerged orifice: volume above the plate, height, radius
   profile RUNDIR --line z --at X   a field along a line, with the hydrostatic curve
   front RUNDIR --data CSV          dam-break front against experimental data
@@ -14,7 +15,7 @@ Subcommands (each writes CSV and PNG into --output, default RUNDIR/post):
   analytic FILE.csv                plot a CSV of intusph-analytic (radius, steel temperature, ...)
   report [--quick]                 run the coarse validation suite, write report/index.html + .md
 
-Runs under Debian's /usr/bin/python3 (numpy, matplotlib, vtk).
+Runs under Debian's /usr/bin/python3 (numpy, matplotlib, vtk, yaml).
 """
 import argparse
 import csv
@@ -292,14 +293,63 @@ def compare_sphysics(args):
 
 
 # ---------------------------------------------------------------- laplace
-def pressure_jump(run, centre, radius, h, dx, fraction):
+def load_yaml(path):
+    """A YAML file of a run (params.yaml, case.yaml) as Python values."""
+    import yaml  # Debian's python3-yaml
+    try:
+        with open(path) as f:
+            return yaml.safe_load(f)
+    except OSError as e:
+        raise PostError(f"{path}: cannot read ({e.strerror})")
+    except yaml.YAMLError as e:
+        raise PostError(f"{path}: not valid YAML ({str(e).splitlines()[0]})")
+
+
+def point3(values, dimension):
+    """A case's point ([x, z] in 2-D) in VTU coordinates (x, y, z)."""
+    v = [float(a) for a in values]
+    return np.array([v[0], 0.0, v[1]] if dimension == 2 else v)
+
+
+def drop_geometry(run, phase=None):
+    """The drop (or bubble) of a static-drop run, read from the run itself: its phase (the
+    surface-tension partner of the phase the walls follow, unless named), sigma of that pair
+    from params.yaml, the centre and radius of its circle or sphere in the run's case.yaml,
+    and the domain box. Raises PostError naming what is missing."""
+    prm = load_yaml(os.path.join(run, "params.yaml"))
+    if not isinstance(prm, dict) or "phases" not in prm:
+        raise PostError(f"{run}/params.yaml: not an intusph run's parameters")
+    dim = int(prm["dimension"])
+    pairs = prm.get("surface_tension") or []
+    if phase is None:
+        wall = (prm.get("boundary") or {}).get("phase")
+        partners = [n for pair in pairs for n in pair["phases"] if n != wall]
+        if len(set(partners)) != 1:
+            raise PostError(f"{run}/params.yaml: cannot tell the drop's phase from the surface-tension pairs; "
+                            "name it with --phase")
+        phase = partners[0]
+    sigmas = [float(pair["sigma"]) for pair in pairs if phase in pair["phases"]]
+    case_file = os.path.join(run, "case.yaml")
+    case = load_yaml(case_file) if os.path.exists(case_file) else {}
+    shapes = [r for r in (case or {}).get("fluid", []) if r.get("phase") == phase and ("circle" in r or "sphere" in r)]
+    geometry = dict(phase=phase, dimension=dim, sigma=sigmas[0] if len(sigmas) == 1 else None,
+                    centre=None, radius=None,
+                    domain_min=point3(prm["domain"]["min"], dim), domain_max=point3(prm["domain"]["max"], dim))
+    if len(shapes) == 1:
+        shape = shapes[0].get("circle") or shapes[0].get("sphere")
+        geometry["centre"], geometry["radius"] = point3(shape["centre"], dim), float(shape["radius"])
+    return geometry
+
+
+def pressure_jump(run, centre, radius, h, dx, fraction, domain_min, domain_max):
     """Mean interior minus mean exterior pressure (particles within 2h of the interface and of
     the walls left out), averaged over the last `fraction` of the snapshots, with the central
     line's pressure profile averaged over the same snapshots in bins of one spacing."""
     snaps = snapshots(run)
     snaps = snaps[int(len(snaps) * (1 - fraction)):] or snaps[-1:]
     jumps, speeds = [], []
-    edges = np.arange(-centre[0], centre[0] + 0.5 * dx, dx)
+    c = np.asarray(centre, dtype=float)
+    edges = np.arange(domain_min[0] - c[0], domain_max[0] - c[0] + 0.5 * dx, dx)
     line_sum, line_count = np.zeros(len(edges) - 1), np.zeros(len(edges) - 1)
     dim3 = False
     for t, path in snaps:
@@ -307,10 +357,12 @@ def pressure_jump(run, centre, radius, h, dx, fraction):
         fluid = p["kind"] == 0
         x = p["x"]
         dim3 = np.ptp(x[:, 1]) > 0
-        c = np.array(centre if dim3 else [centre[0], 0.0, centre[-1]])
         d = np.linalg.norm(x - c, axis=1)
         inside = fluid & (d < radius - 2 * h)
-        outside = fluid & (d > radius + 2 * h) & np.all(np.abs(x - c) < np.array([centre[0] - 2 * h] * 3), axis=1)
+        away = np.ones(len(x), dtype=bool)  # more than 2h from the walls
+        for a in (0, 1, 2) if dim3 else (0, 2):
+            away &= (x[:, a] > domain_min[a] + 2 * h) & (x[:, a] < domain_max[a] - 2 * h)
+        outside = fluid & (d > radius + 2 * h) & away
         if not inside.any() or not outside.any():
             raise PostError(f"{path}: no particles inside or outside the drop away from the interface")
         p_in, p_out = p["pressure"][inside].mean(), p["pressure"][outside].mean()
@@ -319,7 +371,7 @@ def pressure_jump(run, centre, radius, h, dx, fraction):
         line = fluid & (np.abs(x[:, 2] - c[2]) < 0.6 * h)
         if dim3:
             line &= np.abs(x[:, 1] - c[1]) < 0.6 * h
-        line &= np.abs(x[:, 0] - c[0]) < c[0] - 2 * h  # away from the walls' boundary layer
+        line &= (x[:, 0] > domain_min[0] + 2 * h) & (x[:, 0] < domain_max[0] - 2 * h)  # off the walls
         k = np.digitize(x[line, 0] - c[0], edges) - 1
         ok = (k >= 0) & (k < len(line_sum))
         np.add.at(line_sum, k[ok], p["pressure"][line][ok])
@@ -338,22 +390,37 @@ def laplace(args):
         prm = read_params(run)
         h = float(prm.get("smoothing_length", "nan"))
         dx = float(prm.get("spacing", "nan"))
-        m = pressure_jump(run, args.centre, args.radius, h, dx, args.fraction)
-        theory = (2.0 if m["dim3"] else 1.0) * args.sigma / args.radius
+        g = drop_geometry(run, args.phase)
+        # The command line overrides what the run says (a drop the case does not describe).
+        sigma = args.sigma if args.sigma is not None else g["sigma"]
+        radius = args.radius if args.radius is not None else g["radius"]
+        centre = g["centre"]
+        if args.centre is not None:
+            if len(args.centre) not in (g["dimension"], 3):
+                raise PostError(f"--centre: expected {g['dimension']} comma-separated numbers, got {len(args.centre)}")
+            centre = np.array(args.centre) if len(args.centre) == 3 else point3(args.centre, g["dimension"])
+        if sigma is None:
+            raise PostError(f"{run}: no surface tension for phase '{g['phase']}' in params.yaml; give --sigma")
+        if radius is None or centre is None:
+            raise PostError(f"{run}/case.yaml: no circle or sphere of phase '{g['phase']}'; give --radius and --centre")
+        print(f"{run}: drop '{g['phase']}', R = {radius:g} m at ({', '.join(f'{v:g}' for v in centre)}), "
+              f"sigma = {sigma:g} N/m" + (" (from the run)" if args.sigma is None and args.radius is None else ""))
+        m = pressure_jump(run, centre, radius, h, dx, args.fraction, g["domain_min"], g["domain_max"])
+        theory = (2.0 if m["dim3"] else 1.0) * sigma / radius
         # Thesis 6.2: L2 = sqrt(mean(((P_i - P_i,theory) / P_max)^2)) over the row through the
         # centre, P_theory the Young-Laplace step on the measured ambient level (the mean
         # exterior pressure, so a uniform drift of both phases is no error) and P_max its
         # maximum. The profile is time-averaged first: acoustic ringing is not the error of
         # the surface-tension model.
         x, prof = m["x"], m["pressure"]
-        ambient = prof[np.abs(x) > args.radius + 2 * h].mean() if np.any(np.abs(x) > args.radius + 2 * h) else 0.0
-        exact = np.where(np.abs(x) < args.radius, ambient + theory, ambient)
+        ambient = prof[np.abs(x) > radius + 2 * h].mean() if np.any(np.abs(x) > radius + 2 * h) else 0.0
+        exact = np.where(np.abs(x) < radius, ambient + theory, ambient)
         p_max = np.abs(exact).max()
         l2 = math.sqrt(np.mean(((prof - exact) / p_max) ** 2))
-        rows.append([run, dx / args.radius, m["jump"], theory, (m["jump"] - theory) / theory, l2, m["speed"],
+        rows.append([run, dx / radius, m["jump"], theory, (m["jump"] - theory) / theory, l2, m["speed"],
                      m["times"][0], m["times"][-1]])
-        profiles.append((dx / args.radius, x / args.radius, (prof - ambient), theory))
-        print(f"{run}: dx/R {dx / args.radius:.3g}  jump {m['jump']:.4g} Pa  theory {theory:.4g} Pa  "
+        profiles.append((dx / radius, x / radius, (prof - ambient), theory))
+        print(f"{run}: dx/R {dx / radius:.3g}  jump {m['jump']:.4g} Pa  theory {theory:.4g} Pa  "
               f"error {100 * (m['jump'] - theory) / theory:+.1f} %  L2 {l2:.3g}  max|u| {m['speed']:.3g} m/s  "
               f"(averaged over t = {m['times'][0]:.4g}-{m['times'][-1]:.4g} s)")
     if len(rows) > 1:
@@ -946,7 +1013,7 @@ def report(args):
     run = os.path.join(runs, "static_drop_2d")
     _tool(bindir, "intusph-gen", os.path.join(cases, "static_drop_water_water_2d_dxR025", "case.yaml"), "-o", run)
     _tool(bindir, "intusph-sph", run, "--quiet")
-    laplace(argparse.Namespace(runs=[run], sigma=0.5, radius=0.02, centre=[0.05, 0.05, 0.05], fraction=0.5, output=out))
+    laplace(argparse.Namespace(runs=[run], sigma=None, radius=None, centre=None, phase=None, fraction=0.5, output=out))
     with open(os.path.join(out, "laplace.csv")) as f:
         row = list(csv.DictReader(f))[0]
     rel = float(row["relative_error"])
@@ -1108,9 +1175,11 @@ def main(argv=None):
     c.set_defaults(func=compare_sphysics)
     l = sub.add_parser("laplace", help="pressure jump and L2 norm for static drops / bubbles")
     l.add_argument("runs", nargs="+")
-    l.add_argument("--sigma", type=float, required=True, help="surface tension (N/m)")
-    l.add_argument("--radius", type=float, default=0.02)
-    l.add_argument("--centre", type=lambda s: [float(v) for v in s.split(",")], default=[0.05, 0.05, 0.05])
+    l.add_argument("--sigma", type=float, help="surface tension (N/m); default: the drop's pair in params.yaml")
+    l.add_argument("--radius", type=float, help="drop radius (m); default: the drop's circle or sphere in the run's case.yaml")
+    l.add_argument("--centre", type=lambda s: [float(v) for v in s.split(",")],
+                   help="drop centre x,z (2-D) or x,y,z (m); default: from the run's case.yaml")
+    l.add_argument("--phase", help="the drop's phase name; default: the surface-tension partner of the wall phase")
     l.add_argument("--fraction", type=float, default=0.5, help="average over this last fraction of the snapshots")
     l.set_defaults(func=laplace)
     o = sub.add_parser("orifice", help="bubble at a submerged orifice: gas volume above the plate, height, radius")

@@ -37,7 +37,8 @@ class PostTests(unittest.TestCase):
 
     def test_laplace_matches_an_independent_reading(self):
         out = os.path.join(self.tmp, "laplace")
-        run(os.path.join(BIN, "intusph-post"), "laplace", self.drop, "--sigma", "0.5", "--fraction", "0.2", "-o", out)
+        # Sigma, the drop's phase, centre and radius all come from the run.
+        run(os.path.join(BIN, "intusph-post"), "laplace", self.drop, "--fraction", "0.2", "-o", out)
         row = self.rows(os.path.join(out, "laplace.csv"))[0]
         self.assertTrue(os.path.getsize(os.path.join(out, "laplace.png")) > 10000)
         self.assertAlmostEqual(float(row["young_laplace_Pa"]), 25.0)
@@ -54,6 +55,39 @@ class PostTests(unittest.TestCase):
             jumps.append(p["pressure"][fluid & (d < 0.02 - 2 * h)].mean() - p["pressure"][fluid & (d > 0.02 + 2 * h) & far].mean())
         self.assertAlmostEqual(float(row["jump_Pa"]), float(np.mean(jumps)), places=9)
         self.assertLess(abs(float(row["relative_error"])), 0.125)
+
+    def test_laplace_reads_an_off_centre_drop_from_its_run(self):
+        # Another drop than the thesis's (R = 25 mm off the box centre): the geometry comes from
+        # the run's case.yaml, never from defaults that fit Table 6.1.
+        text = open(os.path.join(SOURCE, "cases", "static_drop_water_water_2d_dxR025", "case.yaml")).read()
+        text = text.replace("circle: {centre: [0.05, 0.05], radius: 0.02}", "circle: {centre: [0.045, 0.055], radius: 0.025}")
+        text = text.replace("end: 0.1,", "end: 0.02,")
+        case = os.path.join(self.tmp, "off_centre.yaml")
+        with open(case, "w") as f:
+            f.write(text)
+        drop = os.path.join(self.tmp, "off_centre")
+        run(os.path.join(BIN, "intusph-gen"), case, "-o", drop)
+        run(os.path.join(BIN, "intusph-sph"), drop, "--quiet")
+        out = os.path.join(self.tmp, "laplace_off_centre")
+        printed = run(os.path.join(BIN, "intusph-post"), "laplace", drop, "--fraction", "0.5", "-o", out)
+        self.assertIn("R = 0.025 m at (0.045, 0, 0.055)", printed)
+        row = self.rows(os.path.join(out, "laplace.csv"))[0]
+        self.assertAlmostEqual(float(row["young_laplace_Pa"]), 0.5 / 0.025)
+        snaps = intusph_post.snapshots(drop)
+        snaps = snaps[int(len(snaps) * 0.5):]
+        h = 1.3 * 0.005
+        jumps = []
+        for _, path in snaps:
+            p = intusph_post.read_vtu(path)
+            x, z = p["x"][:, 0], p["x"][:, 2]
+            d = np.hypot(x - 0.045, z - 0.055)
+            fluid = p["kind"] == 0
+            far = (x > 2 * h) & (x < 0.1 - 2 * h) & (z > 2 * h) & (z < 0.1 - 2 * h)
+            jumps.append(p["pressure"][fluid & (d < 0.025 - 2 * h)].mean() - p["pressure"][fluid & (d > 0.025 + 2 * h) & far].mean())
+        self.assertAlmostEqual(float(row["jump_Pa"]), float(np.mean(jumps)), places=9)
+        # A run that does not say which phase is the drop is asked for it, not guessed.
+        with self.assertRaises(AssertionError):
+            run(os.path.join(BIN, "intusph-post"), "laplace", drop, "--phase", "nothing", "-o", out)
 
     def test_figures_name_the_case_and_the_phases(self):
         self.assertEqual(intusph_post.case_name(self.drop), "static_drop_water_water_2d_dxR025")
