@@ -2,6 +2,7 @@
 
 #include "equation_of_state.hpp"
 #include "error.hpp"
+#include "parameter_schema.hpp"
 #include "yaml_reader.hpp"
 
 #include <cmath>
@@ -9,37 +10,6 @@
 namespace intusph::gen {
 
 namespace {
-
-const std::vector<std::string> kTopKeys = {"name",
-                                           "description",
-                                           "dimension",
-                                           "spacing",
-                                           "lattice",
-                                           "kernel",
-                                           "h_coefficient",
-                                           "h_reference",
-                                           "domain",
-                                           "periodic",
-                                           "gravity",
-                                           "phases",
-                                           "surface_tension",
-                                           "surface_tension_model",
-                                           "no_penetration",
-                                           "track_bubble",
-                                           "free_surface_threshold",
-                                           "breakdown_checks",
-                                           "boundary",
-                                           "time",
-                                           "density_filter",
-                                           "continuity",
-                                           "kernel_correction",
-                                           "shifting",
-                                           "insertion",
-                                           "xsph_epsilon",
-                                           "seed",
-                                           "fluid",
-                                           "walls",
-                                           "initial_velocity"};
 
 std::array<double, 3> read_point(const YamlValue& value, int dimension) {
   const auto v = value.as_doubles(static_cast<std::size_t>(dimension));
@@ -54,30 +24,12 @@ int axis_index(const YamlValue& value, int dimension) {
   return name == "x" ? 0 : name == "y" ? 1 : 2;
 }
 
-template <class E>
-E choose(const YamlMap& map, const std::string& key,
-         const std::vector<std::pair<std::string, E>>& table, E fallback) {
-  auto value = map.optional(key);
-  if (!value) return fallback;
-  std::vector<std::string> names;
-  for (const auto& entry : table)
-    names.push_back(entry.first);
-  const std::string text = value->as_choice(names);
-  for (const auto& entry : table)
-    if (entry.first == text) return entry.second;
-  return fallback;
-}
-
 Phase read_phase(const YamlValue& item, int dimension) {
   (void)dimension;
-  const YamlMap m = item.as_map({"name", "eos", "rho0", "sound_speed", "gamma",
-                                 "background_pressure", "reservoir_pressure", "viscosity"});
+  const YamlMap m = item.as_map(schema_keys_of("phases[]", kCaseFile));
   Phase ph;
   ph.name = m.required("name").as_string();
-  ph.eos = choose<EosType>(
-      m, "eos",
-      {{"tait", EosType::Tait}, {"morris", EosType::Morris}, {"ideal_gas", EosType::IdealGas}},
-      EosType::Tait);
+  ph.eos = m.has("eos") ? read_enum<EosType>(m.required("eos")) : EosType::Tait;
   ph.rho0 = m.required("rho0").as_positive();
   const YamlValue c = m.required("sound_speed");
   if (c.is_map()) {
@@ -101,8 +53,7 @@ Phase read_phase(const YamlValue& item, int dimension) {
   }
   ph.B = phase_B(ph.eos, ph.rho0, ph.sound_speed, ph.gamma);
   const YamlMap visc = m.required("viscosity").as_map({"model", "alpha", "nu"});
-  const std::string model = visc.required("model").as_choice({"artificial", "laminar"});
-  if (model == "artificial") {
+  if (read_enum<ViscosityModel>(visc.required("model")) == ViscosityModel::Artificial) {
     ph.viscosity_model = ViscosityModel::Artificial;
     ph.viscosity = visc.required("alpha").as_non_negative();
     if (visc.has("nu")) visc.required("nu").fail("'nu' belongs to model: laminar");
@@ -116,39 +67,28 @@ Phase read_phase(const YamlValue& item, int dimension) {
 
 } // namespace
 
-CaseSpec read_case(const std::string& file) {
-  const YamlValue root = load_yaml_file(file);
+CaseSpec read_case(const std::string& file, const std::vector<std::string>& overrides) {
+  std::vector<std::pair<std::string, std::string>> sets;
+  for (const auto& text : overrides)
+    sets.push_back(parse_override(text, kCaseFile));
+  const YamlValue root = load_yaml_file(file, sets);
   if (!root.is_map()) root.fail("expected a case description (a YAML map)");
-  const YamlMap top = root.as_map(kTopKeys);
+  const YamlMap top = root.as_map(schema_keys_of("", kCaseFile));
   CaseSpec spec;
   spec.source = file;
+  spec.document = root.node();
   Params& prm = spec.params;
   prm.case_name = top.required("name").as_string();
   spec.description = top.get_string("description", "");
-  {
-    const YamlValue dim = top.required("dimension");
-    prm.dimension = static_cast<int>(dim.as_int());
-    if (prm.dimension != 2 && prm.dimension != 3) dim.fail("expected 2 or 3");
-  }
+  // Every scalar option, read and range-checked by the schema; the structured keys below.
+  read_schema_keys(top, "", kCaseFile, prm);
   const int d = prm.dimension;
-  prm.spacing = top.required("spacing").as_positive();
-  prm.lattice = choose<LatticeType>(
-      top, "lattice", {{"sc", LatticeType::SimpleCubic}, {"bcc", LatticeType::BodyCentredCubic}},
-      LatticeType::SimpleCubic);
-  prm.kernel = choose<KernelType>(top, "kernel",
-                                  {{"wendland", KernelType::Wendland},
-                                   {"cubic", KernelType::CubicSpline},
-                                   {"quadratic", KernelType::Quadratic},
-                                   {"gaussian", KernelType::Gaussian}},
-                                  KernelType::Wendland);
-  prm.h_coefficient =
-      top.optional("h_coefficient") ? top.required("h_coefficient").as_positive() : 1.3;
   const std::string reference = top.get_choice("h_reference", {"spacing", "diagonal"}, "spacing");
   prm.h = prm.h_coefficient * prm.spacing * (reference == "diagonal" ? std::sqrt(double(d)) : 1.0);
   prm.cell_size = 2.0 * prm.h;
 
   {
-    const YamlMap domain = top.required("domain").as_map({"min", "max"});
+    const YamlMap domain = top.required("domain").as_map(schema_keys_of("domain", kCaseFile));
     prm.domain_min = read_point(domain.required("min"), d);
     prm.domain_max = read_point(domain.required("max"), d);
     for (int a = 0; a < 3; ++a) {
@@ -188,75 +128,24 @@ CaseSpec read_case(const std::string& file) {
     }
   }
 
-  if (auto fs_threshold = top.optional("free_surface_threshold"))
-    prm.free_surface_threshold = fs_threshold->as_positive();
-  if (auto checks = top.optional("breakdown_checks")) read_breakdown_checks(*checks, prm.breakdown);
   if (auto tb = top.optional("track_bubble")) {
-    const YamlMap m = tb->as_map({"phase"});
+    const YamlMap m = tb->as_map(schema_keys_of("track_bubble", kCaseFile));
     prm.bubble_phase = phase_of(m.required("phase"));
   }
-  if (auto np = top.optional("no_penetration")) {
-    const YamlMap m = np->as_map({"xi"});
-    prm.no_penetration_xi = m.required("xi").as_positive();
-  }
-  prm.surface_tension_wu =
-      top.get_choice("surface_tension_model", {"hu_adams", "wu"}, "hu_adams") == "wu";
   if (auto b = top.optional("boundary")) {
-    const YamlMap m = b->as_map({"phase", "density_update_interval"});
+    const YamlMap m = b->as_map(schema_keys_of("boundary", kCaseFile));
     if (auto phase = m.optional("phase")) prm.boundary.phase = phase_of(*phase);
-    prm.boundary.density_update_interval =
-        static_cast<int>(m.get_int("density_update_interval", 1));
-    if (prm.boundary.density_update_interval < 1)
-      m.required("density_update_interval").fail("expected an integer >= 1");
   }
-
-  {
-    const YamlMap t = top.required("time").as_map(
-        {"scheme", "end", "output_interval", "dt_initial", "variable_dt", "cfl", "first_output"});
-    prm.time.scheme = choose<TimeScheme>(t, "scheme",
-                                         {{"predictor_corrector", TimeScheme::PredictorCorrector},
-                                          {"symplectic", TimeScheme::Symplectic}},
-                                         TimeScheme::PredictorCorrector);
-    prm.time.end = t.required("end").as_positive();
-    prm.time.output_interval = t.required("output_interval").as_positive();
-    prm.time.dt_initial = t.optional("dt_initial") ? t.required("dt_initial").as_positive() : 1e-5;
-    prm.time.variable_dt = t.get_bool("variable_dt", true);
-    prm.time.cfl = t.optional("cfl") ? t.required("cfl").as_positive() : 0.2;
-    if (prm.time.cfl > 1.0) t.required("cfl").fail("expected a CFL number in (0, 1]");
-    prm.time.first_output = t.get_double("first_output", 0.0);
-  }
-  if (auto f = top.optional("density_filter")) {
-    const YamlMap m = f->as_map({"type", "interval"});
-    prm.density_filter.type = choose<DensityFilterType>(m, "type",
-                                                        {{"none", DensityFilterType::None},
-                                                         {"shepard", DensityFilterType::Shepard},
-                                                         {"mls", DensityFilterType::Mls}},
-                                                        DensityFilterType::None);
-    prm.density_filter.interval = static_cast<int>(m.get_int("interval", 30));
-    if (prm.density_filter.type != DensityFilterType::None && prm.density_filter.interval < 1)
-      m.required("interval").fail("expected an integer >= 1");
-  }
-  prm.continuity = choose<ContinuityForm>(top, "continuity",
-                                          {{"standard", ContinuityForm::Standard},
-                                           {"multiphase", ContinuityForm::Multiphase},
-                                           {"summation", ContinuityForm::Summation}},
-                                          ContinuityForm::Standard);
-  prm.kernel_gradient_correction =
-      top.get_choice("kernel_correction", {"none", "gradient"}, "none") == "gradient";
-  if (auto sh = top.optional("shifting"))
-    read_shifting(sh->as_map({"coefficient", "low_velocity_floor", "taylor_correction",
-                              "concentration_gradient", "surface_alpha"}),
-                  false, prm.shifting);
+  if (prm.density_filter.type != DensityFilterType::None && prm.density_filter.interval < 1)
+    top.required("density_filter")
+        .as_map({"type", "interval"})
+        .required("interval")
+        .fail("expected an integer >= 1 (steps between filter passes)");
+  prm.shifting.enabled = top.has("shifting"); // a case switches shifting on by its map
   if (auto ins = top.optional("insertion")) read_insertions(*ins, prm);
-  prm.xsph_epsilon = top.get_double("xsph_epsilon", 0.0);
-  {
-    const long long seed = top.get_int("seed", 1);
-    if (seed < 0) top.required("seed").fail("expected an integer >= 0");
-    prm.seed = static_cast<std::uint64_t>(seed);
-  }
 
   for (const auto& item : top.required("fluid").as_list()) {
-    const YamlMap m = item.as_map({"phase", "box", "sphere", "circle", "hydrostatic_surface"});
+    const YamlMap m = item.as_map(schema_keys_of("fluid[]", kCaseFile));
     FluidRegion region;
     region.where = item.where();
     region.phase = phase_of(m.required("phase"));
@@ -284,7 +173,7 @@ CaseSpec read_case(const std::string& file) {
   if (spec.fluid.empty()) top.required("fluid").fail("expected at least one fluid region");
 
   if (auto walls = top.optional("walls")) {
-    const YamlMap m = walls->as_map({"container", "plates"});
+    const YamlMap m = walls->as_map(schema_keys_of("walls", kCaseFile));
     if (auto container = m.optional("container")) {
       for (const auto& side : container->as_list()) {
         const std::vector<std::string> sides =

@@ -4,6 +4,8 @@
 
 #include "params.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <array>
 #include <optional>
 #include <string>
@@ -37,6 +39,7 @@ struct InitialVelocity {
 
 struct CaseSpec {
   std::string source;
+  YAML::Node document; // the case as read, --set overrides included
   std::string description;
   Params params; // filled except counts and masses
   std::vector<FluidRegion> fluid;
@@ -46,6 +49,8 @@ struct CaseSpec {
   InitialVelocity initial_velocity;
 };
 
-CaseSpec read_case(const std::string& file);
+// `overrides` are --set KEY=VALUE texts, applied to the file's YAML before it is read and
+// checked like the rest of it (messages name the --set).
+CaseSpec read_case(const std::string& file, const std::vector<std::string>& overrides = {});
 
 } // namespace intusph::gen

@@ -5,6 +5,7 @@
 #include "command_line.hpp"
 #include "error.hpp"
 #include "geometry.hpp"
+#include "parameter_schema.hpp"
 #include "run_directory.hpp"
 #include "sphysics_answers.hpp"
 #include "sphysics_format.hpp"
@@ -12,9 +13,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <yaml-cpp/yaml.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <iostream>
 
 using namespace intusph;
@@ -34,6 +39,36 @@ void print_summary(const Params& prm, double seconds) {
     std::printf("  moving boundary  %9zu particles\n", prm.moving_boundary_particles);
   std::printf("  total            %9zu particles, generated in %.3f s\n", prm.total_particles,
               seconds);
+}
+
+// The case as it was generated: the file itself, or with --set overrides the document they
+// produced, headed by the command (the original's comments are not kept then).
+void write_case_copy(const std::string& case_file, const gen::CaseSpec& spec,
+                     const std::vector<std::string>& overrides, const std::string& target) {
+  if (overrides.empty()) {
+    std::filesystem::copy_file(case_file, target);
+    return;
+  }
+  YAML::Node document = YAML::Clone(spec.document);
+  // Overridden values carry the reader's --set tag; the copy is plain YAML.
+  std::function<void(YAML::Node)> untag = [&](YAML::Node node) {
+    if (node.Tag() == "!intusph-set") node.SetTag("?");
+    if (node.IsMap() || node.IsSequence())
+      for (auto it = node.begin(); it != node.end(); ++it)
+        untag(node.IsMap() ? it->second : *it);
+  };
+  untag(document);
+  std::string command = "case " + case_file + " with";
+  for (const auto& o : overrides)
+    command += " --set " + o;
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << YAML::Comment(command + " (written by intusph-gen; the original's comments are "
+                                 "not kept)");
+  out << document;
+  std::ofstream stream(target);
+  stream << out.c_str() << "\n";
+  if (!stream) throw OutputError(target + ": write failed");
 }
 
 } // namespace
@@ -60,6 +95,20 @@ int main(int argc, char** argv) {
   app.add_option("--max-particles", max_particles,
                  "refuse cases estimated above this many particles (default 50 million)")
       ->check(at_least(1));
+  std::vector<std::string> overrides;
+  app.add_option("--set", overrides,
+                 "KEY=VALUE: override a case.yaml key before it is read (repeatable), e.g.\n"
+                 "--set spacing=0.001 --set time.end=0.2 --set phases.1.sound_speed=30\n"
+                 "(list entries by index from 0); checked like the file, against the schema")
+      ->take_all();
+  app.add_flag_callback(
+      "--list-keys",
+      [] {
+        print_schema(std::cout);
+        throw CLI::Success();
+      },
+      "print every case.yaml and params.yaml key (type, unit, range, default, files, "
+      "description) and exit");
   bool force = false;
   app.add_flag("--force", force,
                "replace RUNDIR even if it is not an earlier intusph run directory (by default "
@@ -75,8 +124,9 @@ int main(int argc, char** argv) {
     Params prm;
     ParticleSet particles;
     sphysics::Indat indat;
+    gen::CaseSpec spec;
     if (!case_file.empty()) {
-      gen::CaseSpec spec = gen::read_case(case_file);
+      spec = gen::read_case(case_file, overrides);
       particles = gen::build_particles(spec, max_particles);
       prm = spec.params;
       if (format == "sphysics") {
@@ -86,6 +136,8 @@ int main(int argc, char** argv) {
         indat = sphysics::indat_from_params(prm);
       }
     } else {
+      if (!overrides.empty())
+        throw InputError("--set overrides keys of a case.yaml, not of an SPHysics answer file");
       gen::SphysicsCase sc = gen::read_sphysics_answers(answers_file, max_particles);
       particles = std::move(sc.particles);
       prm = sc.params;
@@ -94,7 +146,7 @@ int main(int argc, char** argv) {
     }
     StagedDirectory out(run_dir, force);
     if (!case_file.empty())
-      std::filesystem::copy_file(case_file, out.file("case.yaml"));
+      write_case_copy(case_file, spec, overrides, out.file("case.yaml"));
     else
       std::filesystem::copy_file(answers_file, out.file("answers.txt"));
     write_params(prm, out.file("params.yaml"));

@@ -933,15 +933,12 @@ def _hydrostatic_layer_error(run, H, h, t_from):
     return float(np.max(np.abs(total / count)) / (1000.0 * 9.81 * H))
 
 
-def _variant_run(bindir, cases, runs, case_name, run_name, edits, *solver_args):
-    """Generates cases/CASE with text edits into runs/RUN and runs the solver on it."""
-    text = open(os.path.join(cases, case_name, "case.yaml")).read()
-    for old, new in edits:
-        text = text.replace(old, new)
-    case = os.path.join(runs, run_name + ".yaml")
-    open(case, "w").write(text)
+def _variant_run(bindir, cases, runs, case_name, run_name, overrides, *solver_args):
+    """Generates cases/CASE with `intusph-gen --set KEY=VALUE` overrides into runs/RUN (the
+    schema checks every one: a key that no longer exists stops the report) and runs the solver."""
     run = os.path.join(runs, run_name)
-    _tool(bindir, "intusph-gen", case, "-o", run)
+    sets = [a for key_value in overrides for a in ("--set", key_value)]
+    _tool(bindir, "intusph-gen", os.path.join(cases, case_name, "case.yaml"), *sets, "-o", run)
     _tool(bindir, "intusph-sph", run, "--quiet", *solver_args)
     return run
 
@@ -1002,7 +999,7 @@ def report(args):
 
     # 2. Hydrostatic tank, 2-D (coarse).
     run = _variant_run(bindir, cases, runs, "hydrostatic_tank_2d", "hydrostatic_2d",
-                       [("spacing: 0.01", "spacing: 0.02")] + ([("end: 2.0", "end: 1.0")] if args.quick else []))
+                       ["spacing=0.02"] + (["time.end=1.0"] if args.quick else []))
     end = 1.0 if args.quick else 2.0
     err = _hydrostatic_layer_error(run, 0.5, 1.3 * 0.02, end - 0.5)
     profile(argparse.Namespace(run=run, line="z", at="0.25", field="pressure", time=None, width=0.5, hydrostatic=0.5, output=out))
@@ -1055,7 +1052,7 @@ def report(args):
 
     # 6. Taylor-Green vortex, Re = 100 (0.5 s in quick mode).
     run = _variant_run(bindir, cases, runs, "taylor_green_2d", "taylor_green_2d",
-                       [("end: 1.0", "end: 0.5")] if args.quick else [], "--no-vtu")
+                       ["time.end=0.5"] if args.quick else [], "--no-vtu")
     rate, theory = decay(argparse.Namespace(run=run, re=100.0, output=out))
     rows.append(("Taylor-Green vortex 2-D, Re = 100, dx = 0.02", "-", f"velocity decay {theory:.4f} 1/s within 5 %",
                  f"{rate:.4f} 1/s ({100 * (rate / theory - 1):+.1f} %)", abs(rate / theory - 1) < 0.05, "decay.png"))

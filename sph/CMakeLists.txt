@@ -8,7 +8,8 @@ add_library(intusph_io STATIC
   io/sphysics_format.cpp
   io/run_directory.cpp
   io/install_layout.cpp
-  io/interrupt_cleanup.cpp)
+  io/interrupt_cleanup.cpp
+  io/parameter_schema.cpp)
 target_include_directories(intusph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 # The build tree's bin folder (to tell a build-tree executable from an installed one), the
 # version and the commit, for the installed-data lookup and summary.json.

@@ -12,7 +12,8 @@ add_executable(intusph_tests
   test_analytic.cpp
   test_expansion.cpp
   test_bubble_growth.cpp
-  test_multiphase.cpp)
+  test_multiphase.cpp
+  test_schema.cpp)
 target_link_libraries(intusph_tests PRIVATE intusph_gen intusph_solver intusph_analytic Catch2::Catch2WithMain)
 target_include_directories(intusph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz) # the checkpoint fuzzer's run
 target_compile_definitions(intusph_tests PRIVATE

@@ -157,13 +157,14 @@ TEST_CASE("A CFL number above 1 is rejected (1e300 once overflowed the cell grid
   const auto r =
       run_gen(replace(kGoodCase, "time: {end: 0.1,", "time: {cfl: 1.0e300, end: 0.1,"), "cfl");
   CHECK(r.result.status == 2);
-  CHECK_THAT(r.result.output, ContainsSubstring("'time.cfl': expected a CFL number in (0, 1]"));
+  CHECK_THAT(r.result.output,
+             ContainsSubstring("'time.cfl': expected a value in (0, 1] (CFL number (5.85))"));
   CHECK(r.untouched);
 }
 
 TEST_CASE("A non-positive spacing is rejected", "[gen][bad-input]") {
   expect_error(run_gen(replace(kGoodCase, "spacing: 0.1", "spacing: -0.1"), "spacing"),
-               "'spacing': expected a positive number, got -0.1");
+               "'spacing': expected a value > 0 (particle spacing dx), got -0.1");
 }
 
 TEST_CASE("A region outside the domain is rejected", "[gen][bad-input]") {
@@ -233,10 +234,10 @@ TEST_CASE("Shifting settings outside their ranges are named", "[gen][bad-input]"
   const std::string with_shifting =
       replace(kGoodCase, "time:", "shifting: {coefficient: 2}\ntime:");
   expect_error(run_gen(replace(with_shifting, "coefficient: 2", "coefficient: 8"), "shift-a"),
-               "expected a shifting coefficient A between 1 and 6");
+               "expected a value in [1, 6] (shifting coefficient A of 5.67)");
   expect_error(
       run_gen(replace(with_shifting, "coefficient: 2", "low_velocity_floor: 0.9"), "shift-d0"),
-      "expected D0 / h^2 between 0.001");
+      "expected a value in [0.001, 0.5] (D0 / h^2, the floor of D (6.7");
   expect_error(run_gen(replace(with_shifting, "coefficient: 2", "concentration_gradient: lind"),
                        "shift-grad"),
                "concentration_gradient");

@@ -285,3 +285,42 @@ TEST_CASE("No-penetration force 5.86 between phases, and a reservoir phase's fix
   CHECK(eos_pressure(reservoir, 1.0) == 253312.5);
   CHECK(eos_pressure(reservoir, 5.0) == 253312.5);
 }
+
+// shifting.max_shift bounds each step's shift (the schema's demonstration option: one entry
+// in parameter_schema.cpp, one member in params.hpp, its use in particle_shifting.hpp).
+TEST_CASE("Shifting moves no particle further than max_shift h in a step", "[shifting]") {
+  const int n = 30;
+  const double dx = 1.0 / n, h = 1.3 * dx;
+  const kernels::Wendland<2> kernel(h);
+  Phase water;
+  water.B = 1e5;
+  PhaseTable phases({water});
+  CellList<2> cells;
+  cells.configure(2 * h, {true, true}, {0, 0}, {1, 1});
+  const auto largest_step = [&](double max_shift) {
+    ParticleState<2> s = lattice(n, 0.3, 7); // a disturbed lattice: large grad C
+    const ParticleState<2> before = s;
+    Params::Shifting options;
+    options.low_velocity_floor = 0.5;
+    options.gradient_sum = true;
+    options.max_shift = max_shift;
+    ShiftingScratch scratch;
+    cells.rebuild(s);
+    shift_particles<2>(s, cells, kernel, phases, options, 0.0, scratch,
+                       free_surface_threshold(2, 0));
+    double largest = 0;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      std::size_t j = 0;
+      while (before.id[j] != s.id[k])
+        ++j;
+      largest =
+          std::max(largest, std::hypot(s.x[0][k] - before.x[0][j], s.x[1][k] - before.x[1][j]));
+    }
+    return largest / h;
+  };
+  const double free = largest_step(1.0), capped = largest_step(0.01);
+  UNSCOPED_INFO("largest shift: " << free << " h uncapped, " << capped << " h capped at 0.01 h");
+  CHECK(free > 0.02);
+  CHECK(capped <= 0.01 * (1 + 1e-12));
+  CHECK(capped > 0.0099);
+}

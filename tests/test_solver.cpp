@@ -398,7 +398,7 @@ TEST_CASE("Bad run input gives one line and exit status 2", "[sph][bad-input]") 
   params.erase(air, next - air);
   params = std::regex_replace(params, std::regex("surface_tension:\n(  - [^\n]*\n)+"),
                               "surface_tension: []\n");
-  params = std::regex_replace(params, std::regex("track_bubble: air"), "track_bubble: none");
+  params = std::regex_replace(params, std::regex("track_bubble: \\{phase: air\\}\n"), "");
   test_support::write_file(dir / "two" / "params.yaml", params);
   r = solve(dir / "two", "--steps 1");
   INFO(r.output);
@@ -453,8 +453,9 @@ TEST_CASE("A finite blow-up is caught by the density and speed checks, naming ph
   const auto g =
       test_support::run(kGen + " '" + bad.string() + "' -o '" + (dir / "bad").string() + "'");
   CHECK(g.status == 2);
-  CHECK_THAT(g.output, ContainsSubstring("breakdown_checks.density_min") &&
-                           ContainsSubstring("expected a fraction of rho0 below 1"));
+  CHECK_THAT(g.output,
+             ContainsSubstring("breakdown_checks.density_min") &&
+                 ContainsSubstring("expected a value in (0, 1) (smallest liquid density"));
 }
 
 TEST_CASE("Density summation (thesis 5.30) recovers rho0 on a periodic lattice", "[sph][physics]") {

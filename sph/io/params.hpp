@@ -79,8 +79,8 @@ struct Params {
   int dimension = 3;
   KernelType kernel = KernelType::Wendland;
   double h = 0.0;
-  double h_coefficient = 0.0;
-  double spacing = 0.0; // particle spacing dx (equal on every axis)
+  double h_coefficient = 1.3; // h over dx (or over the lattice diagonal)
+  double spacing = 0.0;       // particle spacing dx (equal on every axis)
   LatticeType lattice = LatticeType::SimpleCubic;
   std::array<double, 3> domain_min{0, 0, 0};
   std::array<double, 3> domain_max{0, 0, 0};
@@ -103,7 +103,7 @@ struct Params {
 
   struct Time {
     TimeScheme scheme = TimeScheme::PredictorCorrector;
-    double dt_initial = 1e-4;
+    double dt_initial = 1e-5;
     bool variable_dt = true;
     double cfl = 0.2;
     double end = 1.0;
@@ -113,7 +113,7 @@ struct Params {
 
   struct Filter {
     DensityFilterType type = DensityFilterType::None;
-    int interval = 0;
+    int interval = 30; // steps between passes
   } density_filter;
 
   struct Boundary {
@@ -134,6 +134,7 @@ struct Params {
     // that the densities have followed (a strained lattice), where the difference is zero.
     bool gradient_sum = false;
     double surface_alpha = 0.1; // alpha_n of 5.70: the normal share kept at a surface
+    double max_shift = 0.2;     // the largest shift in one step, in h
   } shifting;
   // Gas insertion (mass transfer, thesis 6.6): a gas mass rate turned into new particles of
   // `phase` every `interval` seconds between start and end; one entry per fed bubble phase.
@@ -165,17 +166,11 @@ struct Params {
 
 // params.yaml round trip. read_params throws InputError naming file, line and key.
 void write_params(const Params& params, const std::string& file);
-// The `shifting` map, shared by the case file and params.yaml; `enabled` is read only where
-// allow_enabled_key (params.yaml), a case enables shifting by having the map.
-class YamlMap;
-void read_shifting(const YamlMap& map, bool allow_enabled_key, Params::Shifting& shifting);
 // The `insertion` map, or a list of them (phases must be read first): total_mass over
 // [start, end], or mass_rate.
 class YamlValue;
 void read_insertions(const YamlValue& value, Params& params);
 void write_insertion(YAML::Emitter& out, const Params& params);
-// The `breakdown_checks` map {density_min, density_max, speed}, shared by both files.
-void read_breakdown_checks(const YamlValue& value, Params::BreakdownChecks& checks);
 Params read_params(const std::string& file);
 
 } // namespace intusph

@@ -39,7 +39,13 @@ std::string join(const std::vector<std::string>& items) {
 }
 } // namespace
 
+namespace {
+// Values given by --set carry this tag, so their messages name the option, not a line.
+const std::string kOverrideTag = "!intusph-set";
+} // namespace
+
 std::string YamlValue::where() const {
+  if (node_.Tag() == kOverrideTag) return "--set " + path_;
   return file_ + mark_text(node_) + ": '" + path_ + "'";
 }
 
@@ -204,9 +210,71 @@ void YamlMap::check_keys() const {
   }
 }
 
-YamlValue load_yaml_file(const std::string& file) {
+namespace {
+void tag_override(YAML::Node node) {
+  node.SetTag(kOverrideTag);
+  if (node.IsSequence() || node.IsMap())
+    for (auto it = node.begin(); it != node.end(); ++it)
+      tag_override(node.IsMap() ? it->second : *it);
+}
+
+void apply_override(YAML::Node root, const std::string& path, const std::string& text) {
+  YAML::Node value;
   try {
-    return YamlValue(YAML::LoadFile(file), file, "");
+    value = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError("--set " + path + "=" + text + ": not a YAML value (" + e.msg + ")");
+  }
+  if (!value.IsDefined() || value.IsNull())
+    throw InputError("--set " + path + "=: expected a value after '='");
+  tag_override(value);
+  std::vector<std::string> segments;
+  std::size_t start = 0;
+  for (std::size_t dot; (dot = path.find('.', start)) != std::string::npos; start = dot + 1)
+    segments.push_back(path.substr(start, dot - start));
+  segments.push_back(path.substr(start));
+  // Walk (and where needed create) the maps down to the key; a numeric segment indexes a
+  // list that must already hold that entry.
+  std::vector<YAML::Node> chain = {root};
+  std::string walked;
+  for (std::size_t k = 0; k + 1 <= segments.size(); ++k) {
+    const std::string& key = segments[k];
+    YAML::Node& here = chain.back();
+    const bool last = k + 1 == segments.size();
+    walked += (walked.empty() ? "" : ".") + key;
+    if (here.IsSequence()) {
+      std::size_t index = 0;
+      try {
+        index = std::stoul(key);
+      } catch (const std::exception&) {
+        throw InputError("--set " + path + ": '" + walked + "' is a list; expected an index");
+      }
+      if (index >= here.size())
+        throw InputError("--set " + path + ": the list has " + std::to_string(here.size()) +
+                         " entries (indices from 0)");
+      if (last)
+        here[index] = value;
+      else
+        chain.push_back(here[index]);
+    } else {
+      if (!here.IsMap() && !here.IsNull())
+        throw InputError("--set " + path + ": '" + walked + "' is inside a value, not a map");
+      if (last)
+        here[key] = value;
+      else
+        chain.push_back(here[key]);
+    }
+  }
+}
+} // namespace
+
+YamlValue load_yaml_file(const std::string& file,
+                         const std::vector<std::pair<std::string, std::string>>& overrides) {
+  try {
+    YAML::Node root = YAML::LoadFile(file);
+    for (const auto& [path, text] : overrides)
+      apply_override(root, path, text);
+    return YamlValue(root, file, "");
   } catch (const YAML::BadFile&) {
     throw InputError(file + ": cannot open file");
   } catch (const YAML::ParserException& e) {

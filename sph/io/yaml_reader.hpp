@@ -14,6 +14,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace intusph {
@@ -78,7 +79,10 @@ private:
   std::vector<std::string> allowed_;
 };
 
-// Loads a YAML file; a syntax error becomes an InputError naming file and line.
-YamlValue load_yaml_file(const std::string& file);
+// Loads a YAML file; a syntax error becomes an InputError naming file and line. Each
+// override (dotted key path, YAML value text; a list entry by its index) replaces or adds
+// that key before anything reads it; a message about an overridden value names the --set.
+YamlValue load_yaml_file(const std::string& file,
+                         const std::vector<std::pair<std::string, std::string>>& overrides = {});
 
 } // namespace intusph

@@ -14,7 +14,8 @@
 // (Section 5.3.4.5). The fields carried by a shifted particle are corrected to first order,
 //   v_i += (grad v)_i . delta r_i,   rho_i += (grad rho)_i . delta r_i,
 // with the same difference-form gradients, so shifting moves particles through the flow
-// rather than dragging the flow along. The shift is limited to 0.2 h per step.
+// rather than dragging the flow along. The shift is limited to max_shift h per step (0.2 by
+// default: a fifth of h keeps a particle well inside its neighbourhood).
 // The difference form vanishes wherever C is uniform, and continuity densities follow the
 // particle spacing, so C stays uniform on a strained lattice (the hyperbolic points of a
 // Taylor-Green vortex) and the difference form leaves the strain alone; the sum form sees
@@ -62,7 +63,8 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
   };
   const double coefficient = options.coefficient, floor_h2 = options.low_velocity_floor;
   const bool taylor = options.taylor_correction, gradient_sum = options.gradient_sum;
-  const double h = kernel.h, support2 = 4.0 * h * h, w0 = kernel.w(0.0), max_shift = 0.2 * h;
+  const double h = kernel.h, support2 = 4.0 * h * h, w0 = kernel.w(0.0),
+               max_shift = options.max_shift * h;
   const std::size_t n = s.size();
   scratch.concentration.assign(n, 1.0);
   scratch.divergence.assign(n, double(Dim));
