@@ -4,8 +4,8 @@ add_library(intusph_analytic STATIC bubble_growth.cpp coating.cpp coated_steel.c
                                    xy_table.cpp)
 target_compile_definitions(intusph_analytic PUBLIC
                            INTUSPH_ANALYTIC_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_include_directories(intusph_analytic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(intusph_analytic PUBLIC intusph_io Eigen3::Eigen)
+# The analytic model needs only the core (errors, YAML, install layout), not VTK.
+target_link_libraries(intusph_analytic PUBLIC intusph_core Eigen3::Eigen)
 
 add_executable(intusph-analytic main.cpp)
 target_link_libraries(intusph-analytic PRIVATE intusph_analytic CLI11::CLI11)

@@ -1,6 +1,6 @@
-#include "bubble_growth.hpp"
+#include "analytic/bubble_growth.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <boost/numeric/odeint.hpp>
 
@@ -37,20 +37,17 @@ struct Rhs {
                ? (p.Pg0 / (p.gas_sound_speed * p.gas_sound_speed) + p.gas_rho0) * V0
                : p.Pg0 * V0 * p.molar_mass / (kGasConstant * p.gas_temperature);
   }
-  double shell_cubed(double R) const {
+  // S^3 - R^3 = S0^3 - R0^3 (2.9); 0 without cells.
+  double melt_cubed() const {
+    if (p.cell_density <= 0) return 0.0;
     const double S0 = p.initial_shell_radius();
-    return S0 * S0 * S0 + R * R * R - p.R0 * p.R0 * p.R0;
+    return S0 * S0 * S0 - p.R0 * p.R0 * p.R0;
   }
-  double shell_factor(double R) const {
-    if (p.cell_density <= 0) return 1.0;
-    const double S3 = shell_cubed(R), R3 = R * R * R;
-    return p.shell_factor == ShellFactor::Printed ? (S3 - R3) / S3 : S3 / (S3 - R3);
-  }
+  double shell_cubed(double R) const { return melt_cubed() + R * R * R; }
   void operator()(const State& y, State& dydt, double t) const {
     const double R = y[0], Pg = pressure(y);
-    const double laplace = (p.dimension == 2 ? 1.0 : 2.0) * p.sigma / R;
-    const double viscous = p.dimension == 2 ? 2.0 * p.eta : 4.0 * p.eta;
-    dydt[0] = R * (Pg - p.Pa - laplace) / viscous * shell_factor(R);
+    dydt[0] = R * amon_denson_strain_rate(Pg, p.Pa, p.sigma, p.eta, R, melt_cubed(), p.shell_factor,
+                                          p.dimension);
     const bool supplying =
         p.supply_time > 0 && t >= p.supply_start && t < p.supply_start + p.supply_time;
     dydt[1] =

@@ -75,4 +75,21 @@ BubbleRun integrate_bubble(const BubbleParameters& p, double end_time, double ou
 GasClosure parse_closure(const std::string& name); // throws InputError
 ShellFactor parse_shell_factor(const std::string& name);
 
+// The growth law both analytic paths use (this single bubble and the coating's cells of
+// expansion.hpp): Amon & Denson's cell model on Patel's equation, as a strain rate
+//   d(ln R)/dt = (Pg - Pa - d' sigma / R) / (2 d' eta) * shell,
+// d' = 2 in 3-D (2.8), 1 in 2-D. `melt_cubed` is S^3 - R^3 = S0^3 - R0^3 (the melt is
+// incompressible, 2.9); 0 means no shell (a single bubble, shell factor 1).
+inline double amon_denson_shell(double R, double melt_cubed, ShellFactor form) {
+  if (melt_cubed <= 0) return 1.0;
+  const double S3 = melt_cubed + R * R * R;
+  return form == ShellFactor::Printed ? melt_cubed / S3 : S3 / melt_cubed;
+}
+inline double amon_denson_strain_rate(double Pg, double Pa, double sigma, double eta, double R,
+                                      double melt_cubed, ShellFactor form, int dimension = 3) {
+  const double laplace = (dimension == 2 ? 1.0 : 2.0) * sigma / R;
+  const double viscous = dimension == 2 ? 2.0 * eta : 4.0 * eta;
+  return (Pg - Pa - laplace) / viscous * amon_denson_shell(R, melt_cubed, form);
+}
+
 } // namespace intusph::analytic

@@ -1,7 +1,7 @@
-#include "coated_steel.hpp"
+#include "analytic/coated_steel.hpp"
 
-#include "error.hpp"
-#include "steel.hpp"
+#include "analytic/steel.hpp"
+#include "sph/io/error.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -18,10 +18,10 @@
 // steel and the surface. Steel: EN 1993-1-2 specific heat, 7850 kg/m^3.
 #pragma once
 
-#include "coating.hpp"
-#include "expansion.hpp"
-#include "fire_curves.hpp"
-#include "steel.hpp"
+#include "analytic/coating.hpp"
+#include "analytic/expansion.hpp"
+#include "analytic/fire_curves.hpp"
+#include "analytic/steel.hpp"
 
 #include <optional>
 #include <string>

@@ -1,8 +1,8 @@
-#include "coating.hpp"
+#include "analytic/coating.hpp"
 
-#include "error.hpp"
-#include "install_layout.hpp"
-#include "yaml_reader.hpp"
+#include "sph/io/error.hpp"
+#include "sph/io/install_layout.hpp"
+#include "sph/io/yaml_reader.hpp"
 
 #include <cmath>
 #include <cstdlib>

@@ -5,8 +5,8 @@
 // replaces any of them with flags (--tga, --viscosity, --surface-tension, --coating).
 #pragma once
 
-#include "bubble_growth.hpp"
-#include "xy_table.hpp"
+#include "analytic/bubble_growth.hpp"
+#include "analytic/xy_table.hpp"
 
 #include <string>
 

@@ -1,6 +1,6 @@
-#include "expansion.hpp"
+#include "analytic/expansion.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,12 +45,10 @@ double Expansion::gas_pressure(int k) const {
 
 double Expansion::growth_rate(const Cell& cell, double lnR, double T) const {
   const CoatingData& c = coating_;
-  const double R = std::exp(lnR), R3 = R * R * R;
-  const double Pg = pressure(cell, lnR, T);
-  const double S03 = S0_ * S0_ * S0_, melt = S03 - R0_ * R0_ * R0_; // S^3 - R^3 stays S0^3 - R0^3
-  const double S3 = melt + R3;
-  const double shell = c.shell_factor == ShellFactor::Printed ? melt / S3 : S3 / melt;
-  return (Pg - c.ambient_pressure - 2.0 * c.sigma(T) / R) / (4.0 * c.eta(T)) * shell;
+  const double R = std::exp(lnR);
+  const double melt = S0_ * S0_ * S0_ - R0_ * R0_ * R0_; // S^3 - R^3 stays S0^3 - R0^3
+  return amon_denson_strain_rate(pressure(cell, lnR, T), c.ambient_pressure, c.sigma(T), c.eta(T),
+                                 R, melt, c.shell_factor);
 }
 
 void Expansion::advance(double dt, const std::vector<double>& T_new, double max_substep) {

@@ -19,7 +19,7 @@
 // and the viscous transient where eta is high.
 #pragma once
 
-#include "coating.hpp"
+#include "analytic/coating.hpp"
 
 #include <vector>
 

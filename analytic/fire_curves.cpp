@@ -1,6 +1,6 @@
-#include "fire_curves.hpp"
+#include "analytic/fire_curves.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <cmath>
 #include <fstream>

@@ -8,7 +8,7 @@
 // fast furnace curves of the thesis, which it gives only as figures.
 #pragma once
 
-#include "xy_table.hpp"
+#include "analytic/xy_table.hpp"
 
 #include <string>
 #include <vector>

@@ -3,17 +3,17 @@
 // conductivity and protected steel of Chapter 4 with its parametric study, the EN 13381-4
 // inverse, the specimen tables, a formulation screener and an explicit calibration. CSV
 // goes to standard output or to --output (written whole, then renamed).
-#include "bubble_growth.hpp"
-#include "coating.hpp"
-#include "command_line.hpp"
-#include "error.hpp"
-#include "expansion.hpp"
-#include "fire_curves.hpp"
-#include "interrupt_cleanup.hpp"
-#include "reconstruct.hpp"
-#include "specimens.hpp"
-#include "steel.hpp"
-#include "studies.hpp"
+#include "analytic/bubble_growth.hpp"
+#include "analytic/coating.hpp"
+#include "analytic/expansion.hpp"
+#include "analytic/fire_curves.hpp"
+#include "analytic/reconstruct.hpp"
+#include "analytic/specimens.hpp"
+#include "analytic/steel.hpp"
+#include "analytic/studies.hpp"
+#include "sph/io/command_line.hpp"
+#include "sph/io/error.hpp"
+#include "sph/io/interrupt_cleanup.hpp"
 
 #include <CLI/CLI.hpp>
 

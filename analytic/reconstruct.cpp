@@ -1,6 +1,6 @@
-#include "reconstruct.hpp"
+#include "analytic/reconstruct.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>

@@ -7,8 +7,8 @@
 // The residual of a specimen is ln(E_ours / E_thesis), so each counts by its relative miss.
 #pragma once
 
-#include "coating.hpp"
-#include "specimens.hpp"
+#include "analytic/coating.hpp"
+#include "analytic/specimens.hpp"
 
 #include <ostream>
 #include <string>

@@ -1,6 +1,6 @@
-#include "specimens.hpp"
+#include "analytic/specimens.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <cmath>
 #include <cstdlib>

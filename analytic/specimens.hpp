@@ -4,8 +4,8 @@
 // parameter on named training specimens.
 #pragma once
 
-#include "coated_steel.hpp"
-#include "coating.hpp"
+#include "analytic/coated_steel.hpp"
+#include "analytic/coating.hpp"
 
 #include <string>
 #include <vector>

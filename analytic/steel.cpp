@@ -1,6 +1,6 @@
-#include "steel.hpp"
+#include "analytic/steel.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 // adds). Steel specific heat c_a(T) from EN 1993-1-2 3.4.1.2; rho_a = 7850 kg/m^3.
 #pragma once
 
-#include "fire_curves.hpp"
+#include "analytic/fire_curves.hpp"
 
 #include <string>
 #include <vector>

@@ -1,7 +1,7 @@
-#include "studies.hpp"
+#include "analytic/studies.hpp"
 
-#include "error.hpp"
-#include "steel.hpp"
+#include "analytic/steel.hpp"
+#include "sph/io/error.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 // `csv` and a summary to standard error.
 #pragma once
 
-#include "coating.hpp"
-#include "specimens.hpp"
+#include "analytic/coating.hpp"
+#include "analytic/specimens.hpp"
 
 #include <array>
 #include <ostream>

@@ -1,6 +1,6 @@
-#include "xy_table.hpp"
+#include "analytic/xy_table.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <algorithm>
 #include <cmath>

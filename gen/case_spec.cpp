@@ -1,9 +1,9 @@
-#include "case_spec.hpp"
+#include "gen/case_spec.hpp"
 
-#include "equation_of_state.hpp"
-#include "error.hpp"
-#include "parameter_schema.hpp"
-#include "yaml_reader.hpp"
+#include "sph/io/error.hpp"
+#include "sph/io/parameter_schema.hpp"
+#include "sph/io/yaml_reader.hpp"
+#include "sph/physics/equation_of_state.hpp"
 
 #include <cmath>
 

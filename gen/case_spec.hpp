@@ -2,7 +2,7 @@
 // SPHysicsGen took as answers on standard input, written as a strict YAML schema.
 #pragma once
 
-#include "params.hpp"
+#include "sph/io/params.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,7 +1,7 @@
-#include "geometry.hpp"
+#include "gen/geometry.hpp"
 
-#include "equation_of_state.hpp"
-#include "error.hpp"
+#include "sph/io/error.hpp"
+#include "sph/physics/equation_of_state.hpp"
 
 #include <cmath>
 #include <cstdio>

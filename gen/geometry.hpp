@@ -3,8 +3,8 @@
 // plates of two staggered layers of fixed boundary particles, initial density and pressure.
 #pragma once
 
-#include "case_spec.hpp"
-#include "particles.hpp"
+#include "gen/case_spec.hpp"
+#include "sph/io/particles.hpp"
 
 namespace intusph::gen {
 

@@ -1,15 +1,15 @@
 // intusph-gen: the SPHysicsGen analogue. Reads a case (native YAML, or an original
 // SPHysicsGen_2D answer file) and writes a run directory: params.yaml (INDAT analogue),
 // particles.vtu (IPART analogue), and with --format sphysics also INDAT, IPART, matlabin.
-#include "case_spec.hpp"
-#include "command_line.hpp"
-#include "error.hpp"
-#include "geometry.hpp"
-#include "parameter_schema.hpp"
-#include "run_directory.hpp"
-#include "sphysics_answers.hpp"
-#include "sphysics_format.hpp"
-#include "vtu_io.hpp"
+#include "gen/case_spec.hpp"
+#include "gen/geometry.hpp"
+#include "gen/sphysics_answers.hpp"
+#include "sph/io/command_line.hpp"
+#include "sph/io/error.hpp"
+#include "sph/io/parameter_schema.hpp"
+#include "sph/io/run_directory.hpp"
+#include "sph/io/sphysics_format.hpp"
+#include "sph/io/vtu_io.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
-#include "sphysics_answers.hpp"
+#include "gen/sphysics_answers.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <cmath>
 #include <cstdlib>

@@ -9,8 +9,8 @@
 // the INDAT and IPART written from it match the original files to the printed digit.
 #pragma once
 
-#include "particles.hpp"
-#include "sphysics_format.hpp"
+#include "sph/io/particles.hpp"
+#include "sph/io/sphysics_format.hpp"
 
 #include <string>
 

@@ -1,29 +1,42 @@
-# intusph_io: the parameter schema, particle files (VTU, SPHysics formats) and error
-# reporting shared by intusph-gen and intusph-sph. The physics never includes it.
-add_library(intusph_io STATIC
+# The libraries, from the bottom up. Every include names its folder from the project root
+# ("sph/io/params.hpp"), so an include says where the file lives.
+#
+# intusph_core: errors, the parameter schema and params.yaml, strict YAML reading, the
+# install layout, interrupt clean-up. No VTK: the analytic tool links only this.
+add_library(intusph_core STATIC
   io/yaml_reader.cpp
+  io/parameter_schema.cpp
   io/params.cpp
-  io/particles.cpp
-  io/vtu_io.cpp
-  io/sphysics_format.cpp
-  io/run_directory.cpp
   io/install_layout.cpp
-  io/interrupt_cleanup.cpp
-  io/parameter_schema.cpp)
-target_include_directories(intusph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
+  io/interrupt_cleanup.cpp)
+target_include_directories(intusph_core PUBLIC ${PROJECT_SOURCE_DIR})
 # The build tree's bin folder (to tell a build-tree executable from an installed one), the
 # version and the commit, for the installed-data lookup and summary.json.
-target_compile_definitions(intusph_io PRIVATE
+target_compile_definitions(intusph_core PRIVATE
   INTUSPH_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   INTUSPH_VERSION="${PROJECT_VERSION}"
   INTUSPH_COMMIT="${INTUSPH_COMMIT}")
-target_link_libraries(intusph_io PUBLIC ${INTUSPH_YAML} ${VTK_LIBRARIES} ZLIB::ZLIB Threads::Threads)
+target_link_libraries(intusph_core PUBLIC ${INTUSPH_YAML} Threads::Threads)
+
+# intusph_io: particle files (VTU, the SPHysics formats) and staged run directories.
+add_library(intusph_io STATIC
+  io/particles.cpp
+  io/vtu_io.cpp
+  io/sphysics_format.cpp
+  io/run_directory.cpp)
+target_link_libraries(intusph_io PUBLIC intusph_core ${VTK_LIBRARIES} ZLIB::ZLIB)
 vtk_module_autoinit(TARGETS intusph_io MODULES ${VTK_LIBRARIES})
 
-# intusph_solver: the SPH solver (physics modules in physics/, driver in solver/).
-add_library(intusph_solver STATIC solver/solver.cpp solver/run_input.cpp io/run_outputs.cpp)
-target_include_directories(intusph_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/physics ${CMAKE_CURRENT_SOURCE_DIR}/solver)
-target_link_libraries(intusph_solver PUBLIC intusph_io Eigen3::Eigen OpenMP::OpenMP_CXX)
+# intusph_physics: the SPH modules of physics/ (header-only: the dimension and the options
+# are template arguments), on the core's parameter types.
+add_library(intusph_physics INTERFACE)
+target_link_libraries(intusph_physics INTERFACE intusph_core Eigen3::Eigen OpenMP::OpenMP_CXX)
 
+# intusph_solver: the driver of solver/ and its outputs (io/run_outputs: the writers take
+# the solver's particle state, so they build here, above the physics).
+add_library(intusph_solver STATIC solver/solver.cpp solver/run_input.cpp io/run_outputs.cpp)
+target_link_libraries(intusph_solver PUBLIC intusph_io intusph_physics)
+
+# intusph-sph links the generator for its benchmark, which builds its dam breaks from cases.
 add_executable(intusph-sph solver/main.cpp solver/benchmark.cpp)
 target_link_libraries(intusph-sph PRIVATE intusph_solver intusph_gen CLI11::CLI11)

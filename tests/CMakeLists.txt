@@ -15,7 +15,6 @@ add_executable(intusph_tests
   test_multiphase.cpp
   test_schema.cpp)
 target_link_libraries(intusph_tests PRIVATE intusph_gen intusph_solver intusph_analytic Catch2::Catch2WithMain)
-target_include_directories(intusph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz) # the checkpoint fuzzer's run
 target_compile_definitions(intusph_tests PRIVATE
   INTUSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   INTUSPH_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
@@ -24,7 +23,13 @@ target_compile_definitions(intusph_tests PRIVATE
   INTUSPH_ANALYTIC_EXE="$<TARGET_FILE:intusph-analytic>"
   INTUSPH_PYTHON="${INTUSPH_PYTHON}")
 add_dependencies(intusph_tests intusph-gen intusph-sph intusph-analytic)
-catch_discover_tests(intusph_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+# The Catch tag [quick] becomes the ctest label `quick`: ctest -L quick runs the fast subset
+# (about 80 tests, each under 1.5 s). Catch2 3.7's discovery cannot export every tag (that
+# came in 3.8), so the tests are discovered in two disjoint halves, the quick half labelled;
+# inside the test binary any tag still selects (intusph_tests "[schema]").
+catch_discover_tests(intusph_tests TEST_SPEC "[quick]" WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+                     PROPERTIES LABELS quick)
+catch_discover_tests(intusph_tests TEST_SPEC "~[quick]" WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # intusph-post (Python) on small runs; needs the interpreter with numpy, matplotlib and vtk.
 add_test(NAME intusph_post_subcommands

@@ -1,10 +1,10 @@
 // intusph-analytic against analytic and published values: Appendix B of the thesis, the fire
 // curves, EN 1993-1-2's steel specific heat, and the protected-steel step against an
 // independent quadrature; bad input names file, row and column.
-#include "bubble_growth.hpp"
-#include "error.hpp"
-#include "fire_curves.hpp"
-#include "steel.hpp"
+#include "analytic/bubble_growth.hpp"
+#include "analytic/fire_curves.hpp"
+#include "analytic/steel.hpp"
+#include "sph/io/error.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch_approx.hpp>
@@ -18,7 +18,7 @@ using namespace intusph::analytic;
 using Catch::Matchers::ContainsSubstring;
 
 TEST_CASE("Appendix B: closed bubble 10.67 mm, constant-pressure bubble 11.17 mm at 0.05 s",
-          "[analytic][patel]") {
+          "[analytic][patel][quick]") {
   for (Integrator integrator : {Integrator::Adaptive, Integrator::FixedRk4}) {
     BubbleParameters p; // R0 10 mm, Pg0 1.35 atm, eta 4000 Pa s, sigma 0.028 N/m
     p.closure = GasClosure::Closed;
@@ -37,7 +37,7 @@ TEST_CASE("Appendix B: closed bubble 10.67 mm, constant-pressure bubble 11.17 mm
 }
 
 TEST_CASE("Mass supply closure keeps the ideal-gas law: Pg V = (m0 + dm) Rg T / M",
-          "[analytic][patel]") {
+          "[analytic][patel][quick]") {
   BubbleParameters p;
   p.closure = GasClosure::MassSupply;
   p.Pg0 = 101325.0 + 2 * p.sigma / p.R0;
@@ -63,7 +63,7 @@ TEST_CASE("Mass supply closure keeps the ideal-gas law: Pg V = (m0 + dm) Rg T / 
             .epsilon(1e-8));
 }
 
-TEST_CASE("Fire curves: ISO 834, hydrocarbon, smouldering", "[analytic][fire]") {
+TEST_CASE("Fire curves: ISO 834, hydrocarbon, smouldering", "[analytic][fire][quick]") {
   const FireCurve iso = FireCurve::named("iso834");
   CHECK(iso.temperature(30 * 60) == Catch::Approx(841.8).margin(0.1)); // EN 1991-1-2 tables
   CHECK(iso.temperature(60 * 60) == Catch::Approx(945.3).margin(0.1));
@@ -75,7 +75,7 @@ TEST_CASE("Fire curves: ISO 834, hydrocarbon, smouldering", "[analytic][fire]") 
   CHECK(sm.temperature(21 * 60) == Catch::Approx(350.0).margin(2.0));
 }
 
-TEST_CASE("EN 1993-1-2 steel specific heat", "[analytic][steel]") {
+TEST_CASE("EN 1993-1-2 steel specific heat", "[analytic][steel][quick]") {
   CHECK(steel_specific_heat(20) == Catch::Approx(439.8).margin(0.1));
   CHECK(steel_specific_heat(735 - 1e-9) == Catch::Approx(5000.0).margin(1.0));
   CHECK(steel_specific_heat(1000) == 650.0);
@@ -83,7 +83,7 @@ TEST_CASE("EN 1993-1-2 steel specific heat", "[analytic][steel]") {
 
 TEST_CASE(
     "Protected steel step against an independent quadrature (constant fire, no coating capacity)",
-    "[analytic][steel]") {
+    "[analytic][steel][quick]") {
   const auto dir = test_support::temp_dir("steel");
   test_support::write_file(dir / "fire.csv", "time_s,temperature_C\n0,500\n1e6,500\n");
   const FireCurve fire = FireCurve::from_csv((dir / "fire.csv").string());
@@ -114,7 +114,7 @@ TEST_CASE(
 }
 
 TEST_CASE("Analytic bad input: non-monotonic fire curve, zero DFT, negative viscosity",
-          "[analytic][bad-input]") {
+          "[analytic][bad-input][quick]") {
   const auto dir = test_support::temp_dir("analytic-bad");
   test_support::write_file(dir / "fire.csv", "time_s,temperature_C\n0,20\n60,300\n30,400\n");
   CHECK_THROWS_WITH(FireCurve::from_csv((dir / "fire.csv").string()),
@@ -134,7 +134,7 @@ TEST_CASE("Analytic bad input: non-monotonic fire curve, zero DFT, negative visc
 
 TEST_CASE(
     "Amon & Denson cell model: volume conserved, printed factor slows and reciprocal speeds growth",
-    "[analytic][cell]") {
+    "[analytic][cell][quick]") {
   BubbleParameters p;
   p.closure = GasClosure::ConstantPressure;
   const double single = integrate_bubble(p, 0.05, 0.05, Integrator::Adaptive).samples.back().R;

@@ -82,7 +82,7 @@ void expect_error(const GenRun& run, const std::string& fragment) {
 }
 } // namespace
 
-TEST_CASE("The good case replaces an earlier run directory", "[gen][bad-input]") {
+TEST_CASE("The good case replaces an earlier run directory", "[gen][bad-input][quick]") {
   const fs::path dir = test_support::temp_dir("good");
   const fs::path file = dir / "case.yaml", run = dir / "run";
   test_support::write_file(file, kGoodCase);
@@ -100,7 +100,7 @@ TEST_CASE("The good case replaces an earlier run directory", "[gen][bad-input]")
 }
 
 TEST_CASE("intusph-gen -o never replaces what is not an earlier run directory unless --force",
-          "[gen][bad-input]") {
+          "[gen][bad-input][quick]") {
   const fs::path dir = test_support::temp_dir("gen-output-guard");
   const fs::path file = dir / "case.yaml";
   test_support::write_file(file, kGoodCase);
@@ -133,19 +133,19 @@ TEST_CASE("intusph-gen -o never replaces what is not an earlier run directory un
   CHECK(fs::is_directory(plain));
 }
 
-TEST_CASE("A misspelt key is rejected with the nearest valid key", "[gen][bad-input]") {
+TEST_CASE("A misspelt key is rejected with the nearest valid key", "[gen][bad-input][quick]") {
   expect_error(run_gen(replace(kGoodCase, "spacing:", "spacng:"), "key"),
                "case.yaml:3: unknown key 'spacng' (did you mean 'spacing'?)");
   expect_error(run_gen(replace(kGoodCase, "output_interval", "output_intervall"), "nested"),
                "unknown key 'time.output_intervall' (did you mean 'output_interval'?)");
 }
 
-TEST_CASE("A wrong type names file, line and key", "[gen][bad-input]") {
+TEST_CASE("A wrong type names file, line and key", "[gen][bad-input][quick]") {
   expect_error(run_gen(replace(kGoodCase, "spacing: 0.1", "spacing: fine"), "type"),
                "case.yaml:3: 'spacing': expected a number, got 'fine'");
 }
 
-TEST_CASE("A missing required key is named", "[gen][bad-input]") {
+TEST_CASE("A missing required key is named", "[gen][bad-input][quick]") {
   expect_error(run_gen(replace(kGoodCase, "time: {end: 0.1, output_interval: 0.01}",
                                "time: {output_interval: 0.01}"),
                        "missing"),
@@ -153,7 +153,7 @@ TEST_CASE("A missing required key is named", "[gen][bad-input]") {
 }
 
 TEST_CASE("A CFL number above 1 is rejected (1e300 once overflowed the cell grid)",
-          "[gen][bad-input]") {
+          "[gen][bad-input][quick]") {
   const auto r =
       run_gen(replace(kGoodCase, "time: {end: 0.1,", "time: {cfl: 1.0e300, end: 0.1,"), "cfl");
   CHECK(r.result.status == 2);
@@ -162,17 +162,17 @@ TEST_CASE("A CFL number above 1 is rejected (1e300 once overflowed the cell grid
   CHECK(r.untouched);
 }
 
-TEST_CASE("A non-positive spacing is rejected", "[gen][bad-input]") {
+TEST_CASE("A non-positive spacing is rejected", "[gen][bad-input][quick]") {
   expect_error(run_gen(replace(kGoodCase, "spacing: 0.1", "spacing: -0.1"), "spacing"),
                "'spacing': expected a value > 0 (particle spacing dx), got -0.1");
 }
 
-TEST_CASE("A region outside the domain is rejected", "[gen][bad-input]") {
+TEST_CASE("A region outside the domain is rejected", "[gen][bad-input][quick]") {
   expect_error(run_gen(replace(kGoodCase, "max: [1, 0.5]", "max: [1.5, 0.5]"), "outside"),
                "region lies partly outside the domain along x");
 }
 
-TEST_CASE("Phases that partly overlap are rejected", "[gen][bad-input]") {
+TEST_CASE("Phases that partly overlap are rejected", "[gen][bad-input][quick]") {
   const std::string text = kGoodCase + "  # second region\n";
   const std::string overlapping =
       replace(text, "  - {phase: water, box: {min: [0, 0], max: [1, 0.5]}}",
@@ -181,18 +181,18 @@ TEST_CASE("Phases that partly overlap are rejected", "[gen][bad-input]") {
   expect_error(run_gen(overlapping, "overlap"), "region partly overlaps");
 }
 
-TEST_CASE("An unknown phase in a region is named", "[gen][bad-input]") {
+TEST_CASE("An unknown phase in a region is named", "[gen][bad-input][quick]") {
   expect_error(run_gen(replace(kGoodCase, "{phase: water, box", "{phase: oil, box"), "phase"),
                "unknown phase 'oil'");
 }
 
-TEST_CASE("A surface tension pair naming an unknown phase is named", "[gen][bad-input]") {
+TEST_CASE("A surface tension pair naming an unknown phase is named", "[gen][bad-input][quick]") {
   const std::string text =
       kGoodCase + "surface_tension:\n  - {phases: [water, oil], sigma: 0.07}\n";
   expect_error(run_gen(text, "tension"), "'surface_tension[0].phases[1]': unknown phase 'oil'");
 }
 
-TEST_CASE("A reservoir phase without a pressure is rejected", "[gen][bad-input]") {
+TEST_CASE("A reservoir phase without a pressure is rejected", "[gen][bad-input][quick]") {
   const std::string empty = replace(kGoodCase, "gamma: 1.4,", "gamma: 1.4, reservoir_pressure: ,");
   expect_error(run_gen(empty, "reservoir"), "'phases[1].reservoir_pressure': expected a number");
   const std::string negative =
@@ -203,7 +203,7 @@ TEST_CASE("A reservoir phase without a pressure is rejected", "[gen][bad-input]"
   expect_error(run_gen(flag, "reservoir-flag"), "reservoir_pressure");
 }
 
-TEST_CASE("A SPHysics answer file that ends early is rejected", "[gen][bad-input]") {
+TEST_CASE("A SPHysics answer file that ends early is rejected", "[gen][bad-input][quick]") {
   const fs::path dir = test_support::temp_dir("bad-answers");
   const fs::path answers = dir / "Case1.txt";
   test_support::write_file(answers, "0  start\n5  kernel\n1  algorithm\n");
@@ -218,19 +218,19 @@ TEST_CASE("A SPHysics answer file that ends early is rejected", "[gen][bad-input
 }
 
 TEST_CASE("A key given twice is an error naming both lines, not a silent first-wins",
-          "[gen][bad-input]") {
+          "[gen][bad-input][quick]") {
   expect_error(run_gen(replace(kGoodCase, "spacing: 0.1", "spacing: 0.1\nspacing: 0.05"), "dup"),
                "case.yaml:4: duplicate key 'spacing' (first given on line 3)");
   expect_error(run_gen(replace(kGoodCase, "end: 0.1,", "end: 0.1, end: 0.2,"), "dup-nested"),
                "duplicate key 'time.end'");
 }
 
-TEST_CASE("A YAML syntax error names the line", "[gen][bad-input]") {
+TEST_CASE("A YAML syntax error names the line", "[gen][bad-input][quick]") {
   expect_error(run_gen(replace(kGoodCase, "dimension: 2", "dimension: [2"), "syntax"),
                "YAML syntax error");
 }
 
-TEST_CASE("Shifting settings outside their ranges are named", "[gen][bad-input]") {
+TEST_CASE("Shifting settings outside their ranges are named", "[gen][bad-input][quick]") {
   const std::string with_shifting =
       replace(kGoodCase, "time:", "shifting: {coefficient: 2}\ntime:");
   expect_error(run_gen(replace(with_shifting, "coefficient: 2", "coefficient: 8"), "shift-a"),
@@ -244,7 +244,7 @@ TEST_CASE("Shifting settings outside their ranges are named", "[gen][bad-input]"
 }
 
 TEST_CASE("Command-line errors of every tool are one line and exit status 2; --help exits 0",
-          "[gen][sph][analytic][bad-input]") {
+          "[gen][sph][analytic][bad-input][quick]") {
   const std::string gen = INTUSPH_GEN_EXE, sph = INTUSPH_SPH_EXE, analytic = INTUSPH_ANALYTIC_EXE;
   const std::vector<std::pair<std::string, std::string>> errors = {
       {sph + " --bogus", "intusph-sph: error: The following argument was not expected: --bogus"},
@@ -283,7 +283,7 @@ TEST_CASE("Command-line errors of every tool are one line and exit status 2; --h
 }
 
 TEST_CASE("A spacing that would need more particles than the limit is refused before allocating",
-          "[gen][bad-input]") {
+          "[gen][bad-input][quick]") {
   expect_error(run_gen(replace(kGoodCase, "spacing: 0.1", "spacing: 1.0e-6"), "huge"),
                "'spacing': 1e-06 m gives up to 1e+12 particles, more than the limit of 5e+07 "
                "(raise it with --max-particles)");
@@ -298,7 +298,7 @@ TEST_CASE("A spacing that would need more particles than the limit is refused be
 }
 
 TEST_CASE("A full disk stops intusph-gen with one line and leaves no run behind",
-          "[gen][bad-input][io]") {
+          "[gen][bad-input][io][quick]") {
   const fs::path dir = test_support::temp_dir("disk-full"), disk = dir / "disk";
   fs::create_directories(disk);
   // A 24 kB file system: too small for the case's particles.vtu.
@@ -321,7 +321,7 @@ TEST_CASE("A full disk stops intusph-gen with one line and leaves no run behind"
 }
 
 TEST_CASE("Staging folders of killed generations are removed by the next one beside them",
-          "[gen][bad-input]") {
+          "[gen][bad-input][quick]") {
   const fs::path dir = test_support::temp_dir("abandoned-staging");
   test_support::write_file(dir / "case.yaml", kGoodCase);
   const long dead = dead_process_id();
@@ -340,7 +340,7 @@ TEST_CASE("Staging folders of killed generations are removed by the next one bes
 }
 
 TEST_CASE("Ctrl-C while intusph-gen writes leaves the earlier run as it was and no staging folder",
-          "[gen][bad-input][io]") {
+          "[gen][bad-input][io][quick]") {
   const fs::path dir = test_support::temp_dir("gen-interrupt");
   test_support::write_file(dir / "small.yaml", kGoodCase);
   // Half a million particles: their particles.vtu takes about a second to write.
@@ -367,7 +367,7 @@ TEST_CASE("Ctrl-C while intusph-gen writes leaves the earlier run as it was and 
 }
 
 TEST_CASE("A generation killed between its two renames gets its earlier run back next time",
-          "[gen][bad-input]") {
+          "[gen][bad-input][quick]") {
   const fs::path dir = test_support::temp_dir("killed-commit");
   test_support::write_file(dir / "case.yaml", kGoodCase);
   const long dead = dead_process_id();
@@ -385,7 +385,7 @@ TEST_CASE("A generation killed between its two renames gets its earlier run back
 }
 
 TEST_CASE("A disk that fills during a run stops intusph-sph at once with exit 4",
-          "[sph][bad-input][io]") {
+          "[sph][bad-input][io][quick]") {
   const fs::path dir = test_support::temp_dir("sph-disk-full"), disk = dir / "disk";
   fs::create_directories(disk);
   // 64 kB: the run's inputs fit (about 20 kB), a few hundred diagnostics rows do not.
@@ -407,7 +407,7 @@ TEST_CASE("A disk that fills during a run stops intusph-sph at once with exit 4"
 }
 
 TEST_CASE("intusph-analytic -o a device writes through it, never renames a file over it",
-          "[analytic][bad-input][io]") {
+          "[analytic][bad-input][io][quick]") {
   const std::string fire = std::string(INTUSPH_ANALYTIC_EXE) + " fire iso834 --end 600";
   const auto to_stdout = test_support::run(fire + " -o /dev/stdout");
   CHECK(to_stdout.status == 0);

@@ -6,9 +6,9 @@
 // (fitted slope over the same window).
 // Also: insertion conserves the prescribed mass, respects its minimum distance, repeats
 // with its seed, survives a restart bit for bit, and refuses bad input before step one.
-#include "bubble_growth.hpp"
+#include "analytic/bubble_growth.hpp"
+#include "sph/io/vtu_io.hpp"
 #include "test_support.hpp"
-#include "vtu_io.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
@@ -195,7 +195,8 @@ TEST_CASE("Interface insertion puts the new gas next to the interface", "[sph][i
   CHECK(sum / count < R);
 }
 
-TEST_CASE("Bad insertion input is refused before the first step", "[sph][insertion][bad-input]") {
+TEST_CASE("Bad insertion input is refused before the first step",
+          "[sph][insertion][bad-input][quick]") {
   const auto dir = test_support::temp_dir("insert-bad");
   const std::string text = test_support::read_file(fs::path(INTUSPH_SOURCE_DIR) / "cases" /
                                                    "bubble_growth_2d_dxR020" / "case.yaml");

@@ -3,14 +3,14 @@
 // conductivity limits of 4.1, the thesis's qualitative findings (heating rate, nucleation
 // sites, one- against multi-layer, the ISO-extracted conductivity in other fires), the
 // transcription of Tables 3.1-3.5, calibration, the screener, and bad input.
-#include "bubble_growth.hpp"
-#include "coated_steel.hpp"
-#include "coating.hpp"
-#include "error.hpp"
-#include "expansion.hpp"
-#include "reconstruct.hpp"
-#include "specimens.hpp"
-#include "studies.hpp"
+#include "analytic/bubble_growth.hpp"
+#include "analytic/coated_steel.hpp"
+#include "analytic/coating.hpp"
+#include "analytic/expansion.hpp"
+#include "analytic/reconstruct.hpp"
+#include "analytic/specimens.hpp"
+#include "analytic/studies.hpp"
+#include "sph/io/error.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch_approx.hpp>
@@ -53,7 +53,7 @@ double largest(const std::vector<ScenarioSample>& h) {
 } // namespace
 
 TEST_CASE("Layer expansion at fixed temperature is the closed Amon & Denson cell",
-          "[analytic][expansion]") {
+          "[analytic][expansion][quick]") {
   CoatingData c = defaults();
   c.conversion = constant(2e-4); // converted at t = 0, so the nucleus starts pressurised
   c.viscosity = constant(2e6);
@@ -92,7 +92,7 @@ TEST_CASE("Layer expansion at fixed temperature is the closed Amon & Denson cell
 }
 
 TEST_CASE("3.1-3.5: converted mass raises the pressure of a bubble held at its volume",
-          "[analytic][expansion]") {
+          "[analytic][expansion][quick]") {
   CoatingData c = defaults();
   c.conversion = constant(0.01);
   c.viscosity = constant(1e30); // no growth
@@ -112,7 +112,7 @@ TEST_CASE("3.1-3.5: converted mass raises the pressure of a bubble held at its v
 }
 
 TEST_CASE("Char conductivity 4.1-4.7: solid at E = 1, gas in the fully porous limit",
-          "[analytic][conductivity]") {
+          "[analytic][conductivity][quick]") {
   CharModel m;
   const auto solid = char_conductivity(m, 1.0, 40.0, 300.0);
   CHECK(solid.apparent == Catch::Approx(m.solid_conductivity).epsilon(1e-12));
@@ -126,7 +126,7 @@ TEST_CASE("Char conductivity 4.1-4.7: solid at E = 1, gas in the fully porous li
 }
 
 TEST_CASE("Thesis finding: the expansion ratio falls as the heating rate rises (Fig. 4.1)",
-          "[analytic][expansion]") {
+          "[analytic][expansion][quick]") {
   const CoatingData c = defaults();
   double previous = 1e300;
   for (double rate : {2.0, 10.0, 50.0, 100.0}) {
@@ -209,7 +209,7 @@ TEST_CASE("Thesis findings of Chapter 4: one- and multi-layer part in the fast f
 }
 
 TEST_CASE("Tables 3.1-3.5 as transcribed give the thesis's and Zhang's MAPE",
-          "[analytic][tables]") {
+          "[analytic][tables][quick]") {
   const auto specimens = read_specimens();
   REQUIRE(specimens.size() == 45);
   const std::vector<std::tuple<std::string, double, double>> expected = {{"slow", 9.7, 25.2},
@@ -250,7 +250,7 @@ TEST_CASE("Calibration fits on the training specimens and reports the others",
                     ContainsSubstring("--parameter"));
 }
 
-TEST_CASE("The screener ranks formulations by time to 550 C", "[analytic][screen]") {
+TEST_CASE("The screener ranks formulations by time to 550 C", "[analytic][screen][quick]") {
   const auto dir = test_support::temp_dir("screen");
   const std::string data = default_data_dir();
   test_support::write_file(dir / "thin.yaml",
@@ -266,7 +266,7 @@ TEST_CASE("The screener ranks formulations by time to 550 C", "[analytic][screen
   CHECK_THAT(text, ContainsSubstring("\n2,stiff_melt,"));
 }
 
-TEST_CASE("Analytic data bad input names file, row and column", "[analytic][bad-input]") {
+TEST_CASE("Analytic data bad input names file, row and column", "[analytic][bad-input][quick]") {
   const auto dir = test_support::temp_dir("analytic-data-bad");
   test_support::write_file(dir / "tga.csv", "temperature_C,fraction_converted\n20,0\n300,1.2\n");
   CHECK_THROWS_WITH(CoatingData::load("", (dir / "tga.csv").string(), "", ""),

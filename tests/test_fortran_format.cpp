@@ -1,11 +1,11 @@
 // gfortran output formats, checked against lines of the original SPHysics files.
-#include "sphysics_format.hpp"
+#include "sph/io/sphysics_format.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 
 using namespace intusph::sphysics;
 
-TEST_CASE("list-directed REAL*4 matches gfortran", "[sphysics][format]") {
+TEST_CASE("list-directed REAL*4 matches gfortran", "[sphysics][format][quick]") {
   CHECK(list_real4(2.0f) == "   2.00000000    ");
   CHECK(list_real4(280285.719f) == "   280285.719    ");
   CHECK(list_real4(0.3f) == "  0.300000012    ");
@@ -17,7 +17,7 @@ TEST_CASE("list-directed REAL*4 matches gfortran", "[sphysics][format]") {
   CHECK(list_real4(3.90322953e-02f) == "   3.90322953E-02");
 }
 
-TEST_CASE("list-directed INTEGER, es13.7 and e16.8 match gfortran", "[sphysics][format]") {
+TEST_CASE("list-directed INTEGER, es13.7 and e16.8 match gfortran", "[sphysics][format][quick]") {
   CHECK(list_int(5) == "           5");
   CHECK(list_int(5123) == "        5123");
   CHECK(es13_7(0.03) == "3.0000000E-02");

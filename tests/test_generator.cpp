@@ -1,9 +1,9 @@
 // intusph-gen on every case folder: particle counts against hand-computed values, and the
 // placement rules (no particle of one phase inside another's region or a wall, hydrostatic
 // initial pressure, orifice hole).
-#include "case_spec.hpp"
-#include "equation_of_state.hpp"
-#include "geometry.hpp"
+#include "gen/case_spec.hpp"
+#include "gen/geometry.hpp"
+#include "sph/physics/equation_of_state.hpp"
 
 #include <catch2/catch_approx.hpp>
 #include <catch2/catch_test_macros.hpp>
@@ -67,7 +67,7 @@ fs::path case_path(const std::string& name) {
 }
 } // namespace
 
-TEST_CASE("Every case generates with the hand-computed particle counts", "[gen][cases]") {
+TEST_CASE("Every case generates with the hand-computed particle counts", "[gen][cases][quick]") {
   for (const auto& [name, expected] : kExpected) {
     SECTION(name) {
       gen::CaseSpec spec = gen::read_case(case_path(name).string());
@@ -82,7 +82,7 @@ TEST_CASE("Every case generates with the hand-computed particle counts", "[gen][
   }
 }
 
-TEST_CASE("Every case folder generates without error", "[gen][cases]") {
+TEST_CASE("Every case folder generates without error", "[gen][cases][quick]") {
   for (const auto& entry : fs::directory_iterator(fs::path(INTUSPH_SOURCE_DIR) / "cases")) {
     const fs::path file = entry.path() / "case.yaml";
     if (!fs::exists(file)) continue;
@@ -130,7 +130,7 @@ TEST_CASE("No two particles closer than half a spacing; phases stay in their reg
 }
 
 TEST_CASE("Hydrostatic initial state: p = rho0 g (H - z) exactly through the EoS",
-          "[gen][physics]") {
+          "[gen][physics][quick]") {
   gen::CaseSpec spec = gen::read_case(case_path("hydrostatic_tank_2d").string());
   const ParticleSet p = gen::build_particles(spec);
   const Phase& water = spec.params.phases[0];
@@ -145,7 +145,8 @@ TEST_CASE("Hydrostatic initial state: p = rho0 g (H - z) exactly through the EoS
   CHECK(worst < 1e-9);
 }
 
-TEST_CASE("Taylor-Green initial velocity field is divergence-free and periodic", "[gen][physics]") {
+TEST_CASE("Taylor-Green initial velocity field is divergence-free and periodic",
+          "[gen][physics][quick]") {
   gen::CaseSpec spec = gen::read_case(case_path("taylor_green_2d").string());
   const ParticleSet p = gen::build_particles(spec);
   double max_speed = 0, momentum_x = 0, momentum_z = 0;

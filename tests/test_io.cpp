@@ -1,12 +1,12 @@
 // Round trips of the files gen and sph exchange, and clear errors on damaged files.
-#include "checkpoint.hpp"
-#include "checkpoint_fuzz_run.hpp"
-#include "error.hpp"
-#include "params.hpp"
-#include "sphysics_answers.hpp"
-#include "sphysics_format.hpp"
+#include "gen/sphysics_answers.hpp"
+#include "sph/io/checkpoint.hpp"
+#include "sph/io/error.hpp"
+#include "sph/io/params.hpp"
+#include "sph/io/sphysics_format.hpp"
+#include "sph/io/vtu_io.hpp"
 #include "test_support.hpp"
-#include "vtu_io.hpp"
+#include "tests/fuzz/checkpoint_fuzz_run.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
@@ -28,7 +28,7 @@ ParticleSet sample_particles() {
 }
 } // namespace
 
-TEST_CASE("VTU particle files round-trip every field in double precision", "[io][vtu]") {
+TEST_CASE("VTU particle files round-trip every field in double precision", "[io][vtu][quick]") {
   const auto dir = test_support::temp_dir("vtu");
   const auto file = (dir / "p.vtu").string();
   const ParticleSet a = sample_particles();
@@ -49,7 +49,7 @@ TEST_CASE("VTU particle files round-trip every field in double precision", "[io]
   CHECK_FALSE(std::filesystem::exists(file + ".part"));
 }
 
-TEST_CASE("A truncated VTU file is rejected with its name", "[io][vtu][bad-input]") {
+TEST_CASE("A truncated VTU file is rejected with its name", "[io][vtu][bad-input][quick]") {
   const auto dir = test_support::temp_dir("vtu-trunc");
   const auto file = (dir / "p.vtu").string();
   write_particles_vtu(sample_particles(), file);
@@ -59,7 +59,7 @@ TEST_CASE("A truncated VTU file is rejected with its name", "[io][vtu][bad-input
   CHECK_THROWS_AS(read_particles_vtu((dir / "missing.vtu").string(), 3), InputError);
 }
 
-TEST_CASE("params.yaml round-trips", "[io][params]") {
+TEST_CASE("params.yaml round-trips", "[io][params][quick]") {
   Params prm;
   prm.case_name = "roundtrip";
   prm.dimension = 2;
@@ -105,7 +105,7 @@ TEST_CASE("params.yaml round-trips", "[io][params]") {
   CHECK(back.density_filter.interval == 20);
 }
 
-TEST_CASE("A truncated IPART is reported with the row count", "[io][sphysics][bad-input]") {
+TEST_CASE("A truncated IPART is reported with the row count", "[io][sphysics][bad-input][quick]") {
   const auto dir = test_support::temp_dir("ipart");
   const auto file = (dir / "IPART").string();
   test_support::write_file(file,
@@ -118,7 +118,7 @@ TEST_CASE("A truncated IPART is reported with the row count", "[io][sphysics][ba
 }
 
 TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regressions)",
-          "[io][bad-input][fuzz]") {
+          "[io][bad-input][fuzz][quick]") {
   const fs::path dir = fs::path(INTUSPH_SOURCE_DIR) / "tests" / "fuzz" / "regressions";
   // An INDAT integer entry beyond int (was undefined behaviour in the cast).
   CHECK_THROWS_AS(sphysics::params_from_indat(
@@ -154,7 +154,7 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
 }
 
 TEST_CASE("The checkpoint fuzzer's seed is a valid checkpoint, and one flipped byte is refused",
-          "[io][checkpoint][fuzz]") {
+          "[io][checkpoint][fuzz][quick]") {
   const fs::path seed =
       fs::path(INTUSPH_SOURCE_DIR) / "tests" / "fuzz" / "corpus" / "checkpoint" / "seed_2d_16.bin";
   ParticleState<2> s = fuzz::checkpoint_state();

@@ -1,14 +1,14 @@
 // Kernels and the interaction pass on particle arrangements built in the test: partition of
 // unity and normalisation of every kernel, the SPH pressure gradient of a linear field, and
 // the Bonet & Lok correction making it exact on a disordered lattice.
-#include "cell_list.hpp"
-#include "interactions.hpp"
-#include "interface_forces.hpp"
-#include "kernel_correction.hpp"
-#include "kernels.hpp"
-#include "particle_shifting.hpp"
-#include "particle_state.hpp"
-#include "phase_table.hpp"
+#include "sph/physics/cell_list.hpp"
+#include "sph/physics/interactions.hpp"
+#include "sph/physics/interface_forces.hpp"
+#include "sph/physics/kernel_correction.hpp"
+#include "sph/physics/kernels.hpp"
+#include "sph/physics/particle_shifting.hpp"
+#include "sph/physics/particle_state.hpp"
+#include "sph/physics/phase_table.hpp"
 
 #include <catch2/catch_approx.hpp>
 #include <catch2/catch_test_macros.hpp>
@@ -101,7 +101,8 @@ template <bool Corrected> double linear_divergence_error(double jitter) {
 
 } // namespace
 
-TEST_CASE("Every kernel integrates to one in 2-D and 3-D and its gradient is dW/dr", "[kernels]") {
+TEST_CASE("Every kernel integrates to one in 2-D and 3-D and its gradient is dW/dr",
+          "[kernels][quick]") {
   const double h = 0.013;
   CHECK(kernel_integral<2>(kernels::Wendland<2>(h)) == Catch::Approx(1.0).epsilon(1e-4));
   CHECK(kernel_integral<2>(kernels::CubicSpline<2>(h)) == Catch::Approx(1.0).epsilon(1e-4));
@@ -120,7 +121,7 @@ TEST_CASE("Every kernel integrates to one in 2-D and 3-D and its gradient is dW/
 
 TEST_CASE(
     "Divergence of a linear velocity field: close on a lattice, exact with gradient correction",
-    "[kernels][interactions]") {
+    "[kernels][interactions][quick]") {
   const double regular = linear_divergence_error<false>(0.0);
   const double disordered = linear_divergence_error<false>(0.25);
   const double corrected = linear_divergence_error<true>(0.25);
@@ -141,7 +142,8 @@ TEST_CASE(
   CHECK(corrected < 1e-9);  // Bonet & Lok: exact for linear fields
 }
 
-TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice", "[shifting]") {
+TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice",
+          "[shifting][quick]") {
   const int n = 30;
   const double dx = 1.0 / n, h = 1.3 * dx;
   ParticleState<2> s = lattice(n, 0.25, 11);
@@ -194,7 +196,7 @@ TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice
 // as on the strained lattice at a Taylor-Green hyperbolic point. Lind's sum gradient moves
 // the rows back to a symmetric stacking (offset 0 or dx/2).
 TEST_CASE("Shifting with the sum gradient repairs a slid lattice the difference form cannot see",
-          "[shifting]") {
+          "[shifting][quick]") {
   const int n = 30;
   const double dx = 1.0 / n, h = 1.3 * dx;
   const kernels::Wendland<2> kernel(h);
@@ -236,7 +238,7 @@ TEST_CASE("Shifting with the sum gradient repairs a slid lattice the difference 
 }
 
 TEST_CASE("No-penetration force 5.86 between phases, and a reservoir phase's fixed pressure",
-          "[interface]") {
+          "[interface][quick]") {
   const double h = 0.01, r = 0.5 * h;
   ParticleState<2> s;
   s.resize(2);
@@ -288,7 +290,7 @@ TEST_CASE("No-penetration force 5.86 between phases, and a reservoir phase's fix
 
 // shifting.max_shift bounds each step's shift (the schema's demonstration option: one entry
 // in parameter_schema.cpp, one member in params.hpp, its use in particle_shifting.hpp).
-TEST_CASE("Shifting moves no particle further than max_shift h in a step", "[shifting]") {
+TEST_CASE("Shifting moves no particle further than max_shift h in a step", "[shifting][quick]") {
   const int n = 30;
   const double dx = 1.0 / n, h = 1.3 * dx;
   const kernels::Wendland<2> kernel(h);

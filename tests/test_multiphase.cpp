@@ -2,9 +2,9 @@
 // pressure jump between the drop and the water around it against Young-Laplace, sigma / R
 // in 2-D and 2 sigma / R in 3-D. Coarse resolutions (dx/R = 0.25) run here; the target of
 // 5 % at dx/R = 0.1 is scaled linearly with dx/R to 12.5 %.
-#include "params.hpp"
+#include "sph/io/params.hpp"
+#include "sph/io/vtu_io.hpp"
 #include "test_support.hpp"
-#include "vtu_io.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 

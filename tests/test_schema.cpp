@@ -1,8 +1,8 @@
 // The parameter schema (sph/io/parameter_schema.hpp): well-formed entries whose defaults are
 // the Params defaults, every shipped case read through it, and intusph-gen's --set and
 // --list-keys end to end.
-#include "case_spec.hpp"
-#include "parameter_schema.hpp"
+#include "gen/case_spec.hpp"
+#include "sph/io/parameter_schema.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch_test_macros.hpp>
@@ -31,7 +31,8 @@ std::string case_file(const std::string& name) {
 }
 } // namespace
 
-TEST_CASE("Every schema key is well formed and its default is the Params default", "[schema]") {
+TEST_CASE("Every schema key is well formed and its default is the Params default",
+          "[schema][quick]") {
   std::set<std::string> paths;
   for (const auto& key : parameter_schema()) {
     INFO(key.path);
@@ -62,7 +63,7 @@ TEST_CASE("Every schema key is well formed and its default is the Params default
   }
 }
 
-TEST_CASE("Every shipped case reads through the schema", "[schema]") {
+TEST_CASE("Every shipped case reads through the schema", "[schema][quick]") {
   for (const auto& entry : fs::directory_iterator(fs::path(INTUSPH_SOURCE_DIR) / "cases")) {
     if (!fs::exists(entry.path() / "case.yaml")) continue;
     INFO(entry.path());
@@ -71,7 +72,7 @@ TEST_CASE("Every shipped case reads through the schema", "[schema]") {
 }
 
 TEST_CASE("intusph-gen --set changes a case as editing its file would, and the run records it",
-          "[schema][gen]") {
+          "[schema][gen][quick]") {
   const auto dir = test_support::temp_dir("set");
   // By hand: the case's text edited.
   std::string text = test_support::read_file(case_file("hydrostatic_tank_2d"));
@@ -109,7 +110,7 @@ TEST_CASE("intusph-gen --set changes a case as editing its file would, and the r
 }
 
 TEST_CASE("A bad --set is one line naming the option, exit 2, and nothing is written",
-          "[schema][gen][bad-input]") {
+          "[schema][gen][bad-input][quick]") {
   const auto dir = test_support::temp_dir("set-bad");
   const auto gen_with = [&](const std::string& set) {
     return test_support::run(kGen + " '" + case_file("hydrostatic_tank_2d") + "' --set '" + set +
@@ -133,7 +134,7 @@ TEST_CASE("A bad --set is one line naming the option, exit 2, and nothing is wri
   }
 }
 
-TEST_CASE("intusph-gen --list-keys prints the whole schema", "[schema][gen]") {
+TEST_CASE("intusph-gen --list-keys prints the whole schema", "[schema][gen][quick]") {
   const auto r = test_support::run(kGen + " --list-keys");
   REQUIRE(r.status == 0);
   for (const auto& key : parameter_schema()) {

@@ -1,15 +1,15 @@
 // intusph-sph physics and behaviour: side by side with the original SPHysics 2-D, the
 // hydrostatic tank (2-D and coarse 3-D), the dam-break front against Koshizuka & Oka,
 // conservation in a periodic box, bit-for-bit restart, and failures that name their cause.
-#include "case_spec.hpp"
-#include "geometry.hpp"
-#include "kernels.hpp"
-#include "params.hpp"
-#include "run_input.hpp"
-#include "solver.hpp"
-#include "sphysics_format.hpp"
+#include "gen/case_spec.hpp"
+#include "gen/geometry.hpp"
+#include "sph/io/params.hpp"
+#include "sph/io/sphysics_format.hpp"
+#include "sph/io/vtu_io.hpp"
+#include "sph/physics/kernels.hpp"
+#include "sph/solver/run_input.hpp"
+#include "sph/solver/solver.hpp"
 #include "test_support.hpp"
-#include "vtu_io.hpp"
 
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
@@ -235,7 +235,8 @@ TEST_CASE("Dam-break front against Koshizuka & Oka (1996)", "[sph][physics]") {
   CHECK(worst < 0.15);
 }
 
-TEST_CASE("Periodic box conserves mass exactly and momentum to round-off", "[sph][conservation]") {
+TEST_CASE("Periodic box conserves mass exactly and momentum to round-off",
+          "[sph][conservation][quick]") {
   const auto dir = test_support::temp_dir("periodic");
   // Without shifting: its first-order velocity correction does not conserve momentum.
   generate(variant("taylor_green_2d", {{"shifting:", "#shifting:"}}, dir), dir / "run");
@@ -306,7 +307,7 @@ TEST_CASE("Taylor-Green vortex, Re = 100: velocity decays at 8 pi^2 / Re within 
   CHECK(std::fabs(rate / theory - 1.0) < 0.05);
 }
 
-TEST_CASE("A restarted run is bit-for-bit the uninterrupted run", "[sph][restart]") {
+TEST_CASE("A restarted run is bit-for-bit the uninterrupted run", "[sph][restart][quick]") {
   const auto dir = test_support::temp_dir("restart");
   generate(source("cases/taylor_green_2d/case.yaml"), dir / "a");
   generate(source("cases/taylor_green_2d/case.yaml"), dir / "b");
@@ -333,7 +334,7 @@ TEST_CASE("A restarted run is bit-for-bit the uninterrupted run", "[sph][restart
 }
 
 TEST_CASE("A corrupt or truncated checkpoint is refused with one line, never a crash",
-          "[sph][restart][bad-input]") {
+          "[sph][restart][bad-input][quick]") {
   const auto dir = test_support::temp_dir("corrupt-checkpoint");
   generate(source("cases/taylor_green_2d/case.yaml"), dir / "run");
   REQUIRE(solve(dir / "run", "--end 0.03 --steps 5 --no-vtu").status == 0);
@@ -377,7 +378,7 @@ TEST_CASE("A corrupt or truncated checkpoint is refused with one line, never a c
   CHECK(r.status == 0);
 }
 
-TEST_CASE("Bad run input gives one line and exit status 2", "[sph][bad-input]") {
+TEST_CASE("Bad run input gives one line and exit status 2", "[sph][bad-input][quick]") {
   const auto dir = test_support::temp_dir("sph-bad");
   auto r = solve(dir / "missing", "");
   CHECK(r.status == 2);
@@ -407,7 +408,7 @@ TEST_CASE("Bad run input gives one line and exit status 2", "[sph][bad-input]") 
 }
 
 TEST_CASE("A run that blows up names particle, step and field and keeps the last good state",
-          "[sph][bad-input]") {
+          "[sph][bad-input][quick]") {
   const auto dir = test_support::temp_dir("sph-blowup");
   const fs::path file = variant(
       "hydrostatic_tank_2d",
@@ -428,7 +429,7 @@ TEST_CASE("A run that blows up names particle, step and field and keeps the last
 }
 
 TEST_CASE("A finite blow-up is caught by the density and speed checks, naming phase and field",
-          "[sph][bad-input]") {
+          "[sph][bad-input][quick]") {
   // A periodic Taylor-Green box stepped far beyond its stability limit: once it reached a
   // density of -7e18 and 5e15 m/s and exited 0, with every value still finite.
   const auto dir = test_support::temp_dir("sph-finite-blowup");
@@ -458,7 +459,8 @@ TEST_CASE("A finite blow-up is caught by the density and speed checks, naming ph
                  ContainsSubstring("expected a value in (0, 1) (smallest liquid density"));
 }
 
-TEST_CASE("Density summation (thesis 5.30) recovers rho0 on a periodic lattice", "[sph][physics]") {
+TEST_CASE("Density summation (thesis 5.30) recovers rho0 on a periodic lattice",
+          "[sph][physics][quick]") {
   const auto dir = test_support::temp_dir("summation");
   const fs::path file = variant("taylor_green_2d",
                                 {{"initial_velocity: {type: taylor_green, amplitude: 1.0}\n", ""},
@@ -490,7 +492,8 @@ TEST_CASE("Density summation (thesis 5.30) recovers rho0 on a periodic lattice",
   CHECK(std::fabs(std::stod(cells[11]) - 1000.0 * lattice_sum) < 1e-4);
 }
 
-TEST_CASE("The SPHysics 3-D Case 5 input runs from its INDAT and IPART", "[sph][reference]") {
+TEST_CASE("The SPHysics 3-D Case 5 input runs from its INDAT and IPART",
+          "[sph][reference][quick]") {
   const fs::path ref = fs::path(INTUSPH_REFERENCE_DIR) / "sphysics3d" / "case5_input";
   const auto dir = test_support::temp_dir("case5-run");
   for (const char* name : {"INDAT", "IPART"})
@@ -505,7 +508,7 @@ TEST_CASE("The SPHysics 3-D Case 5 input runs from its INDAT and IPART", "[sph][
 }
 
 TEST_CASE("A native case written with --format sphysics runs as an SPHysics directory",
-          "[sph][sphysics]") {
+          "[sph][sphysics][quick]") {
   const auto dir = test_support::temp_dir("native-sphysics");
   const fs::path file = variant("hydrostatic_tank_2d", {{"spacing: 0.01", "spacing: 0.02"}}, dir);
   generate(file, dir / "run", "--format sphysics");
@@ -541,7 +544,7 @@ TEST_CASE("Ctrl-C finishes the step, writes a checkpoint, and --restart complete
 }
 
 TEST_CASE("Phases whose pressure difference implies Mach > 0.3 are refused before the first step",
-          "[sph][bad-input]") {
+          "[sph][bad-input][quick]") {
   const auto dir = test_support::temp_dir("mach");
   // The orifice case with the thesis's water sound speed: 1.5 atm drives the water at
   // sqrt(2 dp / rho0) = 17.4 m/s, Mach 0.35 at 50 m/s.
@@ -569,7 +572,7 @@ TEST_CASE("Phases whose pressure difference implies Mach > 0.3 are refused befor
 }
 
 TEST_CASE("Divergence of position (5.71) marks the free surface in the VTU output",
-          "[sph][free-surface]") {
+          "[sph][free-surface][quick]") {
   const auto dir = test_support::temp_dir("free-surface");
   const fs::path file = variant("hydrostatic_tank_2d", {{"spacing: 0.01", "spacing: 0.02"}}, dir);
   generate(file, dir / "run");
@@ -612,7 +615,7 @@ TEST_CASE("Divergence of position (5.71) marks the free surface in the VTU outpu
 // the VTU field, and shifting kept its own default): the default written out is the same run,
 // bit for bit, and a threshold that makes every melt particle a surface one changes it.
 TEST_CASE("free_surface_threshold reaches the shifting's interface treatment (5.70)",
-          "[sph][free-surface][shifting]") {
+          "[sph][free-surface][shifting][quick]") {
   const auto dir = test_support::temp_dir("surface-threshold");
   const auto state_after_steps = [&](const std::string& name, const std::string& threshold) {
     const std::string extra = threshold.empty() ? "" : "\nfree_surface_threshold: " + threshold;
@@ -634,7 +637,7 @@ TEST_CASE("free_surface_threshold reaches the shifting's interface treatment (5.
 // The writers take a const view of the state (sph/io/run_outputs.hpp): whatever a run writes,
 // it computes the same trajectory.
 TEST_CASE("A run computes the same trajectory with or without its VTU and SPHysics outputs",
-          "[sph][output]") {
+          "[sph][output][quick]") {
   const auto dir = test_support::temp_dir("outputs-const");
   const fs::path file = source("cases/bubble_growth_2d_dxR020/case.yaml");
   generate(file, dir / "all");

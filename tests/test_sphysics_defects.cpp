@@ -3,14 +3,14 @@
 // correction, where check_limits leaves a deactivated particle and what it prints, and the
 // answer-file refusals (the line they name, the ideal gas). The same behaviours are checked
 // against the original's own output by the reference matrix (tests/sphysics_matrix.sh).
-#include "cell_list.hpp"
-#include "interactions.hpp"
-#include "kernels.hpp"
-#include "particle_state.hpp"
-#include "phase_table.hpp"
-#include "sphysics_format.hpp"
+#include "sph/io/sphysics_format.hpp"
+#include "sph/physics/cell_list.hpp"
+#include "sph/physics/interactions.hpp"
+#include "sph/physics/kernels.hpp"
+#include "sph/physics/particle_state.hpp"
+#include "sph/physics/phase_table.hpp"
+#include "sph/physics/time_step.hpp"
 #include "test_support.hpp"
-#include "time_step.hpp"
 
 #include <catch2/catch_approx.hpp>
 #include <catch2/catch_test_macros.hpp>
@@ -228,7 +228,7 @@ TEST_CASE("check_limits: a particle caught at the start of a step goes to (2 xma
 }
 
 TEST_CASE("Answer-file refusals name the answer line, and the ideal gas is refused cleanly",
-          "[sphysics][defects][gen][bad-input]") {
+          "[sphysics][defects][gen][bad-input][quick]") {
   struct Refusal {
     std::string answers, where, what;
   };

@@ -1,8 +1,8 @@
 // intusph-gen --from-sphysics against the original SPHysicsGen_2D output in
 // tests/reference/sphysics2d: INDAT, IPART and matlabin must match value by value to
 // the printed precision (here: as printed text, field by field).
-#include "sphysics_answers.hpp"
-#include "sphysics_format.hpp"
+#include "gen/sphysics_answers.hpp"
+#include "sph/io/sphysics_format.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch_test_macros.hpp>
@@ -44,7 +44,7 @@ void compare_files(const fs::path& ours, const fs::path& reference) {
 } // namespace
 
 TEST_CASE("SPHysicsGen_2D reference datasets are reproduced value by value",
-          "[sphysics][reference]") {
+          "[sphysics][reference][quick]") {
   const fs::path root = fs::path(INTUSPH_REFERENCE_DIR) / "sphysics2d";
   const auto dir = test_support::temp_dir("sphysics-ref");
   fs::create_directories(dir / "reference");
@@ -69,7 +69,7 @@ TEST_CASE("SPHysicsGen_2D reference datasets are reproduced value by value",
   }
 }
 
-TEST_CASE("SPHysics INDAT maps onto native parameters", "[sphysics][reference]") {
+TEST_CASE("SPHysics INDAT maps onto native parameters", "[sphysics][reference][quick]") {
   const fs::path ref = fs::path(INTUSPH_REFERENCE_DIR) / "sphysics2d" / "case1_dambreak";
   const auto dir = test_support::temp_dir("indat-mapping");
   const sphysics::Indat d = sphysics::read_indat((ref / "INDAT").string());
@@ -89,7 +89,7 @@ TEST_CASE("SPHysics INDAT maps onto native parameters", "[sphysics][reference]")
   CHECK(p.count(ParticleKind::Fluid) == 4322);
 }
 
-TEST_CASE("The SPHysics 3-D Case 5 input loads", "[sphysics][reference]") {
+TEST_CASE("The SPHysics 3-D Case 5 input loads", "[sphysics][reference][quick]") {
   const fs::path ref = fs::path(INTUSPH_REFERENCE_DIR) / "sphysics3d" / "case5_input";
   const auto dir = test_support::temp_dir("case5");
   REQUIRE(test_support::run("gzip -dc '" + (ref / "INDAT.gz").string() + "' > '" +

@@ -9,8 +9,8 @@
 // one InputError naming the file, never a crash or a silently wrong continuation.
 #pragma once
 
-#include "checkpoint_stream.hpp"
-#include "particle_state.hpp"
+#include "sph/io/checkpoint_stream.hpp"
+#include "sph/physics/particle_state.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // checkpoint is refused with one line naming the file, never read into memory unchecked.
 #pragma once
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <zlib.h>
 

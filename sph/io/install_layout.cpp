@@ -1,4 +1,4 @@
-#include "install_layout.hpp"
+#include "sph/io/install_layout.hpp"
 
 #include <cstdlib>
 #include <system_error>

@@ -1,4 +1,4 @@
-#include "interrupt_cleanup.hpp"
+#include "sph/io/interrupt_cleanup.hpp"
 
 #include <csignal>
 #include <cstdio>

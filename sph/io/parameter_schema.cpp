@@ -1,6 +1,6 @@
-#include "parameter_schema.hpp"
+#include "sph/io/parameter_schema.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -116,7 +116,6 @@ std::string SchemaKey::parent() const {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-const SchemaBounds kAny{};
 const SchemaBounds kPositive{0, kInf, true, false};
 const SchemaBounds kNonNegative{0, kInf, false, false};
 SchemaBounds closed(double lo, double hi) {

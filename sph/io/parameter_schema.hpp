@@ -9,8 +9,8 @@
 // params.cpp / case_spec.cpp, where their cross-references are checked.
 #pragma once
 
-#include "params.hpp"
-#include "yaml_reader.hpp"
+#include "sph/io/params.hpp"
+#include "sph/io/yaml_reader.hpp"
 
 #include <functional>
 #include <iosfwd>

@@ -1,8 +1,8 @@
-#include "params.hpp"
+#include "sph/io/params.hpp"
 
-#include "error.hpp"
-#include "parameter_schema.hpp"
-#include "yaml_reader.hpp"
+#include "sph/io/error.hpp"
+#include "sph/io/parameter_schema.hpp"
+#include "sph/io/yaml_reader.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-#include "particles.hpp"
+#include "sph/io/particles.hpp"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
-#include "run_directory.hpp"
+#include "sph/io/run_directory.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <cerrno>
 #include <csignal>

@@ -9,7 +9,7 @@
 // before anything is written, unless replace_anything is set (intusph-gen --force).
 #pragma once
 
-#include "interrupt_cleanup.hpp"
+#include "sph/io/interrupt_cleanup.hpp"
 
 #include <filesystem>
 #include <memory>

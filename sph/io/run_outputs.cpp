@@ -1,9 +1,9 @@
-#include "run_outputs.hpp"
+#include "sph/io/run_outputs.hpp"
 
-#include "error.hpp"
-#include "install_layout.hpp"
-#include "sphysics_format.hpp"
-#include "vtu_io.hpp"
+#include "sph/io/error.hpp"
+#include "sph/io/install_layout.hpp"
+#include "sph/io/sphysics_format.hpp"
+#include "sph/io/vtu_io.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -9,12 +9,12 @@
 // the driver, which computes them on a current cell list.
 #pragma once
 
-#include "bubble_tracking.hpp"
-#include "checkpoint.hpp"
-#include "params.hpp"
-#include "particle_state.hpp"
-#include "particles.hpp"
-#include "time_step.hpp"
+#include "sph/io/checkpoint.hpp"
+#include "sph/io/params.hpp"
+#include "sph/io/particles.hpp"
+#include "sph/physics/bubble_tracking.hpp"
+#include "sph/physics/particle_state.hpp"
+#include "sph/physics/time_step.hpp"
 
 #include <array>
 #include <chrono>

@@ -1,6 +1,6 @@
-#include "sphysics_format.hpp"
+#include "sph/io/sphysics_format.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -5,8 +5,8 @@
 // 9e16.8), so files written here can be compared with the originals byte by byte.
 #pragma once
 
-#include "params.hpp"
-#include "particles.hpp"
+#include "sph/io/params.hpp"
+#include "sph/io/particles.hpp"
 
 #include <string>
 #include <vector>

@@ -1,6 +1,6 @@
-#include "vtu_io.hpp"
+#include "sph/io/vtu_io.hpp"
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkCellType.h>

@@ -4,7 +4,7 @@
 // plus any extra scalar fields the caller names. Appended raw binary, zlib-compressed.
 #pragma once
 
-#include "particles.hpp"
+#include "sph/io/particles.hpp"
 
 #include <string>
 #include <utility>

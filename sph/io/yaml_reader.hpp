@@ -6,7 +6,7 @@
 // loudly instead of being silently ignored.
 #pragma once
 
-#include "error.hpp"
+#include "sph/io/error.hpp"
 
 #include <yaml-cpp/yaml.h>
 

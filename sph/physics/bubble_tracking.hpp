@@ -4,10 +4,10 @@
 // from the same moments.
 #pragma once
 
-#include "cell_list.hpp"
-#include "free_surface.hpp"
-#include "kernels.hpp"
-#include "particle_state.hpp"
+#include "sph/physics/cell_list.hpp"
+#include "sph/physics/free_surface.hpp"
+#include "sph/physics/kernels.hpp"
+#include "sph/physics/particle_state.hpp"
 
 #include <array>
 #include <cmath>

@@ -7,7 +7,7 @@
 // neighbour cells across the seam carry a shift of one period.
 #pragma once
 
-#include "particle_state.hpp"
+#include "sph/physics/particle_state.hpp"
 
 #include <algorithm>
 #include <array>

@@ -8,11 +8,11 @@
 // SPHysics only fluid particles take part, as centres and as neighbours.
 #pragma once
 
-#include "cell_list.hpp"
-#include "kernels.hpp"
-#include "neighbour_loop.hpp"
-#include "particle_state.hpp"
-#include "phase_table.hpp"
+#include "sph/physics/cell_list.hpp"
+#include "sph/physics/kernels.hpp"
+#include "sph/physics/neighbour_loop.hpp"
+#include "sph/physics/particle_state.hpp"
+#include "sph/physics/phase_table.hpp"
 
 #include <Eigen/Dense>
 

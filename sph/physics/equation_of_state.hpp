@@ -7,7 +7,7 @@
 // so that every form reads p = B f(rho / rho0) + X.
 #pragma once
 
-#include "params.hpp"
+#include "sph/io/params.hpp"
 
 #include <cmath>
 

@@ -8,7 +8,7 @@
 // threshold (1.5 in 2-D, 2.5 in 3-D by default) counts as a surface particle.
 #pragma once
 
-#include "neighbour_loop.hpp"
+#include "sph/physics/neighbour_loop.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -21,11 +21,11 @@
 // particle takes the velocity of its nearest gas particle.
 #pragma once
 
-#include "bubble_tracking.hpp"
-#include "free_surface.hpp"
-#include "params.hpp"
-#include "particle_state.hpp"
-#include "phase_table.hpp"
+#include "sph/io/params.hpp"
+#include "sph/physics/bubble_tracking.hpp"
+#include "sph/physics/free_surface.hpp"
+#include "sph/physics/particle_state.hpp"
+#include "sph/physics/phase_table.hpp"
 
 #include <cmath>
 #include <cstdint>

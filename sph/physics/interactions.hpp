@@ -17,12 +17,12 @@
 // Corrected, grad W is replaced by L_i grad W throughout (kernel_correction.hpp).
 #pragma once
 
-#include "cell_list.hpp"
-#include "kernel_correction.hpp"
-#include "kernels.hpp"
-#include "neighbour_loop.hpp"
-#include "particle_state.hpp"
-#include "phase_table.hpp"
+#include "sph/physics/cell_list.hpp"
+#include "sph/physics/kernel_correction.hpp"
+#include "sph/physics/kernels.hpp"
+#include "sph/physics/neighbour_loop.hpp"
+#include "sph/physics/particle_state.hpp"
+#include "sph/physics/phase_table.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -14,10 +14,10 @@
 // same sums for any number of threads.
 #pragma once
 
-#include "cell_list.hpp"
-#include "kernel_correction.hpp"
-#include "neighbour_loop.hpp"
-#include "particle_state.hpp"
+#include "sph/physics/cell_list.hpp"
+#include "sph/physics/kernel_correction.hpp"
+#include "sph/physics/neighbour_loop.hpp"
+#include "sph/physics/particle_state.hpp"
 
 #include <bit>
 #include <cmath>

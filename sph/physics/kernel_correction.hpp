@@ -7,9 +7,9 @@
 // neighbours; boundary particles keep L = I. A singular M leaves L = I.
 #pragma once
 
-#include "cell_list.hpp"
-#include "neighbour_loop.hpp"
-#include "particle_state.hpp"
+#include "sph/physics/cell_list.hpp"
+#include "sph/physics/neighbour_loop.hpp"
+#include "sph/physics/particle_state.hpp"
 
 #include <Eigen/Dense>
 

@@ -8,7 +8,7 @@
 // The Gaussian is truncated at 2h like the cell search; its 2-D mass defect there is 2e-2.
 #pragma once
 
-#include "params.hpp"
+#include "sph/io/params.hpp"
 
 #include <cmath>
 #include <numbers>

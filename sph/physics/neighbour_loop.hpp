@@ -8,8 +8,8 @@
 // every per-particle sum is the same for any number of threads.
 #pragma once
 
-#include "cell_list.hpp"
-#include "particle_state.hpp"
+#include "sph/physics/cell_list.hpp"
+#include "sph/physics/particle_state.hpp"
 
 namespace intusph {
 

@@ -32,12 +32,12 @@
 // the thesis does, so the bubble's gas fills it evenly.
 #pragma once
 
-#include "cell_list.hpp"
-#include "free_surface.hpp"
-#include "neighbour_loop.hpp"
-#include "params.hpp"
-#include "particle_state.hpp"
-#include "phase_table.hpp"
+#include "sph/io/params.hpp"
+#include "sph/physics/cell_list.hpp"
+#include "sph/physics/free_surface.hpp"
+#include "sph/physics/neighbour_loop.hpp"
+#include "sph/physics/particle_state.hpp"
+#include "sph/physics/phase_table.hpp"
 
 #include <algorithm>
 #include <cmath>

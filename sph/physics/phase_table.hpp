@@ -2,8 +2,8 @@
 // (rho0, B, gamma, background pressure X, c0, alpha, nu; thesis 5.44-5.46, 5.50-5.57).
 #pragma once
 
-#include "equation_of_state.hpp"
-#include "params.hpp"
+#include "sph/io/params.hpp"
+#include "sph/physics/equation_of_state.hpp"
 
 #include <algorithm>
 #include <vector>

@@ -15,9 +15,9 @@
 //   dv_i/dt += sum_j m_j (Phi_i + Phi_j) / (rho_i rho_j) . grad_i W_ij.
 #pragma once
 
-#include "cell_list.hpp"
-#include "neighbour_loop.hpp"
-#include "particle_state.hpp"
+#include "sph/physics/cell_list.hpp"
+#include "sph/physics/neighbour_loop.hpp"
+#include "sph/physics/particle_state.hpp"
 
 #include <cmath>
 #include <vector>

@@ -8,9 +8,9 @@
 // visc_dt: the largest v_ij . r_ij / (r^2 + eta^2) over the step's interaction passes so far.
 #pragma once
 
-#include "kernels.hpp"
-#include "particle_state.hpp"
-#include "phase_table.hpp"
+#include "sph/physics/kernels.hpp"
+#include "sph/physics/particle_state.hpp"
+#include "sph/physics/phase_table.hpp"
 
 #include <algorithm>
 #include <cmath>

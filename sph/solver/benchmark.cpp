@@ -1,13 +1,13 @@
 // Performance benchmark (DualSPHysics-style counters): particles, neighbours per particle,
 // steps/s, particle-steps/s, pair interactions/s, threads and build type; scaling from one
 // to all threads and from N to 8N particles. Never asserted in a test.
-#include "benchmark.hpp"
+#include "sph/solver/benchmark.hpp"
 
-#include "case_spec.hpp"
-#include "geometry.hpp"
-#include "run_input.hpp"
-#include "solver.hpp"
-#include "test_cases.hpp"
+#include "gen/case_spec.hpp"
+#include "gen/geometry.hpp"
+#include "sph/solver/run_input.hpp"
+#include "sph/solver/solver.hpp"
+#include "sph/solver/test_cases.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -8,11 +8,11 @@
 // field, a liquid density or speed no physical run reaches, or a time step below the floor.
 #pragma once
 
-#include "params.hpp"
-#include "particle_state.hpp"
-#include "phase_table.hpp"
-#include "sphysics_format.hpp"
-#include "time_step.hpp"
+#include "sph/io/params.hpp"
+#include "sph/io/sphysics_format.hpp"
+#include "sph/physics/particle_state.hpp"
+#include "sph/physics/phase_table.hpp"
+#include "sph/physics/time_step.hpp"
 
 #include <algorithm>
 #include <array>

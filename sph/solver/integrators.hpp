@@ -11,8 +11,8 @@
 // particles take density on DBC steps only (Hughes & Graham 2009), never below rho0.
 #pragma once
 
-#include "particle_state.hpp"
-#include "phase_table.hpp"
+#include "sph/physics/particle_state.hpp"
+#include "sph/physics/phase_table.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,9 +1,9 @@
 // intusph-sph: weakly compressible (multiphase) SPH, the SPHysics main program.
-#include "benchmark.hpp"
-#include "command_line.hpp"
-#include "error.hpp"
-#include "run_input.hpp"
-#include "solver.hpp"
+#include "sph/io/command_line.hpp"
+#include "sph/io/error.hpp"
+#include "sph/solver/benchmark.hpp"
+#include "sph/solver/run_input.hpp"
+#include "sph/solver/solver.hpp"
 
 #include <CLI/CLI.hpp>
 

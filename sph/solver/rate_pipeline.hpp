@@ -13,18 +13,18 @@
 // option is switched on per evaluation or per pair.
 #pragma once
 
-#include "cell_list.hpp"
-#include "density_filter.hpp"
-#include "free_surface.hpp"
-#include "interactions.hpp"
-#include "interface_forces.hpp"
-#include "kernel_correction.hpp"
-#include "kernels.hpp"
-#include "params.hpp"
-#include "particle_shifting.hpp"
-#include "particle_state.hpp"
-#include "phase_table.hpp"
-#include "surface_tension.hpp"
+#include "sph/io/params.hpp"
+#include "sph/physics/cell_list.hpp"
+#include "sph/physics/density_filter.hpp"
+#include "sph/physics/free_surface.hpp"
+#include "sph/physics/interactions.hpp"
+#include "sph/physics/interface_forces.hpp"
+#include "sph/physics/kernel_correction.hpp"
+#include "sph/physics/kernels.hpp"
+#include "sph/physics/particle_shifting.hpp"
+#include "sph/physics/particle_state.hpp"
+#include "sph/physics/phase_table.hpp"
+#include "sph/physics/surface_tension.hpp"
 
 #include <variant>
 #include <vector>
@@ -42,7 +42,8 @@ public:
             kernels::with_kernel<Dim>(prm.kernel, prm.h, [](const auto& k) { return Kernel(k); })) {
     for (const auto& pair : prm.surface_tension)
       if (pair.sigma > 0) tension_.push_back({pair.phase_a, pair.phase_b, pair.sigma});
-    std::visit([this](const auto& k) { choose<std::decay_t<decltype(k)>>(); }, kernel_);
+    std::visit([this](const auto& k) { this->template choose<std::decay_t<decltype(k)>>(); },
+               kernel_);
   }
 
   // Fields of options not in use stay empty, so the per-rebuild reorder does not move them.

@@ -1,9 +1,9 @@
-#include "run_input.hpp"
+#include "sph/solver/run_input.hpp"
 
-#include "equation_of_state.hpp"
-#include "error.hpp"
-#include "sphysics_format.hpp"
-#include "vtu_io.hpp"
+#include "sph/io/error.hpp"
+#include "sph/io/sphysics_format.hpp"
+#include "sph/io/vtu_io.hpp"
+#include "sph/physics/equation_of_state.hpp"
 
 #include <cmath>
 #include <cstdio>

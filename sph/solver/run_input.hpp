@@ -3,8 +3,8 @@
 // first step, so bad input fails with one line naming the file.
 #pragma once
 
-#include "params.hpp"
-#include "particles.hpp"
+#include "sph/io/params.hpp"
+#include "sph/io/particles.hpp"
 
 #include <string>
 

@@ -9,7 +9,7 @@
 // breakdown_checks.hpp) deactivates particles that leave instead of stopping.
 #pragma once
 
-#include "params.hpp"
+#include "sph/io/params.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 // density filter, energy, checks }. Dimension is a template parameter of one code path.
 #pragma once
 
-#include "run_input.hpp"
+#include "sph/solver/run_input.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -4,9 +4,9 @@
 // arrays unused, as in most cases.
 #pragma once
 
-#include "checkpoint.hpp"
-#include "gas_insertion.hpp"
-#include "particle_state.hpp"
+#include "sph/io/checkpoint.hpp"
+#include "sph/physics/gas_insertion.hpp"
+#include "sph/physics/particle_state.hpp"
 
 namespace intusph::fuzz {
 

@@ -5,15 +5,15 @@
 // sanitizer report or a runaway allocation is a finding. Built by -DINTUSPH_FUZZ=ON with
 // clang, AddressSanitizer and UndefinedBehaviorSanitizer; tests/fuzz/run runs them. The
 // checkpoint harness reads into a small fixed run (checkpoint_fuzz_state), as --restart does.
-#include "case_spec.hpp"
-#include "checkpoint.hpp"
-#include "checkpoint_fuzz_run.hpp"
-#include "error.hpp"
-#include "params.hpp"
-#include "sphysics_answers.hpp"
-#include "sphysics_format.hpp"
-#include "vtu_io.hpp"
-#include "xy_table.hpp"
+#include "analytic/xy_table.hpp"
+#include "gen/case_spec.hpp"
+#include "gen/sphysics_answers.hpp"
+#include "sph/io/checkpoint.hpp"
+#include "sph/io/error.hpp"
+#include "sph/io/params.hpp"
+#include "sph/io/sphysics_format.hpp"
+#include "sph/io/vtu_io.hpp"
+#include "tests/fuzz/checkpoint_fuzz_run.hpp"
 
 #include <cstdint>
 #include <cstdio>
