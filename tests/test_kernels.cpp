@@ -190,6 +190,21 @@ TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice
     CHECK(s.v[0][i] == Catch::Approx(1.0).margin(1e-12));
 }
 
+// The shifting tests' setting: a periodic unit square of water on a 30 x 30 lattice.
+struct PeriodicWaterSquare {
+  static constexpr int n = 30;
+  const double dx = 1.0 / n, h = 1.3 * dx;
+  const kernels::Wendland<2> kernel{h};
+  const PhaseTable phases{{water()}};
+  CellList<2> cells;
+  PeriodicWaterSquare() { cells.configure(2 * h, {true, true}, {0, 0}, {1, 1}); }
+  static Phase water() {
+    Phase p;
+    p.B = 1e5;
+    return p;
+  }
+};
+
 // Every other row of a lattice slid by dx/4: each particle sees the same C (the rows mirror
 // each other), so the thesis's difference gradient 5.69 is zero, yet the neighbourhoods have
 // lost their point symmetry and a uniform pressure would push the rows (sum V_j grad W != 0),
@@ -197,14 +212,12 @@ TEST_CASE("Particle shifting (5.66-5.69) evens out a disordered periodic lattice
 // the rows back to a symmetric stacking (offset 0 or dx/2).
 TEST_CASE("Shifting with the sum gradient repairs a slid lattice the difference form cannot see",
           "[shifting][quick]") {
-  const int n = 30;
-  const double dx = 1.0 / n, h = 1.3 * dx;
-  const kernels::Wendland<2> kernel(h);
-  Phase water;
-  water.B = 1e5;
-  PhaseTable phases({water});
-  CellList<2> cells;
-  cells.configure(2 * h, {true, true}, {0, 0}, {1, 1});
+  const PeriodicWaterSquare square;
+  const int n = square.n;
+  const double dx = square.dx;
+  const auto& kernel = square.kernel;
+  const auto& phases = square.phases;
+  CellList<2> cells = square.cells;
   auto offset_left = [&](bool gradient_sum) {
     ParticleState<2> s = lattice(n, 0.0, 1);
     for (std::size_t k = 0; k < s.size(); ++k)
@@ -291,14 +304,12 @@ TEST_CASE("No-penetration force 5.86 between phases, and a reservoir phase's fix
 // shifting.max_shift bounds each step's shift (the schema's demonstration option: one entry
 // in parameter_schema.cpp, one member in params.hpp, its use in particle_shifting.hpp).
 TEST_CASE("Shifting moves no particle further than max_shift h in a step", "[shifting][quick]") {
-  const int n = 30;
-  const double dx = 1.0 / n, h = 1.3 * dx;
-  const kernels::Wendland<2> kernel(h);
-  Phase water;
-  water.B = 1e5;
-  PhaseTable phases({water});
-  CellList<2> cells;
-  cells.configure(2 * h, {true, true}, {0, 0}, {1, 1});
+  const PeriodicWaterSquare square;
+  const int n = square.n;
+  const double h = square.h;
+  const auto& kernel = square.kernel;
+  const auto& phases = square.phases;
+  CellList<2> cells = square.cells;
   const auto largest_step = [&](double max_shift) {
     ParticleState<2> s = lattice(n, 0.3, 7); // a disturbed lattice: large grad C
     const ParticleState<2> before = s;

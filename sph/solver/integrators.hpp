@@ -51,50 +51,62 @@ template <int Dim> void restore_start_of_step(ParticleState<Dim>& s, const Phase
     phases.refresh_pressure(s, i);
 }
 
+// Particle i's state at t + dt/2 from its start-of-step state and the current rates (x, v
+// only for fluid; a boundary particle's density on DBC steps, never below rho0).
+template <int Dim> struct HalfStepValues {
+  double rho = 0;
+  std::array<double, Dim> x{}, v{};
+};
+template <int Dim>
+HalfStepValues<Dim> half_step_values(const ParticleState<Dim>& s, const IntegratorContext<Dim>& c,
+                                     std::size_t i, double half) {
+  HalfStepValues<Dim> h;
+  if (s.kind[i] != kFluid) {
+    h.rho = c.clamp_boundary(s, i, s.rho_old[i] + half * s.drho[i]);
+    return h;
+  }
+  h.rho = s.rho_old[i] + half * s.drho[i];
+  for (int d = 0; d < Dim; ++d) {
+    h.x[d] = s.x_old[d][i] + half * (s.v[d][i] + c.xsph_epsilon * s.xsph[d][i]);
+    h.v[d] = s.v_old[d][i] + half * (s.acc[d][i] + c.gravity[d]);
+  }
+  return h;
+}
+
 // The first half of both schemes: rho, x, v to t + dt/2.
 template <int Dim>
 void half_step(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, double half) {
-  const double eps = c.xsph_epsilon;
   const std::size_t n = s.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (s.kind[i] == kFluid) {
-      s.rho[i] = s.rho_old[i] + half * s.drho[i];
-      c.phases.refresh_pressure(s, i);
-      for (int d = 0; d < Dim; ++d) {
-        s.x[d][i] = s.x_old[d][i] + half * (s.v[d][i] + eps * s.xsph[d][i]);
-        s.v[d][i] = s.v_old[d][i] + half * (s.acc[d][i] + c.gravity[d]);
-      }
-    } else if (c.integrates_boundary(s, i)) {
-      s.rho[i] = c.clamp_boundary(s, i, s.rho_old[i] + half * s.drho[i]);
-      c.phases.refresh_pressure(s, i);
-    }
+    const bool fluid = s.kind[i] == kFluid;
+    if (!fluid && !c.integrates_boundary(s, i)) continue;
+    const HalfStepValues<Dim> h = half_step_values(s, c, i, half);
+    s.rho[i] = h.rho;
+    c.phases.refresh_pressure(s, i);
+    if (fluid)
+      for (int d = 0; d < Dim; ++d)
+        s.x[d][i] = h.x[d], s.v[d][i] = h.v[d];
   }
 }
 
-// The predictor-corrector's final update, from the corrector pass's rates.
+// The predictor-corrector's final update from the corrector pass's rates: the half step
+// again, extrapolated, x^{n+1} = 2 x^{n+1/2} - x^n.
 template <int Dim>
 void predictor_corrector_update(ParticleState<Dim>& s, const IntegratorContext<Dim>& c,
                                 double half) {
-  const double eps = c.xsph_epsilon;
   const std::size_t n = s.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (s.kind[i] == kFluid) {
-      s.rho[i] = s.rho_old[i] + half * s.drho[i];
-      s.rho[i] = 2.0 * s.rho[i] - s.rho_old[i];
-      c.phases.refresh_pressure(s, i);
-      for (int d = 0; d < Dim; ++d) {
-        const double x_half = s.x_old[d][i] + half * (s.v[d][i] + eps * s.xsph[d][i]);
-        const double v_half = s.v_old[d][i] + half * (s.acc[d][i] + c.gravity[d]);
-        s.x[d][i] = 2.0 * x_half - s.x_old[d][i];
-        s.v[d][i] = 2.0 * v_half - s.v_old[d][i];
-      }
-    } else if (c.integrates_boundary(s, i)) {
-      const double rho_half = c.clamp_boundary(s, i, s.rho_old[i] + half * s.drho[i]);
-      s.rho[i] = c.clamp_boundary(s, i, 2.0 * rho_half - s.rho_old[i]);
-      c.phases.refresh_pressure(s, i);
-    }
+    const bool fluid = s.kind[i] == kFluid;
+    if (!fluid && !c.integrates_boundary(s, i)) continue;
+    const HalfStepValues<Dim> h = half_step_values(s, c, i, half);
+    const double rho = 2.0 * h.rho - s.rho_old[i];
+    s.rho[i] = fluid ? rho : c.clamp_boundary(s, i, rho);
+    c.phases.refresh_pressure(s, i);
+    if (fluid)
+      for (int d = 0; d < Dim; ++d)
+        s.x[d][i] = 2.0 * h.x[d] - s.x_old[d][i], s.v[d][i] = 2.0 * h.v[d] - s.v_old[d][i];
   }
 }
 
