@@ -118,7 +118,7 @@ CaseSpec read_case(const std::string& file, const std::vector<std::string>& over
 
   if (auto st = top.optional("surface_tension")) {
     for (const auto& item : st->as_list()) {
-      const YamlMap m = item.as_map({"phases", "sigma"});
+      const YamlMap m = item.as_map(schema_keys_of("surface_tension[]", kBothFiles));
       const auto names = m.required("phases").as_list();
       if (names.size() != 2) m.required("phases").fail("expected two phase names");
       SurfaceTensionPair pair{phase_of(names[0]), phase_of(names[1]),

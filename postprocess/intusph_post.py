@@ -695,9 +695,51 @@ def rayleigh_plesset_speed(r0, dp, rho, sigma, R):
     return math.sqrt(max(0.0, 2 * dp / (3 * rho) * (1 - a ** 3) - 2 * sigma / (rho * R) * (1 - a * a)))
 
 
+def orifice_setting(run, gas=None):
+    """The orifice case's numbers, read from the run: the gas phase (the reservoir phase of
+    params.yaml, unless named), the liquid (its surface-tension partner) with its rho0, sigma of
+    the pair, and the orifice radius (the hole of the case's plate). Returns a dict; a value
+    the run does not hold is None."""
+    prm = load_yaml(os.path.join(run, "params.yaml"))
+    if not isinstance(prm, dict) or "phases" not in prm:
+        raise PostError(f"{run}/params.yaml: not an intusph run's parameters")
+    phases = prm["phases"]
+    by_name = {ph["name"]: ph for ph in phases}
+    if gas is None:
+        reservoirs = [ph["name"] for ph in phases if "reservoir_pressure" in ph]
+        if len(reservoirs) != 1:
+            raise PostError(f"{run}/params.yaml: cannot tell the gas phase (no single reservoir phase); name it with --phase")
+        gas = reservoirs[0]
+    elif str(gas).isdigit():
+        gas = next((ph["name"] for ph in phases if int(ph["id"]) == int(gas)), None)
+    if gas not in by_name:
+        raise PostError(f"{run}/params.yaml: no phase '{gas}'")
+    pairs = [pair for pair in (prm.get("surface_tension") or []) if gas in pair["phases"]]
+    liquid = [n for n in pairs[0]["phases"] if n != gas][0] if len(pairs) == 1 else None
+    case_file = os.path.join(run, "case.yaml")
+    case = load_yaml(case_file) if os.path.exists(case_file) else {}
+    holes = [plate["hole"]["radius"] for plate in ((case or {}).get("walls") or {}).get("plates", []) if "hole" in plate]
+    return dict(gas=gas, gas_id=int(by_name[gas]["id"]), liquid=liquid,
+                rho=float(by_name[liquid]["rho0"]) if liquid else None,
+                sigma=float(pairs[0]["sigma"]) if len(pairs) == 1 else None,
+                orifice_radius=float(holes[0]) if len(holes) == 1 else None)
+
+
 def orifice(args):
     prm = read_params(args.run)
     dx = float(prm.get("spacing", "nan"))
+    setting = orifice_setting(args.run, args.phase)
+    # The command line overrides what the run says.
+    for key in ("rho", "sigma", "orifice_radius"):
+        if getattr(args, key) is None:
+            setattr(args, key, setting[key])
+    if args.dp is not None and None in (args.rho, args.sigma, args.orifice_radius):
+        raise PostError(f"{args.run}: the Rayleigh-Plesset curve needs the liquid's rho0, sigma and the orifice radius; "
+                        "the run does not hold them all: give --rho, --sigma, --orifice-radius")
+    gas_id = setting["gas_id"]
+    print(f"{args.run}: gas '{setting['gas']}'" + (f" under '{setting['liquid']}' (rho0 {args.rho:g} kg/m^3, "
+          f"sigma {args.sigma:g} N/m)" if setting["liquid"] else "") +
+          (f", orifice radius {1e3 * args.orifice_radius:g} mm" if args.orifice_radius else ""))
     snaps = snapshots(args.run)
     if not snaps:
         raise PostError(f"{args.run}: no snapshots in output/")
@@ -705,7 +747,7 @@ def orifice(args):
     rows = []
     for t, path in snaps:
         p = read_vtu(path)
-        gas = (p["kind"] == 0) & (p["phase"] == args.phase)
+        gas = (p["kind"] == 0) & (p["phase"] == gas_id)
         above = gas & (p["x"][:, 2] > top + 0.25 * dx)  # above the plate's top particle layer
         volume = float((p["mass"][above] / p["density"][above]).sum())
         height = float(p["x"][above, 2].max() - top + 0.5 * dx) if above.any() else 0.0
@@ -1084,7 +1126,7 @@ def report(args):
         _tool(bindir, "intusph-gen", os.path.join(cases, "orifice_bubble_3d_2mm_coarse", "case.yaml"), "-o", run)
         _tool(bindir, "intusph-sph", run, "--quiet")
         dp = 253312.5 - (101325 + 1000 * 9.81 * 0.030)  # reservoir over 1 atm + 30 mm of water
-        orifice(argparse.Namespace(run=run, phase=1, plate=None, dp=dp, orifice_radius=0.003, rho=1000.0, sigma=0.0728,
+        orifice(argparse.Namespace(run=run, phase=None, plate=None, dp=dp, orifice_radius=None, rho=None, sigma=None,
                                    output=out))
         with open(os.path.join(out, "orifice.csv")) as f:
             last = list(csv.DictReader(f))[-1]
@@ -1181,12 +1223,12 @@ def main(argv=None):
     l.set_defaults(func=laplace)
     o = sub.add_parser("orifice", help="bubble at a submerged orifice: gas volume above the plate, height, radius")
     o.add_argument("run")
-    o.add_argument("--phase", type=int, default=1, help="the gas phase id")
+    o.add_argument("--phase", help="the gas phase (name or id); default: the run's reservoir phase")
     o.add_argument("--plate", type=float, help="z of the plate's upper face (m); found from the walls if left out")
     o.add_argument("--dp", type=float, help="gas overpressure over the liquid at the plate (Pa): adds the Rayleigh-Plesset hemisphere")
-    o.add_argument("--orifice-radius", type=float, default=0.003, help="initial radius for the Rayleigh-Plesset curve (m)")
-    o.add_argument("--rho", type=float, default=1000.0, help="liquid density (kg/m^3)")
-    o.add_argument("--sigma", type=float, default=0.0728, help="surface tension (N/m)")
+    o.add_argument("--orifice-radius", type=float, help="initial radius for the Rayleigh-Plesset curve (m); default: the plate's hole in the run's case.yaml")
+    o.add_argument("--rho", type=float, help="liquid density (kg/m^3); default: rho0 of the gas's surface-tension partner")
+    o.add_argument("--sigma", type=float, help="surface tension (N/m); default: that pair's sigma in params.yaml")
     o.set_defaults(func=orifice)
     p = sub.add_parser("profile", help="a field along a line through the domain")
     p.add_argument("run")

@@ -89,6 +89,20 @@ class PostTests(unittest.TestCase):
         with self.assertRaises(AssertionError):
             run(os.path.join(BIN, "intusph-post"), "laplace", drop, "--phase", "nothing", "-o", out)
 
+    def test_orifice_reads_its_setting_from_the_run(self):
+        # Another orifice than the thesis's (via intusph-gen --set): the hole, sigma and the
+        # liquid's rho0 come from the run, not from defaults that fit Section 6.3.
+        run_dir = os.path.join(self.tmp, "orifice_setting")
+        run(os.path.join(BIN, "intusph-gen"), os.path.join(SOURCE, "cases", "orifice_bubble_3d_2mm_coarse", "case.yaml"),
+            "--set", "walls.plates.0.hole.radius=0.004", "--set", "surface_tension.0.sigma=0.05",
+            "--set", "phases.0.rho0=950", "-o", run_dir)
+        setting = intusph_post.orifice_setting(run_dir)
+        self.assertEqual((setting["gas"], setting["gas_id"], setting["liquid"]), ("air", 1, "water"))
+        self.assertEqual((setting["orifice_radius"], setting["sigma"], setting["rho"]), (0.004, 0.05, 950.0))
+        self.assertEqual(intusph_post.orifice_setting(run_dir, "0")["gas"], "water")
+        with self.assertRaises(intusph_post.PostError):
+            intusph_post.orifice_setting(run_dir, "nitrogen")
+
     def test_figures_name_the_case_and_the_phases(self):
         self.assertEqual(intusph_post.case_name(self.drop), "static_drop_water_water_2d_dxR025")
         self.assertEqual(intusph_post.phase_names(self.drop), {0: "water", 1: "drop"})

@@ -267,6 +267,8 @@ std::vector<SchemaKey> build_schema() {
   s.push_back(structured("phases[].particle_mass", P, P, "kg", "reference particle mass (derived)"));
   s.push_back(structured("phases[].fluid_particles", P, P, "-", "fluid particles of the phase (derived)"));
   s.push_back(structured("surface_tension", B, P, "-", "list of {phases: [a, b], sigma (N/m, >= 0)} (5.58-5.64)"));
+  s.push_back(structured("surface_tension[].phases", B, B, "-", "the two phases of the interface"));
+  s.push_back(structured("surface_tension[].sigma", B, B, "N/m", "surface tension coefficient (>= 0)"));
   s.push_back(choice<bool>("surface_tension_model", B, 0, {{false, "hu_adams"}, {true, "wu"}}, false,
       "surface stress with d = dimension (Hu & Adams) or d = 1 (Wu et al.)",
       [](Params& p) -> bool& { return p.surface_tension_wu; }));
@@ -507,8 +509,9 @@ std::pair<std::string, std::string> parse_override(const std::string& text, Sche
   for (const auto& key : parameter_schema()) {
     if (!(key.files & file)) continue;
     if (key.path == schema_path) return {path, value};
-    if (key.type == SchemaType::Structured && schema_path.rfind(key.path + ".", 0) == 0 &&
-        !find_schema_key(schema_path))
+    const bool inside =
+        schema_path.rfind(key.path + ".", 0) == 0 || schema_path.rfind(key.path + "[].", 0) == 0;
+    if (key.type == SchemaType::Structured && inside && !find_schema_key(schema_path))
       return {path, value};
   }
   std::string best;

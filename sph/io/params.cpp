@@ -287,7 +287,7 @@ Params read_params(const std::string& file) {
   if (prm.phases.empty()) top.required("phases").fail("expected at least one phase");
 
   for (const auto& item : top.required("surface_tension").as_list()) {
-    const YamlMap m = item.as_map({"phases", "sigma"});
+    const YamlMap m = item.as_map(schema_keys_of("surface_tension[]", kBothFiles));
     const auto names = m.required("phases").as_list();
     if (names.size() != 2) m.required("phases").fail("expected two phase names");
     SurfaceTensionPair pair;
