@@ -1,14 +1,16 @@
-# intusph-post: a Python tool; build/bin/intusph-post runs it under the interpreter that has
-# Debian's numpy, matplotlib and vtk (/usr/bin/python3 unless INTUSPH_PYTHON says otherwise).
+# intusph-post: a Python package (postprocess/intusph_post: runs, metrics, commands, report,
+# cli); build/bin/intusph-post runs it under the interpreter that has Debian's numpy,
+# matplotlib, vtk and yaml (/usr/bin/python3 unless INTUSPH_PYTHON says otherwise).
 find_program(INTUSPH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT INTUSPH_PYTHON)
   find_program(INTUSPH_PYTHON NAMES python3)
 endif()
-set(INTUSPH_POST_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/intusph_post.py)
+set(INTUSPH_POST_PATH ${CMAKE_CURRENT_SOURCE_DIR})
 configure_file(intusph-post.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/intusph-post @ONLY
                FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
-# The installed launcher finds the script relative to itself.
+# The installed launcher finds the package relative to itself.
 configure_file(intusph-post-installed.in ${CMAKE_CURRENT_BINARY_DIR}/intusph-post @ONLY)
 install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/intusph-post DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES intusph_post.py DESTINATION ${CMAKE_INSTALL_DATADIR}/intusph/python)
+install(DIRECTORY intusph_post DESTINATION ${CMAKE_INSTALL_DATADIR}/intusph/python
+        PATTERN "__pycache__" EXCLUDE)

@@ -1,0 +1,605 @@
+"""The subcommands: each computes with runs/metrics, then writes its CSV and PNG and prints
+its numbers."""
+import csv
+import math
+import os
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from .runs import PostError, _sphysics_file, case_name, drop_geometry, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, save, snapshots, write_csv
+from .metrics import inactive_rows, plate_top, pressure_jump, rayleigh_hemisphere, rayleigh_plesset_speed
+
+
+def compare_sphysics(args):
+    ours_dir = os.path.join(args.run, "sphysics")
+    if not os.path.isdir(ours_dir):
+        raise PostError(f"{ours_dir}: not found (run intusph-sph with --sphysics-output)")
+    ref = args.reference
+    indat = read_indat(ref)
+    box = args.box or max(indat["vlx"], indat["vlz"])
+    nb = indat["nb"]
+    names = sorted({n[:9] for n in os.listdir(ref) if n.startswith("PART_")})
+    names += ["EPART"] if _sphysics_file(ref, "EPART") else []
+    names = [n for n in names if os.path.exists(os.path.join(ours_dir, n))]
+    if not names:
+        raise PostError(f"no PART files in common between {ours_dir} and {ref}")
+    ref_log = _sphysics_file(ref, "sph.out") or _sphysics_file(ref, "run_stdout.log")
+    our_log = _sphysics_file(ours_dir, "sph.out")
+    ref_snaps, ref_lost = read_sphysics_log(ref_log) if ref_log else ({}, [])
+    our_snaps, our_lost = read_sphysics_log(our_log) if our_log else ({}, [])
+    ref_order = sorted(ref_snaps, key=lambda n: ref_snaps[n][0])
+    our_order = sorted(our_snaps, key=lambda n: our_snaps[n][0])
+    rows, first = [], None
+    threshold = args.threshold * box
+    for name in names:
+        a = read_part(os.path.join(ours_dir, name), 7)
+        b = read_part(_sphysics_file(ref, name), 7)
+        if a.shape != b.shape:
+            raise PostError(f"{name}: {a.shape[0]} rows here, {b.shape[0]} in {ref}")
+        fluid = np.arange(nb, a.shape[0])
+        lost_a = inactive_rows(our_lost, our_order, name) if our_log else set(fluid[(a[nb:, 2] == 0) & (a[nb:, 3] == 0)])
+        lost_b = inactive_rows(ref_lost, ref_order, name) if ref_log else set(fluid[(b[nb:, 2] == 0) & (b[nb:, 3] == 0)])
+        active = np.array(sorted(set(fluid) - lost_a - lost_b), dtype=int)
+        dpos_all = np.hypot(a[nb:, 0] - b[nb:, 0], a[nb:, 1] - b[nb:, 1])
+        dpos = np.hypot(a[active, 0] - b[active, 0], a[active, 1] - b[active, 1])
+        dvel = np.hypot(a[active, 2] - b[active, 2], a[active, 3] - b[active, 3])
+        drho = np.abs(a[:, 4] - b[:, 4])
+        dp = np.abs(a[:, 5] - b[:, 5])
+        it_a, t_a = our_snaps.get(name, (-1, float("nan")))
+        it_b, t_b = ref_snaps.get(name, (-1, float("nan")))
+        flags = []
+        if it_a >= 0 and it_b >= 0 and it_a != it_b:
+            flags.append("step")
+        # The clocks are summed in REAL*4 there and double here: only a gap of half a mean
+        # step or more means the snapshots belong to different steps.
+        if it_b > 0 and np.isfinite(t_a) and abs(t_a - t_b) > 0.5 * t_b / it_b:
+            flags.append("time")
+        if lost_a != lost_b:
+            flags.append("deactivated")
+        worst = int(active[np.argmax(dpos)]) if len(active) else -1
+        rows.append([name, it_a, it_b, t_a, t_b, dpos.max() if len(active) else 0.0,
+                     math.sqrt(np.mean(dpos ** 2)) if len(active) else 0.0, dpos_all.max(),
+                     dvel.max() if len(active) else 0.0, drho.max(), dp.max(), len(lost_a), len(lost_b),
+                     len(lost_a ^ lost_b), " ".join(flags)])
+        if first is None and len(active) and dpos.max() > threshold:
+            first = (name, worst, a, b)
+    d = out_dir(args, args.run)
+    write_csv(os.path.join(d, "compare_sphysics.csv"),
+              ["file", "itime", "itime_reference", "time_s", "time_reference_s", "max_dx_m", "rms_dx_m",
+               "max_dx_all_m", "max_du_m_s", "max_drho", "max_dp_Pa", "inactive", "inactive_reference",
+               "inactive_differing", "mismatch"], rows)
+    t = [r[4] if np.isfinite(r[4]) else r[3] for r in rows]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.semilogy(t, [max(r[5], 1e-12) for r in rows], "o-", label="max |position difference|, active particles")
+    ax.semilogy(t, [max(r[6], 1e-12) for r in rows], "s--", label="rms, active particles")
+    if any(r[7] > r[5] for r in rows):
+        ax.semilogy(t, [max(r[7], 1e-12) for r in rows], "x:", label="max, all fluid rows")
+    ax.axhline(threshold, color="k", lw=0.8, ls=":", label=f"{args.threshold:g} of the {box:g} m box")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("fluid particle position difference (m)")
+    ax.set_title(f"intusph-sph against the original SPHysics 2-D: {os.path.basename(os.path.normpath(ref))}")
+    ax.legend(fontsize=8)
+    save(fig, os.path.join(d, "compare_sphysics.png"))
+    for r in rows:
+        mark = f"  MISMATCH: {r[14]}" if r[14] else ""
+        print(f"{r[0]:>10}  step {r[1]}/{r[2]}  t = {r[4]:.6f} s  max|dx| {r[5]:.3e} m (all rows {r[7]:.3e})  "
+              f"rms {r[6]:.3e} m  max|du| {r[8]:.3e} m/s  max|drho| {r[9]:.3e}  max|dp| {r[10]:.3e} Pa  "
+              f"inactive {r[11]}/{r[12]}{mark}")
+    if first is not None:
+        name, row, a, b = first
+        print(f"first divergence past {threshold:.3g} m: {name}, IPART row {row + 1} "
+              f"({np.hypot(a[row, 0] - b[row, 0], a[row, 1] - b[row, 1]):.3e} m apart); "
+              f"it and its neighbours within 2h = {2 * indat['h']:.4g} m in the original:")
+        r2 = (b[:, 0] - b[row, 0]) ** 2 + (b[:, 1] - b[row, 1]) ** 2
+        near = np.argsort(r2)[: int(np.sum(r2 < (2 * indat["h"]) ** 2))]
+        print("    row  kind       x_ref        z_ref    |dx| (m)    |du| (m/s)   rho_ref    drho       p_ref       dp")
+        for j in near:
+            print(f"  {j + 1:5d}  {'fluid' if j >= nb else 'wall ':5s}  {b[j, 0]:11.6f}  {b[j, 1]:11.6f}  "
+                  f"{math.hypot(a[j, 0] - b[j, 0], a[j, 1] - b[j, 1]):10.3e}  {math.hypot(a[j, 2] - b[j, 2], a[j, 3] - b[j, 3]):10.3e}  "
+                  f"{b[j, 4]:9.3f}  {a[j, 4] - b[j, 4]:9.2e}  {b[j, 5]:10.2f}  {a[j, 5] - b[j, 5]:9.2e}")
+    if args.check:
+        failures = []
+        worst = max(r[5] for r in rows)
+        if worst > threshold:
+            failures.append(f"largest active-particle difference {worst:.3e} m exceeds {threshold:.3e} m")
+        steps = [(r[1], r[2]) for r in rows if r[0] == "EPART" and r[1] >= 0 and r[2] >= 0]
+        for ours, theirs in steps:
+            if abs(ours - theirs) > 0.01 * theirs:
+                failures.append(f"step count {ours} against {theirs} (more than 1 % apart)")
+        lost = [r[0] for r in rows if r[13] > 0]
+        if lost:
+            failures.append("deactivated particles differ in " + ", ".join(lost))
+        if failures:
+            raise PostError(f"{args.run} against {ref}: " + "; ".join(failures))
+        print(f"agrees with {ref}: every stored snapshot within {threshold:.3g} m, same deactivated particles")
+
+
+def laplace(args):
+    rows, profiles = [], []
+    for run in args.runs:
+        prm = read_params(run)
+        h = float(prm.get("smoothing_length", "nan"))
+        dx = float(prm.get("spacing", "nan"))
+        g = drop_geometry(run, args.phase)
+        # The command line overrides what the run says (a drop the case does not describe).
+        sigma = args.sigma if args.sigma is not None else g["sigma"]
+        radius = args.radius if args.radius is not None else g["radius"]
+        centre = g["centre"]
+        if args.centre is not None:
+            if len(args.centre) not in (g["dimension"], 3):
+                raise PostError(f"--centre: expected {g['dimension']} comma-separated numbers, got {len(args.centre)}")
+            centre = np.array(args.centre) if len(args.centre) == 3 else point3(args.centre, g["dimension"])
+        if sigma is None:
+            raise PostError(f"{run}: no surface tension for phase '{g['phase']}' in params.yaml; give --sigma")
+        if radius is None or centre is None:
+            raise PostError(f"{run}/case.yaml: no circle or sphere of phase '{g['phase']}'; give --radius and --centre")
+        print(f"{run}: drop '{g['phase']}', R = {radius:g} m at ({', '.join(f'{v:g}' for v in centre)}), "
+              f"sigma = {sigma:g} N/m" + (" (from the run)" if args.sigma is None and args.radius is None else ""))
+        m = pressure_jump(run, centre, radius, h, dx, args.fraction, g["domain_min"], g["domain_max"])
+        theory = (2.0 if m["dim3"] else 1.0) * sigma / radius
+        # Thesis 6.2: L2 = sqrt(mean(((P_i - P_i,theory) / P_max)^2)) over the row through the
+        # centre, P_theory the Young-Laplace step on the measured ambient level (the mean
+        # exterior pressure, so a uniform drift of both phases is no error) and P_max its
+        # maximum. The profile is time-averaged first: acoustic ringing is not the error of
+        # the surface-tension model.
+        x, prof = m["x"], m["pressure"]
+        ambient = prof[np.abs(x) > radius + 2 * h].mean() if np.any(np.abs(x) > radius + 2 * h) else 0.0
+        exact = np.where(np.abs(x) < radius, ambient + theory, ambient)
+        p_max = np.abs(exact).max()
+        l2 = math.sqrt(np.mean(((prof - exact) / p_max) ** 2))
+        rows.append([run, dx / radius, m["jump"], theory, (m["jump"] - theory) / theory, l2, m["speed"],
+                     m["times"][0], m["times"][-1]])
+        profiles.append((dx / radius, x / radius, (prof - ambient), theory))
+        print(f"{run}: dx/R {dx / radius:.3g}  jump {m['jump']:.4g} Pa  theory {theory:.4g} Pa  "
+              f"error {100 * (m['jump'] - theory) / theory:+.1f} %  L2 {l2:.3g}  max|u| {m['speed']:.3g} m/s  "
+              f"(averaged over t = {m['times'][0]:.4g}-{m['times'][-1]:.4g} s)")
+    if len(rows) > 1:
+        r = np.array([row[1] for row in rows])
+        e = np.array([row[5] for row in rows])
+        order = np.polyfit(np.log(r), np.log(e), 1)[0]
+        print(f"L2 convergence order (least-squares slope over dx/R {r.min():g}-{r.max():g}): {order:.2f}")
+    d = out_dir(args, args.runs[0])
+    write_csv(os.path.join(d, "laplace.csv"),
+              ["run", "dx_over_R", "jump_Pa", "young_laplace_Pa", "relative_error", "L2_norm", "max_speed_m_s",
+               "average_from_s", "average_to_s"], rows)
+    with open(os.path.join(d, "laplace_profiles.csv"), "w") as f:
+        f.write("dx_over_R,x_over_R,pressure_minus_ambient_Pa\n")
+        for ratio, xr, pr, _ in profiles:
+            for a, b in zip(xr, pr):
+                f.write(f"{ratio:g},{a:.6g},{b:.6g}\n")
+    fig, (a0, a1, a2) = plt.subplots(1, 3, figsize=(15, 4))
+    for ratio, xr, pr, theory in profiles:
+        a0.plot(xr, pr, ".-", ms=3, lw=0.8, label=f"SPH, dx/R = {ratio:g}")
+    if profiles:
+        xs = np.linspace(profiles[0][1].min(), profiles[0][1].max(), 400)
+        a0.plot(xs, np.where(np.abs(xs) < 1, profiles[0][3], 0.0), "k--", label="Young-Laplace")
+    a0.set_xlabel("x / R (central line)")
+    a0.set_ylabel("pressure - ambient (Pa), time-averaged")
+    a0.legend(fontsize=8)
+    r = np.array([row[1] for row in rows])
+    a1.plot(r, [row[2] for row in rows], "o", label="SPH")
+    a1.axhline(rows[0][3], color="k", ls="--", label="Young-Laplace")
+    a1.set_xlabel("dx / R")
+    a1.set_ylabel("pressure jump (Pa)")
+    a1.legend()
+    a2.loglog(r, [row[5] for row in rows], "o-", label="L2 norm (6.2)")
+    if len(r):
+        ref = rows[0][5]
+        a2.loglog(r, ref * (r / r[0]), "k:", label="first order")
+        a2.loglog(r, ref * (r / r[0]) ** 2, "k--", label="second order")
+    a2.set_xticks(r)
+    a2.set_xticklabels([f"{v:g}" for v in r])
+    a2.minorticks_off()
+    a2.set_xlabel("dx / R")
+    a2.set_ylabel("L2 norm of pressure, central line")
+    a2.legend()
+    fig.suptitle(", ".join(dict.fromkeys(case_name(run) for run in args.runs)) + ": Young-Laplace pressure jump")
+    save(fig, os.path.join(d, "laplace.png"))
+
+
+def profile(args):
+    snaps = snapshots(args.run)
+    t, path = min(snaps, key=lambda s: abs(s[0] - args.time)) if args.time is not None else snaps[-1]
+    p = read_vtu(path)
+    axis = "xyz".index(args.line)
+    others = [a for a in range(3) if a != axis and (a != 1 or np.ptp(p["x"][:, 1]) > 0)]  # 2-D: x-z
+    prm = read_params(args.run)
+    h = float(prm.get("smoothing_length", "0.01"))
+    sel = p["kind"] == 0
+    at = [float(v) for v in args.at.split(",")]
+    for k, a in enumerate(others[: len(at)]):
+        sel &= np.abs(p["x"][:, a] - at[k]) < args.width * h
+    if not sel.any():
+        raise PostError(f"{path}: no fluid particles within {args.width} h of the line {args.line} at {args.at}")
+    s = p["x"][sel, axis]
+    order = np.argsort(s)
+    values = p[args.field][sel][order] if args.field != "speed" else np.linalg.norm(p["velocity"][sel], axis=1)[order]
+    d = out_dir(args, args.run)
+    rows = [[a, b] for a, b in zip(s[order], values)]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(s[order], values, ".", ms=4, label=f"SPH, t = {t:.3g} s")
+    if args.hydrostatic is not None:
+        H = args.hydrostatic
+        ax.plot(s[order], 1000.0 * 9.81 * np.clip(H - s[order], 0, None), "k-", label="rho0 g (H - z)")
+        rows = [[a, b, 1000.0 * 9.81 * max(H - a, 0)] for a, b in zip(s[order], values)]
+    write_csv(os.path.join(d, f"profile_{args.field}_{args.line}.csv"),
+              [args.line + "_m", args.field] + (["hydrostatic_Pa"] if args.hydrostatic is not None else []), rows)
+    ax.set_xlabel(f"{args.line} (m)")
+    units = {"pressure": " (Pa)", "density": " (kg/m^3)", "speed": " (m/s)"}
+    ax.set_ylabel(args.field + units.get(args.field, ""))
+    ax.set_title(f"{case_name(args.run)}: {args.field} along {args.line} at {args.at}")
+    ax.legend()
+    save(fig, os.path.join(d, f"profile_{args.field}_{args.line}.png"))
+    print(f"profile of {args.field} along {args.line} at {args.at}: {len(rows)} particles, t = {t:.4g} s")
+
+
+def front(args):
+    times, fronts = [], []
+    for t, path in snapshots(args.run):
+        p = read_vtu(path)
+        x = np.sort(p["x"][p["kind"] == 0, 0])
+        times.append(t)
+        fronts.append(x[-3:].mean())
+    data = np.loadtxt(args.data, delimiter=",", skiprows=1, ndmin=2)
+    d = out_dir(args, args.run)
+    ours = np.interp(data[:, 0], times, fronts)
+    write_csv(os.path.join(d, "front.csv"), ["time_s", "front_m", "experiment_m"], [[a, b, c] for a, b, c in zip(data[:, 0], ours, data[:, 1])])
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(times, fronts, "-", label="intusph-sph")
+    ax.plot(data[:, 0], data[:, 1], "o", label=os.path.basename(args.data))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("front position (m)")
+    ax.set_title(f"{case_name(args.run)}: dam-break front")
+    ax.legend()
+    save(fig, os.path.join(d, "front.png"))
+    mask = data[:, 0] <= times[-1]
+    print(f"largest front difference {np.abs(ours[mask] - data[mask, 1]).max():.3f} m up to t = {times[-1]:.3g} s")
+
+
+def film(args):
+    a_phase, b_phase = (int(v) for v in args.phases.split(","))
+    dx = float(read_params(args.run)["spacing"])
+    rows = []
+    for t, path in snapshots(args.run):
+        p = read_vtu(path)
+        fluid = p["kind"] == 0
+        ph = p["phase"]
+        a = p["x"][fluid & (ph == a_phase)]
+        b = p["x"][fluid & (ph == b_phase)]
+        if len(a) == 0 or len(b) == 0:
+            raise PostError(f"{path}: phases {a_phase} and {b_phase} both need particles")
+        ca, cb = a.mean(axis=0), b.mean(axis=0)
+        axis = (cb - ca) / np.linalg.norm(cb - ca)
+        def along(x):
+            rel = x - ca
+            s_ = rel @ axis
+            off = np.linalg.norm(rel - np.outer(s_, axis), axis=1)
+            return s_, off
+        sa, oa = along(a)
+        sb, ob = along(b)
+        band = dx  # a strip one spacing either side of the line of centres
+        edge_a = sa[oa < band].max()
+        edge_b = sb[ob < band].min()
+        melt = p["x"][fluid & (ph != a_phase) & (ph != b_phase)]
+        sm, om = along(melt)
+        in_film = (om < band) & (sm > edge_a) & (sm < edge_b)
+        rows.append([t, 1e3 * (edge_b - edge_a), int(in_film.sum())])
+    d = out_dir(args, args.run)
+    write_csv(os.path.join(d, "film.csv"), ["time_s", "gap_mm", "melt_particles_in_film"], rows)
+    t = np.array([r[0] for r in rows])
+    count = np.array([r[2] for r in rows])
+    contact = next((r[0] for r in rows if r[2] == 0), None)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(t, [r[1] for r in rows], "-o", ms=3, label="gap between the gas fronts (mm)")
+    ax.plot(t, count, "-s", ms=3, label="melt particles in the film")
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("gap (mm); particles")
+    ax.set_title(f"{case_name(args.run)}: melt film between the bubbles")
+    ax.legend()
+    save(fig, os.path.join(d, "film.png"))
+    if contact is None:
+        print(f"the melt film holds: {count[-1]} particles on the line of centres at t = {t[-1]:.3g} s")
+        return None, False
+    merged = bool((count[t >= contact] == 0).all())
+    verdict = ("they merge: no melt returns between them" if merged
+               else "the film re-forms after contact (the interface holds)")
+    print(f"the bubbles touch at t = {contact:.3g} s (film drained); {verdict} up to t = {t[-1]:.3g} s")
+    return contact, merged
+
+
+def decay(args):
+    path = os.path.join(args.run, "diagnostics.csv")
+    if not os.path.exists(path):
+        raise PostError(f"{path}: no diagnostics.csv (is {args.run} a run directory that has run?)")
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    t = np.array([float(r["time"]) for r in rows])
+    ke = np.array([float(r["kinetic_energy"]) for r in rows])
+    if len(t) < 3 or ke[0] <= 0:
+        raise PostError(f"{path}: needs at least three rows and a moving initial state")
+    theory = 8.0 * math.pi ** 2 / args.re
+    rate = -np.polyfit(t, 0.5 * np.log(ke), 1)[0]
+    d = out_dir(args, args.run)
+    write_csv(os.path.join(d, "decay.csv"), ["time_s", "ke_over_ke0", "theory"],
+              [[a, b, math.exp(-2 * theory * a)] for a, b in zip(t, ke / ke[0])])
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.semilogy(t, ke / ke[0], "-", label=f"intusph-sph (velocity rate {rate:.4f} 1/s)")
+    ax.semilogy(t, np.exp(-2 * theory * t), "--", label=f"exp(-16 pi^2 t / Re), Re = {args.re:g}")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("kinetic energy / initial")
+    ax.set_title(f"{case_name(args.run)}: kinetic-energy decay")
+    ax.legend()
+    save(fig, os.path.join(d, "decay.png"))
+    print(f"velocity decay rate {rate:.4f} 1/s, theory 8 pi^2 / Re = {theory:.4f} ({100 * (rate / theory - 1):+.2f} %)")
+    return rate, theory
+
+
+def slice_images(args):
+    axis_name, _, value = args.plane.partition("=")
+    axis = "xyz".index(axis_name)
+    value = float(value)
+    prm = read_params(args.run)
+    h = float(prm.get("smoothing_length", "0.01"))
+    snaps = snapshots(args.run)
+    wanted = [float(t) for t in args.times.split(",")] if args.times else [s[0] for s in snaps[-1:]]
+    chosen = [min(snaps, key=lambda s: abs(s[0] - t)) for t in wanted]
+    plane = [a for a in range(3) if a != axis]
+    fig, axes = plt.subplots(1, len(chosen), figsize=(3.6 * len(chosen) + 1.2, 3.8), squeeze=False)
+    d = out_dir(args, args.run)
+    names = phase_names(args.run)
+    palette = plt.get_cmap("tab10")
+    units = {"pressure": "pressure (Pa)", "density": "density (kg/m^3)"}
+    sc = None
+    for ax, (t, path) in zip(axes[0], chosen):
+        p = read_vtu(path)
+        sel = np.abs(p["x"][:, axis] - value) < 0.5 * h if np.ptp(p["x"][:, axis]) > 0 else np.ones(len(p["kind"]), bool)
+        x, y = p["x"][sel, plane[0]], p["x"][sel, plane[1]]
+        if args.field == "phase":
+            # One colour per named phase, walls grey: a categorical legend, not a colour bar.
+            wall = p["kind"][sel] > 0
+            ax.scatter(x[wall], y[wall], c="0.6", s=2, label="walls")
+            for k, phase in enumerate(sorted(set(p["phase"][sel][~wall].tolist()))):
+                mine = ~wall & (p["phase"][sel] == phase)
+                ax.scatter(x[mine], y[mine], color=palette(k % 10), s=2, label=names.get(int(phase), f"phase {int(phase)}"))
+        else:
+            sc = ax.scatter(x, y, c=p[args.field][sel], s=2, cmap="viridis")
+        ax.set_aspect("equal")
+        ax.set_title(f"t = {t:.3g} s")
+        ax.set_xlabel(f"{'xyz'[plane[0]]} (m)")
+        ax.set_ylabel(f"{'xyz'[plane[1]]} (m)")
+    if args.field == "phase":
+        axes[0][-1].legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), markerscale=4, fontsize=8, frameon=False)
+    else:
+        fig.colorbar(sc, ax=axes[0].tolist(), label=units.get(args.field, args.field))
+    fig.suptitle(f"{case_name(args.run)}: {args.field}, plane {args.plane} m", y=1.03)
+    fig.savefig(os.path.join(d, "slice.png.part.png"), dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    os.replace(os.path.join(d, "slice.png.part.png"), os.path.join(d, "slice.png"))
+    print(f"slice {args.plane} at t = {', '.join(f'{t:.3g}' for t, _ in chosen)} s -> {os.path.join(d, 'slice.png')}")
+
+
+def orifice(args):
+    prm = read_params(args.run)
+    dx = float(prm.get("spacing", "nan"))
+    setting = orifice_setting(args.run, args.phase)
+    # The command line overrides what the run says.
+    for key in ("rho", "sigma", "orifice_radius"):
+        if getattr(args, key) is None:
+            setattr(args, key, setting[key])
+    if args.dp is not None and None in (args.rho, args.sigma, args.orifice_radius):
+        raise PostError(f"{args.run}: the Rayleigh-Plesset curve needs the liquid's rho0, sigma and the orifice radius; "
+                        "the run does not hold them all: give --rho, --sigma, --orifice-radius")
+    gas_id = setting["gas_id"]
+    print(f"{args.run}: gas '{setting['gas']}'" + (f" under '{setting['liquid']}' (rho0 {args.rho:g} kg/m^3, "
+          f"sigma {args.sigma:g} N/m)" if setting["liquid"] else "") +
+          (f", orifice radius {1e3 * args.orifice_radius:g} mm" if args.orifice_radius else ""))
+    snaps = snapshots(args.run)
+    if not snaps:
+        raise PostError(f"{args.run}: no snapshots in output/")
+    top = plate_top(read_vtu(snaps[0][1]), dx) if args.plate is None else args.plate
+    rows = []
+    for t, path in snaps:
+        p = read_vtu(path)
+        gas = (p["kind"] == 0) & (p["phase"] == gas_id)
+        above = gas & (p["x"][:, 2] > top + 0.25 * dx)  # above the plate's top particle layer
+        volume = float((p["mass"][above] / p["density"][above]).sum())
+        height = float(p["x"][above, 2].max() - top + 0.5 * dx) if above.any() else 0.0
+        centroid = float(p["x"][above, 2].mean() - top) if above.any() else 0.0
+        speed = float(np.linalg.norm(p["velocity"][gas], axis=1).max()) if gas.any() else 0.0
+        rows.append([t, int(above.sum()), volume, height, centroid, (3 * volume / (4 * math.pi)) ** (1 / 3),
+                     (3 * volume / (2 * math.pi)) ** (1 / 3), speed, float("nan"), float("nan")])
+    # Growth speed between outputs against Rayleigh-Plesset at the same (mean) radius: the SPH
+    # bubble starts flat in the orifice, so equal radius is the fair comparison, not equal time.
+    for k in range(1, len(rows)):
+        before, now = rows[k - 1], rows[k]
+        if args.dp is not None and before[6] > args.orifice_radius:
+            now[8] = (now[6] - before[6]) / (now[0] - before[0])
+            now[9] = rayleigh_plesset_speed(args.orifice_radius, args.dp, args.rho, args.sigma, 0.5 * (now[6] + before[6]))
+    d = out_dir(args, args.run)
+    write_csv(os.path.join(d, "orifice.csv"),
+              ["time_s", "gas_particles_above", "gas_volume_m3", "height_m", "centroid_height_m",
+               "sphere_equivalent_radius_m", "hemisphere_equivalent_radius_m", "max_gas_speed_m_s",
+               "growth_speed_m_s", "rayleigh_plesset_speed_m_s"], rows)
+    a = np.array(rows)
+    t = a[:, 0]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    a1.plot(1e3 * t, 1e6 * a[:, 2], "o-", ms=3, label="gas volume above the plate")
+    a1.set_xlabel("time (ms)")
+    a1.set_ylabel("volume (cm^3)")
+    a1.legend(loc="upper left")
+    a2.plot(1e3 * t, 1e3 * a[:, 3], "o-", ms=3, label="height above the plate")
+    a2.plot(1e3 * t, 1e3 * a[:, 6], "s--", ms=3, label="hemisphere-equivalent radius")
+    a2.plot(1e3 * t, 1e3 * a[:, 5], "^:", ms=3, label="sphere-equivalent radius")
+    if args.dp is not None:
+        fine = np.linspace(0, t.max(), 200)
+        a2.plot(1e3 * fine, 1e3 * rayleigh_hemisphere(args.orifice_radius, args.dp, args.rho, args.sigma, fine), "k-",
+                lw=1, label=f"Rayleigh-Plesset hemisphere, dp = {args.dp / 1e3:.0f} kPa")
+    a2.set_xlabel("time (ms)")
+    a2.set_ylabel("length (mm)")
+    a2.legend(fontsize=8)
+    fig.suptitle(f"{case_name(args.run)}: bubble at a submerged orifice, dx = {1e3 * dx:g} mm "
+                 f"(plate top z = {1e3 * top:.1f} mm)")
+    save(fig, os.path.join(d, "orifice.png"))
+    for r in rows:
+        line = (f"t = {1e3 * r[0]:7.3f} ms  gas above {r[1]:6d}  V {1e6 * r[2]:8.3f} cm^3  height {1e3 * r[3]:6.2f} mm  "
+                f"R_hemi {1e3 * r[6]:6.2f} mm  max gas speed {r[7]:7.1f} m/s")
+        if not math.isnan(r[8]):
+            line += f"  dR/dt {r[8]:6.2f} m/s (Rayleigh-Plesset at equal radius: {r[9]:.2f}, {100 * (r[8] / r[9] - 1):+.0f} %)"
+        print(line)
+
+
+def radius(args):
+    path = os.path.join(args.run, "bubble.csv")
+    if not os.path.exists(path):
+        raise PostError(f"{path}: not found (the case needs track_bubble)")
+    data = np.genfromtxt(path, delimiter=",", names=True)
+    t = np.atleast_1d(data["time"])
+    d = out_dir(args, args.run)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    a1.plot(t, 1e3 * np.atleast_1d(data["radius_interface"]), "o-", ms=3, label="SPH, interface particles")
+    a1.plot(t, 1e3 * np.atleast_1d(data["radius_volume"]), "s--", ms=3, label="SPH, volume-equivalent")
+    rows = [[a, b, c] for a, b, c in zip(t, np.atleast_1d(data["radius_interface"]), np.atleast_1d(data["radius_volume"]))]
+    header = ["time_s", "radius_interface_m", "radius_volume_m"]
+    if args.analytic:
+        ref = np.loadtxt(args.analytic, delimiter=",", skiprows=2, ndmin=2)
+        a1.plot(ref[:, 0], 1e3 * ref[:, 1], "k-", label="analytic (intusph-analytic patel)")
+        theory = np.interp(t, ref[:, 0], ref[:, 1])
+        rows = [r + [th] for r, th in zip(rows, theory)]
+        header.append("radius_analytic_m")
+    a1.set_xlabel("time (s)")
+    a1.set_ylabel("bubble radius (mm)")
+    a1.legend()
+    if len(t) > 1:
+        rate = np.gradient(np.atleast_1d(data["radius_volume"]), t)
+        a2.plot(t, 1e3 * rate, "s--", ms=3, label="SPH, volume-equivalent")
+        if args.analytic:
+            a2.plot(ref[:, 0], 1e3 * ref[:, 3], "k-", label="analytic")
+    a2.set_xlabel("time (s)")
+    a2.set_ylabel("growth rate dR/dt (mm/s)")
+    a2.legend()
+    fig.suptitle(f"{case_name(args.run)}: bubble radius and growth rate")
+    save(fig, os.path.join(d, "radius.png"))
+    write_csv(os.path.join(d, "radius.csv"), header, rows)
+    # The time-step history (Figure 6.21 analogue).
+    diag = np.genfromtxt(os.path.join(args.run, "diagnostics.csv"), delimiter=",", names=True, dtype=None, encoding=None)
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    ax.semilogy(diag["time"], diag["dt"], "-")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("time step (s)")
+    ax.set_title(f"{case_name(args.run)}: time step")
+    save(fig, os.path.join(d, "time_step.png"))
+    print(f"bubble radius at t = {t[-1]:.4g} s: interface {1e3 * rows[-1][1]:.4f} mm, volume {1e3 * rows[-1][2]:.4f} mm")
+
+
+def _analytic_kind(path):
+    with open(path) as f:
+        first = f.readline()
+    words = first.split()
+    return words[2].rstrip(":") if len(words) > 2 and words[1] == "intusph-analytic" else ""
+
+
+def _rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def _by(rows, key):
+    groups = {}
+    for r in rows:
+        groups.setdefault(r[key], []).append(r)
+    return groups
+
+
+def _col(rows, name):
+    return np.array([float(r[name]) for r in rows])
+
+
+def analytic_plot(args):
+    """Figures for intusph-analytic CSV: the thesis's Chapter 3-4 figure types by command."""
+    kind = _analytic_kind(args.csv)
+    rows = _rows(args.csv)
+    if not rows:
+        raise PostError(f"{args.csv}: no data rows")
+    header = list(rows[0].keys())
+    d = args.output or os.path.dirname(os.path.abspath(args.csv))
+    os.makedirs(d, exist_ok=True)
+    image = os.path.join(d, os.path.splitext(os.path.basename(args.csv))[0] + ".png")
+    if kind == "conductivity" and not args.columns:  # Figures 4.1-4.3
+        fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+        for rate, group in _by(rows, "rate_C_per_min").items():
+            T = _col(group, "temperature_C")
+            for ax, name in zip(axes, ("expansion_ratio", "apparent_W_per_mK", "effective_W_per_mK")):
+                ax.plot(T, _col(group, name), label=f"{float(rate):g} C/min")
+        for ax, label in zip(axes, ("expansion ratio (Fig. 4.1)", "apparent conductivity W/mK (Fig. 4.2)",
+                                    "effective conductivity W/mK (Fig. 4.3)")):
+            ax.set_xlabel("temperature (C)")
+            ax.set_ylabel(label)
+        axes[2].set_yscale("log")
+        axes[0].legend()
+    elif kind in ("tables", "calibrate") and not args.columns:  # Tables 3.1-3.5 side by side
+        fig, ax = plt.subplots(figsize=(6.4, 5.2))
+        measured = _col(rows, "measured_E")
+        series = [("thesis_E", "thesis", "s")] + ([("zhang_E", "Zhang et al.", "^")] if "zhang_E" in header else [])
+        series += [("ours_E", "ours", "o")] if kind == "tables" else [("default_E", "ours, default", "x"),
+                                                                        ("calibrated_E", "ours, calibrated", "o")]
+        for name, label, marker in series:
+            ax.plot(measured, _col(rows, name), marker, label=label, alpha=0.8)
+        top = max(max(_col(rows, n).max() for n, _, _ in series), measured.max()) * 1.2
+        ax.plot([1, top], [1, top], "k--", lw=0.8)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("measured expansion ratio")
+        ax.set_ylabel("predicted expansion ratio")
+        ax.legend()
+    elif kind == "parametric" and not args.columns:  # Figures 4.14-4.27 in one scatter
+        fig, ax = plt.subplots(figsize=(6.4, 5.2))
+        for fire, group in _by(rows, "fire").items():
+            ax.plot(_col(group, "steel60_multilayer_C"), _col(group, "steel60_iso_lambda_C"), "o", label=fire)
+        lim = [0, max(_col(rows, "steel60_multilayer_C").max(), _col(rows, "steel60_iso_lambda_C").max()) * 1.1]
+        ax.plot(lim, lim, "k--", lw=0.8)
+        ax.set_xlabel("steel at 60 min, multi-layer model (C)")
+        ax.set_ylabel("steel at 60 min, ISO 834 conductivity (C)")
+        ax.set_title("below the line: unsafe")
+        ax.legend()
+    elif kind == "insensitivity" and not args.columns:  # Figure 3.8
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        ax.semilogx(_col(rows, "bubbles"), _col(rows, "final_thickness_mm"), "o-")
+        ax.set_xlabel("number of bubbles (nucleation sites)")
+        ax.set_ylabel("final thickness (mm)")
+    elif kind == "screen" and not args.columns:
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        times = [float(r["time_to_limit_min"]) for r in rows]
+        ax.barh([r["name"] for r in rows][::-1], [t if t >= 0 else np.nan for t in times][::-1])
+        ax.set_xlabel("time for the steel to reach the limit (min)")
+    elif kind == "expansion" and "expansion_ratio" in header and header[0] == "time_s" and not args.columns:
+        fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))  # Figures 3.10-3.26
+        t = _col(rows, "time_s") / 60.0
+        axes[0].plot(t, _col(rows, "expansion_ratio"))
+        axes[0].set_ylabel("expansion ratio")
+        for name in ("fire_C", "surface_C", "steel_C"):
+            axes[1].plot(t, _col(rows, name), label=name[:-2])
+        axes[1].set_ylabel("temperature (C)")
+        axes[1].legend()
+        for ax in axes:
+            ax.set_xlabel("time (min)")
+    else:
+        data = np.array([[float(r[h]) for h in header] for r in rows])
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        x = data[:, 0] / (60.0 if header[0] == "time_s" and data[-1, 0] > 600 else 1.0)
+        xlabel = "time (min)" if header[0] == "time_s" and data[-1, 0] > 600 else header[0].replace("_", " ")
+        columns = args.columns.split(",") if args.columns else header[1:3 if header[1] == "gas_C" else 2]
+        for name in columns:
+            if name not in header:
+                raise PostError(f"{args.csv}: no column '{name}' (columns: {', '.join(header)})")
+            ax.plot(x, data[:, header.index(name)], label=name.replace("_", " "))
+        ax.set_xlabel(xlabel)
+        units = {"C": "temperature (C)", "m": "length (m)", "Pa": "pressure (Pa)"}
+        ax.set_ylabel(units.get(columns[0].rsplit("_", 1)[-1], columns[0].replace("_", " ")))
+        ax.legend()
+    save(fig, image)
+    print(f"{args.csv} -> {image}")

@@ -1,0 +1,212 @@
+"""intusph-post report: the coarse validation suite, its table (passes and misses) and images."""
+import argparse
+import csv
+import os
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+from .runs import PostError, save
+from .metrics import hydrostatic_layer_error
+from .commands import compare_sphysics, decay, front, laplace, orifice, profile, radius, slice_images
+
+
+def _tool(bindir, name, *args):
+    import subprocess
+    result = subprocess.run([os.path.join(bindir, name)] + list(args), capture_output=True, text=True)
+    if result.returncode != 0:
+        raise PostError(f"{name} {' '.join(args)} failed: {result.stderr.strip() or result.stdout.strip()}")
+    return result.stdout + result.stderr
+
+
+def _variant_run(bindir, cases, runs, case_name, run_name, overrides, *solver_args):
+    """Generates cases/CASE with `intusph-gen --set KEY=VALUE` overrides into runs/RUN (the
+    schema checks every one: a key that no longer exists stops the report) and runs the solver."""
+    run = os.path.join(runs, run_name)
+    sets = [a for key_value in overrides for a in ("--set", key_value)]
+    _tool(bindir, "intusph-gen", os.path.join(cases, case_name, "case.yaml"), *sets, "-o", run)
+    _tool(bindir, "intusph-sph", run, "--quiet", *solver_args)
+    return run
+
+
+def report_image(rows, path):
+    """The report's table as one picture (matplotlib only, no browser): each case, its
+    target, our number and pass or miss, misses in red beside the passes."""
+    import textwrap
+    wrap = lambda text, width: "\n".join(textwrap.wrap(str(text), width)) or "-"
+    cells = [[wrap(c, 34), wrap(f, 9), wrap(t, 40), wrap(o, 26), "pass" if ok else "MISS"] for c, f, t, o, ok, _ in rows]
+    lines = [max(cell.count("\n") + 1 for cell in row) for row in cells]
+    # Heights in inches: one text line 0.17 in, so the table fits its rows exactly.
+    heights = [0.3] + [0.17 * n + 0.1 for n in lines]
+    table_height = sum(heights)
+    fig = plt.figure(figsize=(13, table_height + 0.5))
+    ax = fig.add_axes([0.01, 0.0, 0.98, table_height / (table_height + 0.5)])
+    ax.axis("off")
+    table = ax.table(cellText=cells, colLabels=["case", "thesis figure", "target", "ours", "result"],
+                     colWidths=[0.28, 0.08, 0.34, 0.22, 0.08], bbox=[0, 0, 1, 1], cellLoc="left")
+    table.auto_set_font_size(False)
+    table.set_fontsize(8)
+    for (r, c), cell in table.get_celld().items():
+        cell.set_height(heights[r] / table_height)
+        cell.PAD = 0.02
+        if r == 0:
+            cell.set_text_props(weight="bold")
+            cell.set_facecolor("#dddddd")
+        elif c == 4:
+            ok = rows[r - 1][4]
+            cell.set_facecolor("#d8f0d8" if ok else "#f5d0d0")
+            cell.get_text().set_color("#060" if ok else "#a00")
+    passed = sum(1 for r in rows if r[4])
+    fig.suptitle(f"intusph validation report: {passed} pass, {len(rows) - passed} miss", fontsize=12)
+    fig.savefig(path + ".part.png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    os.replace(path + ".part.png", path)
+
+
+def report(args):
+    bindir, cases, reference = args.bin, args.cases, args.reference
+    out = args.output or "report"
+    runs = os.path.join(out, "runs")
+    os.makedirs(runs, exist_ok=True)
+    rows = []  # (case, thesis figure, target, measured, pass, image)
+
+    # 1. Side by side with the original SPHysics 2-D.
+    ref = os.path.join(reference, "sphysics2d", "case1_dambreak")
+    if os.path.isdir(ref):
+        run = os.path.join(runs, "sphysics_case1")
+        _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(ref, "Case1.txt"), "-o", run, "--format", "sphysics")
+        _tool(bindir, "intusph-sph", run, "--sphysics-output", "--no-vtu", "--quiet")
+        compare_sphysics(argparse.Namespace(run=run, reference=ref, box=None, threshold=1e-4, check=False, output=out))
+        with open(os.path.join(out, "compare_sphysics.csv")) as f:
+            last = list(csv.DictReader(f))[-1]
+        worst = float(last["max_dx_m"])
+        rows.append(("SPHysics Case 1, original vs intusph (t = 0.1 s)", "-", "largest position difference < 1e-4 of the 4 m box (4e-4 m)",
+                     f"{worst:.2e} m", worst < 4e-4, "compare_sphysics.png"))
+
+    # 2. Hydrostatic tank, 2-D (coarse).
+    run = _variant_run(bindir, cases, runs, "hydrostatic_tank_2d", "hydrostatic_2d",
+                       ["spacing=0.02"] + (["time.end=1.0"] if args.quick else []))
+    end = 1.0 if args.quick else 2.0
+    err = hydrostatic_layer_error(run, 0.5, 1.3 * 0.02, end - 0.5)
+    profile(argparse.Namespace(run=run, line="z", at="0.25", field="pressure", time=None, width=0.5, hydrostatic=0.5, output=out))
+    rows.append(("Hydrostatic tank 2-D, dx = 0.02 m", "-", "within 2 % of rho0 g (H - z)", f"{100 * err:.2f} %", err < 0.02,
+                 "profile_pressure_z.png"))
+
+    # 3. Static drop, 2-D water-water, dx/R = 0.25.
+    run = os.path.join(runs, "static_drop_2d")
+    _tool(bindir, "intusph-gen", os.path.join(cases, "static_drop_water_water_2d_dxR025", "case.yaml"), "-o", run)
+    _tool(bindir, "intusph-sph", run, "--quiet")
+    laplace(argparse.Namespace(runs=[run], sigma=None, radius=None, centre=None, phase=None, fraction=0.5, output=out))
+    with open(os.path.join(out, "laplace.csv")) as f:
+        row = list(csv.DictReader(f))[0]
+    rel = float(row["relative_error"])
+    rows.append(("Static drop water-water 2-D, dx/R = 0.25 (Table 6.1)", "6.5", "jump sigma/R = 25 Pa within 12.5 %",
+                 f"{float(row['jump_Pa']):.2f} Pa ({100 * rel:+.1f} %)", abs(rel) < 0.125, "laplace.png"))
+    slice_images(argparse.Namespace(run=run, plane="y=0", times=None, field="phase", output=out))
+
+    # 4. Appendix B, single bubble.
+    radii = {}
+    for gas in ("closed", "constant_pressure"):
+        csv_path = os.path.join(out, f"patel_{gas}.csv")
+        _tool(bindir, "intusph-analytic", "patel", "--gas", gas, "-o", csv_path)
+        data = np.loadtxt(csv_path, delimiter=",", skiprows=2, ndmin=2)
+        radii[gas] = data
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for gas, data in radii.items():
+        ax.plot(data[:, 0], 1e3 * data[:, 1], label=gas.replace("_", " "))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("bubble radius (mm)")
+    ax.set_title("Appendix B (Patel single bubble): radius against time")
+    ax.legend()
+    save(fig, os.path.join(out, "patel.png"))
+    for gas, target in (("closed", 10.67), ("constant_pressure", 11.17)):
+        r = 1e3 * radii[gas][-1, 1]
+        rows.append((f"Appendix B, {gas.replace('_', ' ')} bubble at 0.05 s", "B.1", f"{target} mm within 0.1 %",
+                     f"{r:.4f} mm", abs(r - target) / target < 1e-3, "patel.png"))
+
+    # 5. Dam-break front (skipped in quick mode: a 0.7 s run).
+    data = os.path.join(reference, "experimental", "dambreak_front_koshizuka_oka_1996.csv")
+    if not args.quick and os.path.exists(data):
+        run = os.path.join(runs, "dambreak")
+        _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(cases, "dambreak_2d", "Case1.txt"), "-o", run)
+        _tool(bindir, "intusph-sph", run, "--end", "0.7", "--quiet")
+        front(argparse.Namespace(run=run, data=data, output=out))
+        with open(os.path.join(out, "front.csv")) as f:
+            worst = max(abs(float(r["front_m"]) - float(r["experiment_m"])) for r in csv.DictReader(f) if float(r["time_s"]) <= 0.7)
+        rows.append(("Dam-break front vs Koshizuka & Oka (1996)", "-", "within 0.15 m (spread of SPH results)",
+                     f"{worst:.3f} m", worst < 0.15, "front.png"))
+
+    # 6. Taylor-Green vortex, Re = 100 (0.5 s in quick mode).
+    run = _variant_run(bindir, cases, runs, "taylor_green_2d", "taylor_green_2d",
+                       ["time.end=0.5"] if args.quick else [], "--no-vtu")
+    rate, theory = decay(argparse.Namespace(run=run, re=100.0, output=out))
+    rows.append(("Taylor-Green vortex 2-D, Re = 100, dx = 0.02", "-", f"velocity decay {theory:.4f} 1/s within 5 %",
+                 f"{rate:.4f} 1/s ({100 * (rate / theory - 1):+.1f} %)", abs(rate / theory - 1) < 0.05, "decay.png"))
+
+    # 7. Bubble growth by gas insertion, 2-D, dx/R = 0.2 (Figures 6.19-6.21 analogues).
+    run = os.path.join(runs, "bubble_growth_2d")
+    _tool(bindir, "intusph-gen", os.path.join(cases, "bubble_growth_2d_dxR020", "case.yaml"), "-o", run)
+    _tool(bindir, "intusph-sph", run, "--no-vtu", "--quiet")
+    bubble = np.genfromtxt(os.path.join(run, "bubble.csv"), delimiter=",", names=True)
+    with open(os.path.join(run, "diagnostics.csv")) as f:
+        inserted = float(list(csv.DictReader(f))[-1]["inserted_mass"])
+    patel = os.path.join(out, "patel_growth_2d.csv")
+    _tool(bindir, "intusph-analytic", "patel", "--gas", "mass_supply", "--gas-eos", "linear", "--gas-sound-speed", "30",
+          "--gas-rho0", "1.9", "--Pa", "0", "--dimension", "2", "--R0", repr(float(bubble["radius_volume"][0])),
+          "--gas-mass", repr(float(bubble["gas_mass"][0])), "--supply-mass", repr(inserted), "--supply-time", "0.05",
+          "--eta", "10", "--sigma", "0.5", "--end", "0.05", "--every", "0.001", "-o", patel)
+    radius(argparse.Namespace(run=run, analytic=patel, output=out))
+    ref = np.loadtxt(patel, delimiter=",", skiprows=2, ndmin=2)
+    window = (bubble["time"] >= 0.01 - 1e-9) & (bubble["time"] <= 0.05 + 1e-6)
+    theory = np.interp(bubble["time"][window], ref[:, 0], ref[:, 1])
+    worst = max(np.abs(bubble[name][window] / theory - 1).max() for name in ("radius_interface", "radius_volume"))
+    rows.append(("Bubble growth 2-D by gas insertion, dx/R = 0.2 (Table 6.2)", "6.19-6.21",
+                 "radius within 5 % of Patel (same gas EoS and supply), 0.01-0.05 s, no time shift",
+                 f"{100 * worst:.2f} %", worst < 0.05, "radius.png"))
+
+    # 8. Orifice bubble (Section 6.3), the coarse case, to 0.75 ms (skipped in quick mode).
+    if not args.quick:
+        run = os.path.join(runs, "orifice_coarse")
+        _tool(bindir, "intusph-gen", os.path.join(cases, "orifice_bubble_3d_2mm_coarse", "case.yaml"), "-o", run)
+        _tool(bindir, "intusph-sph", run, "--quiet")
+        dp = 253312.5 - (101325 + 1000 * 9.81 * 0.030)  # reservoir over 1 atm + 30 mm of water
+        orifice(argparse.Namespace(run=run, phase=None, plate=None, dp=dp, orifice_radius=None, rho=None, sigma=None,
+                                   output=out))
+        with open(os.path.join(out, "orifice.csv")) as f:
+            last = list(csv.DictReader(f))[-1]
+        speed, theory = float(last["growth_speed_m_s"]), float(last["rayleigh_plesset_speed_m_s"])
+        rows.append(("Orifice bubble, 3-D, dx = 2 mm, 30 mm chambers (Section 6.3)", "6.14-6.16",
+                     "hemisphere growth speed (0.5-0.75 ms) within 20 % of Rayleigh-Plesset at equal radius",
+                     f"{speed:.2f} m/s against {theory:.2f} ({100 * (speed / theory - 1):+.0f} %)",
+                     abs(speed / theory - 1) < 0.2, "orifice.png"))
+
+    # Markdown and HTML twins.
+    md = ["# intusph validation report", "", "| case | thesis figure | target | ours | result |", "|---|---|---|---|---|"]
+    html = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>intusph validation report</title>",
+            "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-collapse:collapse}"
+            "td,th{border:1px solid #999;padding:4px 8px}.pass{color:#060}.miss{color:#a00}img{max-width:100%}</style>",
+            "</head><body><h1>intusph validation report</h1><table><tr><th>case</th><th>thesis figure</th>"
+            "<th>target</th><th>ours</th><th>result</th></tr>"]
+    for case_name, figure, target, ours, ok, image in rows:
+        verdict = "pass" if ok else "miss"
+        md.append(f"| {case_name} | {figure} | {target} | {ours} | {verdict} |")
+        html.append(f"<tr><td>{case_name}</td><td>{figure}</td><td>{target}</td><td>{ours}</td>"
+                    f"<td class='{verdict}'>{verdict}</td></tr>")
+    html.append("</table>")
+    md.append("")
+    for image in dict.fromkeys(r[5] for r in rows):
+        md.append(f"![{image}]({image})")
+        html.append(f"<h2>{image}</h2><img src='{image}' alt='{image}'>")
+    html.append("<h2>slice.png</h2><img src='slice.png' alt='slice'></body></html>")
+    md.insert(2, "![the report at a glance](index.png)")
+    md.insert(3, "")
+    html.insert(2, "<img src='index.png' alt='the report at a glance'>")
+    report_image(rows, os.path.join(out, "index.png"))
+    open(os.path.join(out, "report.md"), "w").write("\n".join(md) + "\n")
+    open(os.path.join(out, "index.html"), "w").write("\n".join(html) + "\n")
+    for r in rows:
+        print(f"{'pass' if r[4] else 'MISS'}  {r[0]}: {r[3]} (target {r[2]})")
+    print(f"report: {os.path.join(out, 'index.html')} and report.md")

@@ -1,0 +1,239 @@
+"""Reading runs: snapshots and VTU files, params.yaml and the run's case.yaml (the geometry and
+phases every tool reads from the run, never a default that fits one case), the SPHysics text
+formats, and writing CSV and PNG outputs."""
+import csv
+import os
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import vtk  # noqa: E402
+from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
+
+
+class PostError(Exception):
+    pass
+
+
+def snapshots(run):
+    """(time, path) of every VTU in RUNDIR/output/particles.pvd."""
+    pvd = os.path.join(run, "output", "particles.pvd")
+    if not os.path.exists(pvd):
+        raise PostError(f"{pvd}: not found (run intusph-sph on {run} first)")
+    try:
+        root = ET.parse(pvd).getroot()
+        found = [(float(d.get("timestep")), os.path.join(run, "output", d.get("file"))) for d in root.iter("DataSet")]
+    except (ET.ParseError, TypeError, ValueError) as e:
+        raise PostError(f"{pvd}: not a readable PVD file ({e})")
+    if not found:
+        raise PostError(f"{pvd}: lists no snapshots")
+    return found
+
+
+def read_vtu(path):
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    if grid is None or grid.GetPoints() is None:
+        raise PostError(f"{path}: not a readable particle file")
+    data = grid.GetPointData()
+    out = {"x": vtk_to_numpy(grid.GetPoints().GetData())}
+    for name in ("velocity", "density", "pressure", "mass", "phase", "kind"):
+        array = data.GetArray(name)
+        if array is None:
+            raise PostError(f"{path}: missing point array '{name}'")
+        out[name] = vtk_to_numpy(array)
+    return out
+
+
+def read_params(run):
+    """The few params.yaml values post-processing needs (flat keys), without a YAML library."""
+    path = os.path.join(run, "params.yaml")
+    values = {}
+    if os.path.exists(path):
+        for line in open(path):
+            if ":" in line and not line.startswith(" "):
+                key, _, value = line.partition(":")
+                values[key.strip()] = value.strip()
+    return values
+
+
+def case_name(run):
+    """The case a run directory holds (params.yaml's `case`), for figure titles."""
+    name = read_params(run).get("case", "")
+    return name or os.path.basename(os.path.normpath(run))
+
+
+def phase_names(run):
+    """Phase id -> name from params.yaml's phases list (without a YAML library)."""
+    names, current = {}, None
+    path = os.path.join(run, "params.yaml")
+    if os.path.exists(path):
+        for line in open(path):
+            text = line.strip()
+            if text.startswith("- name:"):
+                current = text.split(":", 1)[1].strip()
+            elif text.startswith("id:") and current is not None:
+                names[int(text.split(":", 1)[1])] = current
+                current = None
+    return names
+
+
+def out_dir(args, run):
+    path = args.output or os.path.join(run, "post")
+    os.makedirs(path, exist_ok=True)
+    return path
+
+
+def write_csv(path, header, rows):
+    tmp = path + ".part"
+    with open(tmp, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        w.writerows(rows)
+    os.replace(tmp, path)
+
+
+def save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path + ".part.png", dpi=120)
+    plt.close(fig)
+    os.replace(path + ".part.png", path)
+
+
+def _sphysics_file(folder, name):
+    """folder/name, or folder/name.gz where the data are stored compressed (None if neither)."""
+    for candidate in (os.path.join(folder, name), os.path.join(folder, name + ".gz")):
+        if os.path.exists(candidate):
+            return candidate
+    return None
+
+
+def _open_text(path):
+    import gzip
+    return gzip.open(path, "rt") if path.endswith(".gz") else open(path)
+
+
+def read_part(path, columns):
+    rows = np.loadtxt(path, ndmin=2)
+    if rows.shape[1] != columns:
+        raise PostError(f"{path}: expected {columns} columns, found {rows.shape[1]}")
+    return rows
+
+
+def read_indat(folder):
+    """The INDAT values compare-sphysics needs: box, particle counts and h."""
+    path = _sphysics_file(folder, "INDAT")
+    if path is None:
+        raise PostError(f"{folder}: no INDAT (the reference folder must hold the run's INDAT)")
+    v = _open_text(path).read().split()
+    if len(v) < 47:
+        raise PostError(f"{path}: {len(v)} values, expected 47")
+    return {"vlx": float(v[18]), "vlz": float(v[20]), "h": float(v[24]), "np": int(v[25]), "nb": int(v[26])}
+
+
+def read_sphysics_log(path):
+    """Snapshots and deactivations from an SPHysics log (the original's sph.out or
+    run_stdout.log, or intusph's sphysics/sph.out, which copies its lines).
+
+    Returns ({name: (itime, time)}, [(row, name of the first snapshot that shows it inactive)]).
+    """
+    snapshots, deactivated, pending, name, itime = {}, [], [], None, None
+    for line in _open_text(path):
+        words = line.split()
+        if not words:
+            continue
+        if words[0].startswith("PART_") and len(words) == 1:
+            name = words[0]
+        elif line.strip().startswith("In poute_2D, itime ="):
+            itime = int(words[-1])
+            name = name or "EPART"
+        elif line.strip().startswith("time, dt") and name is not None and itime is not None:
+            snapshots[name] = (itime, float(words[2]))
+            deactivated += [(row, name) for row in pending]
+            pending, name, itime = [], None, None
+        elif line.strip().startswith("Particle out of limits:"):
+            pending.append(int(words[4]) - 1)  # the log counts rows from 1
+    return snapshots, deactivated
+
+
+def load_yaml(path):
+    """A YAML file of a run (params.yaml, case.yaml) as Python values."""
+    import yaml  # Debian's python3-yaml
+    try:
+        with open(path) as f:
+            return yaml.safe_load(f)
+    except OSError as e:
+        raise PostError(f"{path}: cannot read ({e.strerror})")
+    except yaml.YAMLError as e:
+        raise PostError(f"{path}: not valid YAML ({str(e).splitlines()[0]})")
+
+
+def point3(values, dimension):
+    """A case's point ([x, z] in 2-D) in VTU coordinates (x, y, z)."""
+    v = [float(a) for a in values]
+    return np.array([v[0], 0.0, v[1]] if dimension == 2 else v)
+
+
+def drop_geometry(run, phase=None):
+    """The drop (or bubble) of a static-drop run, read from the run itself: its phase (the
+    surface-tension partner of the phase the walls follow, unless named), sigma of that pair
+    from params.yaml, the centre and radius of its circle or sphere in the run's case.yaml,
+    and the domain box. Raises PostError naming what is missing."""
+    prm = load_yaml(os.path.join(run, "params.yaml"))
+    if not isinstance(prm, dict) or "phases" not in prm:
+        raise PostError(f"{run}/params.yaml: not an intusph run's parameters")
+    dim = int(prm["dimension"])
+    pairs = prm.get("surface_tension") or []
+    if phase is None:
+        wall = (prm.get("boundary") or {}).get("phase")
+        partners = [n for pair in pairs for n in pair["phases"] if n != wall]
+        if len(set(partners)) != 1:
+            raise PostError(f"{run}/params.yaml: cannot tell the drop's phase from the surface-tension pairs; "
+                            "name it with --phase")
+        phase = partners[0]
+    sigmas = [float(pair["sigma"]) for pair in pairs if phase in pair["phases"]]
+    case_file = os.path.join(run, "case.yaml")
+    case = load_yaml(case_file) if os.path.exists(case_file) else {}
+    shapes = [r for r in (case or {}).get("fluid", []) if r.get("phase") == phase and ("circle" in r or "sphere" in r)]
+    geometry = dict(phase=phase, dimension=dim, sigma=sigmas[0] if len(sigmas) == 1 else None,
+                    centre=None, radius=None,
+                    domain_min=point3(prm["domain"]["min"], dim), domain_max=point3(prm["domain"]["max"], dim))
+    if len(shapes) == 1:
+        shape = shapes[0].get("circle") or shapes[0].get("sphere")
+        geometry["centre"], geometry["radius"] = point3(shape["centre"], dim), float(shape["radius"])
+    return geometry
+
+
+def orifice_setting(run, gas=None):
+    """The orifice case's numbers, read from the run: the gas phase (the reservoir phase of
+    params.yaml, unless named), the liquid (its surface-tension partner) with its rho0, sigma of
+    the pair, and the orifice radius (the hole of the case's plate). Returns a dict; a value
+    the run does not hold is None."""
+    prm = load_yaml(os.path.join(run, "params.yaml"))
+    if not isinstance(prm, dict) or "phases" not in prm:
+        raise PostError(f"{run}/params.yaml: not an intusph run's parameters")
+    phases = prm["phases"]
+    by_name = {ph["name"]: ph for ph in phases}
+    if gas is None:
+        reservoirs = [ph["name"] for ph in phases if "reservoir_pressure" in ph]
+        if len(reservoirs) != 1:
+            raise PostError(f"{run}/params.yaml: cannot tell the gas phase (no single reservoir phase); name it with --phase")
+        gas = reservoirs[0]
+    elif str(gas).isdigit():
+        gas = next((ph["name"] for ph in phases if int(ph["id"]) == int(gas)), None)
+    if gas not in by_name:
+        raise PostError(f"{run}/params.yaml: no phase '{gas}'")
+    pairs = [pair for pair in (prm.get("surface_tension") or []) if gas in pair["phases"]]
+    liquid = [n for n in pairs[0]["phases"] if n != gas][0] if len(pairs) == 1 else None
+    case_file = os.path.join(run, "case.yaml")
+    case = load_yaml(case_file) if os.path.exists(case_file) else {}
+    holes = [plate["hole"]["radius"] for plate in ((case or {}).get("walls") or {}).get("plates", []) if "hole" in plate]
+    return dict(gas=gas, gas_id=int(by_name[gas]["id"]), liquid=liquid,
+                rho=float(by_name[liquid]["rho0"]) if liquid else None,
+                sigma=float(pairs[0]["sigma"]) if len(pairs) == 1 else None,
+                orifice_radius=float(holes[0]) if len(holes) == 1 else None)
