@@ -73,21 +73,30 @@ HalfStepValues<Dim> half_step_values(const ParticleState<Dim>& s, const Integrat
   return h;
 }
 
-// The first half of both schemes: rho, x, v to t + dt/2.
-template <int Dim>
-void half_step(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, double half) {
+// Calls update(i, fluid) for every particle a step integrates (fluid, and the walls on DBC
+// steps), in parallel; the update sets rho (and x, v for fluid), then p and c follow.
+template <int Dim, class Update>
+void for_each_integrated(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, Update&& update) {
   const std::size_t n = s.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const bool fluid = s.kind[i] == kFluid;
     if (!fluid && !c.integrates_boundary(s, i)) continue;
+    update(i, fluid);
+    c.phases.refresh_pressure(s, i);
+  }
+}
+
+// The first half of both schemes: rho, x, v to t + dt/2.
+template <int Dim>
+void half_step(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, double half) {
+  for_each_integrated(s, c, [&](std::size_t i, bool fluid) {
     const HalfStepValues<Dim> h = half_step_values(s, c, i, half);
     s.rho[i] = h.rho;
-    c.phases.refresh_pressure(s, i);
     if (fluid)
       for (int d = 0; d < Dim; ++d)
         s.x[d][i] = h.x[d], s.v[d][i] = h.v[d];
-  }
+  });
 }
 
 // The predictor-corrector's final update from the corrector pass's rates: the half step
@@ -95,42 +104,30 @@ void half_step(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, double ha
 template <int Dim>
 void predictor_corrector_update(ParticleState<Dim>& s, const IntegratorContext<Dim>& c,
                                 double half) {
-  const std::size_t n = s.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool fluid = s.kind[i] == kFluid;
-    if (!fluid && !c.integrates_boundary(s, i)) continue;
+  for_each_integrated(s, c, [&](std::size_t i, bool fluid) {
     const HalfStepValues<Dim> h = half_step_values(s, c, i, half);
     const double rho = 2.0 * h.rho - s.rho_old[i];
     s.rho[i] = fluid ? rho : c.clamp_boundary(s, i, rho);
-    c.phases.refresh_pressure(s, i);
     if (fluid)
       for (int d = 0; d < Dim; ++d)
         s.x[d][i] = 2.0 * h.x[d] - s.x_old[d][i], s.v[d][i] = 2.0 * h.v[d] - s.v_old[d][i];
-  }
+  });
 }
 
 // The symplectic scheme's final update, from the corrector pass's rates.
 template <int Dim>
 void symplectic_update(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, double dt) {
   const double half = 0.5 * dt;
-  const std::size_t n = s.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool fluid = s.kind[i] == kFluid;
-    if (fluid || c.integrates_boundary(s, i)) {
-      const double eps_rdot = -s.drho[i] / s.rho[i];
-      const double rho = s.rho_old[i] * (2.0 - eps_rdot * dt) / (2.0 + eps_rdot * dt);
-      s.rho[i] = fluid ? rho : c.clamp_boundary(s, i, rho);
-      c.phases.refresh_pressure(s, i);
-    }
-    if (fluid) {
+  for_each_integrated(s, c, [&](std::size_t i, bool fluid) {
+    const double eps_rdot = -s.drho[i] / s.rho[i];
+    const double rho = s.rho_old[i] * (2.0 - eps_rdot * dt) / (2.0 + eps_rdot * dt);
+    s.rho[i] = fluid ? rho : c.clamp_boundary(s, i, rho);
+    if (fluid)
       for (int d = 0; d < Dim; ++d) {
         s.v[d][i] = s.v_old[d][i] + dt * (s.acc[d][i] + c.gravity[d]);
         s.x[d][i] = s.x_old[d][i] + half * (s.v_old[d][i] + s.v[d][i]);
       }
-    }
-  }
+  });
 }
 
 } // namespace intusph
