@@ -1,6 +1,7 @@
 """intusph-post on small runs made here: every subcommand writes its CSV and PNG, and the
 numbers in them agree with an independent reading of the solver's own output."""
 import csv
+import math
 import os
 import subprocess
 import sys
@@ -102,6 +103,34 @@ class PostTests(unittest.TestCase):
         self.assertEqual(intusph_post.orifice_setting(run_dir, "0")["gas"], "water")
         with self.assertRaises(intusph_post.PostError):
             intusph_post.orifice_setting(run_dir, "nitrogen")
+
+    def test_rayleigh_plesset_metrics_agree_with_each_other_and_the_inertial_limit(self):
+        # Two independent routes to the same hemisphere: the speed metric is the energy integral
+        # of Rayleigh-Plesset, the radius metric integrates the ODE by RK4. Their R'(R) must
+        # agree, and far from r0 without tension R' tends to sqrt(2 dp / (3 rho)).
+        r0, dp, rho, sigma = 0.003, 1.5e5, 1000.0, 0.0728
+        t = np.linspace(0.0, 2e-3, 201)
+        R = intusph_post.rayleigh_hemisphere(r0, dp, rho, sigma, t)
+        speed_fd = np.gradient(R, t)
+        for k in (50, 100, 150, 199):
+            self.assertAlmostEqual(speed_fd[k] / intusph_post.rayleigh_plesset_speed(r0, dp, rho, sigma, R[k]), 1.0, delta=2e-3)
+        self.assertAlmostEqual(intusph_post.rayleigh_plesset_speed(r0, dp, rho, 0.0, 1e3 * r0) / math.sqrt(2 * dp / (3 * rho)),
+                               1.0, places=6)
+
+    def test_plate_top_finds_the_plate_inside_the_container(self):
+        # An open-topped container of wall particles (two layers, dx = 1 mm, as the orifice
+        # cases) with a plate at z = 20-22 mm inside it: the metric returns the plate's top
+        # layer, not the side walls or the floor.
+        dx = 0.001
+        axis = np.arange(0.0, 0.0305, dx)
+        X, Y, Z = np.meshgrid(axis, axis, axis, indexing="ij")
+        x = np.column_stack([X.ravel(), Y.ravel(), Z.ravel()])
+        shell = np.any((x[:, :2] < 1.5 * dx) | (x[:, :2] > axis[-1] - 1.5 * dx), axis=1) | (x[:, 2] < 1.5 * dx)
+        plate = (np.abs(x[:, 2] - 0.021) < 1.1 * dx) & ~shell
+        kind = np.where(shell | plate, 1, 0)
+        self.assertAlmostEqual(intusph_post.plate_top({"x": x, "kind": kind}, dx), 0.022, places=9)
+        with self.assertRaises(intusph_post.PostError):
+            intusph_post.plate_top({"x": x, "kind": np.where(shell, 1, 0)}, dx)
 
     def test_figures_name_the_case_and_the_phases(self):
         self.assertEqual(intusph_post.case_name(self.drop), "static_drop_water_water_2d_dxR025")
