@@ -132,6 +132,29 @@ class PostTests(unittest.TestCase):
         with self.assertRaises(intusph_post.PostError):
             intusph_post.plate_top({"x": x, "kind": np.where(shell, 1, 0)}, dx)
 
+    def test_hydrostatic_layer_error_reads_the_tank_from_its_run(self):
+        # The tank changed with --set (coarser spacing, a lighter liquid, weaker gravity): the
+        # metric takes rho0, g, h and H from the run, not from the shipped tank's numbers.
+        tank = os.path.join(self.tmp, "tank")
+        run(os.path.join(BIN, "intusph-gen"), os.path.join(SOURCE, "cases", "hydrostatic_tank_2d", "case.yaml"),
+            "--set", "spacing=0.02", "--set", "phases.0.rho0=800", "--set", "gravity=[0, -5]", "-o", tank)
+        run(os.path.join(BIN, "intusph-sph"), tank, "--quiet", "--steps", "1")
+        got = intusph_post.hydrostatic_layer_error(tank, 0.0)
+        # Independent: every fluid particle between 2h above the floor and 2h below H = 0.5 m,
+        # in 8 layers, against 800 * 5 * (0.5 - z).
+        h, H, rho_g = 1.3 * 0.02, 0.5, 800.0 * 5.0
+        snaps = intusph_post.snapshots(tank)
+        self.assertEqual(len(snaps), 1)  # PART_0000: one snapshot, nothing to time-average
+        for _, path in snaps:
+            p = intusph_post.read_vtu(path)
+            z = p["x"][:, 2]
+            sel = (p["kind"] == 0) & (z > 2 * h) & (z < H - 2 * h)
+            layer = np.minimum(7, ((z[sel] - 2 * h) / (H - 4 * h) * 8).astype(int))
+            err = p["pressure"][sel] - rho_g * (H - z[sel])
+            worst = max(abs(err[layer == k].mean()) for k in range(8)) / (rho_g * H)
+        self.assertAlmostEqual(got, worst, places=12)
+        self.assertLess(got, 0.05)  # the initial state is hydrostatic up to the Tait EoS
+
     def test_figures_name_the_case_and_the_phases(self):
         self.assertEqual(intusph_post.case_name(self.drop), "static_drop_water_water_2d_dxR025")
         self.assertEqual(intusph_post.phase_names(self.drop), {0: "water", 1: "drop"})

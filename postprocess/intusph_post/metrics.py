@@ -2,10 +2,11 @@
 Rayleigh-Plesset growth, hydrostatic error), shared by the subcommands and the report, and
 checked by tests/test_post.py against independent readings."""
 import math
+import os
 
 import numpy as np
 
-from .runs import PostError, read_vtu, snapshots
+from .runs import PostError, load_yaml, read_vtu, snapshots
 
 
 def inactive_rows(deactivated, order, name):
@@ -96,9 +97,24 @@ def rayleigh_plesset_speed(r0, dp, rho, sigma, R):
     return math.sqrt(max(0.0, 2 * dp / (3 * rho) * (1 - a ** 3) - 2 * sigma / (rho * R) * (1 - a * a)))
 
 
-def hydrostatic_layer_error(run, H, h, t_from):
-    """Worst time-averaged layer error against rho0 g (H - z), away from floor and surface by 2h."""
-    lo, hi, layers = 2 * h, H - 2 * h, 8
+def hydrostatic_layer_error(run, t_from):
+    """Worst time-averaged layer error against rho0 g (H - z), away from floor and surface by
+    2h, as a fraction of rho0 g H. rho0 (the walls' phase), |g|, h, the floor (the domain's
+    lower z) and the surface H (the fluid region's hydrostatic_surface in the run's case.yaml)
+    are read from the run."""
+    prm = load_yaml(os.path.join(run, "params.yaml"))
+    case_file = os.path.join(run, "case.yaml")
+    case = load_yaml(case_file) if os.path.exists(case_file) else {}
+    surfaces = {float(r["hydrostatic_surface"]) for r in (case or {}).get("fluid", []) if "hydrostatic_surface" in r}
+    if len(surfaces) != 1:
+        raise PostError(f"{run}/case.yaml: expected one hydrostatic_surface among the fluid regions")
+    H = surfaces.pop()
+    wall_phase = (prm.get("boundary") or {}).get("phase")
+    rho0 = next(float(ph["rho0"]) for ph in prm["phases"] if ph["name"] == wall_phase)
+    g = math.sqrt(sum(float(a) ** 2 for a in prm["gravity"]))
+    h = float(prm["smoothing_length"])
+    floor = float(prm["domain"]["min"][-1])
+    lo, hi, layers = floor + 2 * h, H - 2 * h, 8
     total, count = np.zeros(layers), np.zeros(layers)
     for t, path in snapshots(run):
         if t < t_from:
@@ -107,7 +123,7 @@ def hydrostatic_layer_error(run, H, h, t_from):
         z = p["x"][:, 2]
         sel = (p["kind"] == 0) & (z > lo) & (z < hi)
         k = np.minimum(layers - 1, ((z[sel] - lo) / (hi - lo) * layers).astype(int))
-        err = p["pressure"][sel] - 1000.0 * 9.81 * (H - z[sel])
+        err = p["pressure"][sel] - rho0 * g * (H - z[sel])
         np.add.at(total, k, err)
         np.add.at(count, k, 1)
-    return float(np.max(np.abs(total / count)) / (1000.0 * 9.81 * H))
+    return float(np.max(np.abs(total / count)) / (rho0 * g * (H - floor)))

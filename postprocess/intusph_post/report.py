@@ -90,7 +90,7 @@ def report(args):
     run = _variant_run(bindir, cases, runs, "hydrostatic_tank_2d", "hydrostatic_2d",
                        ["spacing=0.02"] + (["time.end=1.0"] if args.quick else []))
     end = 1.0 if args.quick else 2.0
-    err = hydrostatic_layer_error(run, 0.5, 1.3 * 0.02, end - 0.5)
+    err = hydrostatic_layer_error(run, end - 0.5)
     profile(argparse.Namespace(run=run, line="z", at="0.25", field="pressure", time=None, width=0.5, hydrostatic=0.5, output=out))
     rows.append(("Hydrostatic tank 2-D, dx = 0.02 m", "-", "within 2 % of rho0 g (H - z)", f"{100 * err:.2f} %", err < 0.02,
                  "profile_pressure_z.png"))

@@ -197,10 +197,7 @@ SchemaKey choice(std::string path, unsigned files, unsigned required_in,
     k.choices.push_back(item.second);
   for (const auto& item : table)
     if (item.first == fallback) k.default_text = item.second;
-  k.read = [member, table](Params& p, const YamlValue& v) {
-    std::vector<std::string> names;
-    for (const auto& item : table)
-      names.push_back(item.second);
+  k.read = [member, table, names = k.choices](Params& p, const YamlValue& v) {
     const std::string text = v.as_choice(names);
     for (const auto& item : table)
       if (item.second == text) member(p) = item.first;
