@@ -154,6 +154,17 @@ class PostTests(unittest.TestCase):
             worst = max(abs(err[layer == k].mean()) for k in range(8)) / (rho_g * H)
         self.assertAlmostEqual(got, worst, places=12)
         self.assertLess(got, 0.05)  # the initial state is hydrostatic up to the Tait EoS
+        # The profile's hydrostatic line on the same tank: rho0 g from the run, H from the case
+        # (no value after --hydrostatic) or from the command line.
+        for extra, surface in (([], H), (["0.4"], 0.4)):
+            out = os.path.join(self.tmp, f"tank_profile_{len(extra)}")
+            run(os.path.join(BIN, "intusph-post"), "profile", tank, "--line", "z", "--at", "0.25", "--hydrostatic", *extra, "-o", out)
+            with open(os.path.join(out, "profile_pressure_z.csv")) as f:
+                rows = list(csv.DictReader(f))
+            self.assertGreater(len(rows), 10)
+            for r in rows:
+                z = float(r["z_m"])
+                self.assertAlmostEqual(float(r["hydrostatic_Pa"]), rho_g * max(surface - z, 0.0), places=6)
 
     def test_figures_name_the_case_and_the_phases(self):
         self.assertEqual(intusph_post.case_name(self.drop), "static_drop_water_water_2d_dxR025")
@@ -304,8 +315,8 @@ class PostTests(unittest.TestCase):
             run(os.path.join(BIN, "intusph-post"), "analytic", path, "-o", out)
             self.assertTrue(os.path.getsize(os.path.join(out, command[0] + ".png")) > 10000, command[0])
         # The conductivity figure reads the long table: one curve per heating rate.
-        rows = intusph_post._rows(os.path.join(out, "conductivity.csv"))
-        self.assertEqual(sorted(intusph_post._by(rows, "rate_C_per_min")), ["100", "2"])
+        rows = intusph_post.analytic_rows(os.path.join(out, "conductivity.csv"))
+        self.assertEqual(sorted(intusph_post.group_by(rows, "rate_C_per_min")), ["100", "2"])
 
     def test_film_between_two_bubbles(self):
         # Synthetic run: two gas rows approaching along x with a melt film that drains.

@@ -16,10 +16,11 @@ Subcommands (each writes CSV and PNG into --output, default RUNDIR/post):
 
 Runs under Debian's /usr/bin/python3 (numpy, matplotlib, vtk, yaml).
 """
-from .runs import PostError, snapshots, read_vtu, read_params, case_name, phase_names, out_dir, write_csv, save, load_yaml, point3, drop_geometry, orifice_setting, read_part, read_indat, read_sphysics_log
+from .runs import PostError, snapshots, read_vtu, read_params, case_name, phase_names, out_dir, write_csv, load_yaml, analytic_kind, analytic_rows, group_by, column, hydrostatic_setting, point3, drop_geometry, orifice_setting, read_part, read_indat, read_sphysics_log
 from .metrics import pressure_jump, plate_top, rayleigh_hemisphere, rayleigh_plesset_speed, hydrostatic_layer_error, inactive_rows
-from .commands import _by, _rows, compare_sphysics, laplace, profile, front, film, decay, slice_images, orifice, radius, analytic_plot
-from .report import report_image, report
+from .plots import save
+from .commands import compare_sphysics, laplace, profile, front, film, decay, slice_images, orifice, radius, analytic_plot
+from .report import report
 from .cli import toolkit_layout, plane_argument, OneLineParser, main
 
 # The package's interface (the tests and scripts use these names).
@@ -46,8 +47,11 @@ __all__ = [
     "rayleigh_plesset_speed",
     "hydrostatic_layer_error",
     "inactive_rows",
-    "_by",
-    "_rows",
+    "analytic_kind",
+    "analytic_rows",
+    "group_by",
+    "column",
+    "hydrostatic_setting",
     "compare_sphysics",
     "laplace",
     "profile",
@@ -58,7 +62,6 @@ __all__ = [
     "orifice",
     "radius",
     "analytic_plot",
-    "report_image",
     "report",
     "toolkit_layout",
     "plane_argument",

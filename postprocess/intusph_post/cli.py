@@ -26,6 +26,16 @@ def toolkit_layout():
     return os.path.join(root, "build", "bin"), os.path.join(root, "cases"), os.path.join(root, "tests", "reference")
 
 
+def surface_height(text):
+    """--hydrostatic [H]: a height in metres, or "case" (the run's hydrostatic_surface)."""
+    if text == "case":
+        return text
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a surface height in m, got '{text}'")
+
+
 def plane_argument(text):
     """--plane AXIS=VALUE, e.g. y=0.023."""
     axis, sep, value = text.partition("=")
@@ -81,7 +91,9 @@ def main(argv=None):
     p.add_argument("--field", default="pressure", choices=["pressure", "density", "speed"])
     p.add_argument("--time", type=float)
     p.add_argument("--width", type=float, default=0.5, help="half-width of the line, in h")
-    p.add_argument("--hydrostatic", type=float, help="water depth H: draw rho0 g (H - z)")
+    p.add_argument("--hydrostatic", type=surface_height, nargs="?", const="case", metavar="H",
+                   help="draw rho0 g (H - z), rho0 and g from the run; H the surface height (m), "
+                        "or the case's hydrostatic_surface if no value is given")
     p.set_defaults(func=profile)
     f = sub.add_parser("front", help="dam-break front against experimental data")
     f.add_argument("run")

@@ -1,16 +1,13 @@
-"""The subcommands: each computes with runs/metrics, then writes its CSV and PNG and prints
-its numbers."""
+"""The subcommands: each reads the run (runs), computes (metrics), writes its CSV, draws its
+figure (plots) and prints its numbers. No figure code lives here."""
 import csv
 import math
 import os
 
 import numpy as np
-import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-from .runs import PostError, _sphysics_file, case_name, drop_geometry, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, save, snapshots, write_csv
+from . import plots
+from .runs import PostError, _sphysics_file, analytic_kind, analytic_rows, case_name, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
 from .metrics import inactive_rows, plate_top, pressure_jump, rayleigh_hemisphere, rayleigh_plesset_speed
 
 
@@ -72,18 +69,8 @@ def compare_sphysics(args):
               ["file", "itime", "itime_reference", "time_s", "time_reference_s", "max_dx_m", "rms_dx_m",
                "max_dx_all_m", "max_du_m_s", "max_drho", "max_dp_Pa", "inactive", "inactive_reference",
                "inactive_differing", "mismatch"], rows)
-    t = [r[4] if np.isfinite(r[4]) else r[3] for r in rows]
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.semilogy(t, [max(r[5], 1e-12) for r in rows], "o-", label="max |position difference|, active particles")
-    ax.semilogy(t, [max(r[6], 1e-12) for r in rows], "s--", label="rms, active particles")
-    if any(r[7] > r[5] for r in rows):
-        ax.semilogy(t, [max(r[7], 1e-12) for r in rows], "x:", label="max, all fluid rows")
-    ax.axhline(threshold, color="k", lw=0.8, ls=":", label=f"{args.threshold:g} of the {box:g} m box")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("fluid particle position difference (m)")
-    ax.set_title(f"intusph-sph against the original SPHysics 2-D: {os.path.basename(os.path.normpath(ref))}")
-    ax.legend(fontsize=8)
-    save(fig, os.path.join(d, "compare_sphysics.png"))
+    plots.compare_sphysics(rows, threshold, args.threshold, box, os.path.basename(os.path.normpath(ref)),
+                           os.path.join(d, "compare_sphysics.png"))
     for r in rows:
         mark = f"  MISMATCH: {r[14]}" if r[14] else ""
         print(f"{r[0]:>10}  step {r[1]}/{r[2]}  t = {r[4]:.6f} s  max|dx| {r[5]:.3e} m (all rows {r[7]:.3e})  "
@@ -171,34 +158,8 @@ def laplace(args):
         for ratio, xr, pr, _ in profiles:
             for a, b in zip(xr, pr):
                 f.write(f"{ratio:g},{a:.6g},{b:.6g}\n")
-    fig, (a0, a1, a2) = plt.subplots(1, 3, figsize=(15, 4))
-    for ratio, xr, pr, theory in profiles:
-        a0.plot(xr, pr, ".-", ms=3, lw=0.8, label=f"SPH, dx/R = {ratio:g}")
-    if profiles:
-        xs = np.linspace(profiles[0][1].min(), profiles[0][1].max(), 400)
-        a0.plot(xs, np.where(np.abs(xs) < 1, profiles[0][3], 0.0), "k--", label="Young-Laplace")
-    a0.set_xlabel("x / R (central line)")
-    a0.set_ylabel("pressure - ambient (Pa), time-averaged")
-    a0.legend(fontsize=8)
-    r = np.array([row[1] for row in rows])
-    a1.plot(r, [row[2] for row in rows], "o", label="SPH")
-    a1.axhline(rows[0][3], color="k", ls="--", label="Young-Laplace")
-    a1.set_xlabel("dx / R")
-    a1.set_ylabel("pressure jump (Pa)")
-    a1.legend()
-    a2.loglog(r, [row[5] for row in rows], "o-", label="L2 norm (6.2)")
-    if len(r):
-        ref = rows[0][5]
-        a2.loglog(r, ref * (r / r[0]), "k:", label="first order")
-        a2.loglog(r, ref * (r / r[0]) ** 2, "k--", label="second order")
-    a2.set_xticks(r)
-    a2.set_xticklabels([f"{v:g}" for v in r])
-    a2.minorticks_off()
-    a2.set_xlabel("dx / R")
-    a2.set_ylabel("L2 norm of pressure, central line")
-    a2.legend()
-    fig.suptitle(", ".join(dict.fromkeys(case_name(run) for run in args.runs)) + ": Young-Laplace pressure jump")
-    save(fig, os.path.join(d, "laplace.png"))
+    title = ", ".join(dict.fromkeys(case_name(run) for run in args.runs)) + ": Young-Laplace pressure jump"
+    plots.laplace(profiles, rows, title, os.path.join(d, "laplace.png"))
 
 
 def profile(args):
@@ -219,21 +180,23 @@ def profile(args):
     order = np.argsort(s)
     values = p[args.field][sel][order] if args.field != "speed" else np.linalg.norm(p["velocity"][sel], axis=1)[order]
     d = out_dir(args, args.run)
-    rows = [[a, b] for a, b in zip(s[order], values)]
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.plot(s[order], values, ".", ms=4, label=f"SPH, t = {t:.3g} s")
+    z = s[order]
+    hydrostatic = None
+    header = [args.line + "_m", args.field]
     if args.hydrostatic is not None:
-        H = args.hydrostatic
-        ax.plot(s[order], 1000.0 * 9.81 * np.clip(H - s[order], 0, None), "k-", label="rho0 g (H - z)")
-        rows = [[a, b, 1000.0 * 9.81 * max(H - a, 0)] for a, b in zip(s[order], values)]
-    write_csv(os.path.join(d, f"profile_{args.field}_{args.line}.csv"),
-              [args.line + "_m", args.field] + (["hydrostatic_Pa"] if args.hydrostatic is not None else []), rows)
-    ax.set_xlabel(f"{args.line} (m)")
-    units = {"pressure": " (Pa)", "density": " (kg/m^3)", "speed": " (m/s)"}
-    ax.set_ylabel(args.field + units.get(args.field, ""))
-    ax.set_title(f"{case_name(args.run)}: {args.field} along {args.line} at {args.at}")
-    ax.legend()
-    save(fig, os.path.join(d, f"profile_{args.field}_{args.line}.png"))
+        # rho0 (the walls' phase) and |g| from the run; H from the command line, or the
+        # case's hydrostatic_surface when --hydrostatic is given without a value.
+        setting = hydrostatic_setting(args.run, need_surface=args.hydrostatic == "case")
+        H = setting["surface"] if args.hydrostatic == "case" else args.hydrostatic
+        hydrostatic = setting["rho0"] * setting["g"] * np.clip(H - z, 0, None)
+        header.append("hydrostatic_Pa")
+        print(f"{args.run}: hydrostatic line rho0 {setting['rho0']:g} kg/m^3, |g| {setting['g']:g} m/s^2, H {H:g} m")
+    rows = [[a, b] + ([c] if hydrostatic is not None else []) for a, b, c in
+            zip(z, values, hydrostatic if hydrostatic is not None else z)]
+    write_csv(os.path.join(d, f"profile_{args.field}_{args.line}.csv"), header, rows)
+    plots.profile(z, values, t, hydrostatic, args.line, args.field,
+                  f"{case_name(args.run)}: {args.field} along {args.line} at {args.at}",
+                  os.path.join(d, f"profile_{args.field}_{args.line}.png"))
     print(f"profile of {args.field} along {args.line} at {args.at}: {len(rows)} particles, t = {t:.4g} s")
 
 
@@ -248,14 +211,8 @@ def front(args):
     d = out_dir(args, args.run)
     ours = np.interp(data[:, 0], times, fronts)
     write_csv(os.path.join(d, "front.csv"), ["time_s", "front_m", "experiment_m"], [[a, b, c] for a, b, c in zip(data[:, 0], ours, data[:, 1])])
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.plot(times, fronts, "-", label="intusph-sph")
-    ax.plot(data[:, 0], data[:, 1], "o", label=os.path.basename(args.data))
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("front position (m)")
-    ax.set_title(f"{case_name(args.run)}: dam-break front")
-    ax.legend()
-    save(fig, os.path.join(d, "front.png"))
+    plots.front(times, fronts, data, os.path.basename(args.data), f"{case_name(args.run)}: dam-break front",
+                os.path.join(d, "front.png"))
     mask = data[:, 0] <= times[-1]
     print(f"largest front difference {np.abs(ours[mask] - data[mask, 1]).max():.3f} m up to t = {times[-1]:.3g} s")
 
@@ -293,15 +250,8 @@ def film(args):
     t = np.array([r[0] for r in rows])
     count = np.array([r[2] for r in rows])
     contact = next((r[0] for r in rows if r[2] == 0), None)
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.plot(t, [r[1] for r in rows], "-o", ms=3, label="gap between the gas fronts (mm)")
-    ax.plot(t, count, "-s", ms=3, label="melt particles in the film")
-    ax.axhline(0, color="k", lw=0.6)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("gap (mm); particles")
-    ax.set_title(f"{case_name(args.run)}: melt film between the bubbles")
-    ax.legend()
-    save(fig, os.path.join(d, "film.png"))
+    plots.film(t, [r[1] for r in rows], count, f"{case_name(args.run)}: melt film between the bubbles",
+               os.path.join(d, "film.png"))
     if contact is None:
         print(f"the melt film holds: {count[-1]} particles on the line of centres at t = {t[-1]:.3g} s")
         return None, False
@@ -327,14 +277,8 @@ def decay(args):
     d = out_dir(args, args.run)
     write_csv(os.path.join(d, "decay.csv"), ["time_s", "ke_over_ke0", "theory"],
               [[a, b, math.exp(-2 * theory * a)] for a, b in zip(t, ke / ke[0])])
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.semilogy(t, ke / ke[0], "-", label=f"intusph-sph (velocity rate {rate:.4f} 1/s)")
-    ax.semilogy(t, np.exp(-2 * theory * t), "--", label=f"exp(-16 pi^2 t / Re), Re = {args.re:g}")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("kinetic energy / initial")
-    ax.set_title(f"{case_name(args.run)}: kinetic-energy decay")
-    ax.legend()
-    save(fig, os.path.join(d, "decay.png"))
+    plots.decay(t, ke / ke[0], rate, theory, args.re, f"{case_name(args.run)}: kinetic-energy decay",
+                os.path.join(d, "decay.png"))
     print(f"velocity decay rate {rate:.4f} 1/s, theory 8 pi^2 / Re = {theory:.4f} ({100 * (rate / theory - 1):+.2f} %)")
     return rate, theory
 
@@ -349,37 +293,23 @@ def slice_images(args):
     wanted = [float(t) for t in args.times.split(",")] if args.times else [s[0] for s in snaps[-1:]]
     chosen = [min(snaps, key=lambda s: abs(s[0] - t)) for t in wanted]
     plane = [a for a in range(3) if a != axis]
-    fig, axes = plt.subplots(1, len(chosen), figsize=(3.6 * len(chosen) + 1.2, 3.8), squeeze=False)
     d = out_dir(args, args.run)
     names = phase_names(args.run)
-    palette = plt.get_cmap("tab10")
-    units = {"pressure": "pressure (Pa)", "density": "density (kg/m^3)"}
-    sc = None
-    for ax, (t, path) in zip(axes[0], chosen):
+    frames = []
+    for t, path in chosen:
         p = read_vtu(path)
         sel = np.abs(p["x"][:, axis] - value) < 0.5 * h if np.ptp(p["x"][:, axis]) > 0 else np.ones(len(p["kind"]), bool)
         x, y = p["x"][sel, plane[0]], p["x"][sel, plane[1]]
         if args.field == "phase":
-            # One colour per named phase, walls grey: a categorical legend, not a colour bar.
             wall = p["kind"][sel] > 0
-            ax.scatter(x[wall], y[wall], c="0.6", s=2, label="walls")
-            for k, phase in enumerate(sorted(set(p["phase"][sel][~wall].tolist()))):
-                mine = ~wall & (p["phase"][sel] == phase)
-                ax.scatter(x[mine], y[mine], color=palette(k % 10), s=2, label=names.get(int(phase), f"phase {int(phase)}"))
+            groups = [("walls", wall)]
+            for phase in sorted(set(p["phase"][sel][~wall].tolist())):
+                groups.append((names.get(int(phase), f"phase {int(phase)}"), ~wall & (p["phase"][sel] == phase)))
+            frames.append((t, x, y, groups))
         else:
-            sc = ax.scatter(x, y, c=p[args.field][sel], s=2, cmap="viridis")
-        ax.set_aspect("equal")
-        ax.set_title(f"t = {t:.3g} s")
-        ax.set_xlabel(f"{'xyz'[plane[0]]} (m)")
-        ax.set_ylabel(f"{'xyz'[plane[1]]} (m)")
-    if args.field == "phase":
-        axes[0][-1].legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), markerscale=4, fontsize=8, frameon=False)
-    else:
-        fig.colorbar(sc, ax=axes[0].tolist(), label=units.get(args.field, args.field))
-    fig.suptitle(f"{case_name(args.run)}: {args.field}, plane {args.plane} m", y=1.03)
-    fig.savefig(os.path.join(d, "slice.png.part.png"), dpi=120, bbox_inches="tight")
-    plt.close(fig)
-    os.replace(os.path.join(d, "slice.png.part.png"), os.path.join(d, "slice.png"))
+            frames.append((t, x, y, p[args.field][sel]))
+    plots.slices(frames, args.field, ("xyz"[plane[0]], "xyz"[plane[1]]),
+                 f"{case_name(args.run)}: {args.field}, plane {args.plane} m", os.path.join(d, "slice.png"))
     print(f"slice {args.plane} at t = {', '.join(f'{t:.3g}' for t, _ in chosen)} s -> {os.path.join(d, 'slice.png')}")
 
 
@@ -426,25 +356,13 @@ def orifice(args):
                "sphere_equivalent_radius_m", "hemisphere_equivalent_radius_m", "max_gas_speed_m_s",
                "growth_speed_m_s", "rayleigh_plesset_speed_m_s"], rows)
     a = np.array(rows)
-    t = a[:, 0]
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
-    a1.plot(1e3 * t, 1e6 * a[:, 2], "o-", ms=3, label="gas volume above the plate")
-    a1.set_xlabel("time (ms)")
-    a1.set_ylabel("volume (cm^3)")
-    a1.legend(loc="upper left")
-    a2.plot(1e3 * t, 1e3 * a[:, 3], "o-", ms=3, label="height above the plate")
-    a2.plot(1e3 * t, 1e3 * a[:, 6], "s--", ms=3, label="hemisphere-equivalent radius")
-    a2.plot(1e3 * t, 1e3 * a[:, 5], "^:", ms=3, label="sphere-equivalent radius")
+    rayleigh = None
     if args.dp is not None:
-        fine = np.linspace(0, t.max(), 200)
-        a2.plot(1e3 * fine, 1e3 * rayleigh_hemisphere(args.orifice_radius, args.dp, args.rho, args.sigma, fine), "k-",
-                lw=1, label=f"Rayleigh-Plesset hemisphere, dp = {args.dp / 1e3:.0f} kPa")
-    a2.set_xlabel("time (ms)")
-    a2.set_ylabel("length (mm)")
-    a2.legend(fontsize=8)
-    fig.suptitle(f"{case_name(args.run)}: bubble at a submerged orifice, dx = {1e3 * dx:g} mm "
-                 f"(plate top z = {1e3 * top:.1f} mm)")
-    save(fig, os.path.join(d, "orifice.png"))
+        fine = np.linspace(0, a[:, 0].max(), 200)
+        rayleigh = (fine, rayleigh_hemisphere(args.orifice_radius, args.dp, args.rho, args.sigma, fine),
+                    f"Rayleigh-Plesset hemisphere, dp = {args.dp / 1e3:.0f} kPa")
+    plots.orifice(a, rayleigh, f"{case_name(args.run)}: bubble at a submerged orifice, dx = {1e3 * dx:g} mm "
+                  f"(plate top z = {1e3 * top:.1f} mm)", os.path.join(d, "orifice.png"))
     for r in rows:
         line = (f"t = {1e3 * r[0]:7.3f} ms  gas above {r[1]:6d}  V {1e6 * r[2]:8.3f} cm^3  height {1e3 * r[3]:6.2f} mm  "
                 f"R_hemi {1e3 * r[6]:6.2f} mm  max gas speed {r[7]:7.1f} m/s")
@@ -460,146 +378,36 @@ def radius(args):
     data = np.genfromtxt(path, delimiter=",", names=True)
     t = np.atleast_1d(data["time"])
     d = out_dir(args, args.run)
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
-    a1.plot(t, 1e3 * np.atleast_1d(data["radius_interface"]), "o-", ms=3, label="SPH, interface particles")
-    a1.plot(t, 1e3 * np.atleast_1d(data["radius_volume"]), "s--", ms=3, label="SPH, volume-equivalent")
-    rows = [[a, b, c] for a, b, c in zip(t, np.atleast_1d(data["radius_interface"]), np.atleast_1d(data["radius_volume"]))]
+    r_interface, r_volume = np.atleast_1d(data["radius_interface"]), np.atleast_1d(data["radius_volume"])
+    rows = [[a, b, c] for a, b, c in zip(t, r_interface, r_volume)]
     header = ["time_s", "radius_interface_m", "radius_volume_m"]
+    ref = None
     if args.analytic:
         ref = np.loadtxt(args.analytic, delimiter=",", skiprows=2, ndmin=2)
-        a1.plot(ref[:, 0], 1e3 * ref[:, 1], "k-", label="analytic (intusph-analytic patel)")
         theory = np.interp(t, ref[:, 0], ref[:, 1])
         rows = [r + [th] for r, th in zip(rows, theory)]
         header.append("radius_analytic_m")
-    a1.set_xlabel("time (s)")
-    a1.set_ylabel("bubble radius (mm)")
-    a1.legend()
-    if len(t) > 1:
-        rate = np.gradient(np.atleast_1d(data["radius_volume"]), t)
-        a2.plot(t, 1e3 * rate, "s--", ms=3, label="SPH, volume-equivalent")
-        if args.analytic:
-            a2.plot(ref[:, 0], 1e3 * ref[:, 3], "k-", label="analytic")
-    a2.set_xlabel("time (s)")
-    a2.set_ylabel("growth rate dR/dt (mm/s)")
-    a2.legend()
-    fig.suptitle(f"{case_name(args.run)}: bubble radius and growth rate")
-    save(fig, os.path.join(d, "radius.png"))
+    plots.radius(t, r_interface, r_volume, ref, f"{case_name(args.run)}: bubble radius and growth rate",
+                 os.path.join(d, "radius.png"))
     write_csv(os.path.join(d, "radius.csv"), header, rows)
-    # The time-step history (Figure 6.21 analogue).
     diag = np.genfromtxt(os.path.join(args.run, "diagnostics.csv"), delimiter=",", names=True, dtype=None, encoding=None)
-    fig, ax = plt.subplots(figsize=(6.4, 3.6))
-    ax.semilogy(diag["time"], diag["dt"], "-")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("time step (s)")
-    ax.set_title(f"{case_name(args.run)}: time step")
-    save(fig, os.path.join(d, "time_step.png"))
+    plots.time_step(diag["time"], diag["dt"], f"{case_name(args.run)}: time step", os.path.join(d, "time_step.png"))
     print(f"bubble radius at t = {t[-1]:.4g} s: interface {1e3 * rows[-1][1]:.4f} mm, volume {1e3 * rows[-1][2]:.4f} mm")
-
-
-def _analytic_kind(path):
-    with open(path) as f:
-        first = f.readline()
-    words = first.split()
-    return words[2].rstrip(":") if len(words) > 2 and words[1] == "intusph-analytic" else ""
-
-
-def _rows(path):
-    with open(path) as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
-
-
-def _by(rows, key):
-    groups = {}
-    for r in rows:
-        groups.setdefault(r[key], []).append(r)
-    return groups
-
-
-def _col(rows, name):
-    return np.array([float(r[name]) for r in rows])
 
 
 def analytic_plot(args):
     """Figures for intusph-analytic CSV: the thesis's Chapter 3-4 figure types by command."""
-    kind = _analytic_kind(args.csv)
-    rows = _rows(args.csv)
+    kind = analytic_kind(args.csv)
+    rows = analytic_rows(args.csv)
     if not rows:
         raise PostError(f"{args.csv}: no data rows")
     header = list(rows[0].keys())
     d = args.output or os.path.dirname(os.path.abspath(args.csv))
     os.makedirs(d, exist_ok=True)
     image = os.path.join(d, os.path.splitext(os.path.basename(args.csv))[0] + ".png")
-    if kind == "conductivity" and not args.columns:  # Figures 4.1-4.3
-        fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
-        for rate, group in _by(rows, "rate_C_per_min").items():
-            T = _col(group, "temperature_C")
-            for ax, name in zip(axes, ("expansion_ratio", "apparent_W_per_mK", "effective_W_per_mK")):
-                ax.plot(T, _col(group, name), label=f"{float(rate):g} C/min")
-        for ax, label in zip(axes, ("expansion ratio (Fig. 4.1)", "apparent conductivity W/mK (Fig. 4.2)",
-                                    "effective conductivity W/mK (Fig. 4.3)")):
-            ax.set_xlabel("temperature (C)")
-            ax.set_ylabel(label)
-        axes[2].set_yscale("log")
-        axes[0].legend()
-    elif kind in ("tables", "calibrate") and not args.columns:  # Tables 3.1-3.5 side by side
-        fig, ax = plt.subplots(figsize=(6.4, 5.2))
-        measured = _col(rows, "measured_E")
-        series = [("thesis_E", "thesis", "s")] + ([("zhang_E", "Zhang et al.", "^")] if "zhang_E" in header else [])
-        series += [("ours_E", "ours", "o")] if kind == "tables" else [("default_E", "ours, default", "x"),
-                                                                        ("calibrated_E", "ours, calibrated", "o")]
-        for name, label, marker in series:
-            ax.plot(measured, _col(rows, name), marker, label=label, alpha=0.8)
-        top = max(max(_col(rows, n).max() for n, _, _ in series), measured.max()) * 1.2
-        ax.plot([1, top], [1, top], "k--", lw=0.8)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("measured expansion ratio")
-        ax.set_ylabel("predicted expansion ratio")
-        ax.legend()
-    elif kind == "parametric" and not args.columns:  # Figures 4.14-4.27 in one scatter
-        fig, ax = plt.subplots(figsize=(6.4, 5.2))
-        for fire, group in _by(rows, "fire").items():
-            ax.plot(_col(group, "steel60_multilayer_C"), _col(group, "steel60_iso_lambda_C"), "o", label=fire)
-        lim = [0, max(_col(rows, "steel60_multilayer_C").max(), _col(rows, "steel60_iso_lambda_C").max()) * 1.1]
-        ax.plot(lim, lim, "k--", lw=0.8)
-        ax.set_xlabel("steel at 60 min, multi-layer model (C)")
-        ax.set_ylabel("steel at 60 min, ISO 834 conductivity (C)")
-        ax.set_title("below the line: unsafe")
-        ax.legend()
-    elif kind == "insensitivity" and not args.columns:  # Figure 3.8
-        fig, ax = plt.subplots(figsize=(6.4, 4.2))
-        ax.semilogx(_col(rows, "bubbles"), _col(rows, "final_thickness_mm"), "o-")
-        ax.set_xlabel("number of bubbles (nucleation sites)")
-        ax.set_ylabel("final thickness (mm)")
-    elif kind == "screen" and not args.columns:
-        fig, ax = plt.subplots(figsize=(6.4, 4.2))
-        times = [float(r["time_to_limit_min"]) for r in rows]
-        ax.barh([r["name"] for r in rows][::-1], [t if t >= 0 else np.nan for t in times][::-1])
-        ax.set_xlabel("time for the steel to reach the limit (min)")
-    elif kind == "expansion" and "expansion_ratio" in header and header[0] == "time_s" and not args.columns:
-        fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))  # Figures 3.10-3.26
-        t = _col(rows, "time_s") / 60.0
-        axes[0].plot(t, _col(rows, "expansion_ratio"))
-        axes[0].set_ylabel("expansion ratio")
-        for name in ("fire_C", "surface_C", "steel_C"):
-            axes[1].plot(t, _col(rows, name), label=name[:-2])
-        axes[1].set_ylabel("temperature (C)")
-        axes[1].legend()
-        for ax in axes:
-            ax.set_xlabel("time (min)")
-    else:
-        data = np.array([[float(r[h]) for h in header] for r in rows])
-        fig, ax = plt.subplots(figsize=(6.4, 4.2))
-        x = data[:, 0] / (60.0 if header[0] == "time_s" and data[-1, 0] > 600 else 1.0)
-        xlabel = "time (min)" if header[0] == "time_s" and data[-1, 0] > 600 else header[0].replace("_", " ")
-        columns = args.columns.split(",") if args.columns else header[1:3 if header[1] == "gas_C" else 2]
-        for name in columns:
-            if name not in header:
-                raise PostError(f"{args.csv}: no column '{name}' (columns: {', '.join(header)})")
-            ax.plot(x, data[:, header.index(name)], label=name.replace("_", " "))
-        ax.set_xlabel(xlabel)
-        units = {"C": "temperature (C)", "m": "length (m)", "Pa": "pressure (Pa)"}
-        ax.set_ylabel(units.get(columns[0].rsplit("_", 1)[-1], columns[0].replace("_", " ")))
-        ax.legend()
-    save(fig, image)
+    columns = args.columns.split(",") if args.columns else None
+    try:
+        plots.analytic_figure(kind, rows, header, columns, image)
+    except KeyError as e:
+        raise PostError(f"{args.csv}: no column '{e.args[0]}' (columns: {', '.join(header)})")
     print(f"{args.csv} -> {image}")

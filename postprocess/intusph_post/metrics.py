@@ -2,11 +2,10 @@
 Rayleigh-Plesset growth, hydrostatic error), shared by the subcommands and the report, and
 checked by tests/test_post.py against independent readings."""
 import math
-import os
 
 import numpy as np
 
-from .runs import PostError, load_yaml, read_vtu, snapshots
+from .runs import PostError, hydrostatic_setting, read_vtu, snapshots
 
 
 def inactive_rows(deactivated, order, name):
@@ -102,18 +101,8 @@ def hydrostatic_layer_error(run, t_from):
     2h, as a fraction of rho0 g H. rho0 (the walls' phase), |g|, h, the floor (the domain's
     lower z) and the surface H (the fluid region's hydrostatic_surface in the run's case.yaml)
     are read from the run."""
-    prm = load_yaml(os.path.join(run, "params.yaml"))
-    case_file = os.path.join(run, "case.yaml")
-    case = load_yaml(case_file) if os.path.exists(case_file) else {}
-    surfaces = {float(r["hydrostatic_surface"]) for r in (case or {}).get("fluid", []) if "hydrostatic_surface" in r}
-    if len(surfaces) != 1:
-        raise PostError(f"{run}/case.yaml: expected one hydrostatic_surface among the fluid regions")
-    H = surfaces.pop()
-    wall_phase = (prm.get("boundary") or {}).get("phase")
-    rho0 = next(float(ph["rho0"]) for ph in prm["phases"] if ph["name"] == wall_phase)
-    g = math.sqrt(sum(float(a) ** 2 for a in prm["gravity"]))
-    h = float(prm["smoothing_length"])
-    floor = float(prm["domain"]["min"][-1])
+    setting = hydrostatic_setting(run)
+    rho0, g, h, floor, H = (setting[k] for k in ("rho0", "g", "h", "floor", "surface"))
     lo, hi, layers = floor + 2 * h, H - 2 * h, 8
     total, count = np.zeros(layers), np.zeros(layers)
     for t, path in snapshots(run):

@@ -4,12 +4,9 @@ import csv
 import os
 
 import numpy as np
-import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
-from .runs import PostError, save
+from . import plots
+from .runs import PostError
 from .metrics import hydrostatic_layer_error
 from .commands import compare_sphysics, decay, front, laplace, orifice, profile, radius, slice_images
 
@@ -30,40 +27,6 @@ def _variant_run(bindir, cases, runs, case_name, run_name, overrides, *solver_ar
     _tool(bindir, "intusph-gen", os.path.join(cases, case_name, "case.yaml"), *sets, "-o", run)
     _tool(bindir, "intusph-sph", run, "--quiet", *solver_args)
     return run
-
-
-def report_image(rows, path):
-    """The report's table as one picture (matplotlib only, no browser): each case, its
-    target, our number and pass or miss, misses in red beside the passes."""
-    import textwrap
-    wrap = lambda text, width: "\n".join(textwrap.wrap(str(text), width)) or "-"
-    cells = [[wrap(c, 34), wrap(f, 9), wrap(t, 40), wrap(o, 26), "pass" if ok else "MISS"] for c, f, t, o, ok, _ in rows]
-    lines = [max(cell.count("\n") + 1 for cell in row) for row in cells]
-    # Heights in inches: one text line 0.17 in, so the table fits its rows exactly.
-    heights = [0.3] + [0.17 * n + 0.1 for n in lines]
-    table_height = sum(heights)
-    fig = plt.figure(figsize=(13, table_height + 0.5))
-    ax = fig.add_axes([0.01, 0.0, 0.98, table_height / (table_height + 0.5)])
-    ax.axis("off")
-    table = ax.table(cellText=cells, colLabels=["case", "thesis figure", "target", "ours", "result"],
-                     colWidths=[0.28, 0.08, 0.34, 0.22, 0.08], bbox=[0, 0, 1, 1], cellLoc="left")
-    table.auto_set_font_size(False)
-    table.set_fontsize(8)
-    for (r, c), cell in table.get_celld().items():
-        cell.set_height(heights[r] / table_height)
-        cell.PAD = 0.02
-        if r == 0:
-            cell.set_text_props(weight="bold")
-            cell.set_facecolor("#dddddd")
-        elif c == 4:
-            ok = rows[r - 1][4]
-            cell.set_facecolor("#d8f0d8" if ok else "#f5d0d0")
-            cell.get_text().set_color("#060" if ok else "#a00")
-    passed = sum(1 for r in rows if r[4])
-    fig.suptitle(f"intusph validation report: {passed} pass, {len(rows) - passed} miss", fontsize=12)
-    fig.savefig(path + ".part.png", dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    os.replace(path + ".part.png", path)
 
 
 def report(args):
@@ -91,7 +54,7 @@ def report(args):
                        ["spacing=0.02"] + (["time.end=1.0"] if args.quick else []))
     end = 1.0 if args.quick else 2.0
     err = hydrostatic_layer_error(run, end - 0.5)
-    profile(argparse.Namespace(run=run, line="z", at="0.25", field="pressure", time=None, width=0.5, hydrostatic=0.5, output=out))
+    profile(argparse.Namespace(run=run, line="z", at="0.25", field="pressure", time=None, width=0.5, hydrostatic="case", output=out))
     rows.append(("Hydrostatic tank 2-D, dx = 0.02 m", "-", "within 2 % of rho0 g (H - z)", f"{100 * err:.2f} %", err < 0.02,
                  "profile_pressure_z.png"))
 
@@ -114,14 +77,7 @@ def report(args):
         _tool(bindir, "intusph-analytic", "patel", "--gas", gas, "-o", csv_path)
         data = np.loadtxt(csv_path, delimiter=",", skiprows=2, ndmin=2)
         radii[gas] = data
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    for gas, data in radii.items():
-        ax.plot(data[:, 0], 1e3 * data[:, 1], label=gas.replace("_", " "))
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("bubble radius (mm)")
-    ax.set_title("Appendix B (Patel single bubble): radius against time")
-    ax.legend()
-    save(fig, os.path.join(out, "patel.png"))
+    plots.patel(radii, os.path.join(out, "patel.png"))
     for gas, target in (("closed", 10.67), ("constant_pressure", 11.17)):
         r = 1e3 * radii[gas][-1, 1]
         rows.append((f"Appendix B, {gas.replace('_', ' ')} bubble at 0.05 s", "B.1", f"{target} mm within 0.1 %",
@@ -204,7 +160,7 @@ def report(args):
     md.insert(2, "![the report at a glance](index.png)")
     md.insert(3, "")
     html.insert(2, "<img src='index.png' alt='the report at a glance'>")
-    report_image(rows, os.path.join(out, "index.png"))
+    plots.report_table(rows, os.path.join(out, "index.png"))
     open(os.path.join(out, "report.md"), "w").write("\n".join(md) + "\n")
     open(os.path.join(out, "index.html"), "w").write("\n".join(html) + "\n")
     for r in rows:

@@ -5,13 +5,11 @@ import csv
 import os
 import xml.etree.ElementTree as ET
 
-import numpy as np
-import matplotlib
+import math
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import vtk  # noqa: E402
-from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
+import numpy as np
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
 
 
 class PostError(Exception):
@@ -98,11 +96,29 @@ def write_csv(path, header, rows):
     os.replace(tmp, path)
 
 
-def save(fig, path):
-    fig.tight_layout()
-    fig.savefig(path + ".part.png", dpi=120)
-    plt.close(fig)
-    os.replace(path + ".part.png", path)
+def analytic_kind(path):
+    """The intusph-analytic command that wrote a CSV, from its first header line."""
+    with open(path) as f:
+        first = f.readline()
+    words = first.split()
+    return words[2].rstrip(":") if len(words) > 2 and words[1] == "intusph-analytic" else ""
+
+
+def analytic_rows(path):
+    """An intusph-analytic CSV as dict rows (its '#' header lines skipped)."""
+    with open(path) as f:
+        return list(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
+def group_by(rows, key):
+    groups = {}
+    for r in rows:
+        groups.setdefault(r[key], []).append(r)
+    return groups
+
+
+def column(rows, name):
+    return np.array([float(r[name]) for r in rows])
 
 
 def _sphysics_file(folder, name):
@@ -237,3 +253,23 @@ def orifice_setting(run, gas=None):
                 rho=float(by_name[liquid]["rho0"]) if liquid else None,
                 sigma=float(pairs[0]["sigma"]) if len(pairs) == 1 else None,
                 orifice_radius=float(holes[0]) if len(holes) == 1 else None)
+
+
+def hydrostatic_setting(run, need_surface=True):
+    """What a hydrostatic comparison needs, from the run: rho0 of the walls' phase, |g|, h, the
+    floor (the domain's lower z) and the surface H (the one hydrostatic_surface among the
+    fluid regions of the run's case.yaml; None when not needed and absent)."""
+    prm = load_yaml(os.path.join(run, "params.yaml"))
+    case_file = os.path.join(run, "case.yaml")
+    case = load_yaml(case_file) if os.path.exists(case_file) else {}
+    surfaces = {float(r["hydrostatic_surface"]) for r in (case or {}).get("fluid", []) if "hydrostatic_surface" in r}
+    if len(surfaces) != 1 and need_surface:
+        raise PostError(f"{run}/case.yaml: expected one hydrostatic_surface among the fluid regions"
+                        + (f", found {len(surfaces)}" if surfaces else ""))
+    wall_phase = (prm.get("boundary") or {}).get("phase")
+    rho0 = next((float(ph["rho0"]) for ph in prm["phases"] if ph["name"] == wall_phase), None)
+    if rho0 is None:
+        raise PostError(f"{run}/params.yaml: the boundary phase '{wall_phase}' is not among the phases")
+    return dict(rho0=rho0, g=math.sqrt(sum(float(a) ** 2 for a in prm["gravity"])),
+                h=float(prm["smoothing_length"]), floor=float(prm["domain"]["min"][-1]),
+                surface=surfaces.pop() if len(surfaces) == 1 else None)

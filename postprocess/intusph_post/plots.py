@@ -1,0 +1,338 @@
+"""Figures: every picture the tool draws, from numbers the commands have already computed.
+
+Nothing here reads a run or computes a metric; each function takes arrays or rows and a
+path, and writes the PNG through a temporary name (save), so a figure is never half-written.
+"""
+import os
+import textwrap
+
+import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path + ".part.png", dpi=120)
+    plt.close(fig)
+    os.replace(path + ".part.png", path)
+
+
+def compare_sphysics(rows, threshold, threshold_fraction, box, reference_name, path):
+    """Position differences against time; rows are compare_sphysics.csv's (time at 3/4, max 5,
+    rms 6, max over all rows 7)."""
+    t = [r[4] if np.isfinite(r[4]) else r[3] for r in rows]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.semilogy(t, [max(r[5], 1e-12) for r in rows], "o-", label="max |position difference|, active particles")
+    ax.semilogy(t, [max(r[6], 1e-12) for r in rows], "s--", label="rms, active particles")
+    if any(r[7] > r[5] for r in rows):
+        ax.semilogy(t, [max(r[7], 1e-12) for r in rows], "x:", label="max, all fluid rows")
+    ax.axhline(threshold, color="k", lw=0.8, ls=":", label=f"{threshold_fraction:g} of the {box:g} m box")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("fluid particle position difference (m)")
+    ax.set_title(f"intusph-sph against the original SPHysics 2-D: {reference_name}")
+    ax.legend(fontsize=8)
+    save(fig, path)
+
+
+def laplace(profiles, rows, title, path):
+    """The time-averaged central-line profiles, the jump and the L2 norm against dx/R;
+    profiles are (dx/R, x/R, p - ambient, theory), rows laplace.csv's."""
+    fig, (a0, a1, a2) = plt.subplots(1, 3, figsize=(15, 4))
+    for ratio, xr, pr, _ in profiles:
+        a0.plot(xr, pr, ".-", ms=3, lw=0.8, label=f"SPH, dx/R = {ratio:g}")
+    if profiles:
+        xs = np.linspace(profiles[0][1].min(), profiles[0][1].max(), 400)
+        a0.plot(xs, np.where(np.abs(xs) < 1, profiles[0][3], 0.0), "k--", label="Young-Laplace")
+    a0.set_xlabel("x / R (central line)")
+    a0.set_ylabel("pressure - ambient (Pa), time-averaged")
+    a0.legend(fontsize=8)
+    r = np.array([row[1] for row in rows])
+    a1.plot(r, [row[2] for row in rows], "o", label="SPH")
+    a1.axhline(rows[0][3], color="k", ls="--", label="Young-Laplace")
+    a1.set_xlabel("dx / R")
+    a1.set_ylabel("pressure jump (Pa)")
+    a1.legend()
+    a2.loglog(r, [row[5] for row in rows], "o-", label="L2 norm (6.2)")
+    if len(r):
+        ref = rows[0][5]
+        a2.loglog(r, ref * (r / r[0]), "k:", label="first order")
+        a2.loglog(r, ref * (r / r[0]) ** 2, "k--", label="second order")
+    a2.set_xticks(r)
+    a2.set_xticklabels([f"{v:g}" for v in r])
+    a2.minorticks_off()
+    a2.set_xlabel("dx / R")
+    a2.set_ylabel("L2 norm of pressure, central line")
+    a2.legend()
+    fig.suptitle(title)
+    save(fig, path)
+
+
+def profile(s, values, t, hydrostatic, line, field, title, path):
+    """A field along a line; hydrostatic is None or the rho0 g (H - s) curve at s."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(s, values, ".", ms=4, label=f"SPH, t = {t:.3g} s")
+    if hydrostatic is not None:
+        ax.plot(s, hydrostatic, "k-", label="rho0 g (H - z)")
+    ax.set_xlabel(f"{line} (m)")
+    units = {"pressure": " (Pa)", "density": " (kg/m^3)", "speed": " (m/s)"}
+    ax.set_ylabel(field + units.get(field, ""))
+    ax.set_title(title)
+    ax.legend()
+    save(fig, path)
+
+
+def front(times, fronts, data, data_label, title, path):
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(times, fronts, "-", label="intusph-sph")
+    ax.plot(data[:, 0], data[:, 1], "o", label=data_label)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("front position (m)")
+    ax.set_title(title)
+    ax.legend()
+    save(fig, path)
+
+
+def film(t, gap_mm, count, title, path):
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(t, gap_mm, "-o", ms=3, label="gap between the gas fronts (mm)")
+    ax.plot(t, count, "-s", ms=3, label="melt particles in the film")
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("gap (mm); particles")
+    ax.set_title(title)
+    ax.legend()
+    save(fig, path)
+
+
+def decay(t, ke_ratio, rate, theory, re, title, path):
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.semilogy(t, ke_ratio, "-", label=f"intusph-sph (velocity rate {rate:.4f} 1/s)")
+    ax.semilogy(t, np.exp(-2 * theory * t), "--", label=f"exp(-16 pi^2 t / Re), Re = {re:g}")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("kinetic energy / initial")
+    ax.set_title(title)
+    ax.legend()
+    save(fig, path)
+
+
+def slices(frames, field, axis_names, title, path):
+    """One panel per frame: (t, x, y, values) for a field, or (t, x, y, groups) for phases,
+    groups a list of (label, mask) with the walls first."""
+    fig, axes = plt.subplots(1, len(frames), figsize=(3.6 * len(frames) + 1.2, 3.8), squeeze=False)
+    palette = plt.get_cmap("tab10")
+    units = {"pressure": "pressure (Pa)", "density": "density (kg/m^3)"}
+    sc = None
+    for ax, (t, x, y, values) in zip(axes[0], frames):
+        if field == "phase":
+            # One colour per named phase, walls grey: a categorical legend, not a colour bar.
+            for k, (label, mask) in enumerate(values):
+                colour = "0.6" if k == 0 else palette((k - 1) % 10)
+                ax.scatter(x[mask], y[mask], color=colour, s=2, label=label)
+        else:
+            sc = ax.scatter(x, y, c=values, s=2, cmap="viridis")
+        ax.set_aspect("equal")
+        ax.set_title(f"t = {t:.3g} s")
+        ax.set_xlabel(f"{axis_names[0]} (m)")
+        ax.set_ylabel(f"{axis_names[1]} (m)")
+    if field == "phase":
+        axes[0][-1].legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), markerscale=4, fontsize=8, frameon=False)
+    else:
+        fig.colorbar(sc, ax=axes[0].tolist(), label=units.get(field, field))
+    fig.suptitle(title, y=1.03)
+    fig.savefig(path + ".part.png", dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    os.replace(path + ".part.png", path)
+
+
+def orifice(a, rayleigh, title, path):
+    """a: orifice.csv's rows as an array; rayleigh None or (t, R(t), label)."""
+    t = a[:, 0]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    a1.plot(1e3 * t, 1e6 * a[:, 2], "o-", ms=3, label="gas volume above the plate")
+    a1.set_xlabel("time (ms)")
+    a1.set_ylabel("volume (cm^3)")
+    a1.legend(loc="upper left")
+    a2.plot(1e3 * t, 1e3 * a[:, 3], "o-", ms=3, label="height above the plate")
+    a2.plot(1e3 * t, 1e3 * a[:, 6], "s--", ms=3, label="hemisphere-equivalent radius")
+    a2.plot(1e3 * t, 1e3 * a[:, 5], "^:", ms=3, label="sphere-equivalent radius")
+    if rayleigh is not None:
+        fine, radius, label = rayleigh
+        a2.plot(1e3 * fine, 1e3 * radius, "k-", lw=1, label=label)
+    a2.set_xlabel("time (ms)")
+    a2.set_ylabel("length (mm)")
+    a2.legend(fontsize=8)
+    fig.suptitle(title)
+    save(fig, path)
+
+
+def radius(t, r_interface, r_volume, analytic, title, path):
+    """Radius and growth rate; analytic None or the intusph-analytic patel array (t, R, ., dR/dt)."""
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    a1.plot(t, 1e3 * r_interface, "o-", ms=3, label="SPH, interface particles")
+    a1.plot(t, 1e3 * r_volume, "s--", ms=3, label="SPH, volume-equivalent")
+    if analytic is not None:
+        a1.plot(analytic[:, 0], 1e3 * analytic[:, 1], "k-", label="analytic (intusph-analytic patel)")
+    a1.set_xlabel("time (s)")
+    a1.set_ylabel("bubble radius (mm)")
+    a1.legend()
+    if len(t) > 1:
+        a2.plot(t, 1e3 * np.gradient(r_volume, t), "s--", ms=3, label="SPH, volume-equivalent")
+        if analytic is not None:
+            a2.plot(analytic[:, 0], 1e3 * analytic[:, 3], "k-", label="analytic")
+    a2.set_xlabel("time (s)")
+    a2.set_ylabel("growth rate dR/dt (mm/s)")
+    a2.legend()
+    fig.suptitle(title)
+    save(fig, path)
+
+
+def time_step(t, dt, title, path):
+    """The time-step history (Figure 6.21 analogue)."""
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    ax.semilogy(t, dt, "-")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("time step (s)")
+    ax.set_title(title)
+    save(fig, path)
+
+
+def patel(radii, path):
+    """Appendix B's bubbles: radii maps the gas model to its (t, R, ...) array."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for gas, data in radii.items():
+        ax.plot(data[:, 0], 1e3 * data[:, 1], label=gas.replace("_", " "))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("bubble radius (mm)")
+    ax.set_title("Appendix B (Patel single bubble): radius against time")
+    ax.legend()
+    save(fig, path)
+
+
+def expansion_scatter(series, measured, title, path):
+    """Predicted against measured expansion ratio on log axes with the identity line; series
+    is a list of (label, marker, predicted)."""
+    fig, ax = plt.subplots(figsize=(6.4, 5.2))
+    for label, marker, predicted in series:
+        ax.plot(measured, predicted, marker, label=label, alpha=0.8)
+    top = max(max(np.max(p) for _, _, p in series), np.max(measured)) * 1.2
+    bottom = min(min(np.min(p) for _, _, p in series), np.min(measured)) / 1.2
+    ax.plot([bottom, top], [bottom, top], "k--", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("measured expansion ratio")
+    ax.set_ylabel("predicted expansion ratio")
+    if title:
+        ax.set_title(title)
+    ax.legend()
+    save(fig, path)
+
+
+def analytic_figure(kind, rows, header, columns, path):
+    """The thesis's Chapter 3-4 figure types for an intusph-analytic CSV, by the command that
+    wrote it; rows are its dict rows. Raises KeyError for a column the CSV lacks."""
+    from .runs import column, group_by
+    if kind == "conductivity" and not columns:  # Figures 4.1-4.3
+        fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+        for rate, group in group_by(rows, "rate_C_per_min").items():
+            T = column(group, "temperature_C")
+            for ax, name in zip(axes, ("expansion_ratio", "apparent_W_per_mK", "effective_W_per_mK")):
+                ax.plot(T, column(group, name), label=f"{float(rate):g} C/min")
+        for ax, label in zip(axes, ("expansion ratio (Fig. 4.1)", "apparent conductivity W/mK (Fig. 4.2)",
+                                    "effective conductivity W/mK (Fig. 4.3)")):
+            ax.set_xlabel("temperature (C)")
+            ax.set_ylabel(label)
+        axes[2].set_yscale("log")
+        axes[0].legend()
+    elif kind in ("tables", "calibrate") and not columns:  # Tables 3.1-3.5 side by side
+        series = [("thesis", "s", column(rows, "thesis_E"))]
+        if "zhang_E" in header:
+            series.append(("Zhang et al.", "^", column(rows, "zhang_E")))
+        if kind == "tables":
+            series.append(("ours", "o", column(rows, "ours_E")))
+        else:
+            series += [("ours, default", "x", column(rows, "default_E")),
+                       ("ours, calibrated", "o", column(rows, "calibrated_E"))]
+        expansion_scatter(series, column(rows, "measured_E"), "", path)
+        return
+    elif kind == "parametric" and not columns:  # Figures 4.14-4.27 in one scatter
+        fig, ax = plt.subplots(figsize=(6.4, 5.2))
+        for fire, group in group_by(rows, "fire").items():
+            ax.plot(column(group, "steel60_multilayer_C"), column(group, "steel60_iso_lambda_C"), "o", label=fire)
+        lim = [0, max(column(rows, "steel60_multilayer_C").max(), column(rows, "steel60_iso_lambda_C").max()) * 1.1]
+        ax.plot(lim, lim, "k--", lw=0.8)
+        ax.set_xlabel("steel at 60 min, multi-layer model (C)")
+        ax.set_ylabel("steel at 60 min, ISO 834 conductivity (C)")
+        ax.set_title("below the line: unsafe")
+        ax.legend()
+    elif kind == "insensitivity" and not columns:  # Figure 3.8
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        ax.semilogx(column(rows, "bubbles"), column(rows, "final_thickness_mm"), "o-")
+        ax.set_xlabel("number of bubbles (nucleation sites)")
+        ax.set_ylabel("final thickness (mm)")
+    elif kind == "screen" and not columns:
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        times = [float(r["time_to_limit_min"]) for r in rows]
+        ax.barh([r["name"] for r in rows][::-1], [t if t >= 0 else np.nan for t in times][::-1])
+        ax.set_xlabel("time for the steel to reach the limit (min)")
+    elif kind == "expansion" and "expansion_ratio" in header and header[0] == "time_s" and not columns:
+        fig, axes = plt.subplots(1, 2, figsize=(12, 4.2))  # Figures 3.10-3.26
+        t = column(rows, "time_s") / 60.0
+        axes[0].plot(t, column(rows, "expansion_ratio"))
+        axes[0].set_ylabel("expansion ratio")
+        for name in ("fire_C", "surface_C", "steel_C"):
+            axes[1].plot(t, column(rows, name), label=name[:-2])
+        axes[1].set_ylabel("temperature (C)")
+        axes[1].legend()
+        for ax in axes:
+            ax.set_xlabel("time (min)")
+    else:
+        data = np.array([[float(r[h]) for h in header] for r in rows])
+        fig, ax = plt.subplots(figsize=(6.4, 4.2))
+        minutes = header[0] == "time_s" and data[-1, 0] > 600
+        x = data[:, 0] / (60.0 if minutes else 1.0)
+        names = columns or header[1:3 if header[1] == "gas_C" else 2]
+        for name in names:
+            if name not in header:
+                raise KeyError(name)
+            ax.plot(x, data[:, header.index(name)], label=name.replace("_", " "))
+        ax.set_xlabel("time (min)" if minutes else header[0].replace("_", " "))
+        units = {"C": "temperature (C)", "m": "length (m)", "Pa": "pressure (Pa)"}
+        ax.set_ylabel(units.get(names[0].rsplit("_", 1)[-1], names[0].replace("_", " ")))
+        ax.legend()
+    save(fig, path)
+
+
+def report_table(rows, path):
+    """The report's table as one picture (matplotlib only, no browser): each case, its
+    target, our number and pass or miss, misses in red beside the passes."""
+    wrap = lambda text, width: "\n".join(textwrap.wrap(str(text), width)) or "-"
+    cells = [[wrap(c, 34), wrap(f, 9), wrap(t, 40), wrap(o, 26), "pass" if ok else "MISS"] for c, f, t, o, ok, _ in rows]
+    lines = [max(cell.count("\n") + 1 for cell in row) for row in cells]
+    # Heights in inches: one text line 0.17 in, so the table fits its rows exactly.
+    heights = [0.3] + [0.17 * n + 0.1 for n in lines]
+    table_height = sum(heights)
+    fig = plt.figure(figsize=(13, table_height + 0.5))
+    ax = fig.add_axes([0.01, 0.0, 0.98, table_height / (table_height + 0.5)])
+    ax.axis("off")
+    table = ax.table(cellText=cells, colLabels=["case", "thesis figure", "target", "ours", "result"],
+                     colWidths=[0.28, 0.08, 0.34, 0.22, 0.08], bbox=[0, 0, 1, 1], cellLoc="left")
+    table.auto_set_font_size(False)
+    table.set_fontsize(8)
+    for (r, c), cell in table.get_celld().items():
+        cell.set_height(heights[r] / table_height)
+        cell.PAD = 0.02
+        if r == 0:
+            cell.set_text_props(weight="bold")
+            cell.set_facecolor("#dddddd")
+        elif c == 4:
+            ok = rows[r - 1][4]
+            cell.set_facecolor("#d8f0d8" if ok else "#f5d0d0")
+            cell.get_text().set_color("#060" if ok else "#a00")
+    passed = sum(1 for r in rows if r[4])
+    fig.suptitle(f"intusph validation report: {passed} pass, {len(rows) - passed} miss", fontsize=12)
+    fig.savefig(path + ".part.png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    os.replace(path + ".part.png", path)
