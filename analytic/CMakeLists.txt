@@ -7,5 +7,7 @@ target_compile_definitions(intusph_analytic PUBLIC
 # The analytic model needs only the core (errors, YAML, install layout), not VTK.
 target_link_libraries(intusph_analytic PUBLIC intusph_core Eigen3::Eigen)
 
-add_executable(intusph-analytic main.cpp)
+add_executable(intusph-analytic main.cpp cli/command.cpp cli/bubble_commands.cpp
+                                cli/fire_steel_commands.cpp cli/expansion_commands.cpp
+                                cli/study_commands.cpp)
 target_link_libraries(intusph-analytic PRIVATE intusph_analytic CLI11::CLI11)

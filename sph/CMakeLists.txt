@@ -5,6 +5,7 @@
 # install layout, interrupt clean-up. No VTK: the analytic tool links only this.
 add_library(intusph_core STATIC
   io/yaml_reader.cpp
+  io/parameter_keys.cpp
   io/parameter_schema.cpp
   io/params.cpp
   io/install_layout.cpp

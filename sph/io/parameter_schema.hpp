@@ -1,7 +1,7 @@
 // The parameter schema: every key of case.yaml and params.yaml described once (path, type,
 // unit, range, default, one-line doc, the Params member it sets), so that reading, checking,
 // writing, the key lists, the nearest-key suggestion, the enum names, `intusph-gen
-// --list-keys` and `--set key=value` all come from one table (parameter_schema.cpp).
+// --list-keys` and `--set key=value` all come from one table (parameter_keys.cpp).
 //
 // Scalar keys (real, integer, boolean, choice) are read, checked and written by the schema
 // itself. Structured keys (phases, fluid regions, walls, points, names that refer to phases)

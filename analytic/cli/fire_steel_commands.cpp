@@ -1,0 +1,223 @@
+// intusph-analytic fire, steel, conductivity, inverse. Chapter 4: fire curves, protected steel (EN
+// 1993-1-2, 4.8-4.11), the char conductivity under uniform heating (4.1-4.7, Figs 4.1-4.3) and the
+// EN 13381-4 inverse (4.19).
+#include "analytic/cli/command.hpp"
+#include "analytic/coated_steel.hpp"
+#include "analytic/expansion.hpp"
+#include "analytic/fire_curves.hpp"
+#include "analytic/steel.hpp"
+#include "analytic/studies.hpp"
+#include "sph/io/command_line.hpp"
+#include "sph/io/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+namespace intusph::analytic::cli {
+
+namespace {
+
+class FireCommand final : public Command {
+public:
+  FireCommand(CLI::App& app, std::string& output) {
+    CLI::App* fire = app.add_subcommand("fire", "fire curve: gas temperature against time");
+    fire->add_option(
+        "curve", fire_name,
+        "iso834 | hydrocarbon | smouldering | slow | fast | FILE.csv (time_s,temperature_C)");
+    fire->add_option("--end", fire_end, "end time, s (default 7200)")->check(finite_positive());
+    fire->add_option("--every", fire_every, "interval, s (default 60)")->check(finite_positive());
+    fire->add_option("-o,--output", output, "CSV file (default: standard output)");
+    app_ = fire;
+  }
+
+  void run(std::ostringstream& csv) override {
+    limit_rows(fire_end, fire_every, "--end / --every");
+    const FireCurve curve = heating_curve(fire_name);
+    csv << "time_s,temperature_C\n";
+    for (double t = 0; t <= fire_end + 1e-9; t += fire_every)
+      csv << t << "," << curve.temperature(t) << "\n";
+  }
+
+private:
+  std::string fire_name = "iso834";
+  double fire_end = 7200, fire_every = 60;
+};
+
+class SteelCommand final : public Command {
+public:
+  SteelCommand(CLI::App& app, std::string& output) {
+    CLI::App* steel =
+        app.add_subcommand("steel", "protected steel temperature, EN 1993-1-2 (thesis 4.8-4.11)");
+    steel->add_option(
+        "--fire", steel_fire,
+        "iso834 | hydrocarbon | smouldering | slow | fast | FILE.csv (default iso834)");
+    steel->add_option("--section-factor", problem.section_factor, "Ap/V, 1/m (default 200)")
+        ->check(finite_positive());
+    steel->add_option("--dft", problem.thickness, "coating thickness, m (default 0.001)")
+        ->check(finite_positive());
+    steel->add_option("--lambda", lambda, "coating conductivity, W/(m K), constant (default 0.1)")
+        ->check(finite_positive());
+    steel->add_option("--lambda-table", lambda_file,
+                      "CSV T_C,lambda: conductivity against coating temperature");
+    steel
+        ->add_option("--coating-density", problem.coating_density,
+                     "kg/m^3 (default 0: heat capacity neglected)")
+        ->check(finite_non_negative());
+    steel
+        ->add_option("--coating-specific-heat", problem.coating_specific_heat,
+                     "J/(kg K) (default 1000)")
+        ->check(finite_non_negative());
+    steel->add_flag("--fire-resistance", problem.fire_side_resistance,
+                    "add the fire-side resistance 1/h, h = 25 + e sigma (...) (thesis 4.9-4.11)");
+    steel->add_option("--dt", problem.dt, "time step, s (default 10; at most 30)")
+        ->check(finite_positive());
+    steel->add_option("--end", problem.end, "end time, s (default 7200)")->check(finite_positive());
+    steel->add_option("--limit", limit,
+                      "report the time to reach this steel temperature, C (default 550)");
+    steel->add_option(
+        "--model", steel_model,
+        "en1993: the given lambda (constant or table); one-layer / multi-layer: the coating's "
+        "conductivity from its expansion (4.12-4.18; coating flags apply)");
+    steel_flags.add_to(steel);
+    steel->add_option("-o,--output", output, "CSV file (default: standard output)");
+    app_ = steel;
+  }
+
+  void run(std::ostringstream& csv) override {
+    limit_rows(problem.end, problem.dt, "--end / --dt");
+    std::vector<SteelSample> history;
+    if (steel_model == "one-layer" || steel_model == "multi-layer") {
+      const CoatingData coating = steel_flags.load();
+      Scenario sc;
+      sc.fire = heating_curve(steel_fire);
+      sc.section_factor = problem.section_factor;
+      sc.dft = problem.thickness;
+      sc.dt = problem.dt;
+      sc.end = problem.end;
+      sc.model = steel_model == "one-layer" ? CoatingModel::OneLayer : CoatingModel::MultiLayer;
+      sc.expansion = false;
+      history = steel_history(
+          run_scenario(coating, ConductivityTable::build(coating, default_rates()), sc));
+    } else if (steel_model == "en1993") {
+      if (!lambda_file.empty())
+        problem.conductivity = Conductivity::from_csv(lambda_file);
+      else if (!(lambda > 0))
+        throw InputError("--lambda: expected a positive conductivity");
+      else
+        problem.conductivity.constant = lambda;
+      history = protected_steel(problem, heating_curve(steel_fire));
+    } else {
+      throw InputError("--model: expected en1993, one-layer or multi-layer, got '" + steel_model +
+                       "'");
+    }
+    csv << "time_s,gas_C,steel_C\n";
+    for (const auto& s : history)
+      csv << s.t << "," << s.Tg << "," << s.Ts << "\n";
+    const double t_limit = time_to_reach(history, limit);
+    if (t_limit >= 0)
+      std::fprintf(stderr, "steel reaches %g C at %.1f min\n", limit, t_limit / 60.0);
+    else
+      std::fprintf(stderr, "steel stays below %g C (%.1f C at %.1f min)\n", limit,
+                   history.back().Ts, history.back().t / 60.0);
+  }
+
+private:
+  SteelProblem problem;
+  std::string steel_fire = "iso834", lambda_file;
+  double lambda = 0.1, limit = 550.0;
+  std::string steel_model = "en1993";
+  CoatingFlags steel_flags;
+};
+
+class ConductivityCommand final : public Command {
+public:
+  ConductivityCommand(CLI::App& app, std::string& output) {
+    CLI::App* conductivity = app.add_subcommand(
+        "conductivity",
+        "expansion and char conductivity under uniform heating rates (4.1-4.7, Fig. 4.1-4.3)");
+    conductivity_flags.add_to(conductivity);
+    conductivity->add_option("--rates", rates_text,
+                             "heating rates, C/min (default 2,5,10,20,50,100)");
+    conductivity
+        ->add_option("--T-end", conductivity_T_end, "heat to this temperature, C (default 900)")
+        ->check(finite_positive());
+    conductivity->add_option("-o,--output", output, "CSV file (default: standard output)");
+    app_ = conductivity;
+  }
+
+  void run(std::ostringstream& csv) override {
+    const CoatingData coating = conductivity_flags.load();
+    const ConductivityTable table =
+        ConductivityTable::build(coating, parse_list(rates_text, "--rates"), conductivity_T_end);
+    csv << "# intusph-analytic conductivity: uniform heating, E_max = " << table.max_expansion()
+        << ", profile-free (uniform temperature)\n";
+    csv << "rate_C_per_min,temperature_C,expansion_ratio,apparent_W_per_mK,effective_W_per_mK\n";
+    for (const auto& r : table.rows())
+      csv << r.rate << "," << r.T << "," << r.E << "," << r.apparent << "," << r.effective << "\n";
+    for (double rate : table.rates()) {
+      double E_end = 1;
+      for (const auto& r : table.rows())
+        if (r.rate == rate) E_end = std::max(E_end, r.E);
+      std::fprintf(stderr, "%g C/min: largest expansion ratio %.1f\n", rate, E_end);
+    }
+  }
+
+private:
+  CoatingFlags conductivity_flags;
+  std::string rates_text = "2,5,10,20,50,100";
+  double conductivity_T_end = 900.0;
+};
+
+class InverseCommand final : public Command {
+public:
+  InverseCommand(CLI::App& app, std::string& output) {
+    CLI::App* inverse = app.add_subcommand(
+        "inverse", "EN 13381-4 effective conductivity from a steel history (4.19)");
+    inverse->add_option("history", inverse_file, "CSV time_s,gas_C,steel_C (e.g. from steel)")
+        ->required();
+    inverse->add_option("--section-factor", inverse_sf, "Ap/V, 1/m (default 200)")
+        ->check(finite_positive());
+    inverse->add_option("--dft", inverse_dft, "coating thickness, m (default 0.001)")
+        ->check(finite_positive());
+    inverse
+        ->add_option("--coating-density", inverse_rho,
+                     "kg/m^3, for phi (default 0: heat capacity neglected)")
+        ->check(finite_non_negative());
+    inverse->add_option("--coating-specific-heat", inverse_cp, "J/(kg K), for phi (default 0)")
+        ->check(finite_non_negative());
+    inverse->add_option("-o,--output", output, "CSV file (default: standard output)");
+    app_ = inverse;
+  }
+
+  void run(std::ostringstream& csv) override {
+    const auto rows = read_history(inverse_file);
+    const auto lambda = en13381_inverse(rows[0], rows[1], rows[2], inverse_sf, inverse_dft,
+                                        inverse_rho, inverse_cp);
+    csv << "# intusph-analytic inverse: EN 13381-4 (4.19), Ap/V " << inverse_sf << " 1/m, dft "
+        << inverse_dft << " m\n";
+    csv << "time_s,mean_C,steel_C,lambda_W_per_mK\n";
+    for (const auto& r : lambda)
+      csv << r.t << "," << r.T_mean << "," << r.T_steel << "," << r.lambda << "\n";
+  }
+
+private:
+  std::string inverse_file;
+  double inverse_sf = 200, inverse_dft = 1e-3;
+  double inverse_rho = 0, inverse_cp = 0;
+};
+
+} // namespace
+
+void add_fire_steel_commands(CLI::App& app, std::string& output, const std::string&,
+                             Commands& commands) {
+  commands.push_back(std::make_unique<FireCommand>(app, output));
+  commands.push_back(std::make_unique<SteelCommand>(app, output));
+  commands.push_back(std::make_unique<ConductivityCommand>(app, output));
+  commands.push_back(std::make_unique<InverseCommand>(app, output));
+}
+
+} // namespace intusph::analytic::cli
