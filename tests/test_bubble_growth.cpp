@@ -69,10 +69,12 @@ struct GrowthErrors {
   double worst_interface, worst_volume, rate_interface, rate_volume; // relative to theory
 };
 
-GrowthErrors bubble_growth_errors(bool shifting) {
+GrowthErrors bubble_growth_errors(bool shifting, const std::string& precision = "double") {
+  const std::string solver_args = "--no-vtu --precision " + precision;
   const fs::path run =
-      shifting ? run_case("bubble_growth_2d_dxR010", "growth2d")
-               : run_case("bubble_growth_2d_dxR010", "growth2d-noshift", "shifting:", "#shifting:");
+      shifting ? run_case("bubble_growth_2d_dxR010", "growth2d-" + precision, "", "", solver_args)
+               : run_case("bubble_growth_2d_dxR010", "growth2d-noshift",
+                          "shifting:", "#shifting:", solver_args);
   // bubble.csv: time, centre x y z, radius_interface, radius_volume, gas_mass, ...
   const auto rows = read_csv_rows(run / "bubble.csv");
   REQUIRE(rows.size() > 40);
@@ -130,6 +132,12 @@ TEST_CASE("Bubble growth 2-D (dx/R = 0.1): radius within 5 % and growth rate wit
     // The rate target holds for the volume-equivalent radius (sum m / rho over the gas).
     // Bulk shifting packs gas particles against the interface, so the interface radius of
     // 6.8 grows 16 % too fast; it is reported, not asserted (without shifting it is 3 %).
+    CHECK(std::fabs(e.rate_volume) < 0.15);
+  }
+  SECTION("with the thesis's shifting, in float precision (the same targets)") {
+    const GrowthErrors e = bubble_growth_errors(true, "float");
+    CHECK(e.worst_interface < 0.05);
+    CHECK(e.worst_volume < 0.05);
     CHECK(std::fabs(e.rate_volume) < 0.15);
   }
   SECTION("without shifting the bubble grows as well (density-consistent insertion)") {

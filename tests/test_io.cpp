@@ -178,8 +178,9 @@ TEST_CASE("The checkpoint fuzzer's seed is a valid checkpoint, and one flipped b
   };
   std::string image = bytes(dir / "state.bin");
   CHECK(image == bytes(seed));
-  // A flip in the particle arrays is caught by the CRC; one in the count by the size check.
-  for (const std::size_t at : {image.size() / 2, std::size_t{12}}) {
+  // A flip in the particle arrays is caught by the CRC; one in the precision (bytes 12-15) or
+  // the count (16-23) by the header checks.
+  for (const std::size_t at : {image.size() / 2, std::size_t{12}, std::size_t{16}}) {
     std::string flipped = image;
     flipped[at] = static_cast<char>(flipped[at] ^ 0x10);
     test_support::write_file((dir / "flipped.bin").string(), flipped);

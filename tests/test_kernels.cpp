@@ -90,7 +90,7 @@ template <bool Corrected> double linear_divergence_error(double jitter) {
   const kernels::Wendland<2> kernel(h);
   if constexpr (Corrected) compute_gradient_correction<2>(s, cells, kernel);
   compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Multiphase,
-                Corrected>(s, cells, kernel, phases);
+                Corrected>(s, cells, kernel, phases, true);
   double worst = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.x[0][i] < 0.2 || s.x[0][i] > 0.8 || s.x[1][i] < 0.2 || s.x[1][i] > 0.8) continue;
@@ -280,7 +280,7 @@ TEST_CASE("No-penetration force 5.86 between phases, and a reservoir phase's fix
   const kernels::Wendland<2> kernel(h);
   const double xi = 1e-3;
   compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Multiphase,
-                false>(s, cells, kernel, phases);
+                false>(s, cells, kernel, phases, true);
   add_interface_forces<2, kernels::Wendland<2>, false>(s, cells, kernel, xi);
   // P_d = h / r = 2: f = xi (2^6 - 2^4) (x_i - x_j) / (r^2 m_i), pushing the particles apart.
   const std::size_t left = s.x[0][0] < s.x[0][1] ? 0 : 1, right = 1 - left;
@@ -290,7 +290,7 @@ TEST_CASE("No-penetration force 5.86 between phases, and a reservoir phase's fix
   // Same phase: no force.
   s.phase[left] = s.phase[right];
   compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Multiphase,
-                false>(s, cells, kernel, phases);
+                false>(s, cells, kernel, phases, true);
   add_interface_forces<2, kernels::Wendland<2>, false>(s, cells, kernel, xi);
   CHECK(s.acc[0][left] == 0.0);
 

@@ -7,6 +7,7 @@
 #include "test_support.hpp"
 
 #include <catch2/catch_test_macros.hpp>
+#include <catch2/generators/catch_generators.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -80,7 +81,10 @@ TEST_CASE("Static drop 2-D (dx/R = 0.25): pressure jump sigma / R within 12.5 %"
           "[multiphase][laplace]") {
   // Averaged over the second half of the 0.1 s run: the acoustic ringing of the start
   // (period 2 L / c0 = 4 ms) has decayed by then.
-  const double jump = run_static_drop("static_drop_water_water_2d_dxR025", 2, 0.05);
+  const std::string precision = GENERATE("double", "float");
+  INFO("precision " << precision);
+  const double jump =
+      run_static_drop("static_drop_water_water_2d_dxR025", 2, 0.05, "--precision " + precision);
   const double laplace = 0.5 / 0.02; // 25 Pa
   UNSCOPED_INFO("jump " << jump << " Pa, Young-Laplace " << laplace << " Pa");
   CHECK(std::fabs(jump - laplace) < 0.125 * laplace);

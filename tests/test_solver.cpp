@@ -12,6 +12,7 @@
 #include "test_support.hpp"
 
 #include <catch2/catch_test_macros.hpp>
+#include <catch2/generators/catch_generators.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
 #include <algorithm>
@@ -141,15 +142,18 @@ double hydrostatic_error(const fs::path& run, int dimension, double H, double h,
 TEST_CASE("Side by side with the original SPHysics 2-D (Case 1 variants)", "[sph][reference]") {
   const fs::path root = fs::path(INTUSPH_REFERENCE_DIR) / "sphysics2d";
   const auto dir = test_support::temp_dir("sph-ref");
+  // The same tolerances in both precisions (the original is REAL*4).
+  const std::string precision = GENERATE("double", "float");
   for (const char* dataset :
        {"case1_dambreak", "case1_cubic_shepard", "case1_symplectic_laminar"}) {
     SECTION(dataset) {
-      const fs::path run = dir / dataset;
+      INFO("precision " << precision);
+      const fs::path run = dir / (std::string(dataset) + "_" + precision);
       const auto g =
           test_support::run(kGen + " --from-sphysics '" + (root / dataset / "Case1.txt").string() +
                             "' -o '" + run.string() + "' --format sphysics");
       REQUIRE(g.status == 0);
-      const auto r = solve(run, "--sphysics-output --no-vtu");
+      const auto r = solve(run, "--sphysics-output --no-vtu --precision " + precision);
       INFO(r.output);
       REQUIRE(r.status == 0);
       // The original is single precision; the first output agrees to round-off growth
@@ -170,10 +174,12 @@ TEST_CASE("Side by side with the original SPHysics 2-D (Case 1 variants)", "[sph
 }
 
 TEST_CASE("Hydrostatic tank 2-D: p = rho0 g (H - z) within 2 % after settling", "[sph][physics]") {
-  const auto dir = test_support::temp_dir("hydro2d");
+  const std::string precision = GENERATE("double", "float");
+  INFO("precision " << precision);
+  const auto dir = test_support::temp_dir("hydro2d-" + precision);
   const fs::path file = variant("hydrostatic_tank_2d", {{"spacing: 0.01", "spacing: 0.02"}}, dir);
   generate(file, dir / "run");
-  const auto r = solve(dir / "run", "");
+  const auto r = solve(dir / "run", "--precision " + precision);
   INFO(r.output);
   REQUIRE(r.status == 0);
   const double error = hydrostatic_error(dir / "run", 2, 0.5, 1.3 * 0.02, 1.5);
@@ -282,9 +288,11 @@ TEST_CASE("Periodic box conserves mass exactly and momentum to round-off",
 // Fit of ln |u| = ln sqrt(KE) against t over the whole run (1 s, the velocity falls to 45 %).
 TEST_CASE("Taylor-Green vortex, Re = 100: velocity decays at 8 pi^2 / Re within 5 %",
           "[sph][physics]") {
-  const auto dir = test_support::temp_dir("taylor_green");
+  const std::string precision = GENERATE("double", "float");
+  INFO("precision " << precision);
+  const auto dir = test_support::temp_dir("taylor_green-" + precision);
   generate(source("cases/taylor_green_2d/case.yaml"), dir / "run");
-  const auto r = solve(dir / "run", "--no-vtu");
+  const auto r = solve(dir / "run", "--no-vtu --precision " + precision);
   INFO(r.output);
   REQUIRE(r.status == 0);
   std::ifstream in(dir / "run" / "diagnostics.csv");
@@ -308,14 +316,23 @@ TEST_CASE("Taylor-Green vortex, Re = 100: velocity decays at 8 pi^2 / Re within 
 }
 
 TEST_CASE("A restarted run is bit-for-bit the uninterrupted run", "[sph][restart][quick]") {
-  const auto dir = test_support::temp_dir("restart");
+  const std::string precision = GENERATE("double", "float");
+  INFO("precision " << precision);
+  const std::string with = " --precision " + precision;
+  const auto dir = test_support::temp_dir("restart-" + precision);
   generate(source("cases/taylor_green_2d/case.yaml"), dir / "a");
   generate(source("cases/taylor_green_2d/case.yaml"), dir / "b");
-  REQUIRE(solve(dir / "a", "--end 0.03 --checkpoint-every 1").status == 0);
-  REQUIRE(solve(dir / "b", "--end 0.03 --steps 25 --checkpoint-every 1").status == 0);
+  REQUIRE(solve(dir / "a", "--end 0.03 --checkpoint-every 1" + with).status == 0);
+  REQUIRE(solve(dir / "b", "--end 0.03 --steps 25 --checkpoint-every 1" + with).status == 0);
   CHECK(summary_field(dir / "b", "exit_reason") == "step limit");
   CHECK(summary_field(dir / "b", "steps") == "25");
-  const auto r = solve(dir / "b", "--end 0.03 --restart --checkpoint-every 1");
+  // A checkpoint continues in its own precision only.
+  const std::string other = precision == "float" ? "double" : "float";
+  const auto mixed = solve(dir / "b", "--end 0.03 --restart --precision " + other);
+  CHECK(mixed.status == 2);
+  CHECK_THAT(mixed.output, ContainsSubstring("was written in " + precision +
+                                             " precision; restart with the same precision"));
+  const auto r = solve(dir / "b", "--end 0.03 --restart --checkpoint-every 1" + with);
   INFO(r.output);
   REQUIRE(r.status == 0);
   // summary.json: what ran and how it ended, for scripts.
@@ -331,6 +348,39 @@ TEST_CASE("A restarted run is bit-for-bit the uninterrupted run", "[sph][restart
   CHECK(read_text(dir / "a" / "diagnostics.csv") == read_text(dir / "b" / "diagnostics.csv"));
   CHECK(read_text(dir / "a" / "output" / "particles.pvd") ==
         read_text(dir / "b" / "output" / "particles.pvd"));
+}
+
+TEST_CASE("The precision of the case reaches the solver, and --precision overrides it",
+          "[sph][precision][quick]") {
+  const auto dir = test_support::temp_dir("precision");
+  REQUIRE(test_support::run(kGen + " '" + source("cases/taylor_green_2d/case.yaml").string() +
+                            "' --set precision=float -o '" + (dir / "run").string() + "'")
+              .status == 0);
+  CHECK_THAT(read_text(dir / "run" / "params.yaml"), ContainsSubstring("precision: float"));
+  REQUIRE(solve(dir / "run", "--steps 2 --no-vtu").status == 0);
+  CHECK(summary_field(dir / "run", "precision") == "float");
+  REQUIRE(solve(dir / "run", "--steps 2 --no-vtu --precision double").status == 0);
+  CHECK(summary_field(dir / "run", "precision") == "double");
+  const auto bad = solve(dir / "run", "--steps 2 --precision half");
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.output, ContainsSubstring("--precision"));
+}
+
+TEST_CASE("One and two threads give the same run, bit for bit, in both precisions",
+          "[sph][threads]") {
+  // Bubble growth with gas insertion, shifting and surface tension: every pass of the solver.
+  const std::string precision = GENERATE("double", "float");
+  INFO("precision " << precision);
+  const auto dir = test_support::temp_dir("threads-" + precision);
+  for (const char* threads : {"1", "2"}) {
+    generate(source("cases/bubble_growth_2d_dxR020/case.yaml"), dir / threads);
+    const auto r = solve(dir / threads, std::string("--end 0.004 --threads ") + threads +
+                                            " --precision " + precision);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+  }
+  for (const char* file : {"diagnostics.csv", "bubble.csv", "checkpoint/state.bin"})
+    CHECK(read_text(dir / "1" / file) == read_text(dir / "2" / file));
 }
 
 TEST_CASE("A corrupt or truncated checkpoint is refused with one line, never a crash",

@@ -112,9 +112,10 @@ TEST_CASE("A deactivated particle's stale viscous rate never reaches the time st
   cells.configure(2 * h, {false, false}, {0, 0}, {1, 1});
   const kernels::Wendland<2> kernel(h);
   cells.rebuild(s);
-  const double fresh = compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial,
-                                     ContinuityForm::Standard, false>(s, cells, kernel, phases)
-                           .max_visc_rate;
+  const double fresh =
+      compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Standard,
+                    false>(s, cells, kernel, phases, true)
+          .max_visc_rate;
   REQUIRE(fresh > 0);
   // Deactivate one particle with a stale, huge rate left over from before (as a particle that
   // left the tank carries it): the next pass must not see it.
@@ -124,7 +125,7 @@ TEST_CASE("A deactivated particle's stale viscous rate never reaches the time st
   cells.rebuild(s);
   const RateSummary after =
       compute_rates<2, kernels::Wendland<2>, ViscosityModel::Artificial, ContinuityForm::Standard,
-                    false>(s, cells, kernel, phases);
+                    false>(s, cells, kernel, phases, true);
   CHECK(after.max_visc_rate < 2.0 * fresh);
   // SPHysics's variable_time_step loops over every fluid row, deactivated ones too: their
   // frozen sound speed stays in the criterion (here 99 m/s against the others' 10).
@@ -165,7 +166,7 @@ TEST_CASE("The Gaussian kernel carries SPHysics's tensile correction with W(Delt
   cells.configure(2 * h, {false, false}, {0, 0}, {1, 1});
   cells.rebuild(s);
   compute_rates<2, kernels::Gaussian<2>, ViscosityModel::Artificial, ContinuityForm::Standard,
-                false>(s, cells, g, phases);
+                false>(s, cells, g, phases, true);
   const double pr = p / (rho * rho), fab = std::pow(g.w(r) / g.w_delta_p(), 4);
   const double p_v = 2.0 * pr + 2.0 * 0.2 * std::fabs(pr) * fab;
   const std::size_t left = s.x[0][0] < s.x[0][1] ? 0 : 1;

@@ -22,7 +22,7 @@
 
 namespace intusph {
 
-inline constexpr std::uint64_t kCheckpointMagic = 0x33504b4348505349ULL; // "ISPHCKP3"
+inline constexpr std::uint64_t kCheckpointMagic = 0x34504b4348505349ULL; // "ISPHCKP4"
 
 // The driver's state besides the particles. The member types are the file's field types.
 struct CheckpointClock {
@@ -58,15 +58,16 @@ struct CheckpointExpectation {
 
 // Writes FILE through FILE.part and a rename, so an interrupted write never replaces a good
 // checkpoint. Throws OutputError when the bytes did not all reach the disk.
-template <int Dim>
+template <int Dim, class Real>
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c,
-                      const ParticleState<Dim>& s) {
+                      const ParticleState<Dim, Real>& s) {
   std::filesystem::path temporary = file;
   temporary += ".part";
   {
     CheckpointWriter out(temporary);
     out.put(kCheckpointMagic);
     out.put(static_cast<std::int32_t>(Dim));
+    out.put(static_cast<std::int32_t>(sizeof(Real))); // the precision: 8 double, 4 float
     out.put(static_cast<std::uint64_t>(s.size()));
     const CheckpointClock& k = c.clock;
     out.put(k.time), out.put(k.dt), out.put(k.step), out.put(k.nstep_dbc), out.put(k.ngrab),
@@ -95,18 +96,24 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c,
 // options not in use, stay empty) and returns the rest. Every field is checked against
 // EXPECT and the file's length, then the CRC, then the ids (a permutation of 0..n-1), kinds
 // and phases.
-template <int Dim>
+template <int Dim, class Real>
 Checkpoint read_checkpoint(const std::filesystem::path& file, const CheckpointExpectation& expect,
-                           ParticleState<Dim>& s) {
+                           ParticleState<Dim, Real>& s) {
   CheckpointReader in(file);
   Checkpoint c;
   std::uint64_t magic = 0, n = 0;
-  std::int32_t dim = 0;
+  std::int32_t dim = 0, real_bytes = 0;
   in.get(magic);
   if (magic != kCheckpointMagic)
-    in.fail("is not one of this intusph version (format ISPHCKP3 expected)");
-  in.get(dim), in.get(n);
-  if (dim != Dim || n < expect.particles || (n != expect.particles && !expect.may_grow))
+    in.fail("is not one of this intusph version (format ISPHCKP4 expected)");
+  in.get(dim), in.get(real_bytes), in.get(n);
+  if (real_bytes == 4 || real_bytes == 8)
+    if (real_bytes != static_cast<std::int32_t>(sizeof(Real)))
+      in.fail(std::string("was written in ") + (real_bytes == 4 ? "float" : "double") +
+              " precision; restart with the same precision (the run's is " +
+              (sizeof(Real) == 4 ? "float" : "double") + ")");
+  if (dim != Dim || real_bytes != static_cast<std::int32_t>(sizeof(Real)) || n < expect.particles ||
+      (n != expect.particles && !expect.may_grow))
     in.fail("does not belong to this run (dimension or particle count differ)");
   CheckpointClock& k = c.clock;
   in.get(k.time), in.get(k.dt), in.get(k.step), in.get(k.nstep_dbc), in.get(k.ngrab),

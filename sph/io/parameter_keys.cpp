@@ -53,6 +53,11 @@ template <> const std::vector<std::pair<ContinuityForm, std::string>>& enum_name
       {ContinuityForm::Summation, "summation"}};
   return items;
 }
+template <> const std::vector<std::pair<Precision, std::string>>& enum_names() {
+  static const std::vector<std::pair<Precision, std::string>> items = {
+      {Precision::Double, "double"}, {Precision::Float, "float"}};
+  return items;
+}
 template <> const std::vector<std::pair<LatticeType, std::string>>& enum_names() {
   static const std::vector<std::pair<LatticeType, std::string>> items = {
       {LatticeType::SimpleCubic, "sc"}, {LatticeType::BodyCentredCubic, "bcc"}};
@@ -92,6 +97,9 @@ std::string to_string(ContinuityForm v) {
   return name_of(v);
 }
 std::string to_string(LatticeType v) {
+  return name_of(v);
+}
+std::string to_string(Precision v) {
   return name_of(v);
 }
 
@@ -237,6 +245,9 @@ std::vector<SchemaKey> build_schema() {
       [](Params& p) -> int& { return p.dimension; }));
   s.push_back(choice<KernelType>("kernel", B, P, enum_names<KernelType>(), KernelType::Wendland,
       "smoothing kernel", [](Params& p) -> KernelType& { return p.kernel; }));
+  s.push_back(choice<Precision>("precision", B, 0, enum_names<Precision>(), Precision::Double,
+      "particle fields in double or float (the fast path; positions, time and sums stay double)",
+      [](Params& p) -> Precision& { return p.precision; }));
   s.push_back(real("spacing", B, B, "m", kPositive, 0.0, "particle spacing dx",
       [](Params& p) -> double& { return p.spacing; }));
   s.push_back(choice<LatticeType>("lattice", B, P, enum_names<LatticeType>(), LatticeType::SimpleCubic,

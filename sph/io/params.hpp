@@ -24,6 +24,7 @@ enum class ViscosityModel { Artificial, Laminar };
 enum class DensityFilterType { None, Shepard, Mls };
 enum class ContinuityForm { Standard, Multiphase, Summation }; // thesis 5.33 / 5.34 / 5.30
 enum class LatticeType { SimpleCubic, BodyCentredCubic };
+enum class Precision { Double, Float }; // of the particle fields (positions stay double)
 
 std::string to_string(KernelType v);
 std::string to_string(TimeScheme v);
@@ -32,6 +33,7 @@ std::string to_string(ViscosityModel v);
 std::string to_string(DensityFilterType v);
 std::string to_string(ContinuityForm v);
 std::string to_string(LatticeType v);
+std::string to_string(Precision v);
 
 struct Phase {
   std::string name;
@@ -78,6 +80,7 @@ struct Params {
   std::string case_name = "unnamed";
   int dimension = 3;
   KernelType kernel = KernelType::Wendland;
+  Precision precision = Precision::Double;
   double h = 0.0;
   double h_coefficient = 1.3; // h over dx (or over the lattice diagonal)
   double spacing = 0.0;       // particle spacing dx (equal on every axis)

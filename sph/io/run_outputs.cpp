@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <numeric>
 #include <omp.h>
+#include <sys/resource.h>
 
 namespace intusph {
 
@@ -44,7 +45,7 @@ std::string json_string(const std::string& text) {
 
 } // namespace
 
-template <int Dim> ParticleSet to_particle_set(const ParticleState<Dim>& s) {
+template <int Dim, class Real> ParticleSet to_particle_set(const ParticleState<Dim, Real>& s) {
   const auto ax = physical_axes<Dim>();
   const std::size_t n = s.size();
   std::vector<std::size_t> by_id(n);
@@ -66,8 +67,8 @@ template <int Dim> ParticleSet to_particle_set(const ParticleState<Dim>& s) {
   return out;
 }
 
-template <int Dim>
-RunOutputs<Dim>::RunOutputs(OutputSelection selection, const Params& prm)
+template <int Dim, class Real>
+RunOutputs<Dim, Real>::RunOutputs(OutputSelection selection, const Params& prm)
     : selection_(std::move(selection)), case_name_(prm.case_name),
       track_bubble_(prm.bubble_phase >= 0) {
   const auto ax = physical_axes<Dim>();
@@ -75,7 +76,7 @@ RunOutputs<Dim>::RunOutputs(OutputSelection selection, const Params& prm)
     gravity_[d] = prm.gravity[static_cast<std::size_t>(ax[d])];
 }
 
-template <int Dim> void RunOutputs<Dim>::open(bool restart) {
+template <int Dim, class Real> void RunOutputs<Dim, Real>::open(bool restart) {
   if (selection_.vtu) fs::create_directories(output_dir());
   if (selection_.sphysics) fs::create_directories(sphysics_dir());
   const fs::path file = run_path() / "diagnostics.csv";
@@ -97,10 +98,10 @@ template <int Dim> void RunOutputs<Dim>::open(bool restart) {
   if (track_bubble_) fs::remove(run_path() / "bubble.csv");
 }
 
-template <int Dim>
-void RunOutputs<Dim>::snapshot(const ParticleState<Dim>& s,
-                               const std::vector<double>& divergence_of_position,
-                               double surface_threshold, double time, int index) {
+template <int Dim, class Real>
+void RunOutputs<Dim, Real>::snapshot(const ParticleState<Dim, Real>& s,
+                                     const std::vector<double>& divergence_of_position,
+                                     double surface_threshold, double time, int index) {
   if (!selection_.vtu) return;
   char name[32];
   std::snprintf(name, sizeof name, "PART_%04d.vtu", index);
@@ -117,8 +118,8 @@ void RunOutputs<Dim>::snapshot(const ParticleState<Dim>& s,
   write_pvd((output_dir() / "particles.pvd").string(), pvd_);
 }
 
-template <int Dim>
-void RunOutputs<Dim>::bubble_row(const BubbleMeasurement<Dim>& bubble, double time) {
+template <int Dim, class Real>
+void RunOutputs<Dim, Real>::bubble_row(const BubbleMeasurement<Dim>& bubble, double time) {
   if (!track_bubble_) return;
   const fs::path file = run_path() / "bubble.csv";
   const bool fresh = !fs::exists(file);
@@ -139,8 +140,9 @@ void RunOutputs<Dim>::bubble_row(const BubbleMeasurement<Dim>& bubble, double ti
   check_written(out, file);
 }
 
-template <int Dim>
-void RunOutputs<Dim>::diagnostics_row(const ParticleState<Dim>& s, const StepRecord& step) {
+template <int Dim, class Real>
+void RunOutputs<Dim, Real>::diagnostics_row(const ParticleState<Dim, Real>& s,
+                                            const StepRecord& step) {
   double mass = 0, ek = 0, ep = 0, vmax = 0, rmin = 1e300, rmax = -1e300, pmin = 1e300,
          pmax = -1e300;
   std::size_t fluid = 0, boundary = 0, inactive = 0;
@@ -154,15 +156,19 @@ void RunOutputs<Dim>::diagnostics_row(const ParticleState<Dim>& s, const StepRec
       continue;
     }
     ++fluid;
+    // Sums in double whatever the fields' precision.
     double v2 = 0, gz = 0;
-    for (int d = 0; d < Dim; ++d)
-      v2 += s.v[d][i] * s.v[d][i], gz -= gravity_[d] * s.x[d][i];
-    mass += s.mass[i];
-    ek += 0.5 * s.mass[i] * v2;
-    ep += s.mass[i] * gz;
+    for (int d = 0; d < Dim; ++d) {
+      const double v = s.v[d][i];
+      v2 += v * v, gz -= gravity_[d] * s.x[d][i];
+    }
+    const double m = s.mass[i], rho = s.rho[i], p = s.p[i];
+    mass += m;
+    ek += 0.5 * m * v2;
+    ep += m * gz;
     vmax = std::max(vmax, std::sqrt(v2));
-    rmin = std::min(rmin, s.rho[i]), rmax = std::max(rmax, s.rho[i]);
-    pmin = std::min(pmin, s.p[i]), pmax = std::max(pmax, s.p[i]);
+    rmin = std::min(rmin, rho), rmax = std::max(rmax, rho);
+    pmin = std::min(pmin, p), pmax = std::max(pmax, p);
   }
   char line[512];
   std::snprintf(line, sizeof line,
@@ -176,16 +182,20 @@ void RunOutputs<Dim>::diagnostics_row(const ParticleState<Dim>& s, const StepRec
   check_written(diagnostics_, run_path() / "diagnostics.csv");
 }
 
-template <int Dim> void RunOutputs<Dim>::energy_row(const ParticleState<Dim>& s, double time) {
+template <int Dim, class Real>
+void RunOutputs<Dim, Real>::energy_row(const ParticleState<Dim, Real>& s, double time) {
   if (!selection_.sphysics) return;
   const double g =
       std::sqrt(std::inner_product(gravity_.begin(), gravity_.end(), gravity_.begin(), 0.0));
   double ek_f = 0, ep_f = 0, ek_b = 0, ep_b = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     double v2 = 0;
-    for (int d = 0; d < Dim; ++d)
-      v2 += s.v[d][i] * s.v[d][i];
-    const double ek = 0.5 * s.mass[i] * v2, ep = g * s.mass[i] * s.x[Dim - 1][i];
+    for (int d = 0; d < Dim; ++d) {
+      const double v = s.v[d][i];
+      v2 += v * v;
+    }
+    const double m = s.mass[i];
+    const double ek = 0.5 * m * v2, ep = g * m * s.x[Dim - 1][i];
     if (s.kind[i] == kFluid)
       ek_f += ek, ep_f += ep;
     else if (s.kind[i] != kInactive)
@@ -199,9 +209,10 @@ template <int Dim> void RunOutputs<Dim>::energy_row(const ParticleState<Dim>& s,
   check_written(out, sphysics_dir() / "ENERGY");
 }
 
-template <int Dim>
-void RunOutputs<Dim>::sphysics_part(const ParticleState<Dim>& s, const std::string& name, long step,
-                                    double time, double dt, const DtEstimate& estimate) {
+template <int Dim, class Real>
+void RunOutputs<Dim, Real>::sphysics_part(const ParticleState<Dim, Real>& s,
+                                          const std::string& name, long step, double time,
+                                          double dt, const DtEstimate& estimate) {
   if (!selection_.sphysics) return;
   sphysics::write_part(to_particle_set(s), Dim, (sphysics_dir() / name).string());
   // poute's log lines: the snapshot, the step count after the step, the time and new dt.
@@ -219,7 +230,8 @@ void RunOutputs<Dim>::sphysics_part(const ParticleState<Dim>& s, const std::stri
   check_written(dt_file, sphysics_dir() / "DT");
 }
 
-template <int Dim> void RunOutputs<Dim>::log_line(const std::string& text, bool to_stdout) {
+template <int Dim, class Real>
+void RunOutputs<Dim, Real>::log_line(const std::string& text, bool to_stdout) {
   if (to_stdout) std::printf("%s\n", text.c_str());
   if (sphysics_log_.is_open()) {
     sphysics_log_ << text << "\n";
@@ -227,8 +239,9 @@ template <int Dim> void RunOutputs<Dim>::log_line(const std::string& text, bool 
   }
 }
 
-template <int Dim>
-std::string RunOutputs<Dim>::last_good(const ParticleState<Dim>& s, double time) noexcept {
+template <int Dim, class Real>
+std::string RunOutputs<Dim, Real>::last_good(const ParticleState<Dim, Real>& s,
+                                             double time) noexcept {
   try {
     if (!selection_.vtu) return "";
     fs::create_directories(output_dir());
@@ -240,11 +253,21 @@ std::string RunOutputs<Dim>::last_good(const ParticleState<Dim>& s, double time)
   }
 }
 
+namespace {
+// The process's peak resident memory so far (what the benchmark's bytes per particle are
+// measured from).
+double peak_resident_bytes() {
+  struct rusage usage {};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) * 1024.0;
+}
+} // namespace
+
 // RUNDIR/summary.json, for scripts and batch studies: what ran, how far, how fast and why
 // it ended. Written at every end of a run (finished, step limit, Ctrl-C, breakdown), through
 // a temporary name so a reader never sees half of it.
-template <int Dim>
-void RunOutputs<Dim>::summary(const ParticleState<Dim>& s, const RunEnd& end) const {
+template <int Dim, class Real>
+void RunOutputs<Dim, Real>::summary(const ParticleState<Dim, Real>& s, const RunEnd& end) const {
   std::size_t fluid = 0, boundary = 0, inactive = 0;
   for (std::size_t i = 0; i < s.size(); ++i)
     (s.kind[i] == kFluid ? fluid : s.kind[i] == kInactive ? inactive : boundary)++;
@@ -256,11 +279,13 @@ void RunOutputs<Dim>::summary(const ParticleState<Dim>& s, const RunEnd& end) co
                 "  \"steps\": %ld,\n  \"steps_this_run\": %ld,\n"
                 "  \"physical_time_s\": %.12g,\n  \"end_time_s\": %.12g,\n"
                 "  \"wall_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n"
-                "  \"threads\": %d,\n  \"last_good_time_s\": %.12g,\n",
+                "  \"threads\": %d,\n  \"precision\": \"%s\",\n"
+                "  \"peak_resident_bytes\": %.0f,\n  \"last_good_time_s\": %.12g,\n",
                 Dim, s.size(), fluid, boundary, inactive, end.steps, end.steps_this_run, end.time,
                 end.end_time, end.wall_seconds,
                 double(end.steps_this_run) * double(s.size()) / std::max(end.wall_seconds, 1e-9),
-                omp_get_max_threads(), end.last_good_time);
+                omp_get_max_threads(), sizeof(Real) == 4 ? "float" : "double",
+                peak_resident_bytes(), end.last_good_time);
   const fs::path file = run_path() / "summary.json", part = run_path() / "summary.json.part";
   {
     std::ofstream out(part);
@@ -277,12 +302,12 @@ void RunOutputs<Dim>::summary(const ParticleState<Dim>& s, const RunEnd& end) co
   fs::rename(part, file, ec);
 }
 
-template <int Dim> void RunOutputs<Dim>::flush() {
+template <int Dim, class Real> void RunOutputs<Dim, Real>::flush() {
   if (diagnostics_.is_open()) diagnostics_.flush();
   if (sphysics_log_.is_open()) sphysics_log_.flush();
 }
 
-template <int Dim> CheckpointOutputSizes RunOutputs<Dim>::sizes() {
+template <int Dim, class Real> CheckpointOutputSizes RunOutputs<Dim, Real>::sizes() {
   flush(); // the sizes are those of complete rows
   const auto sphysics_size = [&](const char* name) {
     return selection_.sphysics ? size_or_zero(sphysics_dir() / name) : std::uint64_t{0};
@@ -294,9 +319,9 @@ template <int Dim> CheckpointOutputSizes RunOutputs<Dim>::sizes() {
 
 // A file shorter than the checkpoint says was changed since, and is refused rather than
 // padded; nothing is cut until every file has passed.
-template <int Dim>
-void RunOutputs<Dim>::resume(const CheckpointOutputSizes& sizes,
-                             std::vector<std::pair<double, std::string>> pvd) {
+template <int Dim, class Real>
+void RunOutputs<Dim, Real>::resume(const CheckpointOutputSizes& sizes,
+                                   std::vector<std::pair<double, std::string>> pvd) {
   std::vector<std::pair<fs::path, std::uint64_t>> outputs = {
       {run_path() / "bubble.csv", sizes.bubble},
       {run_path() / "diagnostics.csv", sizes.diagnostics}};
@@ -318,9 +343,13 @@ void RunOutputs<Dim>::resume(const CheckpointOutputSizes& sizes,
   }
 }
 
-template ParticleSet to_particle_set<2>(const ParticleState<2>&);
-template ParticleSet to_particle_set<3>(const ParticleState<3>&);
-template class RunOutputs<2>;
-template class RunOutputs<3>;
+template ParticleSet to_particle_set<2>(const ParticleState<2, double>&);
+template ParticleSet to_particle_set<3>(const ParticleState<3, double>&);
+template ParticleSet to_particle_set<2>(const ParticleState<2, float>&);
+template ParticleSet to_particle_set<3>(const ParticleState<3, float>&);
+template class RunOutputs<2, double>;
+template class RunOutputs<3, double>;
+template class RunOutputs<2, float>;
+template class RunOutputs<3, float>;
 
 } // namespace intusph

@@ -61,9 +61,9 @@ template <int Dim> constexpr std::array<int, Dim> physical_axes() {
 
 // The state in the file layout: rows in id order, 3-D positions (deactivated particles
 // are written as fluid, as SPHysics's PART files do).
-template <int Dim> ParticleSet to_particle_set(const ParticleState<Dim>& s);
+template <int Dim, class Real> ParticleSet to_particle_set(const ParticleState<Dim, Real>& s);
 
-template <int Dim> class RunOutputs {
+template <int Dim, class Real = double> class RunOutputs {
 public:
   RunOutputs(OutputSelection selection, const Params& prm);
 
@@ -71,19 +71,20 @@ public:
   // appends to them for a restart (after resume()).
   void open(bool restart);
 
-  void snapshot(const ParticleState<Dim>& s, const std::vector<double>& divergence_of_position,
-                double surface_threshold, double time, int index);
+  void snapshot(const ParticleState<Dim, Real>& s,
+                const std::vector<double>& divergence_of_position, double surface_threshold,
+                double time, int index);
   void bubble_row(const BubbleMeasurement<Dim>& bubble, double time);
-  void diagnostics_row(const ParticleState<Dim>& s, const StepRecord& step);
-  void energy_row(const ParticleState<Dim>& s, double time);
+  void diagnostics_row(const ParticleState<Dim, Real>& s, const StepRecord& step);
+  void energy_row(const ParticleState<Dim, Real>& s, double time);
   // A SPHysics PART file (or EPART) and poute's log lines and DT row.
-  void sphysics_part(const ParticleState<Dim>& s, const std::string& name, long step, double time,
-                     double dt, const DtEstimate& estimate);
+  void sphysics_part(const ParticleState<Dim, Real>& s, const std::string& name, long step,
+                     double time, double dt, const DtEstimate& estimate);
   // sphysics/sph.out (when SPHysics output is on) and, by default, stdout.
   void log_line(const std::string& text, bool to_stdout = true);
   // output/last_good.vtu; returns the message's tail naming it, or "" when not written.
-  std::string last_good(const ParticleState<Dim>& s, double time) noexcept;
-  void summary(const ParticleState<Dim>& s, const RunEnd& end) const;
+  std::string last_good(const ParticleState<Dim, Real>& s, double time) noexcept;
+  void summary(const ParticleState<Dim, Real>& s, const RunEnd& end) const;
   void flush();
 
   // The checkpoint's record of the outputs, and a restart's return to it: later rows of

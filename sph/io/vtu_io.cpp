@@ -31,6 +31,7 @@
 #include <iomanip>
 #include <iterator>
 #include <new>
+#include <type_traits>
 
 namespace intusph {
 
@@ -303,23 +304,52 @@ ParticleSet read_particles_vtu(const std::string& file, int dimension) {
   vtkDataArray* kind = need("kind", 1);
   vtkDataArray* id = data->GetArray("id");
 
+  // Field by field, each VTK array released once copied: the grid and the set are never
+  // both held in full (that peak would set the run's memory per particle).
+  const auto count = static_cast<std::size_t>(n);
   ParticleSet out;
   out.dimension = dimension;
-  out.reserve(static_cast<std::size_t>(n));
+  out.kind.resize(count);
   for (vtkIdType i = 0; i < n; ++i) {
-    double point[3];
-    grid->GetPoint(i, point);
-    const double* vel = velocity->GetTuple3(i);
-    const double vx = vel[0], vy = vel[1], vz = vel[2];
     const int k = static_cast<int>(kind->GetTuple1(i));
     if (k < 0 || k > 2)
       throw InputError(file + ": particle " + std::to_string(i) + " has kind " + std::to_string(k) +
                        " (expected 0 fluid, 1 fixed, 2 moving)");
-    out.push_back(point[0], point[1], point[2], vx, vy, vz, density->GetTuple1(i),
-                  pressure->GetTuple1(i), mass->GetTuple1(i), static_cast<int>(phase->GetTuple1(i)),
-                  static_cast<ParticleKind>(k));
-    if (id) out.id.back() = static_cast<std::int64_t>(id->GetTuple1(i));
+    out.kind[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(k);
   }
+  grid->SetCells(VTK_VERTEX, vtkSmartPointer<vtkCellArray>::New()); // the vertex cells
+  const auto release = [&](const char* name) { data->RemoveArray(name); };
+  release("kind");
+  out.x.resize(count), out.y.resize(count), out.z.resize(count);
+  for (vtkIdType i = 0; i < n; ++i) {
+    double point[3];
+    grid->GetPoint(i, point);
+    const auto r = static_cast<std::size_t>(i);
+    out.x[r] = point[0], out.y[r] = point[1], out.z[r] = point[2];
+  }
+  grid->SetPoints(nullptr);
+  out.u.resize(count), out.v.resize(count), out.w.resize(count);
+  for (vtkIdType i = 0; i < n; ++i) {
+    const double* vel = velocity->GetTuple3(i);
+    const auto r = static_cast<std::size_t>(i);
+    out.u[r] = vel[0], out.v[r] = vel[1], out.w[r] = vel[2];
+  }
+  release("velocity");
+  const auto scalar = [&](vtkDataArray* array, const char* name, auto& to) {
+    to.resize(count);
+    for (vtkIdType i = 0; i < n; ++i)
+      to[static_cast<std::size_t>(i)] =
+          static_cast<std::decay_t<decltype(to[0])>>(array->GetTuple1(i));
+    release(name);
+  };
+  scalar(density, "density", out.rho);
+  scalar(pressure, "pressure", out.p);
+  scalar(mass, "mass", out.mass);
+  scalar(phase, "phase", out.phase);
+  out.id.resize(count);
+  for (std::size_t i = 0; i < count; ++i)
+    out.id[i] = static_cast<std::int64_t>(i);
+  if (id) scalar(id, "id", out.id);
   return out;
 }
 

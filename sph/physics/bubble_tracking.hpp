@@ -25,7 +25,8 @@ template <int Dim> struct PhaseMoments {
   double particle_mass = 0; // the mass of the phase's last particle (insertion copies it)
 };
 
-template <int Dim> PhaseMoments<Dim> phase_moments(const ParticleState<Dim>& s, int phase) {
+template <int Dim, class Real>
+PhaseMoments<Dim> phase_moments(const ParticleState<Dim, Real>& s, int phase) {
   PhaseMoments<Dim> m;
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.kind[i] != kFluid || s.phase[i] != phase) continue;
@@ -57,8 +58,8 @@ template <int Dim> struct BubbleMeasurement {
 // The interface particles are gas particles with a particle of another phase within 1.5 dx
 // (among their nearest neighbours); a particle's centre lies half a spacing inside the
 // interface it bounds, hence the dx/2. `cells` must be current for `s`.
-template <int Dim>
-BubbleMeasurement<Dim> measure_bubble(const ParticleState<Dim>& s, const CellList<Dim>& cells,
+template <int Dim, class Real>
+BubbleMeasurement<Dim> measure_bubble(const ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
                                       int gas_phase, double dx, double h,
                                       std::vector<std::uint8_t>& at_interface) {
   BubbleMeasurement<Dim> b;

@@ -1,9 +1,12 @@
-// Cell-linked list with cells of at least 2h (replaces SPHysics ini_divide, divide and
-// keep_list). Particles are reordered by cell after every rebuild, so a cell's particles
+// Cell-linked list with cells of at least h, half the support (replaces SPHysics
+// ini_divide, divide and keep_list, whose cells are 2h). A particle's candidates are the
+// 5^Dim cells around its own, each row of 5 along x one contiguous range: 125 h^3 of
+// candidates in 3-D instead of 27 (2h)^3 = 216 h^3, so 42 % fewer distance tests for the
+// same neighbours. Particles are reordered by cell after every rebuild, so a cell's particles
 // are contiguous and the interaction loop streams memory (the ordered cells of
 // DualSPHysics). The sort is a stable counting sort: O(N), deterministic.
 //
-// Periodic axes wrap: the domain length is split into whole cells (at least 3) and
+// Periodic axes wrap: the domain length is split into whole cells (at least 5) and
 // neighbour cells across the seam carry a shift of one period.
 #pragma once
 
@@ -25,12 +28,19 @@ public:
     std::uint32_t begin, end;
     std::array<double, Dim> shift; // added to x_j
   };
+  // Cells per support length along each axis, and the most neighbour ranges of a cell.
+  static constexpr int kCellsPerSupport = 2;
+  static constexpr int kReach = kCellsPerSupport; // neighbour cells either side
+  static constexpr int kSpan = 2 * kReach + 1;    // cells along each axis
+  // one range per row along x, two where the row wraps across a periodic seam
+  static constexpr int kMaxRanges = 2 * (Dim == 2 ? kSpan : kSpan * kSpan);
 
   // lower/upper bound the particle positions; periodic axes use exactly [lower, upper).
   void configure(double support, const std::array<bool, Dim>& periodic,
                  const std::array<double, Dim>& period_min,
                  const std::array<double, Dim>& period_max) {
     support_ = support;
+    cell_ = support / kCellsPerSupport;
     periodic_ = periodic;
     period_min_ = period_min;
     period_max_ = period_max;
@@ -38,7 +48,7 @@ public:
 
   // Rebuilds the grid over the active particles and returns the permutation that sorts
   // them by cell (inactive particles go last); applies it to `state`.
-  void rebuild(ParticleState<Dim>& state) {
+  template <class Real> void rebuild(ParticleState<Dim, Real>& state) {
     const std::size_t n = state.size();
     std::array<double, Dim> lo, hi;
     for (int d = 0; d < Dim; ++d)
@@ -53,18 +63,18 @@ public:
       if (periodic_[d]) {
         origin_[d] = period_min_[d];
         const double length = period_max_[d] - period_min_[d];
-        count_[d] = static_cast<long>(std::floor(length / support_));
-        if (count_[d] < 3)
+        count_[d] = static_cast<long>(std::floor(length / cell_));
+        if (count_[d] < kSpan)
           throw std::runtime_error("periodic length " + std::to_string(length) +
-                                   " is shorter than three cells of 2h (" +
-                                   std::to_string(3 * support_) + ")");
+                                   " is shorter than 2.5 kernel supports (" +
+                                   std::to_string(kSpan * cell_) + ")");
         size_[d] = length / static_cast<double>(count_[d]);
       } else {
         origin_[d] = lo[d] - 0.1 * support_;
-        size_[d] = support_;
+        size_[d] = cell_;
         // Checked before the cast and the product: particles thrown far out (a blown-up
         // run) would overflow them.
-        const double cells = (hi[d] - origin_[d]) / support_ + 1.0;
+        const double cells = (hi[d] - origin_[d]) / cell_ + 1.0;
         if (!(cells < 4.0e8))
           throw std::runtime_error("cell grid too large (particles far outside the domain)");
         count_[d] = static_cast<long>(cells);
@@ -127,13 +137,18 @@ public:
   std::uint32_t cell_begin(long c) const { return cell_start_[static_cast<std::size_t>(c)]; }
   std::uint32_t cell_end(long c) const { return cell_start_[static_cast<std::size_t>(c) + 1]; }
 
-  // The (up to 3^Dim) neighbour ranges of cell c, in a fixed order.
+  // The neighbour ranges of cell c (at most kMaxRanges), in a fixed order. Cells next to
+  // each other along x are next to each other in memory, so a row of them is one range.
   int neighbours(long c, NeighbourRange* out) const {
     int count = 0;
     visit_neighbour_cells(c, [&](long index, const std::array<double, Dim>& shift) {
       const std::uint32_t b = cell_start_[static_cast<std::size_t>(index)];
       const std::uint32_t e = cell_start_[static_cast<std::size_t>(index) + 1];
-      if (b != e) out[count++] = NeighbourRange{b, e, shift};
+      if (b == e) return;
+      if (count > 0 && out[count - 1].end == b && out[count - 1].shift == shift)
+        out[count - 1].end = e;
+      else
+        out[count++] = NeighbourRange{b, e, shift};
     });
     return count;
   }
@@ -146,9 +161,10 @@ private:
     long rest = c;
     for (int d = Dim - 1; d >= 0; --d)
       k[d] = rest / stride_[d], rest -= k[d] * stride_[d];
-    constexpr int total = Dim == 2 ? 9 : 27;
+    constexpr int total = Dim == 2 ? kSpan * kSpan : kSpan * kSpan * kSpan;
     for (int m = 0; m < total; ++m) {
-      const int offset[3] = {m % 3 - 1, (m / 3) % 3 - 1, (m / 9) % 3 - 1};
+      const int offset[3] = {m % kSpan - kReach, (m / kSpan) % kSpan - kReach,
+                             (m / (kSpan * kSpan)) % kSpan - kReach};
       long index = 0;
       std::array<double, Dim> shift{};
       bool valid = true;
@@ -169,7 +185,10 @@ private:
     }
   }
 
+  // The arrays trade buffers with one scratch per type. An empty array (a field of an option
+  // not in use) is left alone: swapped, it would keep a scratch buffer's full capacity.
   template <class T> void permute(std::vector<T>& a) {
+    if (a.empty()) return;
     scratch<T>().resize(a.size());
     auto& tmp = scratch<T>();
     for (std::size_t i = 0; i < a.size(); ++i)
@@ -181,7 +200,7 @@ private:
     return buffer;
   }
 
-  double support_ = 1.0;
+  double support_ = 1.0, cell_ = 0.5;
   std::array<bool, Dim> periodic_{};
   std::array<double, Dim> period_min_{}, period_max_{};
   std::array<double, Dim> origin_{}, size_{};

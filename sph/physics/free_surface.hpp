@@ -18,8 +18,9 @@ namespace intusph {
 
 // The pair term of 5.71 and the neighbours it sums over: shared by the output field below and
 // the shifting's surface test (particle_shifting.hpp), so the two cannot drift apart.
-template <int Dim>
-inline bool counts_for_divergence(const ParticleState<Dim>& s, std::uint32_t i, std::uint32_t j) {
+template <int Dim, class Real>
+inline bool counts_for_divergence(const ParticleState<Dim, Real>& s, std::uint32_t i,
+                                  std::uint32_t j) {
   return s.kind[j] != kFluid || s.phase[j] == s.phase[i];
 }
 inline double divergence_of_position_term(double volume_j, double grad_factor, double r2) {
@@ -34,34 +35,33 @@ inline double free_surface_threshold(int dimension, double configured) {
   return dimension == 2 ? 1.5 : 2.5;
 }
 
-template <int Dim, class Kernel>
-void divergence_of_position(const ParticleState<Dim>& s, const CellList<Dim>& cells,
+template <int Dim, class Kernel, class Real>
+void divergence_of_position(const ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
                             const Kernel& kernel, std::vector<double>& out) {
   out.assign(s.size(), 0.0);
-  for_each_particle<Dim>(
-      cells, s, 4.0 * kernel.h * kernel.h, [&](std::uint32_t i, const Neighbours<Dim>& nb) {
-        double sum = 0.0;
-        nb.for_each_if([&](std::uint32_t j) { return counts_for_divergence<Dim>(s, i, j); },
-                       [&](std::uint32_t j, const double*, double r2) {
-                         sum += divergence_of_position_term(s.mass[j] / s.rho[j],
-                                                            kernel.grad_factor(std::sqrt(r2)), r2);
-                       });
-        out[i] = sum;
-      });
+  for_each_particle<Dim>(cells, s, 4.0 * kernel.h * kernel.h, [&](std::uint32_t i, const auto& nb) {
+    double sum = 0.0;
+    nb.for_each_if([&](std::uint32_t j) { return counts_for_divergence<Dim>(s, i, j); },
+                   [&](std::uint32_t j, const Real*, Real r2) {
+                     sum += divergence_of_position_term(s.mass[j] / s.rho[j],
+                                                        kernel.grad_factor(std::sqrt(r2)), r2);
+                   });
+    out[i] = sum;
+  });
 }
 
 // Particles of `phase` at its interface: those with a particle of anything else within
 // 1.5 dx, i.e. among their nearest neighbours (bubble tracking 6.8 and interface insertion
 // share this). The cell list must be current.
-template <int Dim>
-void flag_phase_interface(const ParticleState<Dim>& s, const CellList<Dim>& cells, int phase,
+template <int Dim, class Real>
+void flag_phase_interface(const ParticleState<Dim, Real>& s, const CellList<Dim>& cells, int phase,
                           double dx, double h, std::vector<std::uint8_t>& flags) {
   flags.assign(s.size(), 0);
   const double near2 = 2.25 * dx * dx;
-  for_each_particle<Dim>(cells, s, 4.0 * h * h, [&](std::uint32_t i, const Neighbours<Dim>& nb) {
+  for_each_particle<Dim>(cells, s, 4.0 * h * h, [&](std::uint32_t i, const auto& nb) {
     if (s.kind[i] != kFluid || s.phase[i] != phase) return;
     bool other = false;
-    nb.for_each([&](std::uint32_t j, const double*, double r2) {
+    nb.for_each([&](std::uint32_t j, const Real*, Real r2) {
       other = other || (r2 < near2 && s.phase[j] != phase);
     });
     flags[i] = other;

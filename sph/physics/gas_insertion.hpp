@@ -68,8 +68,8 @@ struct InsertionState {
 
 // Inserts what is owed at `time` if an insertion event is due; returns the number of
 // particles added (appended at the end of every array in use, ids from next_id on).
-template <int Dim, class Kernel>
-std::size_t insert_gas(ParticleState<Dim>& s, CellList<Dim>& cells, const PhaseTable& phases,
+template <int Dim, class Kernel, class Real>
+std::size_t insert_gas(ParticleState<Dim, Real>& s, CellList<Dim>& cells, const PhaseTable& phases,
                        const Kernel& kernel, ContinuityForm continuity,
                        const Params::Insertion& ins, double dx, double time, InsertionState& st,
                        std::int64_t& next_id) {

@@ -24,20 +24,20 @@
 
 namespace intusph {
 
-template <int Dim, class Kernel, bool Corrected>
-void add_interface_forces(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
-                          double no_penetration_xi) {
+template <int Dim, class Kernel, bool Corrected, class Real>
+void add_interface_forces(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
+                          const Kernel& kernel, double no_penetration_xi) {
   const bool tension = !s.surface_stress[0].empty();
   const double h = kernel.h, h2 = h * h;
   const auto mixed = [&](long c) { return std::popcount(cells.neighbourhood_phases(c)) > 1; };
   for_each_particle_where<Dim>(
       cells, s, 4.0 * h2, mixed,
-      [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
+      [&](std::uint32_t i, const auto& neighbours) {
         if (s.kind[i] != kFluid) return;
         const int phase_i = s.phase[i];
         const double rho_i = s.rho[i], mass_i = s.mass[i];
         const bool stressed_i = tension && s.on_interface[i];
-        double L[Dim * Dim];
+        Real L[Dim * Dim];
         if constexpr (Corrected)
           for (int k = 0; k < Dim * Dim; ++k)
             L[k] = s.correction[k][i];
@@ -47,13 +47,13 @@ void add_interface_forces(ParticleState<Dim>& s, const CellList<Dim>& cells, con
           return stressed_i || (tension && s.on_interface[j]) ||
                  (no_penetration_xi > 0 && s.phase[j] != phase_i);
         };
-        neighbours.for_each_if(acts, [&](std::uint32_t j, const double* dx, double r2) {
+        neighbours.for_each_if(acts, [&](std::uint32_t j, const Real* dx, Real r2) {
           const bool stressed = stressed_i || (tension && s.on_interface[j]);
           const bool repel = no_penetration_xi > 0 && s.phase[j] != phase_i && r2 < h2;
           if (!stressed && !repel) return;
           if (stressed) {
-            const double F = kernel.grad_factor(std::sqrt(r2));
-            double grad[Dim];
+            const Real F = kernel.grad_factor(std::sqrt(r2));
+            Real grad[Dim];
             kernel_gradient<Dim, Corrected>(L, F, dx, grad);
             const double w = s.mass[j] / (rho_i * s.rho[j]);
             for (int a = 0; a < Dim; ++a) {

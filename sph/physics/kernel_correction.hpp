@@ -19,11 +19,11 @@ namespace intusph {
 
 // grad_i W_ij = F dx (F = kernel.grad_factor(r)), or L_i F dx with the correction: what every
 // pass that uses the corrected gradient evaluates per pair.
-template <int Dim, bool Corrected>
-inline void kernel_gradient(const double* L, double F, const double* dx, double* grad) {
+template <int Dim, bool Corrected, class Real>
+inline void kernel_gradient(const Real* L, Real F, const Real* dx, Real* grad) {
   for (int a = 0; a < Dim; ++a) {
     if constexpr (Corrected) {
-      grad[a] = 0.0;
+      grad[a] = 0;
       for (int b = 0; b < Dim; ++b)
         grad[a] += L[a * Dim + b] * F * dx[b];
     } else {
@@ -32,31 +32,30 @@ inline void kernel_gradient(const double* L, double F, const double* dx, double*
   }
 }
 
-template <int Dim, class Kernel>
-void compute_gradient_correction(ParticleState<Dim>& s, const CellList<Dim>& cells,
+template <int Dim, class Kernel, class Real>
+void compute_gradient_correction(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
                                  const Kernel& kernel) {
-  using Matrix = Eigen::Matrix<double, Dim, Dim>;
+  using Matrix = Eigen::Matrix<Real, Dim, Dim>;
   const double support2 = 4.0 * kernel.h * kernel.h;
-  for_each_particle<Dim>(
-      cells, s, support2, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
-        Matrix L = Matrix::Identity();
-        if (s.kind[i] == kFluid) {
-          Matrix M = Matrix::Zero();
-          neighbours.for_each([&](std::uint32_t j, const double* dx, double r2) {
-            const Eigen::Map<const Eigen::Matrix<double, Dim, 1>> r(dx);
-            M.noalias() -=
-                (s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2))) * r * r.transpose();
-          });
-          // Closed-form inverse of the small matrix; near-singular (a particle with too few
-          // neighbours, e.g. isolated in a splash) keeps L = I.
-          const double scale = M.cwiseAbs().maxCoeff();
-          if (scale > 0 && std::fabs(M.determinant()) > 1e-6 * std::pow(scale, Dim))
-            L = M.inverse();
-        }
-        for (int a = 0; a < Dim; ++a)
-          for (int b = 0; b < Dim; ++b)
-            s.correction[a * Dim + b][i] = L(a, b);
+  for_each_particle<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
+    Matrix L = Matrix::Identity();
+    if (s.kind[i] == kFluid) {
+      Matrix M = Matrix::Zero();
+      neighbours.for_each([&](std::uint32_t j, const Real* dx, Real r2) {
+        const Eigen::Map<const Eigen::Matrix<Real, Dim, 1>> r(dx);
+        M.noalias() -=
+            (s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2))) * r * r.transpose();
       });
+      // Closed-form inverse of the small matrix; near-singular (a particle with too few
+      // neighbours, e.g. isolated in a splash) keeps L = I.
+      const Real scale = M.cwiseAbs().maxCoeff();
+      if (scale > 0 && std::fabs(M.determinant()) > Real(1e-6) * std::pow(scale, Dim))
+        L = M.inverse();
+    }
+    for (int a = 0; a < Dim; ++a)
+      for (int b = 0; b < Dim; ++b)
+        s.correction[a * Dim + b][i] = L(a, b);
+  });
 }
 
 } // namespace intusph

@@ -4,6 +4,8 @@
 // particle in cell order, in parallel over cells; neighbours.for_each(f) then calls
 // f(j, dx, r2) for every other particle j with 0 < r2 < support2, where dx = x_i - x_j
 // (periodic images included) and r2 = |dx|^2; for_each_if(wanted, f) filters j first.
+// dx and r2 are taken in double from the double positions, then given to f in the state's
+// precision Real (float on the fast path: the difference of two nearby positions is exact).
 // Neighbours are visited in a fixed order, so
 // every per-particle sum is the same for any number of threads.
 #pragma once
@@ -11,12 +13,15 @@
 #include "sph/physics/cell_list.hpp"
 #include "sph/physics/particle_state.hpp"
 
+#include <type_traits>
+
 namespace intusph {
 
-template <int Dim> class Neighbours {
+template <int Dim, class Real = double> class Neighbours {
 public:
-  Neighbours(const ParticleState<Dim>& s, const typename CellList<Dim>::NeighbourRange* ranges,
-             int count, std::uint32_t i, double support2)
+  Neighbours(const ParticleState<Dim, Real>& s,
+             const typename CellList<Dim>::NeighbourRange* ranges, int count, std::uint32_t i,
+             double support2)
       : s_(s), ranges_(ranges), count_(count), i_(i), support2_(support2) {}
 
   template <class F> void for_each(F&& f) const {
@@ -39,10 +44,27 @@ public:
           r2 += dx[d] * dx[d];
         }
         if (r2 >= support2_ || r2 < 1e-18) continue;
-        f(j, dx, r2);
+        if constexpr (std::is_same_v<Real, double>) {
+          f(j, static_cast<const double*>(dx), r2);
+        } else {
+          Real dx_real[Dim];
+          for (int d = 0; d < Dim; ++d)
+            dx_real[d] = static_cast<Real>(dx[d]);
+          f(j, static_cast<const Real*>(dx_real), static_cast<Real>(r2));
+        }
       }
     }
   }
+
+  // The candidate ranges themselves, for a pass that vectorises over them (interactions.hpp):
+  // f(begin, end, shift) for each neighbour range in order; the pass makes the distance test
+  // (below support2()) and skips j == self() itself.
+  template <class F> void for_each_range(F&& f) const {
+    for (int r = 0; r < count_; ++r)
+      f(ranges_[r].begin, ranges_[r].end, ranges_[r].shift.data());
+  }
+  std::uint32_t self() const { return i_; }
+  double support2() const { return support2_; }
 
   // True when some candidate neighbour (in the neighbour cells, before any distance test)
   // satisfies pred: a cheap way to skip particles that cannot see, say, another phase.
@@ -54,7 +76,7 @@ public:
   }
 
 private:
-  const ParticleState<Dim>& s_;
+  const ParticleState<Dim, Real>& s_;
   const typename CellList<Dim>::NeighbourRange* ranges_;
   int count_;
   std::uint32_t i_;
@@ -63,8 +85,8 @@ private:
 
 // As for_each_particle, for the cells where cell_wanted(c) holds; the particles of the
 // other cells go to skipped(i) (which must leave their per-particle results defined).
-template <int Dim, class CellWanted, class Body, class Skipped>
-void for_each_particle_where(const CellList<Dim>& cells, const ParticleState<Dim>& s,
+template <int Dim, class Real, class CellWanted, class Body, class Skipped>
+void for_each_particle_where(const CellList<Dim>& cells, const ParticleState<Dim, Real>& s,
                              double support2, CellWanted&& cell_wanted, Body&& body,
                              Skipped&& skipped) {
   const long total_cells = cells.total_cells();
@@ -77,17 +99,17 @@ void for_each_particle_where(const CellList<Dim>& cells, const ParticleState<Dim
         skipped(i);
       continue;
     }
-    typename CellList<Dim>::NeighbourRange ranges[27];
+    typename CellList<Dim>::NeighbourRange ranges[CellList<Dim>::kMaxRanges];
     const int nranges = cells.neighbours(c, ranges);
     for (std::uint32_t i = begin; i < end; ++i)
-      body(i, Neighbours<Dim>(s, ranges, nranges, i, support2));
+      body(i, Neighbours<Dim, Real>(s, ranges, nranges, i, support2));
   }
 }
 
-template <int Dim, class Body>
-void for_each_particle(const CellList<Dim>& cells, const ParticleState<Dim>& s, double support2,
-                       Body&& body) {
-  for_each_particle_where<Dim>(
+template <int Dim, class Real, class Body>
+void for_each_particle(const CellList<Dim>& cells, const ParticleState<Dim, Real>& s,
+                       double support2, Body&& body) {
+  for_each_particle_where<Dim, Real>(
       cells, s, support2, [](long) { return true; }, body, [](std::uint32_t) {});
 }
 

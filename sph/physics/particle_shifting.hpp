@@ -54,8 +54,8 @@ struct ShiftingScratch {
   std::vector<double> drho;
 };
 
-template <int Dim, class Kernel>
-void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
+template <int Dim, class Kernel, class Real>
+void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, const Kernel& kernel,
                      const PhaseTable& phases, const Params::Shifting& options, double dt,
                      ShiftingScratch& scratch, double surface_threshold) {
   auto is_gas = [&](std::int32_t phase) {
@@ -73,73 +73,70 @@ void shift_particles(ParticleState<Dim>& s, const CellList<Dim>& cells, const Ke
   scratch.drho.assign(n, 0.0);
 
   // Pass 1: concentration of fluid particles (boundary particles count as C = 1).
-  for_each_particle<Dim>(
-      cells, s, support2, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
-        if (s.kind[i] != kFluid) return;
-        double sum = s.mass[i] / s.rho[i] * w0, divergence = 0;
-        neighbours.for_each([&](std::uint32_t j, const double*, double r2) {
-          const double r = std::sqrt(r2), volume = s.mass[j] / s.rho[j];
-          sum += volume * kernel.w(r);
-          if (counts_for_divergence<Dim>(s, i, j))
-            divergence += divergence_of_position_term(volume, kernel.grad_factor(r), r2);
-        });
-        scratch.concentration[i] = sum;
-        scratch.divergence[i] = divergence;
-      });
+  for_each_particle<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
+    if (s.kind[i] != kFluid) return;
+    double sum = s.mass[i] / s.rho[i] * w0, divergence = 0;
+    neighbours.for_each([&](std::uint32_t j, const Real*, Real r2) {
+      const double r = std::sqrt(r2), volume = s.mass[j] / s.rho[j];
+      sum += volume * kernel.w(r);
+      if (counts_for_divergence<Dim>(s, i, j))
+        divergence += divergence_of_position_term(volume, kernel.grad_factor(r), r2);
+    });
+    scratch.concentration[i] = sum;
+    scratch.divergence[i] = divergence;
+  });
 
   // Pass 2: gradients of C (and of v, rho for the Taylor correction), then the shift.
-  for_each_particle<Dim>(
-      cells, s, support2, [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
-        if (s.kind[i] != kFluid) return;
-        double grad_c[Dim] = {}, grad_own[Dim] = {}, grad_rho[Dim] = {}, grad_v[Dim][Dim] = {};
-        neighbours.for_each([&](std::uint32_t j, const double* dx, double r2) {
-          const double f = s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2));
-          const double dc =
-              gradient_sum ? 1.0 : scratch.concentration[j] - scratch.concentration[i];
-          const bool own = s.kind[j] == kFluid && s.phase[j] == s.phase[i];
-          for (int a = 0; a < Dim; ++a) {
-            grad_c[a] += dc * f * dx[a];
-            if (own || s.kind[j] != kFluid) grad_own[a] += f * dx[a];
-            if (taylor && own) {
-              grad_rho[a] += (s.rho[j] - s.rho[i]) * f * dx[a];
-              for (int b = 0; b < Dim; ++b)
-                grad_v[b][a] += (s.v[b][j] - s.v[b][i]) * f * dx[a];
-            }
-          }
-        });
-        double speed2 = 0;
-        for (int d = 0; d < Dim; ++d)
-          speed2 += s.v[d][i] * s.v[d][i];
-        const double D = std::max(coefficient * h * std::sqrt(speed2) * dt, floor_h2 * h * h);
-        double shift[Dim], length2 = 0;
-        if (scratch.divergence[i] < surface_threshold && !is_gas(s.phase[i])) {
-          // 5.70: n = - grad C_own / |grad C_own| points out of the particle's phase.
-          double norm2 = 0, along = 0;
-          for (int d = 0; d < Dim; ++d)
-            norm2 += grad_own[d] * grad_own[d];
-          const double norm = std::sqrt(norm2);
-          double normal[Dim] = {};
-          if (norm > 0)
-            for (int d = 0; d < Dim; ++d)
-              normal[d] = -grad_own[d] / norm, along += grad_c[d] * normal[d];
-          for (int d = 0; d < Dim; ++d)
-            grad_c[d] += (options.surface_alpha - 1.0) * along * normal[d];
+  for_each_particle<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
+    if (s.kind[i] != kFluid) return;
+    double grad_c[Dim] = {}, grad_own[Dim] = {}, grad_rho[Dim] = {}, grad_v[Dim][Dim] = {};
+    neighbours.for_each([&](std::uint32_t j, const Real* dx, Real r2) {
+      const double f = s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2));
+      const double dc = gradient_sum ? 1.0 : scratch.concentration[j] - scratch.concentration[i];
+      const bool own = s.kind[j] == kFluid && s.phase[j] == s.phase[i];
+      for (int a = 0; a < Dim; ++a) {
+        grad_c[a] += dc * f * dx[a];
+        if (own || s.kind[j] != kFluid) grad_own[a] += f * dx[a];
+        if (taylor && own) {
+          grad_rho[a] += (s.rho[j] - s.rho[i]) * f * dx[a];
+          for (int b = 0; b < Dim; ++b)
+            grad_v[b][a] += (s.v[b][j] - s.v[b][i]) * f * dx[a];
         }
+      }
+    });
+    double speed2 = 0;
+    for (int d = 0; d < Dim; ++d)
+      speed2 += s.v[d][i] * s.v[d][i];
+    const double D = std::max(coefficient * h * std::sqrt(speed2) * dt, floor_h2 * h * h);
+    double shift[Dim], length2 = 0;
+    if (scratch.divergence[i] < surface_threshold && !is_gas(s.phase[i])) {
+      // 5.70: n = - grad C_own / |grad C_own| points out of the particle's phase.
+      double norm2 = 0, along = 0;
+      for (int d = 0; d < Dim; ++d)
+        norm2 += grad_own[d] * grad_own[d];
+      const double norm = std::sqrt(norm2);
+      double normal[Dim] = {};
+      if (norm > 0)
         for (int d = 0; d < Dim; ++d)
-          shift[d] = -D * grad_c[d], length2 += shift[d] * shift[d];
-        const double length = std::sqrt(length2);
-        if (length > max_shift)
-          for (int d = 0; d < Dim; ++d)
-            shift[d] *= max_shift / length;
-        for (int a = 0; a < Dim; ++a) {
-          scratch.shift[i * Dim + a] = shift[a];
-          if (taylor) {
-            scratch.drho[i] += grad_rho[a] * shift[a];
-            for (int b = 0; b < Dim; ++b)
-              scratch.dv[i * Dim + b] += grad_v[b][a] * shift[a];
-          }
-        }
-      });
+          normal[d] = -grad_own[d] / norm, along += grad_c[d] * normal[d];
+      for (int d = 0; d < Dim; ++d)
+        grad_c[d] += (options.surface_alpha - 1.0) * along * normal[d];
+    }
+    for (int d = 0; d < Dim; ++d)
+      shift[d] = -D * grad_c[d], length2 += shift[d] * shift[d];
+    const double length = std::sqrt(length2);
+    if (length > max_shift)
+      for (int d = 0; d < Dim; ++d)
+        shift[d] *= max_shift / length;
+    for (int a = 0; a < Dim; ++a) {
+      scratch.shift[i * Dim + a] = shift[a];
+      if (taylor) {
+        scratch.drho[i] += grad_rho[a] * shift[a];
+        for (int b = 0; b < Dim; ++b)
+          scratch.dv[i * Dim + b] += grad_v[b][a] * shift[a];
+      }
+    }
+  });
 
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != kFluid) continue;

@@ -5,6 +5,10 @@
 // arrays and are told apart by `kind`, so every loop has one shape. All per-particle
 // arrays are listed in for_each_array(), which is how the cell-list reorder keeps them in
 // step: a new field must be added there.
+//
+// Real is the precision of the fields (double, or float for the fast path). Positions are
+// double in both: a float position in a 1 m domain resolves 6e-8 m, too coarse for a step's
+// displacement of 1e-7 m (what GPU SPH codes handle with cell-relative positions).
 #pragma once
 
 #include <array>
@@ -15,29 +19,33 @@ namespace intusph {
 
 enum : std::uint8_t { kFluid = 0, kFixedBoundary = 1, kMovingBoundary = 2, kInactive = 3 };
 
-template <int Dim> struct ParticleState {
-  using Vec = std::array<std::vector<double>, Dim>;
-  Vec x, v;                // position, velocity
-  std::vector<double> rho; // density
-  std::vector<double> p;   // pressure (from the EoS)
-  std::vector<double> cs;  // local sound speed
-  std::vector<double> mass;
+template <int Dim, class Real = double> struct ParticleState {
+  using Scalar = Real;
+  using Positions = std::array<std::vector<double>, Dim>;
+  using Vec = std::array<std::vector<Real>, Dim>;
+  Positions x;           // position
+  Vec v;                 // velocity
+  std::vector<Real> rho; // density
+  std::vector<Real> p;   // pressure (from the EoS)
+  std::vector<Real> cs;  // local sound speed
+  std::vector<Real> mass;
   std::vector<std::int32_t> phase;
   std::vector<std::uint8_t> kind;
   std::vector<std::int64_t> id; // original row, fixed for the particle's life
 
   // Start-of-step copies for the two-stage integrators.
-  Vec x_old, v_old;
-  std::vector<double> rho_old;
+  Positions x_old;
+  Vec v_old;
+  std::vector<Real> rho_old;
 
   // Rates from the interaction pass.
-  Vec acc;                       // dv/dt without gravity
-  Vec xsph;                      // XSPH velocity correction (epsilon applied later)
-  std::vector<double> drho;      // d(rho)/dt
-  std::vector<double> visc_rate; // max_j v_ij . r_ij / (r^2 + eta^2) (time-step limit 5.83)
-  std::vector<std::uint32_t> neighbour_count;            // interacting neighbours in the last pass
-  std::array<std::vector<double>, Dim * Dim> correction; // kernel gradient correction L_i
-  std::array<std::vector<double>, Dim * Dim> surface_stress; // Hu & Adams stress Phi_i
+  Vec acc;                     // dv/dt without gravity
+  Vec xsph;                    // XSPH velocity correction (epsilon applied later)
+  std::vector<Real> drho;      // d(rho)/dt
+  std::vector<Real> visc_rate; // max_j v_ij . r_ij / (r^2 + eta^2) (time-step limit 5.83)
+  std::vector<std::uint32_t> neighbour_count;          // interacting neighbours in the last pass
+  std::array<std::vector<Real>, Dim * Dim> correction; // kernel gradient correction L_i
+  std::array<std::vector<Real>, Dim * Dim> surface_stress; // Hu & Adams stress Phi_i
   std::vector<std::uint8_t> on_interface; // Phi_i != 0 (only the interface carries stress)
 
   std::size_t size() const { return rho.size(); }
@@ -46,10 +54,31 @@ template <int Dim> struct ParticleState {
     for_each_array([n](auto& a) { a.resize(n); });
   }
 
+  // The optional fields a run's passes use; the others stay empty (never allocated, never
+  // moved by the reorder: a third of the memory of a 3-D run that uses none of them).
+  struct Optional {
+    bool correction = true, surface_stress = true, xsph = true;
+  };
+  void resize(std::size_t n, const Optional& used) {
+    for_each_array([&](auto& a) {
+      if (!is_unused_optional(&a, used)) a.resize(n);
+    });
+  }
+
   template <class F> void for_each_array(F&& f) { visit_arrays(*this, f); }
   template <class F> void for_each_array(F&& f) const { visit_arrays(*this, f); }
 
 private:
+  bool is_unused_optional(const void* array, const Optional& used) const {
+    for (int k = 0; k < Dim * Dim; ++k)
+      if ((!used.correction && array == &correction[k]) ||
+          (!used.surface_stress && array == &surface_stress[k]))
+        return true;
+    for (int d = 0; d < Dim; ++d)
+      if (!used.xsph && array == &xsph[d]) return true;
+    return false;
+  }
+
   // One list for both the mutable and the const visit (Self is ParticleState or const of it).
   template <class Self, class F> static void visit_arrays(Self& s, F& f) {
     for (int d = 0; d < Dim; ++d) {

@@ -29,9 +29,10 @@ struct SurfaceTensionTerm {
   double sigma;
 };
 
-template <int Dim, class Kernel>
-void compute_surface_stress(ParticleState<Dim>& s, const CellList<Dim>& cells, const Kernel& kernel,
-                            const std::vector<SurfaceTensionTerm>& pairs, bool wu_form) {
+template <int Dim, class Kernel, class Real>
+void compute_surface_stress(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
+                            const Kernel& kernel, const std::vector<SurfaceTensionTerm>& pairs,
+                            bool wu_form) {
   const double support2 = 4.0 * kernel.h * kernel.h;
   const double tiny = 1e-6 / kernel.h; // |grad C| below this is no interface
   const double d_inv = wu_form ? 1.0 : 1.0 / Dim;
@@ -54,7 +55,7 @@ void compute_surface_stress(ParticleState<Dim>& s, const CellList<Dim>& cells, c
   };
   for_each_particle_where<Dim>(
       cells, s, support2, meets,
-      [&](std::uint32_t i, const Neighbours<Dim>& neighbours) {
+      [&](std::uint32_t i, const auto& neighbours) {
         double phi[Dim * Dim] = {};
         bool stressed = false;
         for (const auto& pair : pairs) {
@@ -69,7 +70,7 @@ void compute_surface_stress(ParticleState<Dim>& s, const CellList<Dim>& cells, c
           const double colour_i = pi == pair.phase_b ? 1.0 : 0.0;
           const double rho_i = s.rho[i], V_i = s.mass[i] / rho_i;
           double grad[Dim] = {};
-          neighbours.for_each([&](std::uint32_t j, const double* dx, double r2) {
+          neighbours.for_each([&](std::uint32_t j, const Real* dx, Real r2) {
             const int pj = s.phase[j];
             if (pj != pair.phase_a && pj != pair.phase_b) return;
             const double rho_j = s.rho[j], V_j = s.mass[j] / rho_j;

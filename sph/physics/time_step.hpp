@@ -94,22 +94,23 @@ inline DtEstimate next_time_step(const DtEstimate& predicted, const DtEstimate& 
   return predicted.dt_new <= corrected.dt_new ? predicted : corrected;
 }
 
-template <int Dim>
-DtEstimate variable_time_step(const ParticleState<Dim>& s, const std::array<double, Dim>& gravity,
-                              double max_visc_rate, const DtLimits& limits) {
+template <int Dim, class Real>
+DtEstimate variable_time_step(const ParticleState<Dim, Real>& s,
+                              const std::array<double, Dim>& gravity, double max_visc_rate,
+                              const DtLimits& limits) {
   double fa_max = -1.0, cs_max = 0.0;
   std::size_t i_fa = s.size();
   for (std::size_t i = 0; i < s.size(); ++i) {
     // A deactivated particle keeps its frozen sound speed in the criterion, as in
     // SPHysics's loop over nbp1..np; its acceleration there is zero.
-    if (s.kind[i] == kInactive) cs_max = std::max(cs_max, s.cs[i]);
+    if (s.kind[i] == kInactive) cs_max = std::max(cs_max, double(s.cs[i]));
     if (s.kind[i] != kFluid) continue;
     double a2 = 0;
     for (int d = 0; d < Dim; ++d)
       a2 += s.acc[d][i] * s.acc[d][i];
     const double fa = std::sqrt(a2);
     if (fa >= fa_max) fa_max = fa, i_fa = i;
-    cs_max = std::max(cs_max, s.cs[i]);
+    cs_max = std::max(cs_max, double(s.cs[i]));
   }
   double a_plus_g2 = 0;
   for (int d = 0; d < Dim; ++d) {

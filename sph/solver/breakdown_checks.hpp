@@ -23,12 +23,12 @@
 
 namespace intusph {
 
-template <int Dim> class BreakdownChecks {
+template <int Dim, class Real = double> class BreakdownChecks {
 public:
   using Vec = std::array<double, Dim>;
 
   // `axes` maps solver axes to physical ones (2-D runs in x-z).
-  BreakdownChecks(const Params& prm, const PhaseTable& phases, const ParticleState<Dim>& s,
+  BreakdownChecks(const Params& prm, const PhaseTable& phases, const ParticleState<Dim, Real>& s,
                   const std::array<int, Dim>& axes, bool sphysics_clock)
       : prm_(prm), sphysics_clock_(sphysics_clock) {
     for (int d = 0; d < Dim; ++d) {
@@ -69,7 +69,7 @@ public:
   // from there. Either way it is frozen for the rest of the run. `report(i)` is called before
   // particle i moves; returns the number caught.
   template <class Report>
-  int deactivate_escaped(ParticleState<Dim>& s, const PhaseTable& phases, bool mid_step,
+  int deactivate_escaped(ParticleState<Dim, Real>& s, const PhaseTable& phases, bool mid_step,
                          Report&& report) const {
     if (!sphysics_clock_) return 0;
     int caught = 0;
@@ -93,7 +93,7 @@ public:
   }
 
   // The first sign of breakdown after step `step`, as one message; "" when there is none.
-  std::string find_breakdown(const ParticleState<Dim>& s, long step, double next_dt,
+  std::string find_breakdown(const ParticleState<Dim, Real>& s, long step, double next_dt,
                              DtLimit next_limit) const {
     static const char* axis_names = Dim == 2 ? "xz" : "xyz";
     char text[320];
@@ -138,7 +138,7 @@ public:
 private:
   // A finite state can still be a broken one (a blow-up grows for many steps before it
   // overflows): refuse liquid densities and speeds no physical run reaches.
-  std::string unphysical(const ParticleState<Dim>& s, std::size_t i, long step) const {
+  std::string unphysical(const ParticleState<Dim, Real>& s, std::size_t i, long step) const {
     const auto phase = static_cast<std::size_t>(s.phase[i]);
     if (!density_checked_[phase]) return "";
     const Phase& ph = prm_.phases[phase];

@@ -26,16 +26,18 @@ template <int Dim> struct IntegratorContext {
   double xsph_epsilon = 0;
   bool update_boundary_density = false; // a DBC step
 
-  double clamp_boundary(const ParticleState<Dim>& s, std::size_t i, double rho) const {
+  template <class Real>
+  double clamp_boundary(const ParticleState<Dim, Real>& s, std::size_t i, double rho) const {
     const double rho0 = phases.phase[static_cast<std::size_t>(s.phase[i])].rho0;
     return rho < rho0 ? rho0 : rho;
   }
-  bool integrates_boundary(const ParticleState<Dim>& s, std::size_t i) const {
+  template <class Real>
+  bool integrates_boundary(const ParticleState<Dim, Real>& s, std::size_t i) const {
     return update_boundary_density && s.kind[i] != kInactive;
   }
 };
 
-template <int Dim> void save_start_of_step(ParticleState<Dim>& s) {
+template <int Dim, class Real> void save_start_of_step(ParticleState<Dim, Real>& s) {
   for (int d = 0; d < Dim; ++d)
     std::copy(s.x[d].begin(), s.x[d].end(), s.x_old[d].begin()),
         std::copy(s.v[d].begin(), s.v[d].end(), s.v_old[d].begin());
@@ -43,7 +45,8 @@ template <int Dim> void save_start_of_step(ParticleState<Dim>& s) {
 }
 
 // Back to the start of the step (a failed step keeps its last good state).
-template <int Dim> void restore_start_of_step(ParticleState<Dim>& s, const PhaseTable& phases) {
+template <int Dim, class Real>
+void restore_start_of_step(ParticleState<Dim, Real>& s, const PhaseTable& phases) {
   for (int d = 0; d < Dim; ++d)
     s.x[d] = s.x_old[d], s.v[d] = s.v_old[d];
   s.rho = s.rho_old;
@@ -57,9 +60,9 @@ template <int Dim> struct HalfStepValues {
   double rho = 0;
   std::array<double, Dim> x{}, v{};
 };
-template <int Dim>
-HalfStepValues<Dim> half_step_values(const ParticleState<Dim>& s, const IntegratorContext<Dim>& c,
-                                     std::size_t i, double half) {
+template <int Dim, class Real>
+HalfStepValues<Dim> half_step_values(const ParticleState<Dim, Real>& s,
+                                     const IntegratorContext<Dim>& c, std::size_t i, double half) {
   HalfStepValues<Dim> h;
   if (s.kind[i] != kFluid) {
     h.rho = c.clamp_boundary(s, i, s.rho_old[i] + half * s.drho[i]);
@@ -67,7 +70,9 @@ HalfStepValues<Dim> half_step_values(const ParticleState<Dim>& s, const Integrat
   }
   h.rho = s.rho_old[i] + half * s.drho[i];
   for (int d = 0; d < Dim; ++d) {
-    h.x[d] = s.x_old[d][i] + half * (s.v[d][i] + c.xsph_epsilon * s.xsph[d][i]);
+    // (the XSPH field is released when epsilon is 0)
+    const double xsph = c.xsph_epsilon != 0 ? c.xsph_epsilon * s.xsph[d][i] : 0.0;
+    h.x[d] = s.x_old[d][i] + half * (s.v[d][i] + xsph);
     h.v[d] = s.v_old[d][i] + half * (s.acc[d][i] + c.gravity[d]);
   }
   return h;
@@ -75,8 +80,9 @@ HalfStepValues<Dim> half_step_values(const ParticleState<Dim>& s, const Integrat
 
 // Calls update(i, fluid) for every particle a step integrates (fluid, and the walls on DBC
 // steps), in parallel; the update sets rho (and x, v for fluid), then p and c follow.
-template <int Dim, class Update>
-void for_each_integrated(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, Update&& update) {
+template <int Dim, class Real, class Update>
+void for_each_integrated(ParticleState<Dim, Real>& s, const IntegratorContext<Dim>& c,
+                         Update&& update) {
   const std::size_t n = s.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -88,8 +94,8 @@ void for_each_integrated(ParticleState<Dim>& s, const IntegratorContext<Dim>& c,
 }
 
 // The first half of both schemes: rho, x, v to t + dt/2.
-template <int Dim>
-void half_step(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, double half) {
+template <int Dim, class Real>
+void half_step(ParticleState<Dim, Real>& s, const IntegratorContext<Dim>& c, double half) {
   for_each_integrated(s, c, [&](std::size_t i, bool fluid) {
     const HalfStepValues<Dim> h = half_step_values(s, c, i, half);
     s.rho[i] = h.rho;
@@ -101,8 +107,8 @@ void half_step(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, double ha
 
 // The predictor-corrector's final update from the corrector pass's rates: the half step
 // again, extrapolated, x^{n+1} = 2 x^{n+1/2} - x^n.
-template <int Dim>
-void predictor_corrector_update(ParticleState<Dim>& s, const IntegratorContext<Dim>& c,
+template <int Dim, class Real>
+void predictor_corrector_update(ParticleState<Dim, Real>& s, const IntegratorContext<Dim>& c,
                                 double half) {
   for_each_integrated(s, c, [&](std::size_t i, bool fluid) {
     const HalfStepValues<Dim> h = half_step_values(s, c, i, half);
@@ -115,8 +121,8 @@ void predictor_corrector_update(ParticleState<Dim>& s, const IntegratorContext<D
 }
 
 // The symplectic scheme's final update, from the corrector pass's rates.
-template <int Dim>
-void symplectic_update(ParticleState<Dim>& s, const IntegratorContext<Dim>& c, double dt) {
+template <int Dim, class Real>
+void symplectic_update(ParticleState<Dim, Real>& s, const IntegratorContext<Dim>& c, double dt) {
   const double half = 0.5 * dt;
   for_each_integrated(s, c, [&](std::size_t i, bool fluid) {
     const double eps_rdot = -s.drho[i] / s.rho[i];

@@ -48,6 +48,11 @@ int main(int argc, char** argv) {
          "auto: SPHysics clock for SPHysics inputs, physical otherwise; physical: t += dt used; "
          "sphysics: the original's clock and output timing")
       ->check(CLI::IsMember({"auto", "physical", "sphysics"}));
+  std::string precision;
+  app.add_option("--precision", precision,
+                 "particle fields in double or float (overrides params.yaml's precision; "
+                 "positions, time and sums stay double; a restart keeps its precision)")
+      ->check(CLI::IsMember({"double", "float"}));
   app.add_flag(
       "--no-vtu", [&](std::int64_t) { options.write_vtu = false; }, "do not write VTU output");
   app.add_flag(
@@ -64,10 +69,13 @@ int main(int argc, char** argv) {
     if (benchmark) return run_benchmark(quick);
     if (options.run_dir.empty()) throw InputError("no run directory given (see --help)");
     RunInput input = load_run(options.run_dir);
+    if (!precision.empty())
+      input.params.precision = precision == "float" ? Precision::Float : Precision::Double;
     const std::size_t n = input.particles.size();
-    std::printf("intusph-sph: %s, %d-D, %zu particles, %d threads, kernel %s, %s, end %g s\n",
+    std::printf("intusph-sph: %s, %d-D, %zu particles, %d threads, kernel %s, %s, %s, end %g s\n",
                 options.run_dir.c_str(), input.params.dimension, n, omp_get_max_threads(),
                 to_string(input.params.kernel).c_str(), to_string(input.params.time.scheme).c_str(),
+                to_string(input.params.precision).c_str(),
                 options.end_time > 0 ? options.end_time : input.params.time.end);
     const RunSummary summary = run_simulation(std::move(input), options);
     std::printf("%s: %ld steps to t = %.6g s in %.2f s wall, %.3g particle-steps/s, %.3g pair "

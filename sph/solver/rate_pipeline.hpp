@@ -31,40 +31,43 @@
 
 namespace intusph {
 
-template <int Dim> class RatePipeline {
+template <int Dim, class Real = double> class RatePipeline {
 public:
-  using Kernel = std::variant<kernels::Wendland<Dim>, kernels::CubicSpline<Dim>,
-                              kernels::Quadratic<Dim>, kernels::Gaussian<Dim>>;
+  using State = ParticleState<Dim, Real>;
+  using Kernel = std::variant<kernels::Wendland<Dim, Real>, kernels::CubicSpline<Dim, Real>,
+                              kernels::Quadratic<Dim, Real>, kernels::Gaussian<Dim, Real>>;
 
   RatePipeline(const Params& prm, const PhaseTable& phases)
       : prm_(prm), phases_(phases),
-        kernel_(
-            kernels::with_kernel<Dim>(prm.kernel, prm.h, [](const auto& k) { return Kernel(k); })) {
+        kernel_(kernels::with_kernel<Dim, Real>(prm.kernel, prm.h,
+                                                [](const auto& k) { return Kernel(k); })) {
     for (const auto& pair : prm.surface_tension)
       if (pair.sigma > 0) tension_.push_back({pair.phase_a, pair.phase_b, pair.sigma});
     std::visit([this](const auto& k) { this->template choose<std::decay_t<decltype(k)>>(); },
                kernel_);
   }
 
-  // Fields of options not in use stay empty, so the per-rebuild reorder does not move them.
-  void release_unused_fields(ParticleState<Dim>& s) const {
-    if (!prm_.kernel_gradient_correction)
-      for (auto& component : s.correction)
-        std::vector<double>().swap(component);
-    if (tension_.empty())
-      for (auto& component : s.surface_stress)
-        std::vector<double>().swap(component);
+  // The optional fields the run's passes use (the state allocates only those): the kernel
+  // correction matrix, the surface stress, and the XSPH sum only where it moves particles.
+  static typename State::Optional fields_used(const Params& prm) {
+    typename State::Optional used;
+    used.correction = prm.kernel_gradient_correction;
+    used.surface_stress = false;
+    for (const auto& pair : prm.surface_tension)
+      used.surface_stress = used.surface_stress || pair.sigma > 0;
+    used.xsph = prm.xsph_epsilon != 0;
+    return used;
   }
+  bool with_xsph() const { return prm_.xsph_epsilon != 0; }
 
   // One force evaluation: rates (acc, drho, xsph, visc_rate) at the state's positions.
-  RateSummary evaluate(ParticleState<Dim>& s, CellList<Dim>& cells) const {
+  RateSummary evaluate(State& s, CellList<Dim>& cells) const {
     cells.rebuild(s);
     return (this->*evaluate_)(s, cells);
   }
 
   // Particle shifting (5.66-5.70), between steps, on the state a step produced.
-  void shift(ParticleState<Dim>& s, CellList<Dim>& cells, double dt,
-             ShiftingScratch& scratch) const {
+  void shift(State& s, CellList<Dim>& cells, double dt, ShiftingScratch& scratch) const {
     cells.rebuild(s);
     std::visit(
         [&](const auto& kernel) {
@@ -74,8 +77,7 @@ public:
         kernel_);
   }
 
-  void filter_density(ParticleState<Dim>& s, CellList<Dim>& cells,
-                      std::vector<double>& scratch) const {
+  void filter_density(State& s, CellList<Dim>& cells, std::vector<double>& scratch) const {
     cells.rebuild(s);
     std::visit(
         [&](const auto& kernel) {
@@ -85,7 +87,7 @@ public:
   }
 
   // 5.71 for output; `cells` must be current for `s`.
-  void divergence_of_position(const ParticleState<Dim>& s, const CellList<Dim>& cells,
+  void divergence_of_position(const State& s, const CellList<Dim>& cells,
                               std::vector<double>& out) const {
     std::visit(
         [&](const auto& kernel) { intusph::divergence_of_position<Dim>(s, cells, kernel, out); },
@@ -97,7 +99,7 @@ public:
   }
 
 private:
-  using Evaluate = RateSummary (RatePipeline::*)(ParticleState<Dim>&, const CellList<Dim>&) const;
+  using Evaluate = RateSummary (RatePipeline::*)(State&, const CellList<Dim>&) const;
 
   // Summation densities use the multiphase form of the rates (its drho is then discarded).
   template <class K> void choose() {
@@ -115,14 +117,15 @@ private:
   }
 
   template <class K, ViscosityModel V, ContinuityForm C, bool Corrected>
-  RateSummary evaluate_with(ParticleState<Dim>& s, const CellList<Dim>& cells) const {
+  RateSummary evaluate_with(State& s, const CellList<Dim>& cells) const {
     const K& kernel = std::get<K>(kernel_);
     const bool summation = prm_.continuity == ContinuityForm::Summation;
     if (summation) density_summation<Dim>(s, cells, kernel, phases_);
     if (Corrected) compute_gradient_correction<Dim>(s, cells, kernel);
     if (!tension_.empty())
       compute_surface_stress<Dim>(s, cells, kernel, tension_, prm_.surface_tension_wu);
-    const RateSummary rates = compute_rates<Dim, K, V, C, Corrected>(s, cells, kernel, phases_);
+    const RateSummary rates =
+        compute_rates<Dim, K, V, C, Corrected>(s, cells, kernel, phases_, with_xsph());
     if (!tension_.empty() || prm_.no_penetration_xi > 0)
       add_interface_forces<Dim, K, Corrected>(s, cells, kernel, prm_.no_penetration_xi);
     if (summation)

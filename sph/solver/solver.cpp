@@ -49,16 +49,16 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-template <int Dim> class Simulation {
+// Real: the precision of the particle fields (params precision), one template for both.
+template <int Dim, class Real> class Simulation {
 public:
   Simulation(RunInput in, const RunOptions& options)
       : prm_(with_end_time(std::move(in.params), options.end_time)), opt_(options),
-        phases_(prm_.phases), s_(load_state(in.particles)), pipeline_(prm_, phases_),
+        phases_(prm_.phases), s_(load_state(std::move(in.particles))), pipeline_(prm_, phases_),
         checks_(prm_, phases_, s_, physical_axes<Dim>(), sphysics_clock(in, options)),
         schedule_(prm_.time, sphysics_clock(in, options)),
         outputs_({options.run_dir, options.write_vtu, options.sphysics_output}, prm_),
         limits_(dt_limits_for(prm_, phases_)) {
-    pipeline_.release_unused_fields(s_);
     const auto ax = physical_axes<Dim>();
     std::array<bool, Dim> periodic{};
     std::array<double, Dim> lower{}, upper{};
@@ -92,22 +92,30 @@ private:
   }
 
   // The file's particles in solver axes; pressure and sound speed always follow the EoS,
-  // as SPHysics's getdata does.
-  ParticleState<Dim> load_state(const ParticleSet& p) const {
+  // as SPHysics's getdata does. The set is consumed field by field (positions moved, the
+  // rest converted and freed), so a run never holds both in full: that peak, not the run,
+  // set the memory per particle.
+  ParticleState<Dim, Real> load_state(ParticleSet&& p) const {
     const auto ax = physical_axes<Dim>();
-    ParticleState<Dim> s;
-    s.resize(p.size());
-    const std::array<const std::vector<double>*, 3> pos = {&p.x, &p.y, &p.z},
-                                                    vel = {&p.u, &p.v, &p.w};
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      for (int d = 0; d < Dim; ++d) {
-        s.x[d][i] = (*pos[static_cast<std::size_t>(ax[d])])[i];
-        s.v[d][i] = (*vel[static_cast<std::size_t>(ax[d])])[i];
-      }
-      s.rho[i] = p.rho[i], s.mass[i] = p.mass[i];
-      s.phase[i] = p.phase[i], s.kind[i] = p.kind[i], s.id[i] = p.id[i];
-      phases_.refresh_pressure(s, i);
+    const std::size_t n = p.size();
+    ParticleState<Dim, Real> s;
+    const std::array<std::vector<double>*, 3> pos = {&p.x, &p.y, &p.z}, vel = {&p.u, &p.v, &p.w};
+    const auto take = [](std::vector<double>& from, auto& to) {
+      to.assign(from.begin(), from.end());
+      std::vector<double>().swap(from);
+    };
+    std::vector<double>().swap(p.p); // recomputed from the density
+    for (int d = 0; d < Dim; ++d) {
+      s.x[d] = std::move(*pos[static_cast<std::size_t>(ax[d])]);
+      take(*vel[static_cast<std::size_t>(ax[d])], s.v[d]);
     }
+    take(p.rho, s.rho);
+    take(p.mass, s.mass);
+    s.phase = std::move(p.phase), s.kind = std::move(p.kind), s.id = std::move(p.id);
+    p = ParticleSet{};
+    s.resize(n, RatePipeline<Dim, Real>::fields_used(prm_));
+    for (std::size_t i = 0; i < n; ++i)
+      phases_.refresh_pressure(s, i);
     return s;
   }
 
@@ -298,11 +306,11 @@ private:
   Params prm_;
   RunOptions opt_;
   PhaseTable phases_;
-  ParticleState<Dim> s_;
-  RatePipeline<Dim> pipeline_;
-  BreakdownChecks<Dim> checks_;
+  ParticleState<Dim, Real> s_;
+  RatePipeline<Dim, Real> pipeline_;
+  BreakdownChecks<Dim, Real> checks_;
   OutputSchedule schedule_;
-  RunOutputs<Dim> outputs_;
+  RunOutputs<Dim, Real> outputs_;
   DtLimits limits_;
   CellList<Dim> cells_;
   std::array<double, Dim> gravity_{};
@@ -324,7 +332,7 @@ private:
   Clock::time_point wall_start_ = Clock::now();
 };
 
-template <int Dim> RunSummary Simulation<Dim>::run() {
+template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
   const bool tty = opt_.progress && ::isatty(STDERR_FILENO);
   if (opt_.restart) {
     read_checkpoint();
@@ -414,8 +422,12 @@ template <int Dim> RunSummary Simulation<Dim>::run() {
 
 RunSummary run_simulation(RunInput input, const RunOptions& options) {
   g_stop_requested = false;
-  if (input.params.dimension == 2) return Simulation<2>(std::move(input), options).run();
-  return Simulation<3>(std::move(input), options).run();
+  const bool single = input.params.precision == Precision::Float;
+  if (input.params.dimension == 2)
+    return single ? Simulation<2, float>(std::move(input), options).run()
+                  : Simulation<2, double>(std::move(input), options).run();
+  return single ? Simulation<3, float>(std::move(input), options).run()
+                : Simulation<3, double>(std::move(input), options).run();
 }
 
 } // namespace intusph
