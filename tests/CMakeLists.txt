@@ -57,3 +57,9 @@ endforeach()
 add_test(NAME install_into_a_temporary_prefix
          COMMAND bash -c "rm -rf '${CMAKE_BINARY_DIR}/install-test' && ${CMAKE_COMMAND} --install '${CMAKE_BINARY_DIR}' --prefix '${CMAKE_BINARY_DIR}/install-test/prefix' > /dev/null && bash '${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh' '${CMAKE_BINARY_DIR}/install-test/prefix' '${CMAKE_BINARY_DIR}/install-test/work'")
 set_tests_properties(install_into_a_temporary_prefix PROPERTIES LABELS "install")
+
+# The fast-path benchmark script runs end to end (--quick: a few steps per case): one row per
+# case and precision, bytes per particle a number. It times nothing it asserts.
+add_test(NAME benchmark_script_prints_its_table
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_test.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(benchmark_script_prints_its_table PROPERTIES LABELS "benchmark" TIMEOUT 600)

@@ -128,6 +128,8 @@ def main(argv=None):
     r.add_argument("--reference", default=reference_dir,
                    help=f"the SPHysics and experimental reference data (default {reference_dir})")
     r.add_argument("--quick", action="store_true", help="shorter runs, no dam-break front")
+    r.add_argument("--precision", choices=["double", "float"], default="double",
+                   help="the solver's precision for every run (default double)")
     r.set_defaults(func=report)
     for p_ in (c, l, o, p, f, s, ra, fi, de, an, r):
         p_.add_argument("-o", "--output", help="directory for CSV and PNG (default RUNDIR/post; report: ./report)")

@@ -11,8 +11,14 @@ from .metrics import hydrostatic_layer_error
 from .commands import compare_sphysics, decay, front, laplace, orifice, profile, radius, slice_images
 
 
+# The precision every solver run of the report uses (report --precision).
+_solver_precision = ["--precision", "double"]
+
+
 def _tool(bindir, name, *args):
     import subprocess
+    if name == "intusph-sph":
+        args = tuple(args) + tuple(_solver_precision)
     result = subprocess.run([os.path.join(bindir, name)] + list(args), capture_output=True, text=True)
     if result.returncode != 0:
         raise PostError(f"{name} {' '.join(args)} failed: {result.stderr.strip() or result.stdout.strip()}")
@@ -31,6 +37,7 @@ def _variant_run(bindir, cases, runs, case_name, run_name, overrides, *solver_ar
 
 def report(args):
     bindir, cases, reference = args.bin, args.cases, args.reference
+    _solver_precision[1] = args.precision
     out = args.output or "report"
     runs = os.path.join(out, "runs")
     os.makedirs(runs, exist_ok=True)
@@ -140,7 +147,7 @@ def report(args):
                      abs(speed / theory - 1) < 0.2, "orifice.png"))
 
     # Markdown and HTML twins.
-    md = ["# intusph validation report", "", "| case | thesis figure | target | ours | result |", "|---|---|---|---|---|"]
+    md = ["# intusph validation report", "", f"Solver precision: {args.precision}.", "", "| case | thesis figure | target | ours | result |", "|---|---|---|---|---|"]
     html = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>intusph validation report</title>",
             "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-collapse:collapse}"
             "td,th{border:1px solid #999;padding:4px 8px}.pass{color:#060}.miss{color:#a00}img{max-width:100%}</style>",
