@@ -24,6 +24,7 @@ add_library(intusph_io STATIC
   io/particles.cpp
   io/vtu_io.cpp
   io/sphysics_format.cpp
+  io/sphysics_params.cpp
   io/run_directory.cpp)
 target_link_libraries(intusph_io PUBLIC intusph_core ${VTK_LIBRARIES} ZLIB::ZLIB)
 vtk_module_autoinit(TARGETS intusph_io MODULES ${VTK_LIBRARIES})
