@@ -132,6 +132,14 @@ class PostTests(unittest.TestCase):
         with self.assertRaises(intusph_post.PostError):
             intusph_post.plate_top({"x": x, "kind": np.where(shell, 1, 0)}, dx)
 
+    def test_chapter3_scores_against_a_hand_calculation(self):
+        rows = [dict(measured_E="20", thesis_E="22", ours_E="15"), dict(measured_E="40", thesis_E="38", ours_E="50")]
+        m = intusph_post.chapter3_scores(rows)
+        self.assertAlmostEqual(m["ours_measured"], 100 * (5 / 20 + 10 / 40) / 2, places=12)   # 25 %
+        self.assertAlmostEqual(m["thesis_measured"], 100 * (2 / 20 + 2 / 40) / 2, places=12)  # 7.5 %
+        self.assertAlmostEqual(m["ours_thesis"], 100 * (7 / 22 + 12 / 38) / 2, places=12)
+        self.assertEqual([t for t, _, validation in intusph_post.chapter3_tables() if validation], ["fast", "cone65"])
+
     def test_hydrostatic_layer_error_reads_the_tank_from_its_run(self):
         # The tank changed with --set (coarser spacing, a lighter liquid, weaker gravity): the
         # metric takes rho0, g, h and H from the run, not from the shipped tank's numbers.
@@ -266,7 +274,13 @@ class PostTests(unittest.TestCase):
         for name in ("compare_sphysics.png", "profile_pressure_z.png", "laplace.png", "patel.png", "slice.png"):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
             self.assertIn(name, html)
-        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 7)
+        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 12)
+        # Chapter 3: one row per table, each scored against measured and the thesis's column,
+        # and the 45 specimens in one scatter plot.
+        for table in ("Table 3.1", "Table 3.2", "Table 3.3", "Table 3.4", "Table 3.5"):
+            self.assertIn(table, md)
+        self.assertEqual(md.count("against the thesis's column, "), 5)
+        self.assertGreater(os.path.getsize(os.path.join(out, "tables.png")), 10000)
         self.assertIn("Bubble growth 2-D by gas insertion", text)
         self.assertIn("Taylor-Green vortex 2-D", text)
         self.assertIn("Appendix B, closed bubble", text)

@@ -116,3 +116,20 @@ def hydrostatic_layer_error(run, t_from):
         np.add.at(total, k, err)
         np.add.at(count, k, 1)
     return float(np.max(np.abs(total / count)) / (rho0 * g * (H - floor)))
+
+
+def chapter3_tables():
+    """Tables 3.1-3.5 as (heating key, title, validation table?) in the reconstruction's
+    default split: trained on slow, ISO 834 and cone 50, validated on fast and cone 65."""
+    return [("slow", "Table 3.1, slow furnace", False), ("iso834", "Table 3.2, ISO 834 furnace", False),
+            ("fast", "Table 3.3, fast furnace", True), ("cone50", "Table 3.4, cone 50 kW/m^2", False),
+            ("cone65", "Table 3.5, cone 65 kW/m^2", True)]
+
+
+def chapter3_scores(rows):
+    """Mean absolute percentage errors of one table's rows (intusph-analytic tables CSV):
+    ours and the thesis's against measured, and ours against the thesis's column."""
+    def mape(predicted, reference):
+        return 100.0 * float(np.mean([abs(float(r[predicted]) / float(r[reference]) - 1) for r in rows]))
+    return dict(ours_measured=mape("ours_E", "measured_E"), thesis_measured=mape("thesis_E", "measured_E"),
+                ours_thesis=mape("ours_E", "thesis_E"))

@@ -6,8 +6,8 @@ import os
 import numpy as np
 
 from . import plots
-from .runs import PostError
-from .metrics import hydrostatic_layer_error
+from .runs import PostError, analytic_rows, column
+from .metrics import chapter3_scores, chapter3_tables, hydrostatic_layer_error
 from .commands import compare_sphysics, decay, front, laplace, orifice, profile, radius, slice_images
 
 
@@ -129,6 +129,25 @@ def report(args):
     rows.append(("Bubble growth 2-D by gas insertion, dx/R = 0.2 (Table 6.2)", "6.19-6.21",
                  "radius within 5 % of Patel (same gas EoS and supply), 0.01-0.05 s, no time shift",
                  f"{100 * worst:.2f} %", worst < 0.05, "radius.png"))
+
+    # 8. Chapter 3: the expansion ratios of Tables 3.1-3.5 with the default (fitted) data, one
+    # row per table against issue 12's targets, and every specimen in one scatter plot.
+    tables_csv = os.path.join(out, "tables.csv")
+    _tool(bindir, "intusph-analytic", "tables", "-o", tables_csv)
+    specimens = analytic_rows(tables_csv)
+    plots.expansion_scatter(
+        [("thesis", "s", column(specimens, "thesis_E")), ("Zhang et al.", "^", column(specimens, "zhang_E")),
+         ("intusph", "o", column(specimens, "ours_E"))], column(specimens, "measured_E"),
+        "Tables 3.1-3.5: predicted against measured expansion ratio", os.path.join(out, "tables.png"))
+    for table, title, validation in chapter3_tables():
+        rows_t = [r for r in specimens if r["heating"] == table]
+        m = chapter3_scores(rows_t)
+        ok = m["ours_measured"] <= m["thesis_measured"] + 5 and (not validation or m["ours_thesis"] <= 10)
+        target = ("against the thesis's column at most 10 %, " if validation else "") + \
+            f"against measured within 5 points of the thesis's {m['thesis_measured']:.1f} %"
+        rows.append((f"{title} ({'validation' if validation else 'training'} table, default data)", "3.x",
+                     target, f"{m['ours_thesis']:.1f} % against the thesis's column, "
+                     f"{m['ours_measured']:.1f} % against measured", ok, "tables.png"))
 
     # 8. Orifice bubble (Section 6.3), the coarse case, to 0.75 ms (skipped in quick mode).
     if not args.quick:
