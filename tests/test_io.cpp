@@ -145,6 +145,10 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
   // An array header declaring no blocks but a block size of exabytes (VTK allocates it).
   CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_empty_array_huge_block.vtu").string(), 2),
                     ContainsSubstring("a data block's size is corrupt"));
+  // An array header declaring no blocks but a last block of 156 bytes (VTK reads block 0
+  // from a null buffer: SIGSEGV; found by the vtu fuzzer).
+  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_no_blocks_but_data.vtu").string(), 2),
+                    ContainsSubstring("a data block's size is corrupt"));
   // A byte before the appended data's '_' (VTK then reads every header one byte off).
   CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_appended_data_misaligned.vtu").string(), 2),
                     ContainsSubstring("does not start with '_'"));

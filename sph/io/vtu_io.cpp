@@ -252,7 +252,12 @@ void check_appended_headers(const std::string& file) {
     // VTK sizes its block buffer from these even for an empty array.
     if (block_size == 0 || block_size > (std::uint64_t{1} << 30) || last_size > block_size)
       corrupt();
-    if (blocks == 0) continue; // an empty array
+    // An empty array has no blocks and an empty last block; no blocks but a last block of
+    // data makes VTK read block 0 from a null buffer (SIGSEGV in vtkXMLDataParser::ReadBlock).
+    if (blocks == 0) {
+      if (last_size != 0) corrupt();
+      continue;
+    }
     std::uint64_t compressed_total = 0, largest = 0;
     for (std::uint64_t b = 0; b < blocks; ++b) {
       const std::uint64_t c = word(header + 3 * w + w * b);
