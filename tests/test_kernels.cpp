@@ -302,7 +302,7 @@ TEST_CASE("No-penetration force 5.86 between phases, and a reservoir phase's fix
 }
 
 // shifting.max_shift bounds each step's shift (the schema's demonstration option: one entry
-// in parameter_schema.cpp, one member in params.hpp, its use in particle_shifting.hpp).
+// in parameter_keys.cpp, one member in params.hpp, its use in particle_shifting.hpp).
 TEST_CASE("Shifting moves no particle further than max_shift h in a step", "[shifting][quick]") {
   const PeriodicWaterSquare square;
   const int n = square.n;

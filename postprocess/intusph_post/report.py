@@ -11,14 +11,8 @@ from .metrics import chapter3_scores, chapter3_tables, hydrostatic_layer_error
 from .commands import compare_sphysics, decay, front, laplace, orifice, profile, radius, slice_images
 
 
-# The precision every solver run of the report uses (report --precision).
-_solver_precision = ["--precision", "double"]
-
-
 def _tool(bindir, name, *args):
     import subprocess
-    if name == "intusph-sph":
-        args = tuple(args) + tuple(_solver_precision)
     result = subprocess.run([os.path.join(bindir, name)] + list(args), capture_output=True, text=True)
     if result.returncode != 0:
         raise PostError(f"{name} {' '.join(args)} failed: {result.stderr.strip() or result.stdout.strip()}")
@@ -37,7 +31,8 @@ def _variant_run(bindir, cases, runs, case_name, run_name, overrides, *solver_ar
 
 def report(args):
     bindir, cases, reference = args.bin, args.cases, args.reference
-    _solver_precision[1] = args.precision
+    # Every solver run of the report in the chosen precision (report --precision).
+    solver = ("--precision", args.precision)
     out = args.output or "report"
     runs = os.path.join(out, "runs")
     os.makedirs(runs, exist_ok=True)
@@ -48,7 +43,7 @@ def report(args):
     if os.path.isdir(ref):
         run = os.path.join(runs, "sphysics_case1")
         _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(ref, "Case1.txt"), "-o", run, "--format", "sphysics")
-        _tool(bindir, "intusph-sph", run, "--sphysics-output", "--no-vtu", "--quiet")
+        _tool(bindir, "intusph-sph", run, "--sphysics-output", "--no-vtu", "--quiet", *solver)
         compare_sphysics(argparse.Namespace(run=run, reference=ref, box=None, threshold=1e-4, check=False, output=out))
         with open(os.path.join(out, "compare_sphysics.csv")) as f:
             last = list(csv.DictReader(f))[-1]
@@ -58,7 +53,7 @@ def report(args):
 
     # 2. Hydrostatic tank, 2-D (coarse).
     run = _variant_run(bindir, cases, runs, "hydrostatic_tank_2d", "hydrostatic_2d",
-                       ["spacing=0.02"] + (["time.end=1.0"] if args.quick else []))
+                       ["spacing=0.02"] + (["time.end=1.0"] if args.quick else []), *solver)
     end = 1.0 if args.quick else 2.0
     err = hydrostatic_layer_error(run, end - 0.5)
     profile(argparse.Namespace(run=run, line="z", at="0.25", field="pressure", time=None, width=0.5, hydrostatic="case", output=out))
@@ -68,7 +63,7 @@ def report(args):
     # 3. Static drop, 2-D water-water, dx/R = 0.25.
     run = os.path.join(runs, "static_drop_2d")
     _tool(bindir, "intusph-gen", os.path.join(cases, "static_drop_water_water_2d_dxR025", "case.yaml"), "-o", run)
-    _tool(bindir, "intusph-sph", run, "--quiet")
+    _tool(bindir, "intusph-sph", run, "--quiet", *solver)
     laplace(argparse.Namespace(runs=[run], sigma=None, radius=None, centre=None, phase=None, fraction=0.5, output=out))
     with open(os.path.join(out, "laplace.csv")) as f:
         row = list(csv.DictReader(f))[0]
@@ -95,7 +90,7 @@ def report(args):
     if not args.quick and os.path.exists(data):
         run = os.path.join(runs, "dambreak")
         _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(cases, "dambreak_2d", "Case1.txt"), "-o", run)
-        _tool(bindir, "intusph-sph", run, "--end", "0.7", "--quiet")
+        _tool(bindir, "intusph-sph", run, "--end", "0.7", "--quiet", *solver)
         front(argparse.Namespace(run=run, data=data, output=out))
         with open(os.path.join(out, "front.csv")) as f:
             worst = max(abs(float(r["front_m"]) - float(r["experiment_m"])) for r in csv.DictReader(f) if float(r["time_s"]) <= 0.7)
@@ -104,7 +99,7 @@ def report(args):
 
     # 6. Taylor-Green vortex, Re = 100 (0.5 s in quick mode).
     run = _variant_run(bindir, cases, runs, "taylor_green_2d", "taylor_green_2d",
-                       ["time.end=0.5"] if args.quick else [], "--no-vtu")
+                       ["time.end=0.5"] if args.quick else [], "--no-vtu", *solver)
     rate, theory = decay(argparse.Namespace(run=run, re=100.0, output=out))
     rows.append(("Taylor-Green vortex 2-D, Re = 100, dx = 0.02", "-", f"velocity decay {theory:.4f} 1/s within 5 %",
                  f"{rate:.4f} 1/s ({100 * (rate / theory - 1):+.1f} %)", abs(rate / theory - 1) < 0.05, "decay.png"))
@@ -112,7 +107,7 @@ def report(args):
     # 7. Bubble growth by gas insertion, 2-D, dx/R = 0.2 (Figures 6.19-6.21 analogues).
     run = os.path.join(runs, "bubble_growth_2d")
     _tool(bindir, "intusph-gen", os.path.join(cases, "bubble_growth_2d_dxR020", "case.yaml"), "-o", run)
-    _tool(bindir, "intusph-sph", run, "--no-vtu", "--quiet")
+    _tool(bindir, "intusph-sph", run, "--no-vtu", "--quiet", *solver)
     bubble = np.genfromtxt(os.path.join(run, "bubble.csv"), delimiter=",", names=True)
     with open(os.path.join(run, "diagnostics.csv")) as f:
         inserted = float(list(csv.DictReader(f))[-1]["inserted_mass"])
@@ -153,7 +148,7 @@ def report(args):
     if not args.quick:
         run = os.path.join(runs, "orifice_coarse")
         _tool(bindir, "intusph-gen", os.path.join(cases, "orifice_bubble_3d_2mm_coarse", "case.yaml"), "-o", run)
-        _tool(bindir, "intusph-sph", run, "--quiet")
+        _tool(bindir, "intusph-sph", run, "--quiet", *solver)
         dp = 253312.5 - (101325 + 1000 * 9.81 * 0.030)  # reservoir over 1 atm + 30 mm of water
         orifice(argparse.Namespace(run=run, phase=None, plate=None, dp=dp, orifice_radius=None, rho=None, sigma=None,
                                    output=out))

@@ -58,13 +58,11 @@ public:
 
   // The candidate ranges themselves, for a pass that vectorises over them (interactions.hpp):
   // f(begin, end, shift) for each neighbour range in order; the pass makes the distance test
-  // (below support2()) and skips j == self() itself.
+  // and skips the particle itself.
   template <class F> void for_each_range(F&& f) const {
     for (int r = 0; r < count_; ++r)
       f(ranges_[r].begin, ranges_[r].end, ranges_[r].shift.data());
   }
-  std::uint32_t self() const { return i_; }
-  double support2() const { return support2_; }
 
   // True when some candidate neighbour (in the neighbour cells, before any distance test)
   // satisfies pred: a cheap way to skip particles that cannot see, say, another phase.

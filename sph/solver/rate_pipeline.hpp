@@ -58,7 +58,7 @@ public:
     used.xsph = prm.xsph_epsilon != 0;
     return used;
   }
-  bool with_xsph() const { return prm_.xsph_epsilon != 0; }
+  bool with_xsph() const { return fields_used(prm_).xsph; }
 
   // One force evaluation: rates (acc, drho, xsph, visc_rate) at the state's positions.
   RateSummary evaluate(State& s, CellList<Dim>& cells) const {
