@@ -257,7 +257,7 @@ void apply_override(YAML::Node root, const std::string& path, const std::string&
       else
         chain.push_back(here[index]);
     } else {
-      if (!here.IsMap() && !here.IsNull())
+      if (here.IsDefined() && !here.IsMap() && !here.IsNull()) // (a new key: not defined yet)
         throw InputError("--set " + path + ": '" + walked + "' is inside a value, not a map");
       if (last)
         here[key] = value;
