@@ -40,6 +40,7 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOXML
 find_package(Catch2 3 REQUIRED)
 find_package(ZLIB REQUIRED) # CRC-32 of the checkpoint
 find_package(Threads REQUIRED) # the interrupt watcher (interrupt_cleanup.hpp)
+find_package(MPI REQUIRED COMPONENTS CXX) # distributed runs (sph/parallel); Open MPI on Debian
 find_package(Python3 COMPONENTS Interpreter)
 
 # yaml-cpp 0.7 on Debian exports the plain target name.

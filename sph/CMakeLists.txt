@@ -36,8 +36,10 @@ target_link_libraries(intusph_physics INTERFACE intusph_core Eigen3::Eigen OpenM
 
 # intusph_solver: the driver of solver/ and its outputs (io/run_outputs: the writers take
 # the solver's particle state, so they build here, above the physics).
-add_library(intusph_solver STATIC solver/solver.cpp solver/run_input.cpp io/run_outputs.cpp)
-target_link_libraries(intusph_solver PUBLIC intusph_io intusph_physics)
+# parallel/: MPI behind MpiWorld (only mpi_world.cpp includes <mpi.h>).
+add_library(intusph_solver STATIC solver/solver.cpp solver/run_input.cpp io/run_outputs.cpp
+  parallel/mpi_world.cpp)
+target_link_libraries(intusph_solver PUBLIC intusph_io intusph_physics PRIVATE MPI::MPI_CXX)
 
 # intusph-sph links the generator for its benchmark, which builds its dam breaks from cases.
 add_executable(intusph-sph solver/main.cpp solver/benchmark.cpp)

@@ -63,3 +63,11 @@ set_tests_properties(install_into_a_temporary_prefix PROPERTIES LABELS "install"
 add_test(NAME benchmark_script_prints_its_table
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/benchmark_test.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(benchmark_script_prints_its_table PROPERTIES LABELS "benchmark" TIMEOUT 600)
+
+# Distributed runs (issue 17): 1 rank against 2 and 3 ranks (mpirun --oversubscribe), bit for
+# bit, on the 2-D dam break, a 3-D static drop and a 2-D bubble growing by gas insertion; a
+# restart across rank counts; the merge; the bad-input cases (tests/mpi/mpi_test.sh).
+add_test(NAME mpi_ranks_match_one_process
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(mpi_ranks_match_one_process PROPERTIES LABELS "mpi" TIMEOUT 900
+                     ENVIRONMENT "PYTHON=${INTUSPH_PYTHON}")

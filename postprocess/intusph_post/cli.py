@@ -5,7 +5,7 @@ import sys
 
 from . import __doc__ as package_doc
 from .runs import PostError
-from .commands import analytic_plot, compare_sphysics, decay, film, front, laplace, orifice, profile, radius, slice_images
+from .commands import analytic_plot, compare_sphysics, decay, film, front, laplace, merge, orifice, profile, radius, slice_images
 from .report import report
 
 
@@ -122,6 +122,9 @@ def main(argv=None):
     an.add_argument("--columns", help="comma-separated columns against the first (default: the main one)")
     an.set_defaults(func=analytic_plot)
     bin_dir, cases_dir, reference_dir = toolkit_layout()
+    m = sub.add_parser("merge", help="a distributed run's .pvtu snapshots as one .vtu each (the one-process layout)")
+    m.add_argument("run", help="run directory")
+    m.set_defaults(func=merge)
     r = sub.add_parser("report", help="run the coarse validation suite and write report/index.html and report.md")
     r.add_argument("--bin", default=bin_dir, help=f"where the intusph executables are (default {bin_dir})")
     r.add_argument("--cases", default=cases_dir, help=f"the shipped case folders (default {cases_dir})")

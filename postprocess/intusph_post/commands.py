@@ -7,7 +7,7 @@ import os
 import numpy as np
 
 from . import plots
-from .runs import PostError, _sphysics_file, analytic_kind, analytic_rows, case_name, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
+from .runs import PostError, _sphysics_file, read_grid, analytic_kind, analytic_rows, case_name, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
 from .metrics import inactive_rows, plate_top, pressure_jump, rayleigh_hemisphere, rayleigh_plesset_speed
 
 
@@ -411,3 +411,63 @@ def analytic_plot(args):
     except KeyError as e:
         raise PostError(f"{args.csv}: no column '{e.args[0]}' (columns: {', '.join(header)})")
     print(f"{args.csv} -> {image}")
+
+
+def merge(args):
+    """A distributed run's snapshots (.pvtu over output/pieces/) in the one-process layout:
+    one PART_nnnn.vtu per snapshot, rows in id order, and particles.pvd listing them. The
+    pieces stay; a run already in that layout is left as it is."""
+    import xml.etree.ElementTree as ET
+    import vtk
+    from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    run = args.run
+    entries = snapshots(run)
+    if not any(path.endswith(".pvtu") for _, path in entries):
+        print(f"{run}: every snapshot is one .vtu already; nothing to merge")
+        return
+    merged = []
+    for time, path in entries:
+        if not path.endswith(".pvtu"):
+            merged.append((time, os.path.basename(path)))
+            continue
+        grid = read_grid(path)
+        n = grid.GetNumberOfPoints()
+        data = grid.GetPointData()
+        ids = data.GetArray("id")
+        order = vtk_to_numpy(ids).argsort(kind="stable") if ids is not None else np.arange(n)
+        out = vtk.vtkUnstructuredGrid()
+        points = vtk.vtkPoints()
+        points.SetData(numpy_to_vtk(vtk_to_numpy(grid.GetPoints().GetData())[order].copy(), deep=1))
+        out.SetPoints(points)
+        cells = vtk.vtkCellArray()
+        offsets = numpy_to_vtk(np.arange(n + 1, dtype=np.int64), deep=1, array_type=vtk.VTK_TYPE_INT64)
+        connectivity = numpy_to_vtk(np.arange(n, dtype=np.int64), deep=1, array_type=vtk.VTK_TYPE_INT64)
+        cells.SetData(offsets, connectivity)
+        out.SetCells(vtk.VTK_VERTEX, cells)
+        for k in range(data.GetNumberOfArrays()):
+            array = data.GetArray(k)
+            values = vtk_to_numpy(array)[order].copy()
+            copy = numpy_to_vtk(values, deep=1, array_type=array.GetDataType())
+            copy.SetName(array.GetName())
+            out.GetPointData().AddArray(copy)
+        name = os.path.basename(path)[: -len(".pvtu")] + ".vtu"
+        target = os.path.join(run, "output", name)
+        writer = vtk.vtkXMLUnstructuredGridWriter()
+        writer.SetFileName(target + ".part")
+        writer.SetInputData(out)
+        writer.SetDataModeToAppended()
+        writer.EncodeAppendedDataOff()
+        writer.SetCompressorTypeToZLib()
+        writer.SetHeaderTypeToUInt64()
+        if writer.Write() != 1:
+            raise PostError(f"{target}: write failed")
+        os.replace(target + ".part", target)
+        merged.append((time, name))
+    pvd = os.path.join(run, "output", "particles.pvd")
+    root = ET.Element("VTKFile", type="Collection", version="0.1", byte_order="LittleEndian")
+    collection = ET.SubElement(root, "Collection")
+    for time, name in merged:
+        ET.SubElement(collection, "DataSet", timestep=repr(time), group="", part="0", file=name)
+    ET.ElementTree(root).write(pvd + ".part", xml_declaration=True)
+    os.replace(pvd + ".part", pvd)
+    print(f"{run}: {len(merged)} snapshots written as output/PART_nnnn.vtu; particles.pvd lists them")

@@ -31,13 +31,21 @@ def snapshots(run):
     return found
 
 
-def read_vtu(path):
-    reader = vtk.vtkXMLUnstructuredGridReader()
+def read_grid(path):
+    """The particles of a snapshot: a .vtu, or a distributed run's .pvtu over its pieces."""
+    reader = vtk.vtkXMLPUnstructuredGridReader() if path.endswith(".pvtu") else vtk.vtkXMLUnstructuredGridReader()
     reader.SetFileName(path)
     reader.Update()
     grid = reader.GetOutput()
     if grid is None or grid.GetPoints() is None:
         raise PostError(f"{path}: not a readable particle file")
+    return grid
+
+
+def read_vtu(path):
+    """Points and point arrays of a snapshot, rows in id order (the pieces of a .pvtu
+    come in rank order, so they are put back in the one-file order)."""
+    grid = read_grid(path)
     data = grid.GetPointData()
     out = {"x": vtk_to_numpy(grid.GetPoints().GetData())}
     for name in ("velocity", "density", "pressure", "mass", "phase", "kind"):
@@ -45,6 +53,12 @@ def read_vtu(path):
         if array is None:
             raise PostError(f"{path}: missing point array '{name}'")
         out[name] = vtk_to_numpy(array)
+    ids = data.GetArray("id")
+    if ids is not None:
+        ids = vtk_to_numpy(ids)
+        if len(ids) > 1 and (ids[1:] < ids[:-1]).any():
+            order = ids.argsort(kind="stable")
+            out = {k: v[order] for k, v in out.items()}
     return out
 
 

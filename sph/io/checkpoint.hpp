@@ -54,6 +54,9 @@ struct CheckpointExpectation {
   std::size_t insertions = 0;     // gas insertions of the run
   std::size_t phases = 0;         // phases of the run
   std::int32_t largest_limit = 0; // largest DtLimit value
+  // One rank's piece of a distributed run's checkpoint: any particle count, ids unique and
+  // below the next id (the driver checks that the pieces together hold 0..n-1).
+  bool piece = false;
 };
 
 // Writes FILE through FILE.part and a rename, so an interrupted write never replaces a good
@@ -112,8 +115,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const CheckpointEx
       in.fail(std::string("was written in ") + (real_bytes == 4 ? "float" : "double") +
               " precision; restart with the same precision (the run's is " +
               (sizeof(Real) == 4 ? "float" : "double") + ")");
-  if (dim != Dim || real_bytes != static_cast<std::int32_t>(sizeof(Real)) || n < expect.particles ||
-      (n != expect.particles && !expect.may_grow))
+  if (dim != Dim || real_bytes != static_cast<std::int32_t>(sizeof(Real)) ||
+      (!expect.piece && (n < expect.particles || (n != expect.particles && !expect.may_grow))))
     in.fail("does not belong to this run (dimension or particle count differ)");
   CheckpointClock& k = c.clock;
   in.get(k.time), in.get(k.dt), in.get(k.step), in.get(k.nstep_dbc), in.get(k.ngrab),
@@ -138,7 +141,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const CheckpointEx
     c.pvd.emplace_back(t, std::move(name));
   }
   in.get(c.next_id);
-  if (c.next_id < static_cast<std::int64_t>(n))
+  if (c.next_id < static_cast<std::int64_t>(n) || c.next_id < 0)
     in.fail("is corrupt (the next particle id is below the particle count)");
   for (std::size_t e = 0; e < expect.insertions; ++e)
     c.insertion_states.push_back(in.get_string(1 << 16));
@@ -158,10 +161,18 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const CheckpointEx
   s.for_each_array([&](auto& a) { in.bytes(a.data(), a.size() * sizeof(a[0])); });
   in.finish();
   // Indices the outputs use: ids a permutation of 0..n-1, kinds and phases known.
-  std::vector<std::uint8_t> seen(static_cast<std::size_t>(n), 0);
+  if (expect.piece) {
+    std::vector<std::int64_t> ids(s.id.begin(), s.id.end());
+    std::sort(ids.begin(), ids.end());
+    if ((!ids.empty() && (ids.front() < 0 || ids.back() >= c.next_id)) ||
+        std::adjacent_find(ids.begin(), ids.end()) != ids.end())
+      in.fail("is corrupt (particle ids repeat or pass the next id)");
+  }
+  std::vector<std::uint8_t> seen(expect.piece ? 0 : static_cast<std::size_t>(n), 0);
   for (std::size_t i = 0; i < s.size(); ++i) {
     const auto id = s.id[i];
-    if (id < 0 || static_cast<std::uint64_t>(id) >= n || seen[static_cast<std::size_t>(id)]++)
+    if (!expect.piece &&
+        (id < 0 || static_cast<std::uint64_t>(id) >= n || seen[static_cast<std::size_t>(id)]++))
       in.fail("is corrupt (particle ids are not 0.." + std::to_string(n - 1) + ")");
     if (s.kind[i] > kInactive || s.phase[i] < 0 ||
         static_cast<std::size_t>(s.phase[i]) >= expect.phases)

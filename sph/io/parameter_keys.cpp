@@ -248,6 +248,10 @@ std::vector<SchemaKey> build_schema() {
   s.push_back(choice<Precision>("precision", B, 0, enum_names<Precision>(), Precision::Double,
       "particle fields in double or float (the fast path; positions, time and sums stay double)",
       [](Params& p) -> Precision& { return p.precision; }));
+  s.push_back(map("decomposition", B, "distributed (MPI) runs: how the slabs are kept balanced", true));
+  s.push_back(real("decomposition.rebalance_threshold", B, 0, "-", kPositive, 0.1,
+      "MPI runs: rebalance the slabs when the largest rank holds more than (1 + this) x the mean",
+      [](Params& p) -> double& { return p.rebalance_threshold; }));
   s.push_back(real("spacing", B, B, "m", kPositive, 0.0, "particle spacing dx",
       [](Params& p) -> double& { return p.spacing; }));
   s.push_back(choice<LatticeType>("lattice", B, P, enum_names<LatticeType>(), LatticeType::SimpleCubic,

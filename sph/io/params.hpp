@@ -81,6 +81,9 @@ struct Params {
   int dimension = 3;
   KernelType kernel = KernelType::Wendland;
   Precision precision = Precision::Double;
+  // A distributed run rebalances its slabs when the largest holds more than (1 + this)
+  // times the mean particle count (issue 17; unused in one process).
+  double rebalance_threshold = 0.1;
   double h = 0.0;
   double h_coefficient = 1.3; // h over dx (or over the lattice diagonal)
   double spacing = 0.0;       // particle spacing dx (equal on every axis)

@@ -4,7 +4,9 @@
 #include "sph/io/install_layout.hpp"
 #include "sph/io/sphysics_format.hpp"
 #include "sph/io/vtu_io.hpp"
+#include "sph/parallel/mpi_world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -43,14 +45,22 @@ std::string json_string(const std::string& text) {
   return out + "\"";
 }
 
+// The particles' slots in id order (a distributed run's piece holds some of the ids).
+template <int Dim, class Real>
+std::vector<std::size_t> slots_by_id(const ParticleState<Dim, Real>& s) {
+  std::vector<std::size_t> by_id(s.size());
+  std::iota(by_id.begin(), by_id.end(), std::size_t{0});
+  std::sort(by_id.begin(), by_id.end(),
+            [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
+  return by_id;
+}
+
 } // namespace
 
 template <int Dim, class Real> ParticleSet to_particle_set(const ParticleState<Dim, Real>& s) {
   const auto ax = physical_axes<Dim>();
   const std::size_t n = s.size();
-  std::vector<std::size_t> by_id(n);
-  for (std::size_t i = 0; i < n; ++i)
-    by_id[static_cast<std::size_t>(s.id[i])] = i;
+  const std::vector<std::size_t> by_id = slots_by_id(s);
   ParticleSet out;
   out.dimension = Dim;
   out.reserve(n);
@@ -77,7 +87,10 @@ RunOutputs<Dim, Real>::RunOutputs(OutputSelection selection, const Params& prm)
 }
 
 template <int Dim, class Real> void RunOutputs<Dim, Real>::open(bool restart) {
+  if (!root()) return; // rank 0 writes every file but the snapshot pieces
   if (selection_.vtu) fs::create_directories(output_dir());
+  if (selection_.vtu && MpiWorld::get().distributed())
+    fs::create_directories(output_dir() / "pieces");
   if (selection_.sphysics) fs::create_directories(sphysics_dir());
   const fs::path file = run_path() / "diagnostics.csv";
   diagnostics_.open(file, restart ? std::ios::app : std::ios::trunc);
@@ -103,24 +116,45 @@ void RunOutputs<Dim, Real>::snapshot(const ParticleState<Dim, Real>& s,
                                      const std::vector<double>& divergence_of_position,
                                      double surface_threshold, double time, int index) {
   if (!selection_.vtu) return;
-  char name[32];
+  const MpiWorld& world = MpiWorld::get();
+  char name[48];
   std::snprintf(name, sizeof name, "PART_%04d.vtu", index);
   // The divergence of position (5.71) and the surface flag it implies, in output (id) order.
   std::vector<double> div_r(s.size()), surface(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const auto row = static_cast<std::size_t>(s.id[i]);
+  const std::vector<std::size_t> by_id = slots_by_id(s);
+  for (std::size_t row = 0; row < s.size(); ++row) {
+    const std::size_t i = by_id[row];
     div_r[row] = divergence_of_position[i];
     surface[row] = s.kind[i] == kFluid && divergence_of_position[i] < surface_threshold ? 1.0 : 0.0;
   }
-  write_particles_vtu(to_particle_set(s), (output_dir() / name).string(),
-                      {{"divergence_of_position", &div_r}, {"free_surface", &surface}});
-  pvd_.emplace_back(time, name);
+  const std::vector<ExtraField> extra = {{"divergence_of_position", &div_r},
+                                         {"free_surface", &surface}};
+  if (world.distributed()) {
+    // One piece per rank, then rank 0's .pvtu over them once all are in place.
+    const auto piece = [&](int rank) {
+      char text[64];
+      std::snprintf(text, sizeof text, "pieces/PART_%04d_r%04d.vtu", index, rank);
+      return std::string(text);
+    };
+    write_particles_vtu(to_particle_set(s), (output_dir() / piece(world.rank())).string(), extra);
+    world.barrier();
+    std::snprintf(name, sizeof name, "PART_%04d.pvtu", index);
+    pvd_.emplace_back(time, name);
+    if (!root()) return;
+    std::vector<std::string> pieces;
+    for (int r = 0; r < world.size(); ++r)
+      pieces.push_back(piece(r));
+    write_pvtu((output_dir() / name).string(), pieces, {"divergence_of_position", "free_surface"});
+  } else {
+    write_particles_vtu(to_particle_set(s), (output_dir() / name).string(), extra);
+    pvd_.emplace_back(time, name);
+  }
   write_pvd((output_dir() / "particles.pvd").string(), pvd_);
 }
 
 template <int Dim, class Real>
 void RunOutputs<Dim, Real>::bubble_row(const BubbleMeasurement<Dim>& bubble, double time) {
-  if (!track_bubble_) return;
+  if (!track_bubble_ || !root()) return;
   const fs::path file = run_path() / "bubble.csv";
   const bool fresh = !fs::exists(file);
   std::ofstream out(file, std::ios::app);
@@ -170,6 +204,15 @@ void RunOutputs<Dim, Real>::diagnostics_row(const ParticleState<Dim, Real>& s,
     rmin = std::min(rmin, rho), rmax = std::max(rmax, rho);
     pmin = std::min(pmin, p), pmax = std::max(pmax, p);
   }
+  const MpiWorld& world = MpiWorld::get();
+  if (world.distributed()) {
+    mass = world.sum(mass), ek = world.sum(ek), ep = world.sum(ep), vmax = world.max(vmax);
+    rmin = world.min(rmin), rmax = world.max(rmax), pmin = world.min(pmin), pmax = world.max(pmax);
+    std::vector<std::uint64_t> counts = {fluid, boundary, inactive};
+    world.sum_in_place(counts);
+    fluid = counts[0], boundary = counts[1], inactive = counts[2];
+  }
+  if (!root()) return;
   char line[512];
   std::snprintf(line, sizeof line,
                 "%ld,%.12g,%.6g,%s,%.6g,%.6g,%.12g,%.9g,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%"
@@ -201,6 +244,9 @@ void RunOutputs<Dim, Real>::energy_row(const ParticleState<Dim, Real>& s, double
     else if (s.kind[i] != kInactive)
       ek_b += ek, ep_b += ep;
   }
+  const MpiWorld& world = MpiWorld::get();
+  ek_f = world.sum(ek_f), ep_f = world.sum(ep_f), ek_b = world.sum(ek_b), ep_b = world.sum(ep_b);
+  if (!root()) return;
   std::ofstream out(sphysics_dir() / "ENERGY", std::ios::app);
   for (double value : {time, ek_f, ep_f, 0.0, ek_b, ep_b, 0.0})
     out << sphysics::e16_8(value);
@@ -213,7 +259,7 @@ template <int Dim, class Real>
 void RunOutputs<Dim, Real>::sphysics_part(const ParticleState<Dim, Real>& s,
                                           const std::string& name, long step, double time,
                                           double dt, const DtEstimate& estimate) {
-  if (!selection_.sphysics) return;
+  if (!selection_.sphysics || !root()) return; // rank 0 holds the gathered state
   sphysics::write_part(to_particle_set(s), Dim, (sphysics_dir() / name).string());
   // poute's log lines: the snapshot, the step count after the step, the time and new dt.
   if (name != "EPART") log_line(" " + name, false);
@@ -232,6 +278,7 @@ void RunOutputs<Dim, Real>::sphysics_part(const ParticleState<Dim, Real>& s,
 
 template <int Dim, class Real>
 void RunOutputs<Dim, Real>::log_line(const std::string& text, bool to_stdout) {
+  if (!root()) return;
   if (to_stdout) std::printf("%s\n", text.c_str());
   if (sphysics_log_.is_open()) {
     sphysics_log_ << text << "\n";
@@ -243,7 +290,7 @@ template <int Dim, class Real>
 std::string RunOutputs<Dim, Real>::last_good(const ParticleState<Dim, Real>& s,
                                              double time) noexcept {
   try {
-    if (!selection_.vtu) return "";
+    if (!selection_.vtu || !root()) return ""; // rank 0 holds the gathered state
     fs::create_directories(output_dir());
     const std::string file = (output_dir() / "last_good.vtu").string();
     write_particles_vtu(to_particle_set(s), file);
@@ -271,6 +318,16 @@ void RunOutputs<Dim, Real>::summary(const ParticleState<Dim, Real>& s, const Run
   std::size_t fluid = 0, boundary = 0, inactive = 0;
   for (std::size_t i = 0; i < s.size(); ++i)
     (s.kind[i] == kFluid ? fluid : s.kind[i] == kInactive ? inactive : boundary)++;
+  const MpiWorld& world = MpiWorld::get();
+  std::vector<std::uint64_t> counts = {fluid, boundary, inactive, s.size()};
+  world.sum_in_place(counts);
+  fluid = counts[0], boundary = counts[1], inactive = counts[2];
+  const std::size_t total = counts[3];
+  // Peak memory of the largest rank, and the layout.
+  const double peak = world.max(peak_resident_bytes());
+  if (!root()) return;
+  char ranks[96];
+  std::snprintf(ranks, sizeof ranks, "  \"mpi_ranks\": %d,\n", world.size());
   char numbers[768];
   std::snprintf(numbers, sizeof numbers,
                 "  \"dimension\": %d,\n"
@@ -281,11 +338,11 @@ void RunOutputs<Dim, Real>::summary(const ParticleState<Dim, Real>& s, const Run
                 "  \"wall_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n"
                 "  \"threads\": %d,\n  \"precision\": \"%s\",\n"
                 "  \"peak_resident_bytes\": %.0f,\n  \"last_good_time_s\": %.12g,\n",
-                Dim, s.size(), fluid, boundary, inactive, end.steps, end.steps_this_run, end.time,
+                Dim, total, fluid, boundary, inactive, end.steps, end.steps_this_run, end.time,
                 end.end_time, end.wall_seconds,
-                double(end.steps_this_run) * double(s.size()) / std::max(end.wall_seconds, 1e-9),
-                omp_get_max_threads(), sizeof(Real) == 4 ? "float" : "double",
-                peak_resident_bytes(), end.last_good_time);
+                double(end.steps_this_run) * double(total) / std::max(end.wall_seconds, 1e-9),
+                omp_get_max_threads(), sizeof(Real) == 4 ? "float" : "double", peak,
+                end.last_good_time);
   const fs::path file = run_path() / "summary.json", part = run_path() / "summary.json.part";
   {
     std::ofstream out(part);
@@ -293,13 +350,17 @@ void RunOutputs<Dim, Real>::summary(const ParticleState<Dim, Real>& s, const Run
         << ",\n  \"commit\": " << json_string(intusph_commit())
         << ",\n  \"case\": " << json_string(case_name_)
         << ",\n  \"run_directory\": " << json_string(selection_.run_dir) << ",\n"
-        << numbers << "  \"exit_reason\": " << json_string(end.reason)
+        << numbers << ranks << "  \"exit_reason\": " << json_string(end.reason)
         << ",\n  \"message\": " << json_string(end.message) << "\n}\n";
     out.flush();
     if (!out) return; // the run's own outputs report the I/O failure
   }
   std::error_code ec;
   fs::rename(part, file, ec);
+}
+
+template <int Dim, class Real> bool RunOutputs<Dim, Real>::root() const {
+  return MpiWorld::get().root();
 }
 
 template <int Dim, class Real> void RunOutputs<Dim, Real>::flush() {
@@ -322,6 +383,8 @@ template <int Dim, class Real> CheckpointOutputSizes RunOutputs<Dim, Real>::size
 template <int Dim, class Real>
 void RunOutputs<Dim, Real>::resume(const CheckpointOutputSizes& sizes,
                                    std::vector<std::pair<double, std::string>> pvd) {
+  pvd_ = std::move(pvd);
+  if (!root()) return;
   std::vector<std::pair<fs::path, std::uint64_t>> outputs = {
       {run_path() / "bubble.csv", sizes.bubble},
       {run_path() / "diagnostics.csv", sizes.diagnostics}};
@@ -336,7 +399,6 @@ void RunOutputs<Dim, Real>::resume(const CheckpointOutputSizes& sizes,
                        " bytes); the run directory was changed after the checkpoint");
   for (const auto& [output, size] : outputs)
     if (fs::exists(output)) fs::resize_file(output, size);
-  pvd_ = std::move(pvd);
   if (selection_.vtu) {
     fs::create_directories(output_dir());
     write_pvd((output_dir() / "particles.pvd").string(), pvd_);

@@ -3,6 +3,12 @@
 // summary.json, last_good.vtu, and under --sphysics-output the original's PART_nnnn, EPART,
 // DT, ENERGY and sph.out in their formats.
 //
+// A distributed run (issue 17): each rank writes its piece of every snapshot
+// (output/pieces/PART_nnnn_rRRRR.vtu) and rank 0 the .pvtu over them, listed in the PVD;
+// the sums of diagnostics.csv, ENERGY and summary.json are combined over the ranks (in rank
+// order), and rank 0 writes every other file. The SPHysics files and last_good.vtu are
+// written from the state gathered on rank 0.
+//
 // Every writer takes a const view of the particle state: output never reorders, moves or
 // refreshes anything, so a run writes the same trajectory with or without its outputs. The
 // fields computed for output (divergence of position, bubble radii) come in ready-made from
@@ -97,6 +103,7 @@ public:
   std::filesystem::path run_path() const { return selection_.run_dir; }
 
 private:
+  bool root() const; // rank 0 of a distributed run, or the one process
   std::filesystem::path output_dir() const { return run_path() / "output"; }
   std::filesystem::path sphysics_dir() const { return run_path() / "sphysics"; }
 

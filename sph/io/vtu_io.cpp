@@ -377,4 +377,37 @@ void write_pvd(const std::string& file,
   std::filesystem::rename(temporary, file);
 }
 
+void write_pvtu(const std::string& file, const std::vector<std::string>& pieces,
+                const std::vector<std::string>& extra_names) {
+  const std::string temporary = file + ".part";
+  {
+    std::ofstream out(temporary);
+    if (!out) throw OutputError(file + ": cannot write");
+    // The arrays and types write_particles_vtu writes, in its order.
+    out << "<?xml version=\"1.0\"?>\n"
+           "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+           "header_type=\"UInt64\">\n"
+           "  <PUnstructuredGrid GhostLevel=\"0\">\n"
+           "    <PPointData>\n"
+           "      <PDataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\"/>\n"
+           "      <PDataArray type=\"Float64\" Name=\"density\"/>\n"
+           "      <PDataArray type=\"Float64\" Name=\"pressure\"/>\n"
+           "      <PDataArray type=\"Float64\" Name=\"mass\"/>\n"
+           "      <PDataArray type=\"Int32\" Name=\"phase\"/>\n"
+           "      <PDataArray type=\"UInt8\" Name=\"kind\"/>\n"
+           "      <PDataArray type=\"Int64\" Name=\"id\"/>\n";
+    for (const auto& name : extra_names)
+      out << "      <PDataArray type=\"Float64\" Name=\"" << name << "\"/>\n";
+    out << "    </PPointData>\n"
+           "    <PPoints>\n"
+           "      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
+           "    </PPoints>\n";
+    for (const auto& piece : pieces)
+      out << "    <Piece Source=\"" << piece << "\"/>\n";
+    out << "  </PUnstructuredGrid>\n</VTKFile>\n";
+    if (!out) throw OutputError(file + ": write failed");
+  }
+  std::filesystem::rename(temporary, file);
+}
+
 } // namespace intusph

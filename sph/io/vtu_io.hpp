@@ -26,6 +26,12 @@ void write_particles_vtu(const ParticleSet& particles, const std::string& file,
 // count mismatch throw InputError naming the file.
 ParticleSet read_particles_vtu(const std::string& file, int dimension);
 
+// A parallel VTU (.pvtu) over pieces written by write_particles_vtu with the extra fields
+// named (piece names relative to the .pvtu): one snapshot of a distributed run, which
+// ParaView opens as one data set.
+void write_pvtu(const std::string& file, const std::vector<std::string>& pieces,
+                const std::vector<std::string>& extra_names);
+
 // A ParaView time-series index: (time, file name relative to the .pvd) pairs.
 void write_pvd(const std::string& file, const std::vector<std::pair<double, std::string>>& entries);
 

@@ -9,6 +9,7 @@
 #include "sph/physics/kernels.hpp"
 #include "sph/physics/particle_state.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -25,11 +26,17 @@ template <int Dim> struct PhaseMoments {
   double particle_mass = 0; // the mass of the phase's last particle (insertion copies it)
 };
 
+// The sums run in id order, so the moments (and the insertion placed from them) do not
+// depend on the particles' order in memory, nor on how a distributed run holds them.
 template <int Dim, class Real>
 PhaseMoments<Dim> phase_moments(const ParticleState<Dim, Real>& s, int phase) {
   PhaseMoments<Dim> m;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != kFluid || s.phase[i] != phase) continue;
+  std::vector<std::size_t> members;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == kFluid && s.phase[i] == phase) members.push_back(i);
+  std::sort(members.begin(), members.end(),
+            [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
+  for (std::size_t i : members) {
     m.particle_mass = s.mass[i];
     m.mass += s.mass[i];
     m.volume += s.mass[i] / s.rho[i];
@@ -66,8 +73,12 @@ BubbleMeasurement<Dim> measure_bubble(const ParticleState<Dim, Real>& s, const C
   b.gas = phase_moments<Dim>(s, gas_phase);
   if (b.gas.count == 0) return b;
   flag_phase_interface<Dim>(s, cells, gas_phase, dx, h, at_interface);
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (!at_interface[i]) continue;
+  std::vector<std::size_t> members;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (at_interface[i]) members.push_back(i);
+  std::sort(members.begin(), members.end(),
+            [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
+  for (std::size_t i : members) {
     double r2 = 0;
     for (int d = 0; d < Dim; ++d)
       r2 += (s.x[d][i] - b.gas.centre[d]) * (s.x[d][i] - b.gas.centre[d]);

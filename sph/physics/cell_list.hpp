@@ -4,7 +4,8 @@
 // candidates in 3-D instead of 27 (2h)^3 = 216 h^3, so 42 % fewer distance tests for the
 // same neighbours. Particles are reordered by cell after every rebuild, so a cell's particles
 // are contiguous and the interaction loop streams memory (the ordered cells of
-// DualSPHysics). The sort is a stable counting sort: O(N), deterministic.
+// DualSPHysics). The sort is a counting sort by cell, then by id within a cell: O(N),
+// deterministic.
 //
 // Periodic axes wrap: the domain length is split into whole cells (at least 5) and
 // neighbour cells across the seam carry a shift of one period.
@@ -46,18 +47,31 @@ public:
     period_max_ = period_max;
   }
 
-  // Rebuilds the grid over the active particles and returns the permutation that sorts
-  // them by cell (inactive particles go last); applies it to `state`.
-  template <class Real> void rebuild(ParticleState<Dim, Real>& state) {
-    const std::size_t n = state.size();
-    std::array<double, Dim> lo, hi;
-    for (int d = 0; d < Dim; ++d)
-      lo[d] = 1e300, hi[d] = -1e300;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (state.kind[i] == kInactive) continue;
-      for (int d = 0; d < Dim; ++d)
-        lo[d] = std::min(lo[d], state.x[d][i]), hi[d] = std::max(hi[d], state.x[d][i]);
-    }
+  // A distributed run fixes the grid's bounds to those of all ranks' particles (the
+  // single-process grid), so that every rank numbers the cells alike; unset, a rebuild takes
+  // the bounds of the particles it holds.
+  void fix_bounds(const std::array<double, Dim>& lo, const std::array<double, Dim>& hi) {
+    fixed_ = true, fixed_lo_ = lo, fixed_hi_ = hi;
+  }
+
+  void release_bounds() { fixed_ = false; }
+
+  // A distributed run's passes compute only the cell layers (along `axis`, from `first`,
+  // wrapping on a periodic axis) that hold the rank's own particles; the halo's layers
+  // are read, never computed.
+  void set_window(int axis, long first, long length) {
+    window_axis_ = axis, window_first_ = first, window_length_ = length;
+  }
+  void clear_window() { window_axis_ = -1; }
+  bool computes(long c) const {
+    if (window_axis_ < 0) return true;
+    const long count = count_[window_axis_];
+    const long k = (c / stride_[window_axis_]) % count;
+    return ((k - window_first_) % count + count) % count < window_length_;
+  }
+
+  // The grid over particles within [lo, hi] (the bounds of the active particles).
+  void set_frame(const std::array<double, Dim>& lo, const std::array<double, Dim>& hi) {
     total_cells_ = 1;
     for (int d = 0; d < Dim; ++d) {
       if (periodic_[d]) {
@@ -86,6 +100,43 @@ public:
     }
     if (total_cells_ > 400'000'000L)
       throw std::runtime_error("cell grid too large (particles far outside the domain)");
+  }
+
+  // The cell coordinate of position x along axis d, in the current frame.
+  long cell_coordinate(double x, int d) const {
+    return std::clamp(static_cast<long>((x - origin_[d]) / size_[d]), 0L, count_[d] - 1);
+  }
+  long cells_along(int d) const { return count_[d]; }
+  // Where cell layer k along axis d begins, in the current frame.
+  double layer_start(long k, int d) const { return origin_[d] + double(k) * size_[d]; }
+  // The last rebuild's permutation: slot a now holds the particle that was at order()[a].
+  const std::vector<std::uint32_t>& order() const { return order_; }
+
+  // The bounds of the active particles of `state` (lo > hi when there are none).
+  template <class Real>
+  static void active_bounds(const ParticleState<Dim, Real>& state, std::array<double, Dim>& lo,
+                            std::array<double, Dim>& hi) {
+    for (int d = 0; d < Dim; ++d)
+      lo[d] = 1e300, hi[d] = -1e300;
+    for (std::size_t i = 0; i < state.size(); ++i) {
+      if (state.kind[i] == kInactive) continue;
+      for (int d = 0; d < Dim; ++d)
+        lo[d] = std::min(lo[d], state.x[d][i]), hi[d] = std::max(hi[d], state.x[d][i]);
+    }
+  }
+
+  // Rebuilds the grid over the active particles and returns the permutation that sorts
+  // them by cell (inactive particles go last); applies it to `state`. Within a cell the
+  // particles are in id order, so every neighbour sum runs in an order that depends on the
+  // particles alone: not on their history, the thread count or the rank count.
+  template <class Real> void rebuild(ParticleState<Dim, Real>& state) {
+    const std::size_t n = state.size();
+    std::array<double, Dim> lo, hi;
+    if (fixed_)
+      lo = fixed_lo_, hi = fixed_hi_;
+    else
+      active_bounds(state, lo, hi);
+    set_frame(lo, hi);
 
     cell_of_.resize(n);
     cell_start_.assign(static_cast<std::size_t>(total_cells_) + 2, 0);
@@ -110,6 +161,16 @@ public:
     std::vector<std::uint32_t> cursor(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
       order_[cursor[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    // Id order within each cell (insertion sort: a cell holds a few particles, and they are
+    // mostly in order already from the last rebuild).
+    for (std::size_t c = 0; c + 1 < cell_start_.size(); ++c)
+      for (std::uint32_t a = cell_start_[c] + 1; a < cell_start_[c + 1]; ++a) {
+        const std::uint32_t moving = order_[a];
+        std::uint32_t b = a;
+        for (; b > cell_start_[c] && state.id[order_[b - 1]] > state.id[moving]; --b)
+          order_[b] = order_[b - 1];
+        order_[b] = moving;
+      }
     state.for_each_array([&](auto& a) { permute(a); });
     active_ = cell_start_[static_cast<std::size_t>(total_cells_)];
     // Which phases each cell holds (bit p for phase p; phases beyond 63 share bit 63), so a
@@ -126,7 +187,7 @@ public:
   // see within 2h.
   std::uint64_t neighbourhood_phases(long c) const {
     std::uint64_t mask = 0;
-    visit_neighbour_cells(c, [&](long index, const std::array<double, Dim>&) {
+    visit_neighbour_cells(c, [&](long index, const std::array<double, Dim>&, int) {
       mask |= cell_phases_[static_cast<std::size_t>(index)];
     });
     return mask;
@@ -139,23 +200,29 @@ public:
 
   // The neighbour ranges of cell c (at most kMaxRanges), in a fixed order. Cells next to
   // each other along x are next to each other in memory, so a row of them is one range.
+  // Rows are never merged with each other, even where the cells between them are empty:
+  // the ranges then depend on the neighbour cells alone, so a distributed run's rank, which
+  // holds no particles beyond its halo, sees the same ranges as one process (the force
+  // loop's lanes follow the ranges).
   int neighbours(long c, NeighbourRange* out) const {
-    int count = 0;
-    visit_neighbour_cells(c, [&](long index, const std::array<double, Dim>& shift) {
+    int count = 0, last_row = -1;
+    visit_neighbour_cells(c, [&](long index, const std::array<double, Dim>& shift, int row) {
       const std::uint32_t b = cell_start_[static_cast<std::size_t>(index)];
       const std::uint32_t e = cell_start_[static_cast<std::size_t>(index) + 1];
       if (b == e) return;
-      if (count > 0 && out[count - 1].end == b && out[count - 1].shift == shift)
+      if (count > 0 && row == last_row && out[count - 1].end == b && out[count - 1].shift == shift)
         out[count - 1].end = e;
       else
         out[count++] = NeighbourRange{b, e, shift};
+      last_row = row;
     });
     return count;
   }
 
 private:
-  // Calls f(index, shift) for each existing neighbour cell of c (itself included), in a
-  // fixed order; shift is the periodic image offset added to the neighbour's positions.
+  // Calls f(index, shift, row) for each existing neighbour cell of c (itself included), in a
+  // fixed order; shift is the periodic image offset added to the neighbour's positions, row
+  // numbers the rows along x of the neighbourhood.
   template <class F> void visit_neighbour_cells(long c, F&& f) const {
     std::array<long, Dim> k;
     long rest = c;
@@ -181,7 +248,7 @@ private:
         }
         index += kk * stride_[d];
       }
-      if (valid) f(index, shift);
+      if (valid) f(index, shift, m / kSpan);
     }
   }
 
@@ -201,6 +268,10 @@ private:
   }
 
   double support_ = 1.0, cell_ = 0.5;
+  bool fixed_ = false;
+  int window_axis_ = -1;
+  long window_first_ = 0, window_length_ = 0;
+  std::array<double, Dim> fixed_lo_{}, fixed_hi_{};
   std::array<bool, Dim> periodic_{};
   std::array<double, Dim> period_min_{}, period_max_{};
   std::array<double, Dim> origin_{}, size_{};

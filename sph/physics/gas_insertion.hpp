@@ -27,6 +27,7 @@
 #include "sph/physics/particle_state.hpp"
 #include "sph/physics/phase_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -110,6 +111,10 @@ std::size_t insert_gas(ParticleState<Dim, Real>& s, CellList<Dim>& cells, const 
     if (r2 < reach * reach) near.push_back(i);
   }
   if (ins.at_interface && interface.empty()) return 0;
+  // Id order: the random draws pick the same particles whatever the order in memory.
+  const auto by_id = [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; };
+  std::sort(interface.begin(), interface.end(), by_id);
+  std::sort(near.begin(), near.end(), by_id);
 
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   auto in_ball = [&](double r, double* out) {

@@ -91,7 +91,7 @@ void for_each_particle_where(const CellList<Dim>& cells, const ParticleState<Dim
 #pragma omp parallel for schedule(dynamic, 16)
   for (long c = 0; c < total_cells; ++c) {
     const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
-    if (begin == end) continue;
+    if (begin == end || !cells.computes(c)) continue; // (a halo cell: its results are unused)
     if (!cell_wanted(c)) {
       for (std::uint32_t i = begin; i < end; ++i)
         skipped(i);

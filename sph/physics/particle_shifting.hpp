@@ -42,6 +42,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace intusph {
@@ -57,7 +58,8 @@ struct ShiftingScratch {
 template <int Dim, class Kernel, class Real>
 void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, const Kernel& kernel,
                      const PhaseTable& phases, const Params::Shifting& options, double dt,
-                     ShiftingScratch& scratch, double surface_threshold) {
+                     ShiftingScratch& scratch, double surface_threshold,
+                     const std::function<void(std::vector<double>&)>& between_passes = {}) {
   auto is_gas = [&](std::int32_t phase) {
     return phases.gas[static_cast<std::size_t>(phase)] != 0;
   };
@@ -86,6 +88,8 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
     scratch.divergence[i] = divergence;
   });
 
+  // (a distributed run refreshes its ghosts' concentrations here: pass 2 reads them)
+  if (between_passes) between_passes(scratch.concentration);
   // Pass 2: gradients of C (and of v, rho for the Taylor correction), then the shift.
   for_each_particle<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
     if (s.kind[i] != kFluid) return;

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace intusph {
@@ -94,33 +95,53 @@ inline DtEstimate next_time_step(const DtEstimate& predicted, const DtEstimate& 
   return predicted.dt_new <= corrected.dt_new ? predicted : corrected;
 }
 
+// The particle-level inputs of the estimate: the fluid particle with the largest |a| (the
+// largest id among equals, so the choice does not depend on the order in memory), |a + g|^2
+// there, and the largest sound speed. A distributed run combines the ranks' values.
+struct DtCriteria {
+  double fa_max = -1.0;
+  std::int64_t fa_id = -1;
+  double a_plus_g2 = 0; // |g|^2 when there is no fluid particle
+  double cs_max = 0;
+};
+
 template <int Dim, class Real>
-DtEstimate variable_time_step(const ParticleState<Dim, Real>& s,
-                              const std::array<double, Dim>& gravity, double max_visc_rate,
-                              const DtLimits& limits) {
-  double fa_max = -1.0, cs_max = 0.0;
+DtCriteria dt_criteria(const ParticleState<Dim, Real>& s, const std::array<double, Dim>& gravity) {
+  DtCriteria c;
   std::size_t i_fa = s.size();
   for (std::size_t i = 0; i < s.size(); ++i) {
     // A deactivated particle keeps its frozen sound speed in the criterion, as in
     // SPHysics's loop over nbp1..np; its acceleration there is zero.
-    if (s.kind[i] == kInactive) cs_max = std::max(cs_max, double(s.cs[i]));
+    if (s.kind[i] == kInactive) c.cs_max = std::max(c.cs_max, double(s.cs[i]));
     if (s.kind[i] != kFluid) continue;
     double a2 = 0;
     for (int d = 0; d < Dim; ++d)
       a2 += s.acc[d][i] * s.acc[d][i];
     const double fa = std::sqrt(a2);
-    if (fa >= fa_max) fa_max = fa, i_fa = i;
-    cs_max = std::max(cs_max, double(s.cs[i]));
+    if (fa > c.fa_max || (fa == c.fa_max && s.id[i] > c.fa_id))
+      c.fa_max = fa, c.fa_id = s.id[i], i_fa = i;
+    c.cs_max = std::max(c.cs_max, double(s.cs[i]));
   }
-  double a_plus_g2 = 0;
   for (int d = 0; d < Dim; ++d) {
     const double a = (i_fa < s.size() ? s.acc[d][i_fa] : 0.0) + gravity[d];
-    a_plus_g2 += a * a;
+    c.a_plus_g2 += a * a;
   }
+  return c;
+}
+
+// The ranks' criteria combined as one process would find them.
+inline DtCriteria combine(const DtCriteria& a, const DtCriteria& b) {
+  DtCriteria c = (b.fa_max > a.fa_max || (b.fa_max == a.fa_max && b.fa_id > a.fa_id)) ? b : a;
+  c.cs_max = std::max(a.cs_max, b.cs_max);
+  return c;
+}
+
+inline DtEstimate dt_from_criteria(const DtCriteria& c, double max_visc_rate,
+                                   const DtLimits& limits) {
   DtEstimate e;
   const double h = limits.h;
-  e.dt_force = a_plus_g2 > 0 ? std::sqrt(h) / std::pow(a_plus_g2, 0.25) : 1e300;
-  e.dt_sound_viscous = cs_max > 0 ? h / (cs_max + h * max_visc_rate) : e.dt_force;
+  e.dt_force = c.a_plus_g2 > 0 ? std::sqrt(h) / std::pow(c.a_plus_g2, 0.25) : 1e300;
+  e.dt_sound_viscous = c.cs_max > 0 ? h / (c.cs_max + h * max_visc_rate) : e.dt_force;
   double best = e.dt_force;
   e.limit = DtLimit::Force;
   if (e.dt_sound_viscous < best) best = e.dt_sound_viscous, e.limit = DtLimit::SoundViscous;
@@ -130,6 +151,13 @@ DtEstimate variable_time_step(const ParticleState<Dim, Real>& s,
   if (limits.laminar_dt > 0 && limits.laminar_dt < e.dt_new)
     e.dt_new = limits.laminar_dt, e.limit = DtLimit::LaminarViscosity;
   return e;
+}
+
+template <int Dim, class Real>
+DtEstimate variable_time_step(const ParticleState<Dim, Real>& s,
+                              const std::array<double, Dim>& gravity, double max_visc_rate,
+                              const DtLimits& limits) {
+  return dt_from_criteria(dt_criteria<Dim>(s, gravity), max_visc_rate, limits);
 }
 
 } // namespace intusph

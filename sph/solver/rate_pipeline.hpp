@@ -8,12 +8,15 @@
 //   Hu & Adams surface stress 5.58-5.63 (surface tension) ->
 //   continuity, momentum, viscosity, XSPH 5.33/5.34, 5.43, 5.50-5.57 ->
 //   interface forces 5.64, 5.86 (surface tension, no-penetration).
+// A distributed run passes its DomainExchange: each pass then runs on the owned particles
+// plus their halo, and what one pass computes for the next is refreshed on the ghosts.
 // The run's options (kernel, viscosity model, continuity form, correction) are compile-time
 // arguments of the passes; the constructor chooses the compiled configuration once, so no
 // option is switched on per evaluation or per pair.
 #pragma once
 
 #include "sph/io/params.hpp"
+#include "sph/parallel/domain_exchange.hpp"
 #include "sph/physics/cell_list.hpp"
 #include "sph/physics/density_filter.hpp"
 #include "sph/physics/free_surface.hpp"
@@ -26,6 +29,7 @@
 #include "sph/physics/phase_table.hpp"
 #include "sph/physics/surface_tension.hpp"
 
+#include <functional>
 #include <variant>
 #include <vector>
 
@@ -60,38 +64,59 @@ public:
   }
   bool with_xsph() const { return fields_used(prm_).xsph; }
 
+  using Exchange = DomainExchange<Dim, Real>;
+
   // One force evaluation: rates (acc, drho, xsph, visc_rate) at the state's positions.
-  RateSummary evaluate(State& s, CellList<Dim>& cells) const {
-    cells.rebuild(s);
-    return (this->*evaluate_)(s, cells);
+  RateSummary evaluate(State& s, CellList<Dim>& cells, Exchange* halo = nullptr) const {
+    rebuild(s, cells, halo);
+    RateSummary rates = (this->*evaluate_)(s, cells, halo);
+    if (halo && halo->active()) {
+      halo->end(s);
+      rates = {};
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s.kind[i] == kInactive) continue;
+        rates.max_visc_rate = std::max(rates.max_visc_rate, double(s.visc_rate[i]));
+        rates.pair_count += s.neighbour_count[i];
+      }
+    }
+    return rates;
   }
 
   // Particle shifting (5.66-5.70), between steps, on the state a step produced.
-  void shift(State& s, CellList<Dim>& cells, double dt, ShiftingScratch& scratch) const {
-    cells.rebuild(s);
+  void shift(State& s, CellList<Dim>& cells, double dt, ShiftingScratch& scratch,
+             Exchange* halo = nullptr) const {
+    rebuild(s, cells, halo);
+    std::function<void(std::vector<double>&)> refresh;
+    if (halo && halo->active()) refresh = [halo](std::vector<double>& c) { halo->refresh(c); };
     std::visit(
         [&](const auto& kernel) {
           shift_particles<Dim>(s, cells, kernel, phases_, prm_.shifting, dt, scratch,
-                               free_surface_threshold(Dim, prm_.free_surface_threshold));
+                               free_surface_threshold(Dim, prm_.free_surface_threshold), refresh);
         },
         kernel_);
+    if (halo && halo->active()) halo->end(s);
   }
 
-  void filter_density(State& s, CellList<Dim>& cells, std::vector<double>& scratch) const {
-    cells.rebuild(s);
+  void filter_density(State& s, CellList<Dim>& cells, std::vector<double>& scratch,
+                      Exchange* halo = nullptr) const {
+    rebuild(s, cells, halo);
     std::visit(
         [&](const auto& kernel) {
           density_filter<Dim>(s, cells, kernel, phases_, prm_.density_filter.type, scratch);
         },
         kernel_);
+    if (halo && halo->active()) halo->end(s);
   }
 
-  // 5.71 for output; `cells` must be current for `s`.
-  void divergence_of_position(const State& s, const CellList<Dim>& cells,
-                              std::vector<double>& out) const {
+  // 5.71 for output, on a fresh cell list (with the halo, and the ghosts' entries dropped
+  // from `out` with them).
+  void divergence_of_position(State& s, CellList<Dim>& cells, std::vector<double>& out,
+                              Exchange* halo = nullptr) const {
+    rebuild(s, cells, halo);
     std::visit(
         [&](const auto& kernel) { intusph::divergence_of_position<Dim>(s, cells, kernel, out); },
         kernel_);
+    if (halo && halo->active()) halo->end(s, out);
   }
 
   template <class F> decltype(auto) visit_kernel(F&& f) const {
@@ -99,7 +124,15 @@ public:
   }
 
 private:
-  using Evaluate = RateSummary (RatePipeline::*)(State&, const CellList<Dim>&) const;
+  using Evaluate = RateSummary (RatePipeline::*)(State&, const CellList<Dim>&, Exchange*) const;
+
+  // The cell list for a pass; with a halo, the ghosts come in first.
+  static void rebuild(State& s, CellList<Dim>& cells, Exchange* halo) {
+    const bool distributed = halo && halo->active();
+    if (distributed) halo->begin(s, cells);
+    cells.rebuild(s);
+    if (distributed) halo->after_rebuild(s, cells);
+  }
 
   // Summation densities use the multiphase form of the rates (its drho is then discarded).
   template <class K> void choose() {
@@ -117,13 +150,25 @@ private:
   }
 
   template <class K, ViscosityModel V, ContinuityForm C, bool Corrected>
-  RateSummary evaluate_with(State& s, const CellList<Dim>& cells) const {
+  RateSummary evaluate_with(State& s, const CellList<Dim>& cells, Exchange* halo) const {
     const K& kernel = std::get<K>(kernel_);
     const bool summation = prm_.continuity == ContinuityForm::Summation;
-    if (summation) density_summation<Dim>(s, cells, kernel, phases_);
-    if (Corrected) compute_gradient_correction<Dim>(s, cells, kernel);
-    if (!tension_.empty())
+    const bool distributed = halo && halo->active();
+    if (summation) {
+      density_summation<Dim>(s, cells, kernel, phases_);
+      if (distributed) halo->refresh(s.rho, s.p, s.cs);
+    }
+    if (Corrected) {
+      compute_gradient_correction<Dim>(s, cells, kernel);
+      if (distributed) halo->refresh_each(s.correction);
+    }
+    if (!tension_.empty()) {
       compute_surface_stress<Dim>(s, cells, kernel, tension_, prm_.surface_tension_wu);
+      if (distributed) {
+        halo->refresh_each(s.surface_stress);
+        halo->refresh(s.on_interface);
+      }
+    }
     const RateSummary rates =
         compute_rates<Dim, K, V, C, Corrected>(s, cells, kernel, phases_, with_xsph());
     if (!tension_.empty() || prm_.no_penetration_xi > 0)

@@ -4,6 +4,8 @@
 #include "sph/io/error.hpp"
 #include "sph/io/run_outputs.hpp"
 #include "sph/io/sphysics_format.hpp"
+#include "sph/parallel/domain_exchange.hpp"
+#include "sph/parallel/mpi_world.hpp"
 #include "sph/physics/bubble_tracking.hpp"
 #include "sph/physics/gas_insertion.hpp"
 #include "sph/physics/phase_table.hpp"
@@ -18,6 +20,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <memory>
 #include <unistd.h>
 
 namespace intusph {
@@ -78,6 +82,9 @@ public:
       insertions_[k].next_event = prm_.insertions[k].start + prm_.insertions[k].interval;
     }
     next_id_ = static_cast<std::int64_t>(s_.size());
+    // A distributed run cuts the longest axis of the domain into slabs.
+    for (int d = 1; d < Dim; ++d)
+      if (upper[d] - lower[d] > upper[cut_axis_] - lower[cut_axis_]) cut_axis_ = d;
   }
 
   RunSummary run();
@@ -125,29 +132,46 @@ private:
   }
 
   void evaluate_rates() {
-    const RateSummary rates = pipeline_.evaluate(s_, cells_);
+    const RateSummary rates = pipeline_.evaluate(s_, cells_, halo());
     pairs_total_ += rates.pair_count;
     evaluations_++;
-    step_visc_max_ = std::max(step_visc_max_, rates.max_visc_rate);
+    step_visc_max_ = std::max(step_visc_max_, world_.max(rates.max_visc_rate));
   }
 
   // The viscous term uses SPHysics's visc_dt: zeroed at the start of a step and raised by
   // every interaction pass of the step, so the corrector-stage estimate sees both passes.
   DtEstimate estimate_dt() const {
-    DtEstimate e = variable_time_step<Dim>(s_, gravity_, step_visc_max_, limits_);
+    DtCriteria c = dt_criteria<Dim>(s_, gravity_);
+    if (world_.distributed()) {
+      // Every rank's criteria, combined in rank order: the same estimate on every rank.
+      const auto fa = world_.all_gather(c.fa_max), id = world_.all_gather(double(c.fa_id)),
+                 ag = world_.all_gather(c.a_plus_g2), cs = world_.all_gather(c.cs_max);
+      c = {};
+      for (std::size_t r = 0; r < fa.size(); ++r)
+        c = combine(c, {fa[r], static_cast<std::int64_t>(id[r]), ag[r], cs[r]});
+    }
+    DtEstimate e = dt_from_criteria(c, step_visc_max_, limits_);
     if (!prm_.time.variable_dt) e.dt_new = dt_, e.limit = DtLimit::Fixed;
     return e;
   }
 
   void deactivate_escaped(bool mid_step) {
-    const int caught = checks_.deactivate_escaped(s_, phases_, mid_step, [&](std::size_t i) {
+    std::string lines;
+    int caught = checks_.deactivate_escaped(s_, phases_, mid_step, [&](std::size_t i) {
       // The original's wording, with the particle's IPART row (counted from 1) and where it
       // was caught, so the two codes' logs can be compared line by line.
-      outputs_.log_line(
-          " Particle out of limits: " + sphysics::list_int(s_.id[i] + 1) +
-          "   last X position: " + sphysics::list_real4(static_cast<float>(s_.x[0][i])) +
-          "   last Z-position: " + sphysics::list_real4(static_cast<float>(s_.x[Dim - 1][i])));
+      lines += " Particle out of limits: " + sphysics::list_int(s_.id[i] + 1) +
+               "   last X position: " + sphysics::list_real4(static_cast<float>(s_.x[0][i])) +
+               "   last Z-position: " + sphysics::list_real4(static_cast<float>(s_.x[Dim - 1][i])) +
+               "\n";
     });
+    if (world_.distributed()) {
+      // Rank 0 logs every rank's lines, in rank order.
+      lines = gathered_text(lines);
+      caught = static_cast<int>(world_.sum(static_cast<std::uint64_t>(caught)));
+    }
+    for (std::size_t at = 0, end; (end = lines.find('\n', at)) != std::string::npos; at = end + 1)
+      outputs_.log_line(lines.substr(at, end - at));
     if (caught > 0)
       outputs_.log_line(" Number " + sphysics::list_int(caught) + "  time" +
                         sphysics::list_real4(static_cast<float>(time_)));
@@ -183,9 +207,34 @@ private:
     const DtEstimate next = next_time_step(predicted, last_estimate_, prm_.time.variable_dt, dt_);
     next_dt_ = next.dt_new, next_limit_ = next.limit;
     if (prm_.shifting.enabled) {
-      pipeline_.shift(s_, cells_, dt_used_, shifting_scratch_);
+      pipeline_.shift(s_, cells_, dt_used_, shifting_scratch_, halo());
       wrap_periodic();
     }
+    if (halo()) exchange_->migrate(s_, cells_);
+  }
+
+  // ---- distributed run (sph/parallel) ----------------------------------------------------
+  DomainExchange<Dim, Real>* halo() { return world_.distributed() ? exchange_.get() : nullptr; }
+
+  // Each rank's text, concatenated in rank order, on rank 0 ("" elsewhere).
+  std::string gathered_text(const std::string& text) const {
+    const std::vector<char> all =
+        world_.gather(std::vector<char>(text.begin(), text.end()), nullptr);
+    return std::string(all.begin(), all.end());
+  }
+
+  // Runs f() on rank 0 with every particle gathered there (the rare operations that need
+  // the whole set), then gives the particles back to their owners.
+  template <class F> void on_whole_set(F&& f) {
+    if (!world_.distributed()) return f();
+    exchange_->gather(s_);
+    cells_.release_bounds();
+    if (world_.root()) f();
+    exchange_->scatter(s_);
+  }
+
+  std::size_t global_particles() const {
+    return static_cast<std::size_t>(world_.sum(static_cast<std::uint64_t>(s_.size())));
   }
 
   void wrap_periodic() {
@@ -201,11 +250,35 @@ private:
   }
 
   void insert_gas_due() {
-    for (std::size_t k = 0; k < insertions_.size(); ++k)
-      pipeline_.visit_kernel([&](const auto& kernel) {
-        return insert_gas<Dim>(s_, cells_, phases_, kernel, prm_.continuity, prm_.insertions[k],
-                               prm_.spacing, time_, insertions_[k], next_id_);
-      });
+    bool due = false;
+    for (const auto& state : insertions_)
+      due = due || time_ + 1e-15 >= state.next_event;
+    if (!due) return;
+    // A distributed run inserts on rank 0, with every particle there, from the same seeded
+    // generator: the run does not depend on the rank count. Rank 0 then tells the others
+    // the insertions' states and the next id.
+    on_whole_set([&] {
+      for (std::size_t k = 0; k < insertions_.size(); ++k)
+        pipeline_.visit_kernel([&](const auto& kernel) {
+          return insert_gas<Dim>(s_, cells_, phases_, kernel, prm_.continuity, prm_.insertions[k],
+                                 prm_.spacing, time_, insertions_[k], next_id_);
+        });
+    });
+    if (!world_.distributed()) return;
+    std::string text = std::to_string(next_id_);
+    for (const auto& state : insertions_)
+      text.append(1, '\n').append(state.serialise());
+    std::vector<char> bytes(text.begin(), text.end());
+    world_.broadcast(bytes);
+    std::istringstream in(std::string(bytes.begin(), bytes.end()));
+    std::string line;
+    std::getline(in, line);
+    next_id_ = std::stoll(line);
+    for (auto& state : insertions_) {
+      std::getline(in, line);
+      state.deserialise(line);
+    }
+    global_particles_ = global_particles();
   }
 
   // ---- outputs ---------------------------------------------------------------------------
@@ -213,15 +286,18 @@ private:
   // on a fresh cell list. Done at every output time whatever is written, so the particle
   // order, and with it the run, is the same with or without VTU output.
   void snapshot(int index, bool with_bubble_row = true) {
-    cells_.rebuild(s_);
     if (opt_.write_vtu) {
-      pipeline_.divergence_of_position(s_, cells_, scratch_);
+      pipeline_.divergence_of_position(s_, cells_, scratch_, halo());
       outputs_.snapshot(s_, scratch_, free_surface_threshold(Dim, prm_.free_surface_threshold),
                         time_, index);
     }
     if (with_bubble_row && prm_.bubble_phase >= 0)
-      outputs_.bubble_row(
-          measure_bubble<Dim>(s_, cells_, prm_.bubble_phase, prm_.spacing, prm_.h, flags_), time_);
+      on_whole_set([&] {
+        cells_.rebuild(s_);
+        outputs_.bubble_row(
+            measure_bubble<Dim>(s_, cells_, prm_.bubble_phase, prm_.spacing, prm_.h, flags_),
+            time_);
+      });
   }
 
   void diagnostics_row() {
@@ -232,7 +308,8 @@ private:
   }
 
   void sphysics_part(const std::string& name) {
-    outputs_.sphysics_part(s_, name, step_, time_, dt_, last_estimate_);
+    if (!opt_.sphysics_output) return;
+    on_whole_set([&] { outputs_.sphysics_part(s_, name, step_, time_, dt_, last_estimate_); });
   }
 
   void summary(const std::string& reason, const std::string& message) {
@@ -242,7 +319,8 @@ private:
 
   [[noreturn]] void fail(const std::string& message) {
     restore_start_of_step(s_, phases_);
-    const std::string where = outputs_.last_good(s_, time_);
+    std::string where;
+    on_whole_set([&] { where = outputs_.last_good(s_, time_); });
     outputs_.flush();
     summary("broke down", message);
     throw SimulationError(message + where);
@@ -266,20 +344,45 @@ private:
     c.next_id = next_id_;
     for (const auto& state : insertions_)
       c.insertion_states.push_back(state.serialise());
-    intusph::write_checkpoint<Dim>(dir / "state.bin", c, s_);
+    // A distributed run: one piece per rank (state.bin is rank 0's), then rank 0's count of
+    // pieces, written once every piece is in place. One process removes a stale count.
+    const fs::path pieces = dir / "pieces";
+    intusph::write_checkpoint<Dim>(piece_path(dir, world_.rank()), c, s_);
+    world_.barrier();
+    if (!world_.root()) return;
+    std::error_code ec;
+    if (!world_.distributed()) {
+      fs::remove(pieces, ec);
+      return;
+    }
+    {
+      std::ofstream out(dir / "pieces.part");
+      out << world_.size() << "\n";
+      if (!out.flush()) throw OutputError((dir / "pieces").string() + ": write failed");
+    }
+    fs::rename(dir / "pieces.part", pieces);
+  }
+
+  static fs::path piece_path(const fs::path& dir, int rank) {
+    if (rank == 0) return dir / "state.bin";
+    char name[32];
+    std::snprintf(name, sizeof name, "state.r%04d.bin", rank);
+    return dir / name;
   }
 
   // Reads and checks the whole checkpoint before it changes anything else: the run's files
   // are cut back to their checkpointed sizes only once every field has passed.
   void read_checkpoint() {
-    const fs::path file = outputs_.run_path() / "checkpoint" / "state.bin";
+    const fs::path dir = outputs_.run_path() / "checkpoint", file = dir / "state.bin";
     CheckpointExpectation expect;
     expect.particles = s_.size();
     expect.may_grow = !prm_.insertions.empty();
     expect.insertions = insertions_.size();
     expect.phases = prm_.phases.size();
     expect.largest_limit = static_cast<std::int32_t>(DtLimit::Fixed);
-    Checkpoint c = intusph::read_checkpoint<Dim>(file, expect, s_);
+    const int pieces = checkpoint_pieces(dir);
+    Checkpoint c = pieces == 1 ? intusph::read_checkpoint<Dim>(file, expect, s_)
+                               : read_pieces(dir, pieces, expect);
     time_ = c.clock.time, dt_ = c.clock.dt, step_ = c.clock.step;
     nstep_dbc_ = c.clock.nstep_dbc;
     schedule_.restore(c.clock.ngrab, c.clock.grab_energy);
@@ -292,9 +395,87 @@ private:
     outputs_.resume(c.sizes, std::move(c.pvd));
   }
 
+  // The number of pieces of the checkpoint in `dir` (1 without a count file).
+  static int checkpoint_pieces(const fs::path& dir) {
+    const fs::path count = dir / "pieces";
+    if (!fs::exists(count)) return 1;
+    std::ifstream in(count);
+    int pieces = 0;
+    if (!(in >> pieces) || pieces < 1 || pieces > 1'000'000)
+      throw InputError(count.string() + ": not a piece count (a positive integer expected)");
+    return pieces;
+  }
+
+  // Every rank reads every piece (in rank order) into the whole set; the decomposition then
+  // keeps its own, so a restart may use another rank count. The pieces must come from one
+  // step and hold the particles 0..n-1 between them.
+  Checkpoint read_pieces(const fs::path& dir, int pieces, CheckpointExpectation expect) {
+    expect.piece = true;
+    Checkpoint first;
+    ParticleState<Dim, Real> whole;
+    whole.resize(0, RatePipeline<Dim, Real>::fields_used(prm_));
+    for (int r = 0; r < pieces; ++r) {
+      const fs::path file = piece_path(dir, r);
+      if (!fs::exists(file))
+        throw InputError(file.string() + ": missing (the checkpoint has " + std::to_string(pieces) +
+                         " pieces, see " + (dir / "pieces").string() + ")");
+      ParticleState<Dim, Real> piece;
+      piece.resize(1, RatePipeline<Dim, Real>::fields_used(prm_)); // marks the fields in use
+      Checkpoint c = intusph::read_checkpoint<Dim>(file, expect, piece);
+      if (r == 0)
+        first = std::move(c);
+      else if (c.clock.step != first.clock.step || c.clock.time != first.clock.time ||
+               c.next_id != first.next_id)
+        throw InputError(file.string() + ": from step " + std::to_string(c.clock.step) +
+                         ", not step " + std::to_string(first.clock.step) +
+                         " like state.bin (an interrupted checkpoint write)");
+      const std::size_t n = whole.size();
+      append_state(whole, piece, n);
+    }
+    const std::size_t n = whole.size();
+    std::vector<std::uint8_t> seen(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto id = whole.id[i];
+      if (id < 0 || static_cast<std::size_t>(id) >= n || seen[static_cast<std::size_t>(id)]++)
+        throw InputError((dir / "state.bin").string() + ": its " + std::to_string(pieces) +
+                         " pieces do not hold particles 0.." + std::to_string(n - 1));
+    }
+    if (n < expect.particles || (n != expect.particles && !expect.may_grow))
+      throw InputError((dir / "state.bin").string() +
+                       ": does not belong to this run (particle count differs)");
+    s_ = std::move(whole);
+    return first;
+  }
+
+  static void append_state(ParticleState<Dim, Real>& to, ParticleState<Dim, Real>& from,
+                           std::size_t n_to) {
+    // The arrays in the same order on both (for_each_array); those in use are extended.
+    std::vector<void*> sources;
+    from.for_each_array([&](auto& a) { sources.push_back(&a); });
+    std::size_t k = 0;
+    to.for_each_array([&](auto& a) {
+      auto& source = *static_cast<std::decay_t<decltype(a)>*>(sources[k++]);
+      if (source.empty()) return;
+      a.resize(n_to);
+      a.insert(a.end(), source.begin(), source.end());
+    });
+  }
+
+  // The first breakdown any rank finds (the lowest rank's), on every rank.
+  std::string find_breakdown() {
+    std::string broken = checks_.find_breakdown(s_, step_, next_dt_, next_limit_);
+    if (!world_.distributed() || !world_.any(!broken.empty())) return broken;
+    std::string all = gathered_text(broken.empty() ? "" : broken + "\n");
+    all = all.substr(0, all.find('\n'));
+    std::vector<char> bytes(all.begin(), all.end());
+    world_.broadcast(bytes);
+    return std::string(bytes.begin(), bytes.end());
+  }
+
   void progress_line(Clock::time_point start, long start_step, double start_time) {
     const double wall = seconds_since(start);
-    const double rate = double(step_ - start_step) * double(s_.size()) / std::max(wall, 1e-9);
+    const double rate =
+        double(step_ - start_step) * double(global_particles_) / std::max(wall, 1e-9);
     const double eta = wall * (prm_.time.end - time_) / std::max(time_ - start_time, 1e-30);
     std::fprintf(stderr,
                  "\r  step %ld  t = %.5g s  dt = %.3g s (%s)  %.3g particle-steps/s  ETA %s   ",
@@ -313,6 +494,10 @@ private:
   RunOutputs<Dim, Real> outputs_;
   DtLimits limits_;
   CellList<Dim> cells_;
+  const MpiWorld& world_ = MpiWorld::get();
+  std::unique_ptr<DomainExchange<Dim, Real>> exchange_;
+  int cut_axis_ = 0;
+  std::size_t global_particles_ = 0;
   std::array<double, Dim> gravity_{};
   std::array<bool, Dim> periodic_{};
   std::array<double, Dim> period_min_{}, period_max_{};
@@ -333,13 +518,19 @@ private:
 };
 
 template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
-  const bool tty = opt_.progress && ::isatty(STDERR_FILENO);
+  const bool tty = opt_.progress && world_.root() && ::isatty(STDERR_FILENO);
+  if (opt_.restart) read_checkpoint();
+  // Every rank holds the whole set here; a distributed run keeps each rank's slab.
+  global_particles_ = s_.size();
+  exchange_ = std::make_unique<DomainExchange<Dim, Real>>(
+      world_, s_, cells_, cut_axis_, periodic_[cut_axis_], prm_.rebalance_threshold);
   if (opt_.restart) {
-    read_checkpoint();
     outputs_.open(true);
-    std::printf("restarting at step %ld, t = %.9g s\n", step_, time_);
+    world_.barrier();
+    if (world_.root()) std::printf("restarting at step %ld, t = %.9g s\n", step_, time_);
   } else {
     outputs_.open(false);
+    world_.barrier(); // the folders exist before any rank writes its piece
     outputs_.energy_row(s_, time_);
     snapshot(0);
     dt_used_ = dt_, used_limit_ = DtLimit::Initial;
@@ -352,7 +543,7 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
   const long start_step = first_step_ = step_;
   const double start_time = time_, end = prm_.time.end;
   RunSummary result;
-  result.particles = s_.size();
+  result.particles = global_particles_;
 
   while (time_ < end && !(opt_.max_steps >= 0 && step_ - start_step >= opt_.max_steps)) {
     schedule_.begin_step(time_);
@@ -360,9 +551,7 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
     used_limit_ = step_ == 0 && !opt_.restart ? DtLimit::Initial : next_limit_;
     step();
     ++step_;
-    if (const std::string broken = checks_.find_breakdown(s_, step_, next_dt_, next_limit_);
-        !broken.empty())
-      fail(broken);
+    if (const std::string broken = find_breakdown(); !broken.empty()) fail(broken);
     schedule_.advance(time_, dt_, dt_used_, next_dt_);
     insert_gas_due();
     const bool output_due = schedule_.snapshot_due(time_);
@@ -384,7 +573,7 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
       last_progress = Clock::now();
       progress_line(start, start_step, start_time);
     }
-    if (g_stop_requested) {
+    if (world_.any(g_stop_requested)) { // every rank stops at the same step
       result.interrupted = true;
       break;
     }
@@ -410,11 +599,14 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
   result.steps = step_ - start_step;
   result.time = time_;
   result.wall_seconds = wall;
+  const std::size_t particles = global_particles(), pairs = world_.sum(std::uint64_t{pairs_total_});
+  result.particles = particles;
   result.particle_steps_per_second =
-      double(result.steps) * double(s_.size()) / std::max(wall, 1e-9);
-  result.pairs_per_second = double(pairs_total_) / std::max(wall, 1e-9);
+      double(result.steps) * double(particles) / std::max(wall, 1e-9);
+  result.pairs_per_second = double(pairs) / std::max(wall, 1e-9);
   result.neighbours_per_particle =
-      evaluations_ > 0 ? double(pairs_total_) / double(evaluations_) / double(s_.size()) : 0.0;
+      evaluations_ > 0 ? double(pairs) / double(evaluations_) / double(particles) : 0.0;
+  if (exchange_) result.exchange = exchange_->counters();
   return result;
 }
 

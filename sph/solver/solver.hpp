@@ -5,6 +5,7 @@
 // density filter, energy, checks }. Dimension is a template parameter of one code path.
 #pragma once
 
+#include "sph/parallel/domain_exchange.hpp"
 #include "sph/solver/run_input.hpp"
 
 #include <stdexcept>
@@ -34,6 +35,7 @@ struct RunSummary {
   double neighbours_per_particle = 0;
   std::size_t particles = 0;
   bool interrupted = false;
+  ExchangeCounters exchange; // this rank's halo and migration traffic (distributed runs)
 };
 
 // Runs the simulation; throws InputError for bad input and SimulationError when the run

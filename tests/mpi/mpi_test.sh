@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# The distributed run against the one-process run (issue 17, item 6): the 2-D dam break,
+# a 3-D static drop and a 2-D bubble growing by gas insertion (with shifting and surface
+# tension), each on 1 rank and on 2 and 3 ranks, must end bit-for-bit the same; so must a
+# run checkpointed on 2 ranks and restarted on 3, and one checkpointed on 3 and restarted
+# in one process. Then the merge to the one-file layout, and the bad-input cases: more
+# ranks than cell layers, and a checkpoint with a piece missing (one line, exit 2, no hang).
+# Usage: mpi_test.sh BIN_DIR SOURCE_DIR
+set -euo pipefail
+bin=$1
+src=$2
+py=${PYTHON:-/usr/bin/python3}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export OMP_NUM_THREADS=1
+mpi=(mpirun --oversubscribe -x OMP_NUM_THREADS)
+[ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
+compare() { "$py" "$src/tests/mpi/compare_runs.py" "$1" "$2"; }
+
+case_run() { # NAME CASE_YAML SETTINGS...
+  local name=$1 yaml=$2
+  shift 2
+  local sets=()
+  for s in "$@"; do sets+=(--set "$s"); done
+  "$bin/intusph-gen" "$yaml" -o "$work/$name" "${sets[@]}" >/dev/null
+}
+
+check() { # NAME RANKS: the run on RANKS ranks against the one-process run NAME
+  local name=$1 ranks=$2
+  rm -rf "$work/$name.$ranks"
+  cp -r "$work/$name" "$work/$name.$ranks"
+  rm -rf "$work/$name.$ranks/output" "$work/$name.$ranks/checkpoint"
+  "${mpi[@]}" -np "$ranks" "$bin/intusph-sph" "$work/$name.$ranks" --quiet >"$work/log" 2>&1 ||
+    { cat "$work/log"; exit 1; }
+  echo "$name, $ranks ranks against 1:"
+  grep "^mpi:" "$work/log" || true
+  compare "$work/$name" "$work/$name.$ranks"
+}
+
+case_run dambreak "$src/cases/dambreak_2d_dualsphysics/case.yaml" spacing=0.03 time.end=0.03
+case_run drop "$src/cases/static_drop_water_water_3d_dxR025/case.yaml" time.end=0.002
+case_run bubble "$src/cases/bubble_growth_2d_dxR020/case.yaml" time.end=0.006
+for name in dambreak drop bubble; do
+  "$bin/intusph-sph" "$work/$name" --quiet >/dev/null
+done
+check dambreak 2
+check dambreak 3
+check drop 2
+check bubble 3
+cmp "$work/bubble/bubble.csv" "$work/bubble.3/bubble.csv"
+echo "bubble.csv: identical"
+
+# Checkpoint on 2 ranks, restart on 3; checkpoint on 3, restart in one process.
+rm -rf "$work/restart" && cp -r "$work/bubble" "$work/restart"
+rm -rf "$work/restart/output" "$work/restart/checkpoint" "$work/restart"/*.csv
+"${mpi[@]}" -np 2 "$bin/intusph-sph" "$work/restart" --quiet --steps 120 >/dev/null
+"${mpi[@]}" -np 3 "$bin/intusph-sph" "$work/restart" --quiet --restart --steps 120 >/dev/null
+cp -r "$work/restart" "$work/pieces" # a 3-piece checkpoint, for the missing-piece case
+"$bin/intusph-sph" "$work/restart" --quiet --restart >/dev/null
+echo "bubble, restarted 2 -> 3 -> 1 ranks, against 1:"
+compare "$work/bubble" "$work/restart"
+cmp "$work/bubble/bubble.csv" "$work/restart/bubble.csv"
+
+# The one-file layout: merge writes PART_nnnn.vtu with the same particles.
+"$bin/intusph-post" merge "$work/dambreak.3"
+ls "$work/dambreak.3/output"/PART_*.vtu >/dev/null
+grep -q 'PART_0000.vtu' "$work/dambreak.3/output/particles.pvd"
+compare "$work/dambreak" "$work/dambreak.3" >/dev/null
+echo "merge: one-file layout matches"
+
+# Bad input: more ranks than cell layers along the cut; a piece missing.
+case_run tiny "$src/cases/bubble_growth_2d_dxR020/case.yaml" spacing=0.01 time.end=0.001
+set +e
+timeout 120 "${mpi[@]}" -np 6 "$bin/intusph-sph" "$work/tiny" --quiet >"$work/out" 2>&1
+status=$?
+set -e
+cat "$work/out"
+[ "$status" -eq 2 ] || { echo "too many ranks: exit $status, expected 2"; exit 1; }
+[ "$(grep -c "error:" "$work/out")" -eq 1 ] || { echo "expected one error line"; exit 1; }
+grep -q "ranks" "$work/out"
+rm "$work/pieces/checkpoint/state.r0002.bin"
+set +e
+timeout 120 "${mpi[@]}" -np 2 "$bin/intusph-sph" "$work/pieces" --restart --quiet >"$work/out" 2>&1
+status=$?
+set -e
+cat "$work/out"
+[ "$status" -eq 2 ] || { echo "missing piece: exit $status, expected 2"; exit 1; }
+grep -q "state.r0002.bin: missing" "$work/out"
+echo "mpi_test: all passed"
