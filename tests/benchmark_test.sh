@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# tests/benchmark_test.sh BINDIR: cases/benchmark --quick runs end to end and prints one row
+# tests/benchmark_test.sh BINDIR: cases/benchmark --quick (and cases/benchmark-mpi --quick)
+# run end to end; the first prints one row
 # per case and precision, with a bytes-per-particle number for the matched 3-D case. Nothing
 # about its timings is asserted.
 set -euo pipefail
@@ -12,3 +13,10 @@ for precision in double float; do
   echo "$out" | grep -qE "^\| dambreak_3d_dualsphysics \| 221017 \| $precision \| .* \| [0-9]+ \| 1 \|" ||
     { echo "no bytes per particle for the matched 3-D case in $precision" >&2; exit 1; }
 done
+
+# cases/benchmark-mpi --quick: the two layouts, each with a speed, and the halo of the ranks.
+out=$(bash "$root/cases/benchmark-mpi" --quick --steps 2 --repeats 1 --bin "$1")
+echo "$out"
+echo "$out" | grep -qE '^\| 1 rank x 2 threads \| [0-9.e+]+ \|' || { echo "no 1-rank row" >&2; exit 1; }
+echo "$out" | grep -qE '^\| 2 ranks x 1 thread \| [0-9.e+]+ \| .* \| 0\.[0-9]+ \| [0-9.e+]+ \|$' ||
+  { echo "no 2-rank row with its halo and bytes" >&2; exit 1; }

@@ -92,6 +92,8 @@ int run_main(int argc, char** argv) {
   options.clock = clock == "auto" ? -1 : clock == "sphysics" ? 1 : 0;
 
   try {
+    if (benchmark && world.distributed())
+      throw InputError("--benchmark runs in one process; for ranks use cases/benchmark-mpi");
     if (benchmark) return run_benchmark(quick);
     if (options.run_dir.empty()) throw InputError("no run directory given (see --help)");
     RunInput input = load_run(options.run_dir);
