@@ -56,7 +56,9 @@ public:
       : world_(world), axis_(axis), periodic_axis_(periodic_axis), threshold_(rebalance_threshold) {
     state.for_each_array([&](const auto& a) {
       in_use_.push_back(!a.empty() || state.size() == 0);
+      ghost_field_.push_back(!a.empty() && read_by_neighbours(state, &a));
       if (!a.empty()) record_bytes_ += sizeof(a[0]);
+      if (ghost_field_.back()) ghost_bytes_ += sizeof(a[0]);
     });
     balance(state, cells, /*whole_set_everywhere=*/true);
   }
@@ -86,14 +88,14 @@ public:
       const long layer = cells.cell_coordinate(s.x[axis_][i], axis_);
       for (int q = 0; q < world_.size(); ++q)
         if (q != world_.rank() && in_halo(q, layer, cells))
-          pack(s, i, out[static_cast<std::size_t>(q)]);
+          pack(s, i, out[static_cast<std::size_t>(q)], ghost_field_);
     }
     const auto in = send(out);
     ghost_source_.clear();
     for (std::size_t p = 0; p < in.size(); ++p) {
-      const std::size_t k = in[p].size() / record_bytes_;
+      const std::size_t k = in[p].size() / ghost_bytes_;
       ghost_source_.insert(ghost_source_.end(), k, static_cast<int>(p));
-      append(s, in[p]);
+      append(s, in[p], ghost_field_, ghost_bytes_);
     }
     counters_.ghost_particles += ghost_source_.size();
     counters_.passes++;
@@ -350,25 +352,47 @@ private:
     std::memcpy(out.data() + at, &value, sizeof(T));
   }
 
-  // One particle's entries of every array in use, as bytes.
+  // What a pass reads of a neighbour: all a ghost carries (the fields one pass computes
+  // for the next are refreshed separately; the others stay zero on a ghost).
+  static bool read_by_neighbours(const State& s, const void* array) {
+    for (int d = 0; d < Dim; ++d)
+      if (array == &s.x[d] || array == &s.v[d]) return true;
+    return array == &s.rho || array == &s.p || array == &s.cs || array == &s.mass ||
+           array == &s.phase || array == &s.kind || array == &s.id;
+  }
+
+  // One particle's entries of the arrays in `fields` (default: every array in use).
   void pack(const State& s, std::size_t i, std::vector<char>& out) const {
+    pack(s, i, out, in_use_);
+  }
+  void pack(const State& s, std::size_t i, std::vector<char>& out,
+            const std::vector<bool>& fields) const {
     std::size_t k = 0;
     s.for_each_array([&](const auto& a) {
-      if (in_use_[k++]) put(out, a[i]);
+      if (fields[k++]) put(out, a[i]);
     });
   }
 
   void append(State& s, const std::vector<char>& records) {
-    const std::size_t add = records.size() / record_bytes_, n = s.size();
+    append(s, records, in_use_, record_bytes_);
+  }
+  // Appends the records (of the arrays in `fields`, `bytes` each); the other arrays in use
+  // grow with value-initialised entries.
+  void append(State& s, const std::vector<char>& records, const std::vector<bool>& fields,
+              std::size_t bytes) {
+    const std::size_t add = records.size() / bytes, n = s.size();
     if (add == 0) return;
     std::size_t k = 0, offset = 0;
     s.for_each_array([&](auto& a) {
-      if (!in_use_[k++]) return;
-      const std::size_t bytes = sizeof(a[0]);
+      const bool used = in_use_[k], carried = fields[k];
+      ++k;
+      if (!used) return;
       a.resize(n + add);
+      if (!carried) return;
+      const std::size_t size = sizeof(a[0]);
       for (std::size_t r = 0; r < add; ++r)
-        std::memcpy(&a[n + r], records.data() + r * record_bytes_ + offset, bytes);
-      offset += bytes;
+        std::memcpy(&a[n + r], records.data() + r * bytes + offset, size);
+      offset += size;
     });
   }
 
@@ -394,8 +418,8 @@ private:
   int axis_;
   bool periodic_axis_;
   double threshold_;
-  std::vector<bool> in_use_;
-  std::size_t record_bytes_ = 0;
+  std::vector<bool> in_use_, ghost_field_;
+  std::size_t record_bytes_ = 0, ghost_bytes_ = 0;
   std::vector<double> cuts_; // slab k is [cuts_[k], cuts_[k+1])
   std::size_t n_owned_ = 0;
   CellList<Dim>* cells_in_pass_ = nullptr;
