@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <omp.h>
+#include <unistd.h>
 
 using namespace intusph;
 
@@ -87,7 +88,19 @@ int run_main(int argc, char** argv) {
                "run the built-in performance benchmark (2-D and 3-D dam breaks, thread and size "
                "scaling, 3-D water-air bubble with surface tension on and off)");
   app.add_flag("--quick", quick, "with --benchmark: smaller cases and fewer steps");
-  if (const auto stop = parse_command_line(app, argc, argv, "intusph-sph")) return *stop;
+  // Rank 0 speaks for all: the other ranks' stdout is discarded, and their stderr while the
+  // command line is read (each would print the same usage error); a rank's own failure
+  // still reaches stderr through MpiWorld::abort.
+  if (!world.root()) std::freopen("/dev/null", "w", stdout);
+  const int saved_stderr = world.root() ? -1 : ::dup(STDERR_FILENO);
+  if (saved_stderr >= 0) std::freopen("/dev/null", "w", stderr);
+  const auto stop = parse_command_line(app, argc, argv, "intusph-sph");
+  if (saved_stderr >= 0) {
+    std::fflush(stderr);
+    ::dup2(saved_stderr, STDERR_FILENO);
+    ::close(saved_stderr);
+  }
+  if (stop) return *stop;
   if (threads > 0) omp_set_num_threads(threads);
   options.clock = clock == "auto" ? -1 : clock == "sphysics" ? 1 : 0;
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The distributed run against the one-process run (issue 17, item 6): the 2-D dam break,
-# a 3-D static drop and a 2-D bubble growing by gas insertion (with shifting and surface
-# tension), each on 1 rank and on 2 and 3 ranks, must end bit-for-bit the same; so must a
+# a 3-D static drop, a 2-D bubble growing by gas insertion (with shifting and surface
+# tension; also in float), and the periodic Taylor-Green vortex, on 2 or 3 ranks, must end
+# bit-for-bit the one-process run; so must a
 # run checkpointed on 2 ranks and restarted on 3, and one checkpointed on 3 and restarted
 # in one process. Then the merge to the one-file layout, and the bad-input cases: more
 # ranks than cell layers, and a checkpoint with a piece missing (one line, exit 2, no hang).
@@ -40,13 +41,17 @@ check() { # NAME RANKS: the run on RANKS ranks against the one-process run NAME
 case_run dambreak "$src/cases/dambreak_2d_dualsphysics/case.yaml" spacing=0.03 time.end=0.03
 case_run drop "$src/cases/static_drop_water_water_3d_dxR025/case.yaml" time.end=0.002
 case_run bubble "$src/cases/bubble_growth_2d_dxR020/case.yaml" time.end=0.006
-for name in dambreak drop bubble; do
+case_run periodic "$src/cases/taylor_green_2d/case.yaml" time.end=0.02
+case_run float "$src/cases/bubble_growth_2d_dxR020/case.yaml" time.end=0.003 precision=float
+for name in dambreak drop bubble periodic float; do
   "$bin/intusph-sph" "$work/$name" --quiet >/dev/null
 done
 check dambreak 2
 check dambreak 3
 check drop 2
 check bubble 3
+check periodic 3 # periodic in x and z: the halo wraps across the seam
+check float 2
 cmp "$work/bubble/bubble.csv" "$work/bubble.3/bubble.csv"
 echo "bubble.csv: identical"
 
@@ -86,4 +91,11 @@ set -e
 cat "$work/out"
 [ "$status" -eq 2 ] || { echo "missing piece: exit $status, expected 2"; exit 1; }
 grep -q "state.r0002.bin: missing" "$work/out"
+set +e
+timeout 120 "${mpi[@]}" -np 3 "$bin/intusph-sph" --no-such-option >"$work/out" 2>&1
+status=$?
+set -e
+[ "$status" -ne 0 ] && [ "$(grep -c "error:" "$work/out")" -eq 1 ] ||
+  { cat "$work/out"; echo "a bad option: expected one error line from rank 0"; exit 1; }
+echo "bad input: one line from rank 0, exit 2"
 echo "mpi_test: all passed"
