@@ -4,7 +4,7 @@
 # tension; also in float), and the periodic Taylor-Green vortex, on 2 or 3 ranks, must end
 # bit-for-bit the one-process run; so must a
 # run checkpointed on 2 ranks and restarted on 3, and one checkpointed on 3 and restarted
-# in one process. Then the merge to the one-file layout, and the bad-input cases: more
+# in one process; and the SPHysics files of a 2-rank run. Then the merge to the one-file layout, and the bad-input cases: more
 # ranks than cell layers, and a checkpoint with a piece missing (one line, exit 2, no hang).
 # Usage: mpi_test.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
@@ -54,6 +54,15 @@ check periodic 3 # periodic in x and z: the halo wraps across the seam
 check float 2
 cmp "$work/bubble/bubble.csv" "$work/bubble.3/bubble.csv"
 echo "bubble.csv: identical"
+
+# --sphysics-output on 2 ranks (gathered on rank 0): every file byte for byte the same.
+for r in 1 2; do
+  rm -rf "$work/sphysics.$r" && cp -r "$work/dambreak" "$work/sphysics.$r"
+  rm -rf "$work/sphysics.$r/output" "$work/sphysics.$r/checkpoint" "$work/sphysics.$r"/*.csv
+  "${mpi[@]}" -np "$r" "$bin/intusph-sph" "$work/sphysics.$r" --sphysics-output --quiet >/dev/null
+done
+diff -r "$work/sphysics.1/sphysics" "$work/sphysics.2/sphysics"
+echo "--sphysics-output on 2 ranks: $(ls "$work/sphysics.1/sphysics" | wc -l) files, identical"
 
 # Checkpoint on 2 ranks, restart on 3; checkpoint on 3, restart in one process.
 rm -rf "$work/restart" && cp -r "$work/bubble" "$work/restart"
