@@ -198,12 +198,11 @@ public:
     if (active()) move_to_owners(s);
   }
 
+private:
   int owner_of(double x) const {
     return static_cast<int>(std::upper_bound(cuts_.begin() + 1, cuts_.end() - 1, x) -
                             (cuts_.begin() + 1));
   }
-  int axis() const { return axis_; }
-  const std::vector<double>& cuts() const { return cuts_; }
 
 private:
   // The grid of all ranks' particles (the single-process grid), on this rank's cell list.

@@ -127,12 +127,16 @@ int run_main(int argc, char** argv) {
       const double ghosts = world.sum(double(summary.exchange.ghost_particles) /
                                       double(std::max<std::uint64_t>(summary.exchange.passes, 1)));
       const double bytes = world.sum(double(summary.exchange.bytes_sent));
+      const double migrated = world.sum(double(summary.exchange.migrated));
       if (world.root())
         std::printf("mpi: %d ranks, %.0f particles per rank, halo %.3f ghosts per owned "
-                    "particle, %.3g bytes exchanged per step\n",
+                    "particle, %.3g bytes exchanged per step, %.3g particles migrated per "
+                    "step, %llu rebalances\n",
                     world.size(), double(summary.particles) / world.size(),
                     ghosts / double(std::max<std::size_t>(summary.particles, 1)),
-                    bytes / double(std::max(summary.steps, 1L)));
+                    bytes / double(std::max(summary.steps, 1L)),
+                    migrated / double(std::max(summary.steps, 1L)),
+                    static_cast<unsigned long long>(summary.exchange.rebalances));
     }
     if (world.root())
       std::printf("%s: %ld steps to t = %.6g s in %.2f s wall, %.3g particle-steps/s, %.3g pair "

@@ -8,9 +8,9 @@
 //   Hu & Adams surface stress 5.58-5.63 (surface tension) ->
 //   continuity, momentum, viscosity, XSPH 5.33/5.34, 5.43, 5.50-5.57 ->
 //   interface forces 5.64, 5.86 (surface tension, no-penetration).
-// A distributed run passes its DomainExchange: each pass then runs on the owned particles
-// plus their halo, and what one pass computes for the next is refreshed on the ghosts.
-// The run's options (kernel, viscosity model, continuity form, correction) are compile-time
+// A distributed run passes its DomainExchange (one process passes none): each pass then runs on the
+// owned particles plus their halo, and what one pass computes for the next is refreshed on the
+// ghosts. The run's options (kernel, viscosity model, continuity form, correction) are compile-time
 // arguments of the passes; the constructor chooses the compiled configuration once, so no
 // option is switched on per evaluation or per pair.
 #pragma once
@@ -70,7 +70,7 @@ public:
   RateSummary evaluate(State& s, CellList<Dim>& cells, Exchange* halo = nullptr) const {
     rebuild(s, cells, halo);
     RateSummary rates = (this->*evaluate_)(s, cells, halo);
-    if (halo && halo->active()) {
+    if (halo) {
       halo->end(s);
       rates = {};
       for (std::size_t i = 0; i < s.size(); ++i) {
@@ -87,14 +87,14 @@ public:
              Exchange* halo = nullptr) const {
     rebuild(s, cells, halo);
     std::function<void(std::vector<double>&)> refresh;
-    if (halo && halo->active()) refresh = [halo](std::vector<double>& c) { halo->refresh(c); };
+    if (halo) refresh = [halo](std::vector<double>& c) { halo->refresh(c); };
     std::visit(
         [&](const auto& kernel) {
           shift_particles<Dim>(s, cells, kernel, phases_, prm_.shifting, dt, scratch,
                                free_surface_threshold(Dim, prm_.free_surface_threshold), refresh);
         },
         kernel_);
-    if (halo && halo->active()) halo->end(s);
+    if (halo) halo->end(s);
   }
 
   void filter_density(State& s, CellList<Dim>& cells, std::vector<double>& scratch,
@@ -105,7 +105,7 @@ public:
           density_filter<Dim>(s, cells, kernel, phases_, prm_.density_filter.type, scratch);
         },
         kernel_);
-    if (halo && halo->active()) halo->end(s);
+    if (halo) halo->end(s);
   }
 
   // 5.71 for output, on a fresh cell list (with the halo, and the ghosts' entries dropped
@@ -116,7 +116,7 @@ public:
     std::visit(
         [&](const auto& kernel) { intusph::divergence_of_position<Dim>(s, cells, kernel, out); },
         kernel_);
-    if (halo && halo->active()) halo->end(s, out);
+    if (halo) halo->end(s, out);
   }
 
   template <class F> decltype(auto) visit_kernel(F&& f) const {
@@ -128,10 +128,9 @@ private:
 
   // The cell list for a pass; with a halo, the ghosts come in first.
   static void rebuild(State& s, CellList<Dim>& cells, Exchange* halo) {
-    const bool distributed = halo && halo->active();
-    if (distributed) halo->begin(s, cells);
+    if (halo) halo->begin(s, cells);
     cells.rebuild(s);
-    if (distributed) halo->after_rebuild(s, cells);
+    if (halo) halo->after_rebuild(s, cells);
   }
 
   // Summation densities use the multiphase form of the rates (its drho is then discarded).
@@ -153,7 +152,7 @@ private:
   RateSummary evaluate_with(State& s, const CellList<Dim>& cells, Exchange* halo) const {
     const K& kernel = std::get<K>(kernel_);
     const bool summation = prm_.continuity == ContinuityForm::Summation;
-    const bool distributed = halo && halo->active();
+    const bool distributed = halo != nullptr;
     if (summation) {
       density_summation<Dim>(s, cells, kernel, phases_);
       if (distributed) halo->refresh(s.rho, s.p, s.cs);

@@ -283,8 +283,8 @@ private:
 
   // ---- outputs ---------------------------------------------------------------------------
   // The fields the outputs show that need neighbours (divergence of position, bubble radii),
-  // on a fresh cell list. Done at every output time whatever is written, so the particle
-  // order, and with it the run, is the same with or without VTU output.
+  // each on a fresh cell list. The run does not depend on them: every pass sorts the
+  // particles afresh (by cell, then id), so a run is the same with or without VTU output.
   void snapshot(int index, bool with_bubble_row = true) {
     if (opt_.write_vtu) {
       pipeline_.divergence_of_position(s_, cells_, scratch_, halo());
@@ -429,8 +429,7 @@ private:
         throw InputError(file.string() + ": from step " + std::to_string(c.clock.step) +
                          ", not step " + std::to_string(first.clock.step) +
                          " like state.bin (an interrupted checkpoint write)");
-      const std::size_t n = whole.size();
-      append_state(whole, piece, n);
+      append_state(whole, piece);
     }
     const std::size_t n = whole.size();
     std::vector<std::uint8_t> seen(n, 0);
@@ -447,16 +446,13 @@ private:
     return first;
   }
 
-  static void append_state(ParticleState<Dim, Real>& to, ParticleState<Dim, Real>& from,
-                           std::size_t n_to) {
-    // The arrays in the same order on both (for_each_array); those in use are extended.
-    std::vector<void*> sources;
-    from.for_each_array([&](auto& a) { sources.push_back(&a); });
+  // Appends `from`'s particles to `to` (the same fields in use on both).
+  static void append_state(ParticleState<Dim, Real>& to, const ParticleState<Dim, Real>& from) {
+    std::vector<const void*> sources;
+    from.for_each_array([&](const auto& a) { sources.push_back(&a); });
     std::size_t k = 0;
     to.for_each_array([&](auto& a) {
-      auto& source = *static_cast<std::decay_t<decltype(a)>*>(sources[k++]);
-      if (source.empty()) return;
-      a.resize(n_to);
+      const auto& source = *static_cast<const std::decay_t<decltype(a)>*>(sources[k++]);
       a.insert(a.end(), source.begin(), source.end());
     });
   }
