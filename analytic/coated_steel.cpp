@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <sstream>
 
 namespace intusph::analytic {
 
@@ -13,6 +14,13 @@ namespace {
 constexpr double kStefan = 5.670374419e-8;
 constexpr double kKelvin = 273.15;
 constexpr double kSteelDensity = 7850.0;
+constexpr double kLongestRun = 1.0e6; // s
+
+std::string seconds(double t) {
+  std::ostringstream out;
+  out << t << " s";
+  return out.str();
+}
 
 double kelvin(double T_C) {
   return T_C + kKelvin;
@@ -32,7 +40,40 @@ double cone_surface(const CoatingData& c, double Q, double Ts, double R) {
   }
   return 0.5 * (lo + hi);
 }
+
+// Surface temperature under the cone when the heat into the coating is known (a measured
+// steel record): e sigma T^4 + hc (T - Tinf) = e Q - q.
+double cone_surface_given_flux(const CoatingData& c, double Q, double q) {
+  auto balance = [&](double T) {
+    const double Tk = kelvin(T);
+    return c.cone_emissivity * kStefan * Tk * Tk * Tk * Tk +
+           c.cone_convection * (T - c.cone_ambient) + q - c.cone_emissivity * Q;
+  };
+  double lo = -273.0, hi = 3000.0;
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (balance(mid) > 0 ? hi : lo) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
 } // namespace
+
+XyTable read_steel_record(const std::string& file) {
+  XyTable record = XyTable::read_csv(file, "time_s", "steel_C");
+  record.require_y_within(-50.0, 1600.0, "steel_C"); // below freezing to past melting
+  return record;
+}
+
+void check_steel_record(const XyTable& record, double end) {
+  if (record.x.front() < 0.0 || record.x.front() > 60.0)
+    throw InputError(record.file +
+                     ": the steel record must start within the first minute (0-60 s), " +
+                     "its first time is " + seconds(record.x.front()));
+  if (record.x.back() < end - 1e-9)
+    throw InputError(record.file + ": the steel record ends at " + seconds(record.x.back()) +
+                     ", before the run's end at " + seconds(end) +
+                     " (give --end at most the record's last time)");
+}
 
 double Scenario::section() const {
   if (section_factor > 0) return section_factor;
@@ -46,13 +87,25 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
         "--dft: expected a positive dry film thickness (a DFT of zero protects nothing)");
   if (!(s.steel_thickness > 0)) throw InputError("--steel: expected a positive steel thickness");
   if (!(s.dt > 0) || s.dt > 30.0) throw InputError("--dt: expected 0 < dt <= 30 s");
+  // Fire tests last hours; beyond this a run means nothing and would take minutes or, for
+  // an absurd end, never start (a step count past what a long holds).
+  if (!(s.end > 0) || s.end > kLongestRun)
+    throw InputError("--end: expected a run of at most " + seconds(kLongestRun) +
+                     " (11.6 days), got " + seconds(s.end) +
+                     (s.steel_record ? " (a steel record's run lasts as long as the record unless "
+                                       "--end says less)"
+                                     : ""));
   if (s.conduction_layers < 1) throw InputError("--conduction-layers: expected at least 1");
   const double Ap_V = s.section();
   const int n = s.model == CoatingModel::MultiLayer ? s.conduction_layers : 1;
   const double slab = s.dft / n;
   const double min_rate = table.rates().front();
 
-  double Ts = 20.0, Tf = s.fire ? s.fire->temperature(0.0) : c.cone_ambient, Tsurf = 20.0;
+  const XyTable* record = s.steel_record ? &*s.steel_record : nullptr;
+  if (record) check_steel_record(*record, s.end);
+  double Ts = record ? record->at(0.0) : 20.0;
+  double Tf = s.fire ? s.fire->temperature(0.0) : c.cone_ambient;
+  double Tsurf = record && s.fire ? Tf : Ts;
   std::vector<double> T_layer(static_cast<std::size_t>(n), 20.0), T_prev = T_layer;
   std::optional<Expansion> expansion;
   if (s.expansion) expansion.emplace(c, s.dft);
@@ -75,7 +128,14 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
         R[j] = slab / table.effective(T_layer[j], rate);
         R_coating += R[j];
       }
-      if (s.fire) {
+      if (record && s.fire) { // 3.4.1: the exposed surface at the fire's temperature
+        Tsurf = Tf;
+        q = (Tf - Ts) / R_coating;
+      } else if (record) { // 3.6 with the heat the measured steel took over this step
+        q = kSteelDensity * steel_specific_heat(Ts) * s.steel_thickness *
+            (record->at(t) - record->at(t - s.dt)) / s.dt;
+        Tsurf = cone_surface_given_flux(c, s.cone_flux, q);
+      } else if (s.fire) {
         const double a = kelvin(Tf), b = kelvin(Tsurf);
         h = c.fire_convection + c.fire_emissivity * kStefan * (a * a + b * b) * (a + b);
         q = (Tf - Ts) / (1.0 / h + R_coating);
@@ -93,7 +153,9 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
     }
     const double ca = steel_specific_heat(Ts);
     double dTs;
-    if (s.fire) {
+    if (record) {
+      dTs = record->at(t) - Ts;
+    } else if (s.fire) {
       const double phi = c.specific_heat * c.density * s.dft * Ap_V / (ca * kSteelDensity);
       dTs = (Tf - Ts) * Ap_V / ((1.0 / h + R_coating) * ca * kSteelDensity * (1.0 + phi / 3.0)) *
                 s.dt -
@@ -108,7 +170,8 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
 
     double E = 1.0;
     if (expansion) {
-      double T_exp_surface = Tsurf;
+      // With a measured steel record in a furnace the surface is the fire at the step's end.
+      double T_exp_surface = record && s.fire ? Tf : Tsurf;
       if (!s.fire && c.cone_time_shift > 0) { // 3.6.1: the surface curve moved later
         surface_history.emplace_back(t, Tsurf);
         const double t_seen = t - c.cone_time_shift;
@@ -119,7 +182,7 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
       expansion->advance(s.dt, layer_temperatures(c, expansion->layers(), Ts, T_exp_surface));
       E = expansion->ratio();
     }
-    out.push_back({t, Tf, Tsurf, Ts, E, s.dft / R_coating});
+    out.push_back({t, Tf, record && s.fire ? Tf : Tsurf, Ts, E, s.dft / R_coating});
   }
   return out;
 }

@@ -16,6 +16,12 @@
 // 3.6.1.
 // The expansion layers take their temperatures from the Figure 3.7 profile between the
 // steel and the surface. Steel: EN 1993-1-2 specific heat, 7850 kg/m^3.
+// A measured steel record (Scenario::steel_record) replaces the steel model, as the thesis's
+// Chapter 3 comparisons did ("the measured steel temperatures were used as input data",
+// Section 4.1): the steel follows the record; in a furnace the exposed surface is at the
+// fire's temperature (Section 3.4.1: "the coating in contact with the fire has the same
+// temperature as the fire"); under the cone the surface comes from 3.6 with the heat the
+// record says the steel took, e sigma Tsurf^4 + h_c (Tsurf - Tinf) = e Q_e - rho_s c_s d_s dTs/dt.
 #pragma once
 
 #include "analytic/coating.hpp"
@@ -42,8 +48,15 @@ struct Scenario {
   double dt = 10.0;      // s (the thesis's 10 s)
   double end = 7200.0;   // s
   bool expansion = true; // also run the Chapter 3 expansion
+  // Measured steel temperatures (time_s -> C) in place of the steel model; see above.
+  std::optional<XyTable> steel_record;
   double section() const;
 };
+
+// A measured steel temperature record, CSV time_s,steel_C: it must start within the first
+// minute and end no earlier than `end` (s), or InputError names the file and what it lacks.
+XyTable read_steel_record(const std::string& file);
+void check_steel_record(const XyTable& record, double end);
 
 struct ScenarioSample {
   double t, T_fire, T_surface, T_steel, E, lambda_coating;

@@ -120,6 +120,21 @@ double polynomial_log10_viscosity(const std::vector<double>& coefficients, doubl
   return std::clamp(value, -3.0, 13.0);
 }
 
+HeatingCheck heating_check(const CoatingData& coating) {
+  auto final_E = [&](double rate) { return uniform_heating(coating, rate, 900.0, 10.0).back().E; };
+  return {final_E(2.0), final_E(20.0), final_E(100.0)};
+}
+
+std::string heating_line(const HeatingCheck& h) {
+  char text[240];
+  std::snprintf(text, sizeof text,
+                "Fig. 4.1, uniform heating: E = %.1f / %.1f / %.1f at 2 / 20 / 100 C/min; "
+                "100 C/min below 8: %s; 20 C/min at least 0.9 of 2 C/min: %s",
+                h.E2, h.E20, h.E100, h.E100 < 8.0 ? "met" : "MISSED",
+                h.E20 >= 0.9 * h.E2 ? "met" : "MISSED");
+  return text;
+}
+
 XyTable tabulate_viscosity(const std::vector<double>& coefficients, double T_lo, double T_hi) {
   XyTable t;
   t.file = "(fitted viscosity)";
@@ -218,6 +233,7 @@ Reconstruction reconstruct_viscosity(const CoatingData& base, const std::vector<
   fitted.viscosity_scale = 1.0;
   fitted.gas_retained = out.gas_retained;
   out.scores = score_tables(fitted, all, o.train, o.validate);
+  out.heating = heating_check(fitted);
   return out;
 }
 
@@ -259,6 +275,7 @@ void write_reconstruction(const Reconstruction& r, const CoatingData& base,
   }
   header << "\n";
   if (o.fit_gas_retained) header << "# retained gas fraction (fitted): " << r.gas_retained << "\n";
+  header << "# " << heating_line(r.heating) << "\n";
   header << "# Mean absolute percentage errors per table:\n";
   std::ostringstream table;
   print_scores(r.scores, table);

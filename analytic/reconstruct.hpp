@@ -41,8 +41,16 @@ struct TableScore {
   double mape_thesis, mape_measured, thesis_mape_measured, zhang_mape_measured;
 };
 
+// Fig. 4.1's check: the expansion under uniform heating (to 900 C) at 2, 20 and 100 C/min.
+struct HeatingCheck {
+  double E2, E20, E100;
+};
+HeatingCheck heating_check(const CoatingData& coating);
+std::string heating_line(const HeatingCheck& h); // one line: the three values and the verdicts
+
 struct Reconstruction {
   std::vector<double> coefficients;
+  HeatingCheck heating{};
   double gas_retained = 1.0;
   XyTable viscosity;
   std::vector<TableScore> scores; // training tables first

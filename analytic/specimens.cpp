@@ -2,8 +2,10 @@
 
 #include "sph/io/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -16,43 +18,63 @@ const std::vector<double>& default_rates() {
 
 std::vector<Specimen> read_specimens(const std::string& given) {
   const std::string file = given.empty() ? default_data_dir() + "/specimens.csv" : given;
+  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+  static const std::vector<std::string> required = {"id",         "heating", "steel_mm", "dft_mm",
+                                                    "measured_E", "zhang_E", "thesis_E"};
   std::vector<Specimen> out;
-  bool header = false;
+  std::vector<std::string> columns;
   for (const CsvLine& entry : read_csv_lines(file, "the specimen table")) {
     const int row = entry.line;
     const auto& cells = entry.cells;
-    if (!header) {
-      header = true;
-      if (cells != std::vector<std::string>{"id", "heating", "steel_mm", "dft_mm", "measured_E",
-                                            "zhang_E", "thesis_E"})
-        throw InputError(
-            file + ":" + std::to_string(row) +
-            ": expected the header id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E");
+    const std::string where = file + ":" + std::to_string(row) + ": ";
+    if (columns.empty()) {
+      // The seven columns of Tables 3.1-3.5, then optionally the measured records.
+      columns = cells;
+      const bool extra_ok = std::all_of(cells.begin() + std::min(cells.size(), required.size()),
+                                        cells.end(), [](const std::string& name) {
+                                          return name == "steel_history" || name == "fire_history";
+                                        });
+      if (cells.size() < required.size() ||
+          !std::equal(required.begin(), required.end(), cells.begin()) || !extra_ok)
+        throw InputError(where + "expected the header id,heating,steel_mm,dft_mm,measured_E," +
+                         "zhang_E,thesis_E (then optionally steel_history, fire_history)");
       continue;
     }
-    if (cells.size() != 7)
-      throw InputError(file + ":" + std::to_string(row) + ": expected 7 columns, got " +
-                       std::to_string(cells.size()));
+    // A trailing empty cell (no record for this specimen) is dropped by the line splitter.
+    if (cells.size() < required.size() || cells.size() > columns.size())
+      throw InputError(where + "expected " + std::to_string(required.size()) +
+                       (columns.size() > required.size() ? " to " + std::to_string(columns.size())
+                                                         : std::string()) +
+                       " columns, got " + std::to_string(cells.size()));
     Specimen sp;
     sp.id = cells[0];
     sp.heating = cells[1];
-    static const char* names[] = {"",           "",        "steel_mm", "dft_mm",
-                                  "measured_E", "zhang_E", "thesis_E"};
     double* fields[] = {nullptr,        nullptr,     &sp.steel_mm, &sp.dft_mm,
                         &sp.measured_E, &sp.zhang_E, &sp.thesis_E};
-    for (int k = 2; k < 7; ++k) {
+    for (std::size_t k = 2; k < required.size(); ++k) {
       char* end = nullptr;
       const double v = std::strtod(cells[k].c_str(), &end);
       if (end == cells[k].c_str() || *end != '\0' || !(v > 0))
-        throw InputError(file + ":" + std::to_string(row) + ": column " + std::to_string(k + 1) +
-                         " (" + names[k] + "): expected a positive number, got '" + cells[k] + "'");
+        throw InputError(where + "column " + std::to_string(k + 1) + " (" + required[k] +
+                         "): expected a positive number, got '" + cells[k] + "'");
       *fields[k] = v;
     }
     if (sp.heating != "slow" && sp.heating != "iso834" && sp.heating != "fast" &&
         sp.heating != "cone50" && sp.heating != "cone65")
-      throw InputError(file + ":" + std::to_string(row) +
-                       ": column 2 (heating): expected slow, iso834, fast, " +
+      throw InputError(where + "column 2 (heating): expected slow, iso834, fast, " +
                        "cone50 or cone65, got '" + sp.heating + "'");
+    for (std::size_t k = required.size(); k < cells.size(); ++k) {
+      if (cells[k].empty()) continue;
+      const std::string path = (folder / cells[k]).string();
+      if (columns[k] == "steel_history") {
+        sp.steel_record = read_steel_record(path);
+      } else {
+        if (sp.heating == "cone50" || sp.heating == "cone65")
+          throw InputError(where + "column " + std::to_string(k + 1) +
+                           " (fire_history): a cone specimen has no fire record");
+        sp.fire_record = FireCurve::from_csv(path);
+      }
+    }
     out.push_back(sp);
   }
   if (out.empty()) throw InputError(file + ": no specimens");
@@ -86,8 +108,12 @@ Scenario specimen_scenario(const Specimen& sp, CoatingModel model) {
     s.cone_flux = sp.heating == "cone50" ? 50e3 : 65e3;
     s.end = 3600.0;
   } else {
-    s.fire = heating_curve(sp.heating);
+    s.fire = sp.fire_record ? *sp.fire_record : heating_curve(sp.heating);
     s.end = 7200.0;
+  }
+  if (sp.steel_record) { // the test lasted as long as its record
+    s.steel_record = sp.steel_record;
+    s.end = sp.steel_record->x.back();
   }
   return s;
 }

@@ -7,6 +7,7 @@
 #include "analytic/coated_steel.hpp"
 #include "analytic/coating.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,12 @@ namespace intusph::analytic {
 struct Specimen {
   std::string id, heating; // heating: slow | iso834 | fast | cone50 | cone65
   double steel_mm, dft_mm, measured_E, zhang_E, thesis_E;
+  // Optional measured records (columns steel_history, fire_history of the table: CSV files
+  // relative to it). A steel record replaces the steel model as the thesis's comparisons
+  // did (Section 4.1), and the run lasts as long as the record; a fire record replaces the
+  // named furnace curve.
+  std::optional<XyTable> steel_record;
+  std::optional<FireCurve> fire_record;
 };
 
 std::vector<Specimen> read_specimens(const std::string& file = ""); // "" : the shipped table

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 using namespace intusph;
@@ -137,6 +138,25 @@ TEST_CASE("Thesis finding: the expansion ratio falls as the heating rate rises (
     CHECK(E < previous);
     previous = E;
   }
+}
+
+// Why Fig. 4.1 cannot be met by the tables' model (README): with 2.11 as printed the growth
+// is slowed by (S^3 - R^3)/S^3 = 1/E, so while the gas pressure is well above ambient
+// dV_b/dt = 3 V_melt Pg / (4 eta) with Pg = n Rg T / V_b, i.e. d(V_b^2)/dt = (3/2) V_melt n Rg T
+// / eta, and at a heating rate r the time at each temperature is 1/r: E ~ r^(-1/2).
+TEST_CASE("The printed cell below gas saturation expands as heating rate^(-1/2)",
+          "[analytic][expansion][quick]") {
+  CoatingData c = defaults();
+  c.viscosity = constant(1e9); // high enough that no rate reaches the gas-limited size
+  auto final_E = [&](double rate) { return uniform_heating(c, rate).back().E; };
+  const double E2 = final_E(2), E20 = final_E(20), E100 = final_E(100);
+  UNSCOPED_INFO("E " << E2 << " / " << E20 << " / " << E100 << " at 2 / 20 / 100 C/min");
+  CHECK(E2 / E20 == Catch::Approx(std::sqrt(10.0)).epsilon(0.03));
+  CHECK(E20 / E100 == Catch::Approx(std::sqrt(5.0)).epsilon(0.03));
+  // The shipped default is in this regime between 20 and 100 C/min (README: Fig. 4.1).
+  const HeatingCheck shipped = heating_check(defaults());
+  CHECK(shipped.E20 / shipped.E100 == Catch::Approx(std::sqrt(5.0)).epsilon(0.05));
+  CHECK_THAT(heating_line(shipped), ContainsSubstring("at 2 / 20 / 100 C/min; 100 C/min below 8"));
 }
 
 TEST_CASE("Thesis finding: expansion does not depend on the number of nucleation sites beyond "
@@ -374,4 +394,121 @@ TEST_CASE("reconstruct: bad splits and orders are one line and exit 2; a fit cut
                                          "limit"));
   CHECK_THAT(r.output, ContainsSubstring("nothing was written"));
   CHECK(test_support::read_file(dir / "viscosity.csv") == "the user's file\n");
+}
+
+TEST_CASE("A measured steel record replaces the steel model (thesis Section 4.1)",
+          "[analytic][steel_record]") {
+  const CoatingData c = defaults();
+  const ConductivityTable table = ConductivityTable::build(c, default_rates());
+  const auto dir = test_support::temp_dir("steel_record");
+  // The coupled model's own steel, written as a record and read back.
+  auto record_of = [&](const std::vector<ScenarioSample>& history, const std::string& name) {
+    std::ostringstream csv;
+    csv << "time_s,steel_C\n";
+    for (const auto& r : history)
+      csv << r.t << "," << std::setprecision(17) << r.T_steel << "\n";
+    test_support::write_file(dir / name, csv.str());
+    return read_steel_record((dir / name).string());
+  };
+
+  SECTION("cone: 3.6 with the measured steel's heat gives back the coupled surface") {
+    Scenario s;
+    s.cone_flux = 50e3;
+    s.end = 3600;
+    s.steel_thickness = 0.01;
+    s.dft = 0.8e-3;
+    const auto coupled = run_scenario(c, table, s);
+    s.steel_record = record_of(coupled, "cone.csv");
+    const auto measured = run_scenario(c, table, s);
+    REQUIRE(measured.size() == coupled.size());
+    double worst_surface = 0;
+    for (std::size_t k = 1; k < coupled.size(); ++k) {
+      CHECK(measured[k].T_steel == Catch::Approx(coupled[k].T_steel).margin(1e-9));
+      worst_surface =
+          std::max(worst_surface, std::abs(measured[k].T_surface - coupled[k].T_surface));
+    }
+    UNSCOPED_INFO("largest surface difference " << worst_surface << " C");
+    CHECK(worst_surface < 0.5);
+    CHECK(measured.back().E == Catch::Approx(coupled.back().E).epsilon(0.01));
+  }
+
+  SECTION("furnace: the steel follows the record and the surface is the fire (3.4.1)") {
+    Scenario s;
+    s.fire = FireCurve::named("iso834");
+    s.end = 3600;
+    s.steel_thickness = 0.01;
+    s.dft = 0.8e-3;
+    const auto coupled = run_scenario(c, table, s);
+    s.steel_record = record_of(coupled, "iso.csv");
+    const auto measured = run_scenario(c, table, s);
+    for (std::size_t k = 1; k < measured.size(); k += 37) {
+      CHECK(measured[k].T_steel == Catch::Approx(coupled[k].T_steel).margin(1e-9));
+      CHECK(measured[k].T_surface == Catch::Approx(s.fire->temperature(measured[k].t)));
+    }
+    // A cooler steel (half the rise) keeps the layers near it cooler: a different expansion.
+    std::ostringstream cooler;
+    cooler << "time_s,steel_C\n";
+    for (const auto& r : coupled)
+      cooler << r.t << "," << 20.0 + 0.5 * (r.T_steel - 20.0) << "\n";
+    test_support::write_file(dir / "cooler.csv", cooler.str());
+    s.steel_record = read_steel_record((dir / "cooler.csv").string());
+    const auto cool = run_scenario(c, table, s);
+    CHECK(cool.back().T_steel < measured.back().T_steel - 100);
+    CHECK(std::abs(cool.back().E / measured.back().E - 1.0) > 0.01);
+  }
+
+  SECTION("a specimen table may name records; the run lasts as long as the record") {
+    test_support::write_file(dir / "short.csv", "time_s,steel_C\n0,20\n1800,300\n");
+    test_support::write_file(
+        dir / "specimens.csv",
+        "id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E,steel_history\n"
+        "B08ISO,iso834,10,0.867,23.0,25.7,28.47,short.csv\n"
+        "B08L1,cone50,10,0.8085,47,35.3,48.7\n");
+    const auto all = read_specimens((dir / "specimens.csv").string());
+    REQUIRE(all.size() == 2);
+    REQUIRE(all[0].steel_record);
+    CHECK_FALSE(all[1].steel_record);
+    const Scenario s = specimen_scenario(all[0]);
+    CHECK(s.end == 1800);
+    const auto history = run_scenario(c, table, s);
+    CHECK(history.back().T_steel == Catch::Approx(300));
+    CHECK(history[90].T_steel == Catch::Approx(160)); // 900 s: halfway from 20 to 300 C
+  }
+
+  SECTION("bad records: one line naming the file") {
+    test_support::write_file(dir / "late.csv", "time_s,steel_C\n120,20\n600,100\n");
+    Scenario s;
+    s.fire = FireCurve::named("iso834");
+    s.end = 600;
+    s.steel_record = read_steel_record((dir / "late.csv").string());
+    CHECK_THROWS_WITH(run_scenario(c, table, s),
+                      ContainsSubstring("late.csv: the steel record must start within the first "
+                                        "minute"));
+    test_support::write_file(dir / "ok.csv", "time_s,steel_C\n0,20\n600,100\n");
+    s.steel_record = read_steel_record((dir / "ok.csv").string());
+    s.end = 1200;
+    CHECK_THROWS_WITH(run_scenario(c, table, s),
+                      ContainsSubstring("ok.csv: the steel record ends at 600 s, before the run's "
+                                        "end at 1200 s"));
+    test_support::write_file(dir / "hot.csv", "time_s,steel_C\n0,20\n600,1e6\n");
+    CHECK_THROWS_WITH(read_steel_record((dir / "hot.csv").string()),
+                      ContainsSubstring("hot.csv:3: column 2 (steel_C)"));
+    test_support::write_file(dir / "bad_specimens.csv",
+                             "id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E,steel\n");
+    CHECK_THROWS_WITH(read_specimens((dir / "bad_specimens.csv").string()),
+                      ContainsSubstring("bad_specimens.csv:1: expected the header"));
+    const std::string exe = INTUSPH_ANALYTIC_EXE;
+    const auto cli = test_support::run(exe + " expansion --fire iso834 --steel-history " +
+                                       (dir / "ok.csv").string() + " --end 1200");
+    CHECK(cli.status == 2);
+    CHECK_THAT(cli.output, ContainsSubstring("before the run's end at 1200 s"));
+    const auto rate = test_support::run(exe + " expansion --heating-rate 10 --steel-history " +
+                                        (dir / "ok.csv").string());
+    CHECK(rate.status == 2);
+    CHECK_THAT(rate.output, ContainsSubstring("--steel-history: not with --heating-rate"));
+    // A run's length is bounded (1e308 s once ran no step at all and reported E = 1).
+    const auto forever = test_support::run(exe + " expansion --fire iso834 --end 1e308");
+    CHECK(forever.status == 2);
+    CHECK_THAT(forever.output, ContainsSubstring("--end: expected a run of at most 1e+06 s"));
+  }
 }

@@ -42,7 +42,15 @@ public:
         ->check(finite_positive());
     expansion->add_option("--model", expansion_model,
                           "coating heat transfer: one-layer | multi-layer (default)");
-    expansion->add_option("--end", expansion_end, "end time, s (default 7200 furnace, 3600 cone)")
+    expansion
+        ->add_option("--steel-history", steel_history,
+                     "measured steel temperatures, CSV time_s,steel_C, in place of the steel "
+                     "model (as the thesis's Chapter 3; the surface is then the fire's "
+                     "temperature, or 3.6 with the steel's measured heat under the cone)")
+        ->check(CLI::ExistingFile);
+    expansion
+        ->add_option("--end", expansion_end,
+                     "end time, s (default 7200 furnace, 3600 cone, or the steel record's end)")
         ->check(finite_positive());
     expansion
         ->add_option("--T-end", expansion_T_end,
@@ -60,6 +68,8 @@ public:
         (!specimen_id.empty()) + (!expansion_fire.empty()) + (cone_flux > 0) + (heating_rate > 0);
     if (modes != 1)
       throw InputError("expansion: give exactly one of --specimen, --fire, --cone, --heating-rate");
+    if (heating_rate > 0 && !steel_history.empty())
+      throw InputError("--steel-history: not with --heating-rate (uniform heating has no steel)");
     if (heating_rate > 0) {
       const auto rows = uniform_heating(coating, heating_rate, expansion_T_end, 10.0);
       csv << "# intusph-analytic expansion: uniform heating " << heating_rate << " C/min\n";
@@ -92,6 +102,11 @@ public:
         throw InputError("--model: expected one-layer or multi-layer, got '" + expansion_model +
                          "'");
       sc.model = expansion_model == "one-layer" ? CoatingModel::OneLayer : CoatingModel::MultiLayer;
+      if (!steel_history.empty()) {
+        sc.steel_record = read_steel_record(steel_history);
+        sc.end = sc.steel_record->x.back();
+        label += ", measured steel " + steel_history;
+      }
       if (expansion_end > 0) sc.end = expansion_end;
       const ConductivityTable table = ConductivityTable::build(coating, default_rates());
       const auto history = run_scenario(coating, table, sc);
@@ -111,7 +126,8 @@ public:
 
 private:
   CoatingFlags expansion_flags;
-  std::string specimen_id, expansion_fire, specimens_file, expansion_model = "multi-layer";
+  std::string specimen_id, expansion_fire, specimens_file, steel_history,
+      expansion_model = "multi-layer";
   double heating_rate = 0, cone_flux = 0, steel_mm = 10, dft_mm = 1.0, expansion_end = 0,
          expansion_T_end = 900;
 };
@@ -136,23 +152,37 @@ public:
            "of the run,"
            " multi-layer, profile "
         << to_string(coating.profile) << ")\n";
-    csv << "id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E,ours_E\n";
-    for (const auto& r : rows)
+    csv << "id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E,ours_E,steel\n";
+    int measured_steel = 0;
+    for (const auto& r : rows) {
       csv << r.specimen.id << "," << r.specimen.heating << "," << r.specimen.steel_mm << ","
           << r.specimen.dft_mm << "," << r.specimen.measured_E << "," << r.specimen.zhang_E << ","
-          << r.specimen.thesis_E << "," << r.ours << "\n";
-    std::fprintf(stderr, "%-8s %9s %9s %9s   (mean absolute percentage error against measured)\n",
-                 "table", "Zhang", "thesis", "ours");
+          << r.specimen.thesis_E << "," << r.ours << ","
+          << (r.specimen.steel_record ? "measured" : "model") << "\n";
+      measured_steel += r.specimen.steel_record ? 1 : 0;
+    }
+    std::fprintf(stderr, "mean absolute percentage errors: Zhang, thesis and ours against "
+                         "measured; ours against the thesis's column\n");
+    std::fprintf(stderr, "%-8s %9s %9s %9s %14s\n", "table", "Zhang", "thesis", "ours",
+                 "ours v thesis");
     for (const char* h : {"slow", "iso834", "fast", "cone50", "cone65"}) {
       std::vector<TableRow> part;
       for (const auto& r : rows)
         if (r.specimen.heating == h) part.push_back(r);
       if (part.empty()) continue;
-      std::fprintf(stderr, "%-8s %8.1f%% %8.1f%% %8.1f%%\n", h,
+      double against_thesis = 0;
+      for (const auto& r : part)
+        against_thesis += std::abs(r.ours / r.specimen.thesis_E - 1.0);
+      std::fprintf(stderr, "%-8s %8.1f%% %8.1f%% %8.1f%% %13.1f%%\n", h,
                    mape(part, [](const TableRow& r) { return r.specimen.zhang_E; }),
                    mape(part, [](const TableRow& r) { return r.specimen.thesis_E; }),
-                   mape(part, [](const TableRow& r) { return r.ours; }));
+                   mape(part, [](const TableRow& r) { return r.ours; }),
+                   100.0 * against_thesis / double(part.size()));
     }
+    std::fprintf(stderr,
+                 "steel: %d of %zu specimens on measured records (steel_history), the rest on "
+                 "the steel model; the thesis used the measured steel of every test\n",
+                 measured_steel, rows.size());
   }
 
 private:

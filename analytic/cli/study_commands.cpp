@@ -182,6 +182,7 @@ public:
     csv << "# intusph-analytic reconstruct: " << r.evaluations << " evaluations, " << r.stop_reason
         << "; rms ln(E_ours/E_thesis) on training " << r.rms_log_residual << "\n";
     print_scores(r.scores, csv);
+    csv << heating_line(r.heating) << "\n";
     if (!r.converged) {
       std::fprintf(stderr, "%s", csv.str().c_str());
       throw std::runtime_error("reconstruct: the fit did not converge (" + r.stop_reason +
