@@ -15,6 +15,11 @@ include(GNUInstallDirs)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_compile_options(-Wall -Wextra)
+  # Value-safe floating point (no -ffast-math): sqrt need not set errno, and arithmetic may
+  # be done ahead of a branch (intusph never reads errno or traps on FP exceptions). Without
+  # these the compiler keeps the pair loops scalar: a sqrt is a possible library call, and a
+  # multiply after a max() cannot be if-converted. Results are the same to the bit.
+  add_compile_options(-fno-math-errno -fno-trapping-math)
 endif()
 
 # Sanitizers (-DINTUSPH_SANITIZE=ON: AddressSanitizer + UndefinedBehaviorSanitizer for the

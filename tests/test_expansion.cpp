@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 using namespace intusph;
@@ -410,13 +411,19 @@ TEST_CASE("A measured steel record replaces the steel model (thesis Section 4.1)
     test_support::write_file(dir / name, csv.str());
     return read_steel_record((dir / name).string());
   };
-
-  SECTION("cone: 3.6 with the measured steel's heat gives back the coupled surface") {
+  // A 10 mm plate with 0.8 mm of coating for an hour, under the cone or in a furnace.
+  auto plate = [](std::optional<FireCurve> fire) {
     Scenario s;
+    s.fire = std::move(fire);
     s.cone_flux = 50e3;
     s.end = 3600;
     s.steel_thickness = 0.01;
     s.dft = 0.8e-3;
+    return s;
+  };
+
+  SECTION("cone: 3.6 with the measured steel's heat gives back the coupled surface") {
+    Scenario s = plate(std::nullopt);
     const auto coupled = run_scenario(c, table, s);
     s.steel_record = record_of(coupled, "cone.csv");
     const auto measured = run_scenario(c, table, s);
@@ -433,11 +440,7 @@ TEST_CASE("A measured steel record replaces the steel model (thesis Section 4.1)
   }
 
   SECTION("furnace: the steel follows the record and the surface is the fire (3.4.1)") {
-    Scenario s;
-    s.fire = FireCurve::named("iso834");
-    s.end = 3600;
-    s.steel_thickness = 0.01;
-    s.dft = 0.8e-3;
+    Scenario s = plate(FireCurve::named("iso834"));
     const auto coupled = run_scenario(c, table, s);
     s.steel_record = record_of(coupled, "iso.csv");
     const auto measured = run_scenario(c, table, s);

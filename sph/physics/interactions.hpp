@@ -26,8 +26,38 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
+#include <vector>
 
 namespace intusph {
+
+// The neighbour values the rates read, gathered in pair order (one per thread, reused; it
+// grows to the largest neighbour count and then never allocates). `coefficient` is the
+// neighbour phase's alpha (artificial viscosity) or nu (laminar).
+template <int Dim, class Real> struct NeighbourValues {
+  std::vector<Real> v[Dim], rho, p, mass, cs, coefficient;
+  template <class Coefficient>
+  void fill(const ParticleState<Dim, Real>& s, const std::uint32_t* js, std::size_t n,
+            Coefficient&& coefficient_of) {
+    if (rho.size() < n) {
+      const std::size_t grown = std::max(n, 2 * rho.size());
+      for (auto* a : {&rho, &p, &mass, &cs, &coefficient})
+        a->resize(grown);
+      for (int d = 0; d < Dim; ++d)
+        v[d].resize(grown);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t j = js[k];
+      for (int d = 0; d < Dim; ++d)
+        v[d][k] = s.v[d][j];
+      rho[k] = s.rho[j];
+      p[k] = s.p[j];
+      mass[k] = s.mass[j];
+      cs[k] = s.cs[j];
+      coefficient[k] = coefficient_of(s.phase[j]);
+    }
+  }
+};
 
 struct RateSummary {
   double max_visc_rate = 0.0; // max over pairs of v_ij . r_ij / (r^2 + eta^2), time-step 5.83
@@ -53,7 +83,7 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
   for_each_particle<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
     const bool fluid_i = s.kind[i] == kFluid;
     const Real rho_i = s.rho[i];
-    const Real pr_i = s.p[i] / (rho_i * rho_i);
+    const Real pr_i = s.p[i] / (rho_i * rho_i), inv_rho_i = Real(1.0) / rho_i;
     const int phase_i = s.phase[i];
     const Real alpha_i = alpha_of(phase_i);
     const Real nu_i = nu_of(phase_i);
@@ -69,84 +99,128 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
       for (int k = 0; k < Dim * Dim; ++k)
         L[k] = s.correction[k][i];
 
-    double xi[Dim];
+    // The interacting neighbours first (boundary particles gain density from fluid
+    // neighbours only), then the physics vectorised over them: each lane keeps partial sums,
+    // combined in a fixed order, so the result is the same for any number of threads.
+    thread_local PairList<Dim, Real> pairs;
+    thread_local NeighbourValues<Dim, Real> nv;
+    neighbours.gather(pairs, [&](std::uint32_t j) { return fluid_i || s.kind[j] == kFluid; });
+    const std::uint32_t* pair_j = pairs.j.data();
+    const Real* pair_r2 = pairs.r2.data();
+    const Real* pair_dx[Dim];
     for (int d = 0; d < Dim; ++d)
-      xi[d] = s.x[d][i];
-    // Vectorised over the candidates of each neighbour range (contiguous in memory): the
-    // distance test is a mask, each lane keeps partial sums, combined in a fixed order, so
-    // the result is the same for any number of threads.
-    neighbours.for_each_range([&](std::uint32_t begin, std::uint32_t end, const double* shift) {
-#pragma omp simd reduction(+ : count, drho, acc[:Dim], xsph[:Dim]) reduction(max : visc_rate)
-      for (std::uint32_t j = begin; j < end; ++j) {
-        Real dx[Dim];
-        double r2_exact = 0.0;
-        for (int d = 0; d < Dim; ++d) {
-          const double dx_exact = xi[d] - (s.x[d][j] + shift[d]);
-          r2_exact += dx_exact * dx_exact;
-          dx[d] = static_cast<Real>(dx_exact);
-        }
-        // Boundary particles gain density from fluid neighbours only.
-        if (!(r2_exact < support2 && r2_exact >= 1e-18 && j != i &&
-              (fluid_i || s.kind[j] == kFluid)))
-          continue;
-        const Real r2 = static_cast<Real>(r2_exact);
-        ++count;
-        const Real rad = std::sqrt(r2);
-        const Real F = kernel.grad_factor(rad); // grad_i W_ij = F dx
-        Real grad[Dim];
-        kernel_gradient<Dim, Corrected>(L, F, dx, grad);
-        Real dv[Dim], dot_vr = Real(0.0), dot_v_grad = Real(0.0), dot_r_grad = Real(0.0);
-        for (int d = 0; d < Dim; ++d) {
-          dv[d] = vi[d] - s.v[d][j];
-          dot_vr += dv[d] * dx[d];
-          dot_v_grad += dv[d] * grad[d];
-          dot_r_grad += dx[d] * grad[d];
-        }
-        visc_rate = std::max(visc_rate, dot_vr / (r2 + eta2));
-        const Real m_j = s.mass[j];
-        const Real rho_j = s.rho[j];
-        if constexpr (Cont == ContinuityForm::Standard)
-          drho += m_j * dot_v_grad;
-        else
-          drho += (m_j / rho_j) * dot_v_grad;
-        if (!fluid_i) continue;
-
-        const Real pr_j = s.p[j] / (rho_j * rho_j);
-        // 5.43 (SPHysics) for one fluid; the multiphase form 5.39/5.65 uses
-        // (P_i + P_j) / (rho_i rho_j), which stays smooth across a density jump.
-        Real p_v =
-            Cont == ContinuityForm::Standard ? pr_i + pr_j : (s.p[i] + s.p[j]) / (rho_i * rho_j);
-        if constexpr (Kernel::tensile_correction) {
-          Real fab = kernel.w(rad) * inv_w_delta_p;
-          fab *= fab;
-          fab *= fab;
-          const Real tensile_j = s.p[j] > 0 ? Real(0.01) * pr_j : Real(0.2) * std::fabs(pr_j);
-          p_v += (tensile_i + tensile_j) * fab;
-        }
-        const Real inv_rho_bar = Real(2.0) / (rho_i + rho_j);
-        if constexpr (Visc == ViscosityModel::Artificial) {
-          // Only approaching pairs (v_ij . r_ij < 0) are damped: a select, not a branch.
-          const Real mu = dot_vr <= Real(0.0) ? h * dot_vr / (r2 + eta2) : Real(0.0);
-          const Real alpha = Real(0.5) * (alpha_i + alpha_of(s.phase[j]));
-          const Real c_bar = Real(0.5) * (cs_i + s.cs[j]);
-          p_v += -alpha * c_bar * mu * inv_rho_bar;
-        }
-        for (int d = 0; d < Dim; ++d)
-          acc[d] -= m_j * p_v * grad[d];
-        if constexpr (Visc == ViscosityModel::Laminar) {
-          const Real nu_j = nu_of(s.phase[j]);
-          const Real nu_ij = nu_i + nu_j > 0 ? Real(2.0) * nu_i * nu_j / (nu_i + nu_j) : Real(0.0);
-          const Real lam = m_j * Real(2.0) * nu_ij * inv_rho_bar * dot_r_grad / (r2 + eta2);
-          for (int d = 0; d < Dim; ++d)
-            acc[d] += lam * dv[d];
-        }
-        if (with_xsph) {
-          const Real wx = m_j * kernel.w(rad) * inv_rho_bar;
-          for (int d = 0; d < Dim; ++d)
-            xsph[d] -= wx * dv[d];
-        }
-      }
+      pair_dx[d] = pairs.dx[d].data();
+    const std::size_t n_pairs = pairs.n;
+    count = static_cast<std::uint32_t>(n_pairs);
+    // What the physics reads of each neighbour, copied next to each other, so the pair loop
+    // below reads memory in order only and vectorises (no gathers in it).
+    nv.fill(s, pair_j, n_pairs, [&](int phase) {
+      return Visc == ViscosityModel::Artificial ? alpha_of(phase) : nu_of(phase);
     });
+    const Real* v_j[Dim];
+    for (int d = 0; d < Dim; ++d)
+      v_j[d] = nv.v[d].data();
+    const Real *rho_js = nv.rho.data(), *p_js = nv.p.data(), *m_js = nv.mass.data(),
+               *cs_js = nv.cs.data(), *coef_js = nv.coefficient.data();
+    // One loop per case (fluid or boundary i, with or without XSPH), each without branches,
+    // so the compiler vectorises it.
+    auto pair_loop = [&](auto fluid_tag, auto xsph_tag) {
+      constexpr bool fluid = decltype(fluid_tag)::value, with_x = decltype(xsph_tag)::value;
+      // In chunks, each chunk's time-step criteria kept on the stack, where the compiler
+      // knows no neighbour array can reach them, and their max taken after the chunk (a max
+      // reduction of doubles would keep the loop scalar).
+      constexpr std::size_t kChunk = 64;
+      for (std::size_t first = 0; first < n_pairs; first += kChunk) {
+        const std::size_t last = std::min(n_pairs, first + kChunk);
+        Real chunk_visc[kChunk];
+#pragma omp simd reduction(+ : drho, acc[:Dim], xsph[:Dim])
+        for (std::size_t k = first; k < last; ++k) {
+          Real dx[Dim];
+          for (int d = 0; d < Dim; ++d)
+            dx[d] = pair_dx[d][k];
+          const Real r2 = pair_r2[k];
+          const Real rad = std::sqrt(r2);
+          const Real F = kernel.grad_factor(rad); // grad_i W_ij = F dx
+          Real grad[Dim];
+          kernel_gradient<Dim, Corrected>(L, F, dx, grad);
+          Real dv[Dim], dot_vr = Real(0.0), dot_v_grad = Real(0.0), dot_r_grad = Real(0.0);
+          for (int d = 0; d < Dim; ++d) {
+            dv[d] = vi[d] - v_j[d][k];
+            dot_vr += dv[d] * dx[d];
+            dot_v_grad += dv[d] * grad[d];
+            dot_r_grad += dx[d] * grad[d];
+          }
+          const Real m_j = m_js[k];
+          const Real rho_j = rho_js[k];
+          const Real p_j = p_js[k];
+          // The four reciprocals a pair needs, 1/(r^2 + eta^2), 1/(rho_i + rho_j), 1/rho_j and
+          // 1/rho_j^2, from one division: the divider, not the arithmetic, bounds this loop.
+          const Real soft_r2 = r2 + eta2, rho_sum = rho_i + rho_j;
+          const Real inv_all = Real(1.0) / (soft_r2 * rho_sum * rho_j * rho_j);
+          const Real inv_rho_j = inv_all * soft_r2 * rho_sum * rho_j;
+          const Real inv_soft_r2 = inv_all * rho_sum * rho_j * rho_j;
+          // The time-step criterion's max is taken after the loop: a max reduction of doubles
+          // would keep the loop scalar (IEEE max is not associative for the compiler).
+          const Real visc_criterion = dot_vr * inv_soft_r2;
+          if constexpr (Cont == ContinuityForm::Standard)
+            drho += m_j * dot_v_grad;
+          else
+            drho += (m_j * inv_rho_j) * dot_v_grad;
+          if constexpr (fluid) {
+            const Real pr_j = p_j * inv_rho_j * inv_rho_j;
+            // 5.43 (SPHysics) for one fluid; the multiphase form 5.39/5.65 uses
+            // (P_i + P_j) / (rho_i rho_j), which stays smooth across a density jump.
+            Real p_v = Cont == ContinuityForm::Standard ? pr_i + pr_j
+                                                        : (s.p[i] + p_j) * inv_rho_i * inv_rho_j;
+            if constexpr (Kernel::tensile_correction) {
+              Real fab = kernel.w(rad) * inv_w_delta_p;
+              fab *= fab;
+              fab *= fab;
+              // Both sides computed, then selected: no branch in the loop.
+              const Real tensile_pos = Real(0.01) * pr_j, tensile_neg = Real(0.2) * std::fabs(pr_j);
+              const Real tensile_j = p_j > 0 ? tensile_pos : tensile_neg;
+              p_v += (tensile_i + tensile_j) * fab;
+            }
+            const Real inv_rho_bar = Real(2.0) * inv_all * soft_r2 * rho_j * rho_j;
+            if constexpr (Visc == ViscosityModel::Artificial) {
+              // Only approaching pairs (v_ij . r_ij < 0) are damped: a select, not a branch.
+              const Real mu = h * std::min(dot_vr, Real(0.0)) * inv_soft_r2;
+              const Real alpha = Real(0.5) * (alpha_i + coef_js[k]);
+              const Real c_bar = Real(0.5) * (cs_i + cs_js[k]);
+              p_v += -alpha * c_bar * mu * inv_rho_bar;
+            }
+            for (int d = 0; d < Dim; ++d)
+              acc[d] -= m_j * p_v * grad[d];
+            if constexpr (Visc == ViscosityModel::Laminar) {
+              const Real nu_j = coef_js[k];
+              // (nu_i = nu_j = 0 gives 0 / 1: no branch in the loop.)
+              const Real nu_sum = nu_i + nu_j;
+              const Real nu_ij =
+                  Real(2.0) * nu_i * nu_j / (nu_sum > Real(0.0) ? nu_sum : Real(1.0));
+              const Real lam = m_j * Real(2.0) * nu_ij * inv_rho_bar * dot_r_grad * inv_soft_r2;
+              for (int d = 0; d < Dim; ++d)
+                acc[d] += lam * dv[d];
+            }
+            if constexpr (with_x) {
+              const Real wx = m_j * kernel.w(rad) * inv_rho_bar;
+              for (int d = 0; d < Dim; ++d)
+                xsph[d] -= wx * dv[d];
+            }
+          }
+          chunk_visc[k - first] = visc_criterion;
+        }
+        for (std::size_t k = 0; k < last - first; ++k)
+          visc_rate = std::max(visc_rate, chunk_visc[k]);
+      }
+    };
+    using yes = std::true_type;
+    using no = std::false_type;
+    if (!fluid_i)
+      pair_loop(no{}, no{});
+    else if (with_xsph)
+      pair_loop(yes{}, yes{});
+    else
+      pair_loop(yes{}, no{});
     s.drho[i] = Cont == ContinuityForm::Standard ? drho : rho_i * drho;
     s.visc_rate[i] = visc_rate;
     s.neighbour_count[i] = count;

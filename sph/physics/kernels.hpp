@@ -10,6 +10,8 @@
 
 #include "sph/io/params.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 
@@ -68,18 +70,19 @@ template <int Dim, class Real = double> struct Wendland {
   explicit Wendland(double h_)
       : h(h_), alpha(Dim == 2 ? 7.0 / (4.0 * pi * h_ * h_) : 21.0 / (16.0 * pi * h_ * h_ * h_)),
         inv_h(1.0 / h_) {}
+  // Branch-free (t is clamped at 0 beyond the support), so pair loops that call these
+  // vectorise: a compiler may not speculate floating-point work past a branch.
   Real w(Real r) const {
     const Real q = r * inv_h;
-    if (q >= Real(2.0)) return Real(0.0);
-    const Real t = Real(1.0) - Real(0.5) * q;
+    const Real t = std::max(Real(0.0), Real(1.0) - Real(0.5) * q);
     const Real t2 = t * t;
     return alpha * t2 * t2 * (Real(2.0) * q + Real(1.0));
   }
+  // -5 alpha q t^3 / (h r) with q / r = 1 / h: no division in the pair loop.
   Real grad_factor(Real r) const {
     const Real q = r * inv_h;
-    if (q >= Real(2.0)) return Real(0.0);
-    const Real t = Real(1.0) - Real(0.5) * q;
-    return -Real(5.0) * alpha * inv_h * q * t * t * t / r;
+    const Real t = std::max(Real(0.0), Real(1.0) - Real(0.5) * q);
+    return -Real(5.0) * alpha * inv_h * inv_h * t * t * t;
   }
   static constexpr bool tensile_correction = false;
   Real w_delta_p() const { return Real(1.0); }

@@ -6,16 +6,41 @@
 // (periodic images included) and r2 = |dx|^2; for_each_if(wanted, f) filters j first.
 // dx and r2 are taken in double from the double positions, then given to f in the state's
 // precision Real (float on the fast path: the difference of two nearby positions is exact).
-// Neighbours are visited in a fixed order, so
-// every per-particle sum is the same for any number of threads.
+// neighbours.gather(list, wanted) lists the interacting neighbours instead (compacted, in the
+// same order), for a pass that vectorises its physics over them (interactions.hpp).
+// Neighbours are visited in a fixed order, so every per-particle sum is the same for any
+// number of threads.
 #pragma once
 
 #include "sph/physics/cell_list.hpp"
 #include "sph/physics/particle_state.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <type_traits>
+#include <vector>
 
 namespace intusph {
+
+// The interacting neighbours of one particle, compacted (structure of arrays): j, dx = x_i - x_j
+// and r2 in the state's precision, in the neighbours' fixed order. One per thread, reused: it
+// grows to the largest candidate count and then never allocates.
+template <int Dim, class Real> struct PairList {
+  std::size_t n = 0;
+  std::vector<std::uint32_t> j;
+  std::vector<Real> dx[Dim], r2;
+  std::vector<std::uint32_t> keep, range; // scratch: the distance test, each pair's range
+  void reserve(std::size_t candidates) {
+    if (j.size() >= candidates) return;
+    const std::size_t grown = std::max(candidates, 2 * j.size());
+    j.resize(grown);
+    keep.resize(grown);
+    range.resize(grown);
+    r2.resize(grown);
+    for (int d = 0; d < Dim; ++d)
+      dx[d].resize(grown);
+  }
+};
 
 template <int Dim, class Real = double> class Neighbours {
 public:
@@ -56,12 +81,95 @@ public:
     }
   }
 
-  // The candidate ranges themselves, for a pass that vectorises over them (interactions.hpp):
-  // f(begin, end, shift) for each neighbour range in order; the pass makes the distance test
-  // and skips the particle itself.
-  template <class F> void for_each_range(F&& f) const {
+  // Fills `out` with the neighbours within the support for which wanted(j) holds, in the
+  // order for_each visits them, so a pass can vectorise its physics over interacting pairs
+  // only (about a sixth of the candidates in 3-D) rather than mask it over every candidate.
+  // Three steps: the distance test vectorised over each range's contiguous candidates, the
+  // kept indices listed without a branch, then the separations of the kept pairs.
+  template <class P> void gather(PairList<Dim, Real>& out, P&& wanted) const {
+    double xi[Dim];
+    for (int d = 0; d < Dim; ++d)
+      xi[d] = s_.x[d][i_];
+    std::size_t candidates = 0;
     for (int r = 0; r < count_; ++r)
-      f(ranges_[r].begin, ranges_[r].end, ranges_[r].shift.data());
+      candidates += ranges_[r].end - ranges_[r].begin;
+    out.reserve(candidates);
+    std::size_t n = 0;
+    std::uint32_t* js = out.j.data();
+    Real* r2s = out.r2.data();
+    Real* dxs[Dim];
+    for (int d = 0; d < Dim; ++d)
+      dxs[d] = out.dx[d].data();
+    std::uint32_t* keep = out.keep.data();
+    std::uint32_t* range_of = out.range.data();
+    const double* x[Dim];
+    for (int d = 0; d < Dim; ++d)
+      x[d] = s_.x[d].data();
+    bool periodic_image = false;
+    for (int r = 0; r < count_; ++r)
+      for (int d = 0; d < Dim; ++d)
+        periodic_image = periodic_image || ranges_[r].shift[d] != 0.0;
+    for (int r = 0; r < count_; ++r) {
+      const auto& range = ranges_[r];
+      const std::uint32_t begin = range.begin, length = range.end - range.begin;
+      double shifted[Dim];
+      for (int d = 0; d < Dim; ++d)
+        shifted[d] = xi[d] - range.shift[d];
+        // The distance test, vectorised over the range (contiguous candidates)...
+#pragma omp simd
+      for (std::uint32_t c = 0; c < length; ++c) {
+        const std::uint32_t j = begin + c;
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          const double dx = shifted[d] - x[d][j];
+          r2 += dx * dx;
+        }
+        keep[c] = (r2 < support2_) & (r2 >= 1e-18) & (j != i_) & bool(wanted(j));
+      }
+      // ...then the kept ones listed one after another (branch-free; the range only where a
+      // periodic image shifts it)...
+      if (periodic_image)
+        for (std::uint32_t c = 0; c < length; ++c) {
+          js[n] = begin + c;
+          range_of[n] = static_cast<std::uint32_t>(r);
+          n += keep[c];
+        }
+      else
+        for (std::uint32_t c = 0; c < length; ++c) {
+          js[n] = begin + c;
+          n += keep[c];
+        }
+    }
+    // ...and their separations.
+    if (periodic_image) {
+      double shift[CellList<Dim>::kMaxRanges][Dim];
+      for (int r = 0; r < count_; ++r)
+        for (int d = 0; d < Dim; ++d)
+          shift[r][d] = xi[d] - ranges_[r].shift[d];
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t j = js[k], r = range_of[k];
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          const double dx = shift[r][d] - x[d][j];
+          dxs[d][k] = static_cast<Real>(dx);
+          r2 += dx * dx;
+        }
+        r2s[k] = static_cast<Real>(r2);
+      }
+    } else {
+#pragma omp simd
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t j = js[k];
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          const double dx = xi[d] - x[d][j];
+          dxs[d][k] = static_cast<Real>(dx);
+          r2 += dx * dx;
+        }
+        r2s[k] = static_cast<Real>(r2);
+      }
+    }
+    out.n = n;
   }
 
   // True when some candidate neighbour (in the neighbour cells, before any distance test)
