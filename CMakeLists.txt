@@ -70,7 +70,8 @@ add_subdirectory(postprocess)
 
 # ---- install: executables, the analytic material data, the shipped cases and the reference
 # data (the validation report runs on them), found at run time relative to PREFIX/bin.
-install(TARGETS intusph-gen intusph-sph intusph-analytic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS intusph-gen intusph-sph intusph-analytic ${INTUSPH_ISA_LEVELS}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(INTUSPH_SHARE_DESTINATION ${CMAKE_INSTALL_DATADIR}/intusph)
 install(DIRECTORY analytic/data/ DESTINATION ${INTUSPH_SHARE_DESTINATION}/analytic)
 install(DIRECTORY cases/ DESTINATION ${INTUSPH_SHARE_DESTINATION}/cases

@@ -20,6 +20,11 @@ intusph-gen "$share/cases/hydrostatic_tank_2d/case.yaml" -o run > gen.log
 intusph-sph run --steps 5 --quiet > sph.log
 grep -q '"exit_reason": "step limit"' run/summary.json
 grep -q '"steps": 5,' run/summary.json
+# The installed AVX2 build is found beside intusph-sph and chosen where the CPU runs it.
+if [ -x "$prefix/bin/intusph-sph-x86-64-v3" ] && grep -qw avx2 /proc/cpuinfo &&
+   grep -qw fma /proc/cpuinfo && grep -qw bmi2 /proc/cpuinfo; then
+  grep -q '"isa": "x86-64-v3"' run/summary.json
+fi
 intusph-analytic tables -o tables.csv 2> tables.log
 grep -q '^B08ISO,' tables.csv
 grep -q 'mean absolute percentage error' tables.log

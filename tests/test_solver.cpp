@@ -11,6 +11,7 @@
 #include "sph/solver/solver.hpp"
 #include "test_support.hpp"
 
+#include <catch2/catch_approx.hpp>
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/generators/catch_generators.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
@@ -364,6 +365,32 @@ TEST_CASE("The precision of the case reaches the solver, and --precision overrid
   const auto bad = solve(dir / "run", "--steps 2 --precision half");
   CHECK(bad.status == 2);
   CHECK_THAT(bad.output, ContainsSubstring("--precision"));
+}
+
+TEST_CASE("Run-time ISA dispatch: the AVX2 build where the CPU runs it; INTUSPH_ISA chooses",
+          "[sph][isa][quick]") {
+  const auto dir = test_support::temp_dir("isa");
+  for (const char* name : {"baseline", "chosen"})
+    REQUIRE(test_support::run(kGen + " '" + source("cases/taylor_green_2d/case.yaml").string() +
+                              "' -o '" + (dir / name).string() + "'")
+                .status == 0);
+  const auto baseline =
+      test_support::run("INTUSPH_ISA=baseline " + kSph + " '" + (dir / "baseline").string() +
+                        "' --quiet --no-vtu --steps 30");
+  REQUIRE(baseline.status == 0);
+  CHECK(summary_field(dir / "baseline", "isa") == "x86-64");
+  REQUIRE(solve(dir / "chosen", "--no-vtu --steps 30").status == 0);
+  const std::string chosen = summary_field(dir / "chosen", "isa");
+  UNSCOPED_INFO("this CPU runs the " << chosen << " build");
+  CHECK((chosen == "x86-64" || chosen == "x86-64-v3"));
+  // The same physics: the builds differ only in how the sums are grouped (and FMA rounding).
+  CHECK(summary_field(dir / "chosen", "steps") == summary_field(dir / "baseline", "steps"));
+  CHECK(std::stod(summary_field(dir / "chosen", "physical_time_s")) ==
+        Catch::Approx(std::stod(summary_field(dir / "baseline", "physical_time_s"))).epsilon(1e-9));
+  const auto bad = test_support::run("INTUSPH_ISA=avx9000 " + kSph + " '" +
+                                     (dir / "baseline").string() + "' --quiet --steps 1");
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.output, ContainsSubstring("INTUSPH_ISA: expected baseline or x86-64-v3"));
 }
 
 TEST_CASE("One and two threads give the same run, bit for bit, in both precisions",

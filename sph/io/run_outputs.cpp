@@ -1,4 +1,5 @@
 #include "sph/io/run_outputs.hpp"
+#include "sph/solver/isa_dispatch.hpp"
 
 #include "sph/io/error.hpp"
 #include "sph/io/install_layout.hpp"
@@ -336,12 +337,12 @@ void RunOutputs<Dim, Real>::summary(const ParticleState<Dim, Real>& s, const Run
                 "  \"steps\": %ld,\n  \"steps_this_run\": %ld,\n"
                 "  \"physical_time_s\": %.12g,\n  \"end_time_s\": %.12g,\n"
                 "  \"wall_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n"
-                "  \"threads\": %d,\n  \"precision\": \"%s\",\n"
+                "  \"threads\": %d,\n  \"precision\": \"%s\",\n  \"isa\": \"%s\",\n"
                 "  \"peak_resident_bytes\": %.0f,\n  \"last_good_time_s\": %.12g,\n",
                 Dim, total, fluid, boundary, inactive, end.steps, end.steps_this_run, end.time,
                 end.end_time, end.wall_seconds,
                 double(end.steps_this_run) * double(total) / std::max(end.wall_seconds, 1e-9),
-                omp_get_max_threads(), sizeof(Real) == 4 ? "float" : "double", peak,
+                omp_get_max_threads(), sizeof(Real) == 4 ? "float" : "double", build_isa(), peak,
                 end.last_good_time);
   const fs::path file = run_path() / "summary.json", part = run_path() / "summary.json.part";
   {

@@ -3,6 +3,7 @@
 #include "sph/io/error.hpp"
 #include "sph/parallel/mpi_world.hpp"
 #include "sph/solver/benchmark.hpp"
+#include "sph/solver/isa_dispatch.hpp"
 #include "sph/solver/run_input.hpp"
 #include "sph/solver/solver.hpp"
 
@@ -23,6 +24,12 @@ int run_main(int argc, char** argv);
 // rank meets alike (bad input, a breakdown: the checks are combined) exit cleanly on all,
 // with one message from rank 0.
 int main(int argc, char** argv) {
+  try {
+    exec_best_isa(argv); // the widest build the CPU runs, before MPI or OpenMP start
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "intusph-sph: error: %s\n", e.what());
+    return 2;
+  }
   MpiWorld::initialise(argc, argv);
   const int status = run_main(argc, argv);
   MpiWorld::finalise();
@@ -49,7 +56,10 @@ int run_main(int argc, char** argv) {
       "Distributed: mpirun -np N intusph-sph RUNDIR (or srun) runs N ranks x --threads each,\n"
       "the domain cut into N slabs along its longest axis; snapshots are PART_nnnn.pvtu over\n"
       "output/pieces/ (intusph-post merge RUNDIR writes the one-file layout); a checkpoint is\n"
-      "one piece per rank and restarts on any rank count."};
+      "one piece per rank and restarts on any rank count.\n"
+      "Builds: on x86-64 it runs intusph-sph-x86-64-v3 (AVX2) where the CPU has AVX2 and FMA;\n"
+      "INTUSPH_ISA=baseline keeps this portable build (bit-identical runs across machines),\n"
+      "INTUSPH_ISA=x86-64-v3 insists on the AVX2 one."};
   RunOptions options;
   std::string clock = "auto";
   int threads = 0;
@@ -115,11 +125,11 @@ int run_main(int argc, char** argv) {
     const std::size_t n = input.particles.size();
     if (world.root())
       std::printf("intusph-sph: %s, %d-D, %zu particles, %d ranks x %d threads, kernel %s, %s, "
-                  "%s, end %g s\n",
+                  "%s, %s build, end %g s\n",
                   options.run_dir.c_str(), input.params.dimension, n, world.size(),
                   omp_get_max_threads(), to_string(input.params.kernel).c_str(),
                   to_string(input.params.time.scheme).c_str(),
-                  to_string(input.params.precision).c_str(),
+                  to_string(input.params.precision).c_str(), build_isa(),
                   options.end_time > 0 ? options.end_time : input.params.time.end);
     const RunSummary summary = run_simulation(std::move(input), options);
     if (world.distributed()) {
