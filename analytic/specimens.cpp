@@ -134,10 +134,15 @@ std::vector<TableRow> expansion_table(const CoatingData& c, const std::vector<Sp
   return rows;
 }
 
-double mape(const std::vector<TableRow>& rows, double (*column)(const TableRow&)) {
+double measured_column(const TableRow& row) {
+  return row.specimen.measured_E;
+}
+
+double mape(const std::vector<TableRow>& rows, double (*column)(const TableRow&),
+            double (*reference)(const TableRow&)) {
   double sum = 0;
   for (const auto& r : rows)
-    sum += std::abs(column(r) - r.specimen.measured_E) / r.specimen.measured_E;
+    sum += std::abs(column(r) - reference(r)) / reference(r);
   return rows.empty() ? 0.0 : 100.0 * sum / double(rows.size());
 }
 

@@ -43,8 +43,10 @@ struct TableRow {
 };
 std::vector<TableRow> expansion_table(const CoatingData& coating, const std::vector<Specimen>& s);
 
-// Mean absolute percentage error of a column against measured.
-double mape(const std::vector<TableRow>& rows, double (*column)(const TableRow&));
+// Mean absolute percentage error of a column against a reference column (default: measured).
+double measured_column(const TableRow& row);
+double mape(const std::vector<TableRow>& rows, double (*column)(const TableRow&),
+            double (*reference)(const TableRow&) = measured_column);
 
 // Heating rates of the conductivity table every scenario uses.
 const std::vector<double>& default_rates();

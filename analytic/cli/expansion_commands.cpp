@@ -170,14 +170,13 @@ public:
       for (const auto& r : rows)
         if (r.specimen.heating == h) part.push_back(r);
       if (part.empty()) continue;
-      double against_thesis = 0;
-      for (const auto& r : part)
-        against_thesis += std::abs(r.ours / r.specimen.thesis_E - 1.0);
       std::fprintf(stderr, "%-8s %8.1f%% %8.1f%% %8.1f%% %13.1f%%\n", h,
                    mape(part, [](const TableRow& r) { return r.specimen.zhang_E; }),
                    mape(part, [](const TableRow& r) { return r.specimen.thesis_E; }),
                    mape(part, [](const TableRow& r) { return r.ours; }),
-                   100.0 * against_thesis / double(part.size()));
+                   mape(
+                       part, [](const TableRow& r) { return r.ours; },
+                       [](const TableRow& r) { return r.specimen.thesis_E; }));
     }
     std::fprintf(stderr,
                  "steel: %d of %zu specimens on measured records (steel_history), the rest on "
