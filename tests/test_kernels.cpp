@@ -337,3 +337,144 @@ TEST_CASE("Shifting moves no particle further than max_shift h in a step", "[shi
   CHECK(capped <= 0.01 * (1 + 1e-12));
   CHECK(capped > 0.0099);
 }
+
+namespace {
+
+// A jittered 3-D block of fluid (and, when `walls`, a floor of boundary particles) with random
+// velocities, densities and two phases, the rates' inputs all set.
+ParticleState<3> stirred_block(int n, bool walls, unsigned seed) {
+  ParticleState<3> s;
+  const int layers = walls ? n + 2 : n;
+  s.resize(static_cast<std::size_t>(n * n * layers));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double dx = 1.0 / n;
+  std::size_t k = 0;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < layers; ++c, ++k) {
+        s.x[0][k] = (a + 0.5 + 0.2 * u(rng)) * dx;
+        s.x[1][k] = (b + 0.5 + 0.2 * u(rng)) * dx;
+        s.x[2][k] = (c + 0.5 + 0.2 * u(rng)) * dx;
+        for (int d = 0; d < 3; ++d)
+          s.v[d][k] = 0.1 * u(rng);
+        s.rho[k] = 1000.0 * (1.0 + 0.01 * u(rng));
+        s.p[k] = 1e3 * u(rng);
+        s.cs[k] = 20.0 * (1.0 + 0.1 * u(rng));
+        s.mass[k] = 1000.0 * dx * dx * dx * (1.0 + 0.05 * u(rng));
+        s.phase[k] = (a + b) % 2;
+        s.kind[k] = walls && c < 2 ? kFixedBoundary : kFluid;
+        s.id[k] = static_cast<std::int64_t>(k);
+      }
+  return s;
+}
+
+template <ViscosityModel Visc, ContinuityForm Cont>
+void check_pair_once_against_gather(bool walls) {
+  const int n = 12;
+  const double h = 1.3 / n;
+  ParticleState<3> once = stirred_block(n, walls, 11);
+  Phase melt, gas;
+  melt.B = gas.B = 1e5;
+  melt.viscosity_model = gas.viscosity_model = Visc;
+  melt.viscosity = Visc == ViscosityModel::Artificial ? 0.1 : 1e-3;
+  gas.viscosity = Visc == ViscosityModel::Artificial ? 0.3 : 2e-3;
+  PhaseTable phases({melt, gas});
+  CellList<3> cells;
+  cells.configure(2 * h, {false, false, false}, {0, 0, 0}, {1, 1, 1});
+  cells.rebuild(once);
+  ParticleState<3> gathered = once;
+  // The gather sweep runs with the kernel correction; with L = I it is the plain gradient.
+  for (std::size_t i = 0; i < gathered.size(); ++i)
+    for (int k = 0; k < 9; ++k)
+      gathered.correction[k][i] = k % 4 == 0 ? 1.0 : 0.0;
+  const kernels::Wendland<3> kernel(h);
+  const RateSummary a =
+      compute_rates<3, kernels::Wendland<3>, Visc, Cont, false>(once, cells, kernel, phases, true);
+  const RateSummary b = compute_rates<3, kernels::Wendland<3>, Visc, Cont, true>(
+      gathered, cells, kernel, phases, true);
+  CHECK(a.pair_count == b.pair_count);
+  CHECK(a.max_visc_rate == Catch::Approx(b.max_visc_rate).epsilon(1e-14));
+  // The two sweeps add the same terms in another order: they agree to rounding, relative to
+  // the largest magnitude of each field.
+  const auto largest = [&](const std::vector<double>& f) {
+    double m = 0;
+    for (double x : f)
+      m = std::max(m, std::fabs(x));
+    return m;
+  };
+  double worst = 0;
+  const auto compare = [&](const std::vector<double>& x, const std::vector<double>& y) {
+    const double scale = std::max(largest(y), 1e-300);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      worst = std::max(worst, std::fabs(x[i] - y[i]) / scale);
+  };
+  for (int d = 0; d < 3; ++d) {
+    compare(once.acc[d], gathered.acc[d]);
+    compare(once.xsph[d], gathered.xsph[d]);
+  }
+  compare(once.drho, gathered.drho);
+  compare(once.visc_rate, gathered.visc_rate);
+  CHECK(worst < 1e-12);
+  CHECK(once.neighbour_count == gathered.neighbour_count);
+  if (!walls) {
+    // Each pair's momentum terms are equal and opposite: sum m_i a_i vanishes to rounding.
+    double total[3] = {}, magnitude = 0;
+    for (std::size_t i = 0; i < once.size(); ++i)
+      for (int d = 0; d < 3; ++d) {
+        total[d] += once.mass[i] * once.acc[d][i];
+        magnitude += std::fabs(once.mass[i] * once.acc[d][i]);
+      }
+    for (int d = 0; d < 3; ++d)
+      CHECK(std::fabs(total[d]) < 1e-13 * magnitude);
+  }
+}
+
+} // namespace
+
+TEST_CASE("Pair-once rates match the gather sweep and conserve momentum", "[rates][quick]") {
+  check_pair_once_against_gather<ViscosityModel::Artificial, ContinuityForm::Standard>(false);
+  check_pair_once_against_gather<ViscosityModel::Artificial, ContinuityForm::Standard>(true);
+  check_pair_once_against_gather<ViscosityModel::Laminar, ContinuityForm::Multiphase>(false);
+  check_pair_once_against_gather<ViscosityModel::Laminar, ContinuityForm::Multiphase>(true);
+}
+
+TEST_CASE("Cell colours cover every cell once and keep forward neighbourhoods apart",
+          "[rates][quick]") {
+  // One particle per cell, so a forward range of particles is a range of cells.
+  for (const bool periodic : {false, true}) {
+    const double cell = 0.1;
+    // 13 x 7 x 8 cells: the periodic counts leave remainders (13 % 5, 7 % 5, 8 % 3).
+    const std::array<long, 3> count{13, 7, 8};
+    ParticleState<3> s;
+    s.resize(static_cast<std::size_t>(count[0] * count[1] * count[2]));
+    std::size_t k = 0;
+    for (long c = 0; c < count[2]; ++c)
+      for (long b = 0; b < count[1]; ++b)
+        for (long a = 0; a < count[0]; ++a, ++k) {
+          s.x[0][k] = (a + 0.5) * cell, s.x[1][k] = (b + 0.5) * cell, s.x[2][k] = (c + 0.5) * cell;
+          s.kind[k] = kFluid, s.id[k] = static_cast<std::int64_t>(k);
+        }
+    CellList<3> cells;
+    const std::array<double, 3> hi{count[0] * cell, count[1] * cell, count[2] * cell};
+    cells.configure(2 * cell, {periodic, periodic, periodic}, {0, 0, 0}, hi);
+    cells.rebuild(s);
+    if (!periodic) REQUIRE(cells.total_cells() >= count[0] * count[1] * count[2]);
+    std::vector<int> seen(static_cast<std::size_t>(cells.total_cells()), 0);
+    std::vector<long> members;
+    for (long colour = 0; colour < cells.colour_count(); ++colour) {
+      std::vector<int> reached(s.size(), 0);
+      for (long c : cells.cells_of_colour(colour, members)) {
+        seen[static_cast<std::size_t>(c)]++;
+        if (cells.cell_begin(c) == cells.cell_end(c)) continue;
+        CellList<3>::NeighbourRange ranges[CellList<3>::kMaxRanges];
+        const int nranges = cells.forward_neighbours(c, ranges);
+        for (int r = 0; r < nranges; ++r)
+          for (std::uint32_t p = ranges[r].begin; p < ranges[r].end; ++p)
+            reached[p]++;
+      }
+      CHECK(*std::max_element(reached.begin(), reached.end()) <= 1);
+    }
+    CHECK(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+  }
+}

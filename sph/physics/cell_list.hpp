@@ -7,6 +7,9 @@
 // DualSPHysics). The sort is a counting sort by cell, then by id within a cell: O(N),
 // deterministic.
 //
+// For passes that meet each pair once, forward_neighbours gives the half of the stencil a
+// cell owns and cells_of_colour the cells that may run in parallel.
+//
 // Periodic axes wrap: the domain length is split into whole cells (at least 5) and
 // neighbour cells across the seam carry a shift of one period.
 #pragma once
@@ -219,17 +222,95 @@ public:
     return count;
   }
 
+  // The forward half of c's neighbourhood, for passes that visit each pair once: the
+  // neighbour cells after c in the stencil's order (z, then y, then x most significant;
+  // offset o is in it exactly when -o is not), c itself first. Range 0 starts at c's first
+  // particle: a particle i of c takes its pairs in c from i + 1 on.
+  int forward_neighbours(long c, NeighbourRange* out) const {
+    int count = 0, last_row = -1;
+    visit_neighbour_cells(
+        c,
+        [&](long index, const std::array<double, Dim>& shift, int row) {
+          const std::uint32_t b = cell_start_[static_cast<std::size_t>(index)];
+          const std::uint32_t e = cell_start_[static_cast<std::size_t>(index) + 1];
+          if (b == e && count > 0) return;
+          if (count > 0 && row == last_row && out[count - 1].end == b &&
+              out[count - 1].shift == shift)
+            out[count - 1].end = e;
+          else
+            out[count++] = NeighbourRange{b, e, shift};
+          last_row = row;
+        },
+        kCentre);
+    return count;
+  }
+
+  // Colours for the pair-once passes: two cells of one colour have disjoint forward
+  // neighbourhoods (they are at least 5 cells apart along an axis where the forward
+  // half reaches +-2, or 3 along the most significant one, where it reaches 0..2), so the
+  // cells of one colour can run in parallel with no two writing the same particle, and
+  // each particle receives its colours' contributions in colour order: the sums are the
+  // same for any thread count and any rank count (the colour follows the global cell
+  // coordinates). A periodic axis whose cell count is no multiple of the period gives its
+  // last, left-over layers a colour each, so that colours stay apart across the seam.
+  static constexpr int colour_period(int d) { return d == Dim - 1 ? kReach + 1 : kSpan; }
+  long colour_classes(int d) const {
+    const long period = colour_period(d);
+    if (!periodic_[d] || count_[d] % period == 0) return std::min(period, count_[d]);
+    return period + count_[d] % period;
+  }
+  long colour_count() const {
+    long n = 1;
+    for (int d = 0; d < Dim; ++d)
+      n *= colour_classes(d);
+    return n;
+  }
+  // The cells of colour `colour` (0 <= colour < colour_count()), in index order.
+  std::vector<long>& cells_of_colour(long colour, std::vector<long>& out) const {
+    out.clear();
+    std::array<long, Dim> first{}, step{}, last{};
+    for (int d = 0; d < Dim; ++d) {
+      const long classes = colour_classes(d), a = colour % classes;
+      colour /= classes;
+      const long period = colour_period(d);
+      const long base = periodic_[d] ? count_[d] - count_[d] % period : count_[d];
+      if (a < period)
+        first[d] = a, step[d] = period, last[d] = base;
+      else
+        first[d] = base + (a - period), step[d] = 1, last[d] = first[d] + 1;
+    }
+    std::array<long, Dim> k = first;
+    if (Dim == 3)
+      for (k[2] = first[2]; k[2] < last[2]; k[2] += step[2])
+        for (k[1] = first[1]; k[1] < last[1]; k[1] += step[1])
+          for (k[0] = first[0]; k[0] < last[0]; k[0] += step[0])
+            out.push_back(index_of(k));
+    else
+      for (k[1] = first[1]; k[1] < last[1]; k[1] += step[1])
+        for (k[0] = first[0]; k[0] < last[0]; k[0] += step[0])
+          out.push_back(index_of(k));
+    return out;
+  }
+
 private:
+  static constexpr int kCentre = Dim == 2 ? kSpan * kSpan / 2 : kSpan * kSpan * kSpan / 2;
+  long index_of(const std::array<long, Dim>& k) const {
+    long index = 0;
+    for (int d = 0; d < Dim; ++d)
+      index += k[d] * stride_[d];
+    return index;
+  }
+
   // Calls f(index, shift, row) for each existing neighbour cell of c (itself included), in a
   // fixed order; shift is the periodic image offset added to the neighbour's positions, row
   // numbers the rows along x of the neighbourhood.
-  template <class F> void visit_neighbour_cells(long c, F&& f) const {
+  template <class F> void visit_neighbour_cells(long c, F&& f, int first_offset = 0) const {
     std::array<long, Dim> k;
     long rest = c;
     for (int d = Dim - 1; d >= 0; --d)
       k[d] = rest / stride_[d], rest -= k[d] * stride_[d];
     constexpr int total = Dim == 2 ? kSpan * kSpan : kSpan * kSpan * kSpan;
-    for (int m = 0; m < total; ++m) {
+    for (int m = first_offset; m < total; ++m) {
       const int offset[3] = {m % kSpan - kReach, (m / kSpan) % kSpan - kReach,
                              (m / (kSpan * kSpan)) % kSpan - kReach};
       long index = 0;

@@ -11,10 +11,12 @@
 // Monaghan's (2000) tensile correction with the cubic spline and the Gaussian, as SPHysics
 // applies it.
 //
-// Gather form: each particle sums over its neighbours and writes only its own rates, so
-// threads never contend and every sum runs in the same (cell) order for any thread count.
-// Boundary particles gain density from fluid neighbours only, as in SPHysics. With
-// Corrected, grad W is replaced by L_i grad W throughout (kernel_correction.hpp).
+// Each pair once (the SPHysics way: celij and self visit a pair once and update both
+// particles), cells coloured so that threads never contend and every sum runs in an order
+// fixed by the particles for any thread count. Boundary particles gain density from fluid
+// neighbours only, as in SPHysics. With Corrected, grad W is replaced by L_i grad W
+// (kernel_correction.hpp), which is not antisymmetric, so each particle then gathers over
+// all its neighbours instead.
 #pragma once
 
 #include "sph/physics/cell_list.hpp"
@@ -35,26 +37,36 @@ namespace intusph {
 // grows to the largest neighbour count and then never allocates). `coefficient` is the
 // neighbour phase's alpha (artificial viscosity) or nu (laminar).
 template <int Dim, class Real> struct NeighbourValues {
-  std::vector<Real> v[Dim], rho, p, mass, cs, coefficient;
+  std::vector<Real> v[Dim], rho, p, mass, cs, coefficient, fluid; // fluid: 1 or 0
   template <class Coefficient>
   void fill(const ParticleState<Dim, Real>& s, const std::uint32_t* js, std::size_t n,
             Coefficient&& coefficient_of) {
     if (rho.size() < n) {
       const std::size_t grown = std::max(n, 2 * rho.size());
-      for (auto* a : {&rho, &p, &mass, &cs, &coefficient})
+      for (auto* a : {&rho, &p, &mass, &cs, &coefficient, &fluid})
         a->resize(grown);
       for (int d = 0; d < Dim; ++d)
         v[d].resize(grown);
     }
+    // Raw pointers, so that the compiler keeps them in registers (the stores could reach
+    // the vectors' own pointers, as far as it knows), one field per loop.
+    const std::uint32_t* const pick = js;
+    const auto copy = [&](const Real* from, Real* to) {
+      for (std::size_t k = 0; k < n; ++k)
+        to[k] = from[pick[k]];
+    };
+    for (int d = 0; d < Dim; ++d)
+      copy(s.v[d].data(), v[d].data());
+    copy(s.rho.data(), rho.data());
+    copy(s.p.data(), p.data());
+    copy(s.mass.data(), mass.data());
+    copy(s.cs.data(), cs.data());
+    const std::int32_t* phase = s.phase.data();
+    const std::uint8_t* kind = s.kind.data();
+    Real *coefficient_to = coefficient.data(), *fluid_to = fluid.data();
     for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t j = js[k];
-      for (int d = 0; d < Dim; ++d)
-        v[d][k] = s.v[d][j];
-      rho[k] = s.rho[j];
-      p[k] = s.p[j];
-      mass[k] = s.mass[j];
-      cs[k] = s.cs[j];
-      coefficient[k] = coefficient_of(s.phase[j]);
+      coefficient_to[k] = coefficient_of(phase[pick[k]]);
+      fluid_to[k] = kind[pick[k]] == kFluid ? Real(1.0) : Real(0.0);
     }
   }
 };
@@ -66,6 +78,13 @@ struct RateSummary {
 
 // The interface terms (surface tension 5.64, no-penetration 5.86) are added afterwards by
 // add_interface_forces (interface_forces.hpp), over the cells where phases meet.
+//
+// Two sweeps share the pair physics below. Without kernel correction every pair is met once
+// (for_each_particle_forward) and its terms go to both particles: the momentum terms are
+// antisymmetric and the continuity terms symmetric in (i, j), with m_j on i's side and m_i
+// on j's. With it, grad W differs on the two sides (L_i grad W against L_j grad W), so each
+// particle sums over all its neighbours (the gather sweep). Either way the sums arrive in an
+// order fixed by the particles alone, so the result is the same for any thread count.
 template <int Dim, class Kernel, ViscosityModel Visc, ContinuityForm Cont, bool Corrected,
           class Real>
 RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
@@ -80,18 +99,33 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
   const auto nu_of = [&](int phase) {
     return static_cast<Real>(phases.nu[static_cast<std::size_t>(phase)]);
   };
-  for_each_particle<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
+  const auto coefficient_of = [&](int phase) {
+    return Visc == ViscosityModel::Artificial ? alpha_of(phase) : nu_of(phase);
+  };
+  constexpr bool pair_once = !Corrected;
+  if constexpr (pair_once) {
+    const std::size_t n = s.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      s.drho[i] = Real(0.0), s.visc_rate[i] = Real(0.0), s.neighbour_count[i] = 0;
+      for (int d = 0; d < Dim; ++d)
+        s.acc[d][i] = Real(0.0);
+      if (with_xsph)
+        for (int d = 0; d < Dim; ++d)
+          s.xsph[d][i] = Real(0.0);
+    }
+  }
+
+  const auto particle_rates = [&](std::uint32_t i, const auto& neighbours) {
     const bool fluid_i = s.kind[i] == kFluid;
-    const Real rho_i = s.rho[i];
+    const Real rho_i = s.rho[i], m_i = s.mass[i], p_i = s.p[i];
     const Real pr_i = s.p[i] / (rho_i * rho_i), inv_rho_i = Real(1.0) / rho_i;
-    const int phase_i = s.phase[i];
-    const Real alpha_i = alpha_of(phase_i);
-    const Real nu_i = nu_of(phase_i);
+    const Real alpha_i = alpha_of(s.phase[i]);
+    const Real nu_i = nu_of(s.phase[i]);
     const Real cs_i = s.cs[i];
     Real vi[Dim], acc[Dim] = {}, xsph[Dim] = {};
     for (int d = 0; d < Dim; ++d)
       vi[d] = s.v[d][i];
-    std::uint32_t count = 0;
     Real drho = Real(0.0), visc_rate = Real(0.0);
     const Real tensile_i = s.p[i] > 0 ? Real(0.01) * pr_i : Real(0.2) * std::fabs(pr_i);
     Real L[Dim * Dim];
@@ -111,28 +145,32 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
     for (int d = 0; d < Dim; ++d)
       pair_dx[d] = pairs.dx[d].data();
     const std::size_t n_pairs = pairs.n;
-    count = static_cast<std::uint32_t>(n_pairs);
     // What the physics reads of each neighbour, copied next to each other, so the pair loop
     // below reads memory in order only and vectorises (no gathers in it).
-    nv.fill(s, pair_j, n_pairs, [&](int phase) {
-      return Visc == ViscosityModel::Artificial ? alpha_of(phase) : nu_of(phase);
-    });
+    nv.fill(s, pair_j, n_pairs, coefficient_of);
     const Real* v_j[Dim];
     for (int d = 0; d < Dim; ++d)
       v_j[d] = nv.v[d].data();
     const Real *rho_js = nv.rho.data(), *p_js = nv.p.data(), *m_js = nv.mass.data(),
-               *cs_js = nv.cs.data(), *coef_js = nv.coefficient.data();
+               *cs_js = nv.cs.data(), *coef_js = nv.coefficient.data(), *fluid_js = nv.fluid.data();
+    Real *drho_of = s.drho.data(), *visc_rate_of = s.visc_rate.data(), *acc_of[Dim], *xsph_of[Dim];
+    std::uint32_t* count_of = s.neighbour_count.data();
+    for (int d = 0; d < Dim; ++d)
+      acc_of[d] = s.acc[d].data(), xsph_of[d] = with_xsph ? s.xsph[d].data() : nullptr;
     // One loop per case (fluid or boundary i, with or without XSPH), each without branches,
     // so the compiler vectorises it.
     auto pair_loop = [&](auto fluid_tag, auto xsph_tag) {
       constexpr bool fluid = decltype(fluid_tag)::value, with_x = decltype(xsph_tag)::value;
-      // In chunks, each chunk's time-step criteria kept on the stack, where the compiler
-      // knows no neighbour array can reach them, and their max taken after the chunk (a max
-      // reduction of doubles would keep the loop scalar).
+      // The momentum terms are needed wherever one side of the pair is fluid.
+      constexpr bool momentum = fluid || pair_once;
+      // In chunks, each chunk's time-step criteria and far-side terms kept on the stack,
+      // where the compiler knows no neighbour array can reach them (a store it could not
+      // place would keep the loop scalar), then the max taken and j's terms added after the
+      // chunk (a max reduction of doubles would keep the loop scalar too).
       constexpr std::size_t kChunk = 64;
       for (std::size_t first = 0; first < n_pairs; first += kChunk) {
         const std::size_t last = std::min(n_pairs, first + kChunk);
-        Real chunk_visc[kChunk];
+        Real chunk_visc[kChunk], far_drho[kChunk], far_acc[Dim][kChunk], far_xsph[Dim][kChunk];
 #pragma omp simd reduction(+ : drho, acc[:Dim], xsph[:Dim])
         for (std::size_t k = first; k < last; ++k) {
           Real dx[Dim];
@@ -162,16 +200,20 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
           // The time-step criterion's max is taken after the loop: a max reduction of doubles
           // would keep the loop scalar (IEEE max is not associative for the compiler).
           const Real visc_criterion = dot_vr * inv_soft_r2;
-          if constexpr (Cont == ContinuityForm::Standard)
+          // Continuity: symmetric in (i, j) (both v_ij and grad W change sign).
+          if constexpr (Cont == ContinuityForm::Standard) {
             drho += m_j * dot_v_grad;
-          else
+            if constexpr (pair_once) far_drho[k - first] = m_i * dot_v_grad;
+          } else {
             drho += (m_j * inv_rho_j) * dot_v_grad;
-          if constexpr (fluid) {
+            if constexpr (pair_once) far_drho[k - first] = (m_i * inv_rho_i) * dot_v_grad;
+          }
+          if constexpr (momentum) {
             const Real pr_j = p_j * inv_rho_j * inv_rho_j;
             // 5.43 (SPHysics) for one fluid; the multiphase form 5.39/5.65 uses
             // (P_i + P_j) / (rho_i rho_j), which stays smooth across a density jump.
             Real p_v = Cont == ContinuityForm::Standard ? pr_i + pr_j
-                                                        : (s.p[i] + p_j) * inv_rho_i * inv_rho_j;
+                                                        : (p_i + p_j) * inv_rho_i * inv_rho_j;
             if constexpr (Kernel::tensile_correction) {
               Real fab = kernel.w(rad) * inv_w_delta_p;
               fab *= fab;
@@ -189,47 +231,102 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
               const Real c_bar = Real(0.5) * (cs_i + cs_js[k]);
               p_v += -alpha * c_bar * mu * inv_rho_bar;
             }
-            for (int d = 0; d < Dim; ++d)
-              acc[d] -= m_j * p_v * grad[d];
+            // Momentum: p_v grad W is antisymmetric in (i, j), and so are the viscous and
+            // XSPH terms below (v_ij changes sign, their coefficients do not).
+            Real far_a[Dim];
+            for (int d = 0; d < Dim; ++d) {
+              if constexpr (fluid) acc[d] -= m_j * p_v * grad[d];
+              far_a[d] = m_i * p_v * grad[d];
+            }
             if constexpr (Visc == ViscosityModel::Laminar) {
               const Real nu_j = coef_js[k];
               // (nu_i = nu_j = 0 gives 0 / 1: no branch in the loop.)
               const Real nu_sum = nu_i + nu_j;
               const Real nu_ij =
                   Real(2.0) * nu_i * nu_j / (nu_sum > Real(0.0) ? nu_sum : Real(1.0));
-              const Real lam = m_j * Real(2.0) * nu_ij * inv_rho_bar * dot_r_grad * inv_soft_r2;
-              for (int d = 0; d < Dim; ++d)
-                acc[d] += lam * dv[d];
+              const Real lam = Real(2.0) * nu_ij * inv_rho_bar * dot_r_grad * inv_soft_r2;
+              for (int d = 0; d < Dim; ++d) {
+                if constexpr (fluid) acc[d] += m_j * lam * dv[d];
+                far_a[d] -= m_i * lam * dv[d];
+              }
             }
-            if constexpr (with_x) {
-              const Real wx = m_j * kernel.w(rad) * inv_rho_bar;
+            // Only a fluid j moves (a select, not a branch).
+            const bool fluid_j = fluid_js[k] > Real(0.0);
+            if constexpr (pair_once)
               for (int d = 0; d < Dim; ++d)
-                xsph[d] -= wx * dv[d];
+                far_acc[d][k - first] = fluid_j ? far_a[d] : Real(0.0);
+            if constexpr (with_x) {
+              const Real wx = kernel.w(rad) * inv_rho_bar;
+              for (int d = 0; d < Dim; ++d) {
+                if constexpr (fluid) xsph[d] -= m_j * wx * dv[d];
+                if constexpr (pair_once)
+                  far_xsph[d][k - first] = fluid_j ? m_i * wx * dv[d] : Real(0.0);
+              }
             }
           }
           chunk_visc[k - first] = visc_criterion;
         }
         for (std::size_t k = 0; k < last - first; ++k)
           visc_rate = std::max(visc_rate, chunk_visc[k]);
+        if constexpr (pair_once)
+          // j's share, in pair order (no other thread reaches j: see
+          // for_each_particle_forward).
+          for (std::size_t k = 0; k < last - first; ++k) {
+            const std::uint32_t j = pair_j[first + k];
+            drho_of[j] += far_drho[k];
+            visc_rate_of[j] = std::max(visc_rate_of[j], chunk_visc[k]);
+            count_of[j] += 1;
+            for (int d = 0; d < Dim; ++d)
+              acc_of[d][j] += far_acc[d][k];
+            if constexpr (with_x)
+              for (int d = 0; d < Dim; ++d)
+                xsph_of[d][j] += far_xsph[d][k];
+          }
       }
     };
     using yes = std::true_type;
     using no = std::false_type;
-    if (!fluid_i)
+    if (!fluid_i && !(pair_once && with_xsph))
       pair_loop(no{}, no{});
+    else if (!fluid_i)
+      pair_loop(no{}, yes{});
     else if (with_xsph)
       pair_loop(yes{}, yes{});
     else
       pair_loop(yes{}, no{});
-    s.drho[i] = Cont == ContinuityForm::Standard ? drho : rho_i * drho;
-    s.visc_rate[i] = visc_rate;
-    s.neighbour_count[i] = count;
-    for (int d = 0; d < Dim; ++d)
-      s.acc[d][i] = acc[d];
-    if (with_xsph)
+    const auto count = static_cast<std::uint32_t>(n_pairs);
+    if constexpr (pair_once) {
+      // i's own share, after whatever earlier cells gave it.
+      s.drho[i] += drho;
+      s.visc_rate[i] = std::max(s.visc_rate[i], visc_rate);
+      s.neighbour_count[i] += count;
       for (int d = 0; d < Dim; ++d)
-        s.xsph[d][i] = xsph[d];
-  });
+        s.acc[d][i] += acc[d];
+      if (with_xsph)
+        for (int d = 0; d < Dim; ++d)
+          s.xsph[d][i] += xsph[d];
+    } else {
+      s.drho[i] = Cont == ContinuityForm::Standard ? drho : rho_i * drho;
+      s.visc_rate[i] = visc_rate;
+      s.neighbour_count[i] = count;
+      for (int d = 0; d < Dim; ++d)
+        s.acc[d][i] = acc[d];
+      if (with_xsph)
+        for (int d = 0; d < Dim; ++d)
+          s.xsph[d][i] = xsph[d];
+    }
+  };
+  if constexpr (pair_once) {
+    for_each_particle_forward<Dim>(cells, s, support2, particle_rates);
+    if constexpr (Cont != ContinuityForm::Standard) {
+      const std::size_t n = s.size();
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        s.drho[i] *= s.rho[i];
+    }
+  } else {
+    for_each_particle<Dim>(cells, s, support2, particle_rates);
+  }
   // Reductions in a fixed order after the loop: the same result for any thread count.
   RateSummary summary;
   // Inactive particles are in no cell, so their entries are stale: skip them.

@@ -9,7 +9,8 @@
 // neighbours.gather(list, wanted) lists the interacting neighbours instead (compacted, in the
 // same order), for a pass that vectorises its physics over them (interactions.hpp).
 // Neighbours are visited in a fixed order, so every per-particle sum is the same for any
-// number of threads.
+// number of threads. for_each_particle_forward is the pair-once sweep (SPHysics celij/self):
+// each particle's neighbours are only the pairs its cell owns, and the cells run by colour.
 #pragma once
 
 #include "sph/physics/cell_list.hpp"
@@ -111,33 +112,38 @@ public:
         periodic_image = periodic_image || ranges_[r].shift[d] != 0.0;
     for (int r = 0; r < count_; ++r) {
       const auto& range = ranges_[r];
-      const std::uint32_t begin = range.begin, length = range.end - range.begin;
+      const std::uint32_t begin = range.begin;
+      const std::size_t length = range.end - range.begin;
+      // (i's place in the range; where i is not in it, a value c never takes)
+      const std::size_t self = i_ >= begin ? std::size_t{i_ - begin} : length;
       double shifted[Dim];
+      const double* candidate_x[Dim]; // offset pointers: the compiler sees contiguous loads
       for (int d = 0; d < Dim; ++d)
-        shifted[d] = xi[d] - range.shift[d];
+        shifted[d] = xi[d] - range.shift[d], candidate_x[d] = x[d] + begin;
         // The distance test, vectorised over the range (contiguous candidates)...
 #pragma omp simd
-      for (std::uint32_t c = 0; c < length; ++c) {
-        const std::uint32_t j = begin + c;
+      for (std::size_t c = 0; c < length; ++c) {
         double r2 = 0.0;
         for (int d = 0; d < Dim; ++d) {
-          const double dx = shifted[d] - x[d][j];
+          const double dx = shifted[d] - candidate_x[d][c];
           r2 += dx * dx;
         }
-        keep[c] = (r2 < support2_) & (r2 >= 1e-18) & (j != i_) & bool(wanted(j));
+        keep[c] = (r2 < support2_) & (r2 >= 1e-18) & (c != self);
       }
-      // ...then the kept ones listed one after another (branch-free; the range only where a
-      // periodic image shifts it)...
+      // ...then the kept ones that are wanted listed one after another (branch-free; the
+      // range only where a periodic image shifts it)...
       if (periodic_image)
-        for (std::uint32_t c = 0; c < length; ++c) {
-          js[n] = begin + c;
+        for (std::size_t c = 0; c < length; ++c) {
+          const std::uint32_t j = begin + static_cast<std::uint32_t>(c);
+          js[n] = j;
           range_of[n] = static_cast<std::uint32_t>(r);
-          n += keep[c];
+          n += keep[c] & static_cast<std::uint32_t>(bool(wanted(j)));
         }
       else
-        for (std::uint32_t c = 0; c < length; ++c) {
-          js[n] = begin + c;
-          n += keep[c];
+        for (std::size_t c = 0; c < length; ++c) {
+          const std::uint32_t j = begin + static_cast<std::uint32_t>(c);
+          js[n] = j;
+          n += keep[c] & static_cast<std::uint32_t>(bool(wanted(j)));
         }
     }
     // ...and their separations.
@@ -209,6 +215,40 @@ void for_each_particle_where(const CellList<Dim>& cells, const ParticleState<Dim
     const int nranges = cells.neighbours(c, ranges);
     for (std::uint32_t i = begin; i < end; ++i)
       body(i, Neighbours<Dim, Real>(s, ranges, nranges, i, support2));
+  }
+}
+
+// The pair-once sweep: body(i, neighbours) for every particle, where neighbours holds only the
+// pairs (i, j) that i's cell owns (j in i's cell after i, or in its forward cells;
+// CellList::forward_neighbours), so every pair is met once and body updates both particles.
+// The cells run colour by colour, in parallel within a colour (CellList::cells_of_colour): no
+// two cells of a colour reach the same particle, so no writes contend and each particle's
+// updates arrive in the same order for any thread count. Every occupied cell runs, the
+// halo's too (a distributed rank then completes its own particles' sums with the pairs that
+// halo cells own; the halo's own sums are left incomplete, and unused).
+template <int Dim, class Real, class Body>
+void for_each_particle_forward(const CellList<Dim>& cells, const ParticleState<Dim, Real>& s,
+                               double support2, Body&& body) {
+  const long colours = cells.colour_count();
+#pragma omp parallel
+  {
+    thread_local std::vector<long> cells_in_colour;
+    for (long colour = 0; colour < colours; ++colour) {
+      cells.cells_of_colour(colour, cells_in_colour);
+      const long n_cells = static_cast<long>(cells_in_colour.size());
+#pragma omp for schedule(dynamic, 64)
+      for (long k = 0; k < n_cells; ++k) {
+        const long c = cells_in_colour[static_cast<std::size_t>(k)];
+        const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
+        if (begin == end) continue;
+        typename CellList<Dim>::NeighbourRange ranges[CellList<Dim>::kMaxRanges];
+        const int nranges = cells.forward_neighbours(c, ranges);
+        for (std::uint32_t i = begin; i < end; ++i) {
+          ranges[0].begin = i + 1; // the pairs within the cell: those after i
+          body(i, Neighbours<Dim, Real>(s, ranges, nranges, i, support2));
+        }
+      }
+    }
   }
 }
 
