@@ -207,43 +207,13 @@ public:
   // the ranges then depend on the neighbour cells alone, so a distributed run's rank, which
   // holds no particles beyond its halo, sees the same ranges as one process (the force
   // loop's lanes follow the ranges).
-  int neighbours(long c, NeighbourRange* out) const {
-    int count = 0, last_row = -1;
-    visit_neighbour_cells(c, [&](long index, const std::array<double, Dim>& shift, int row) {
-      const std::uint32_t b = cell_start_[static_cast<std::size_t>(index)];
-      const std::uint32_t e = cell_start_[static_cast<std::size_t>(index) + 1];
-      if (b == e) return;
-      if (count > 0 && row == last_row && out[count - 1].end == b && out[count - 1].shift == shift)
-        out[count - 1].end = e;
-      else
-        out[count++] = NeighbourRange{b, e, shift};
-      last_row = row;
-    });
-    return count;
-  }
+  int neighbours(long c, NeighbourRange* out) const { return ranges_from(c, 0, out); }
 
   // The forward half of c's neighbourhood, for passes that visit each pair once: the
   // neighbour cells after c in the stencil's order (z, then y, then x most significant;
-  // offset o is in it exactly when -o is not), c itself first. Range 0 starts at c's first
-  // particle: a particle i of c takes its pairs in c from i + 1 on.
-  int forward_neighbours(long c, NeighbourRange* out) const {
-    int count = 0, last_row = -1;
-    visit_neighbour_cells(
-        c,
-        [&](long index, const std::array<double, Dim>& shift, int row) {
-          const std::uint32_t b = cell_start_[static_cast<std::size_t>(index)];
-          const std::uint32_t e = cell_start_[static_cast<std::size_t>(index) + 1];
-          if (b == e && count > 0) return;
-          if (count > 0 && row == last_row && out[count - 1].end == b &&
-              out[count - 1].shift == shift)
-            out[count - 1].end = e;
-          else
-            out[count++] = NeighbourRange{b, e, shift};
-          last_row = row;
-        },
-        kCentre);
-    return count;
-  }
+  // offset o is in it exactly when -o is not), c itself first. For an occupied c, range 0
+  // starts at c's first particle: a particle i of c takes its pairs in c from i + 1 on.
+  int forward_neighbours(long c, NeighbourRange* out) const { return ranges_from(c, kCentre, out); }
 
   // Colours for the pair-once passes: two cells of one colour have disjoint forward
   // neighbourhoods (they are at least 5 cells apart along an axis where the forward
@@ -265,7 +235,7 @@ public:
       n *= colour_classes(d);
     return n;
   }
-  // The cells of colour `colour` (0 <= colour < colour_count()), in index order.
+  // The cells of colour `colour` (0 <= colour < colour_count()), in index order (x fastest).
   std::vector<long>& cells_of_colour(long colour, std::vector<long>& out) const {
     out.clear();
     std::array<long, Dim> first{}, step{}, last{};
@@ -279,26 +249,44 @@ public:
       else
         first[d] = base + (a - period), step[d] = 1, last[d] = first[d] + 1;
     }
-    std::array<long, Dim> k = first;
-    if (Dim == 3)
-      for (k[2] = first[2]; k[2] < last[2]; k[2] += step[2])
-        for (k[1] = first[1]; k[1] < last[1]; k[1] += step[1])
-          for (k[0] = first[0]; k[0] < last[0]; k[0] += step[0])
-            out.push_back(index_of(k));
-    else
-      for (k[1] = first[1]; k[1] < last[1]; k[1] += step[1])
-        for (k[0] = first[0]; k[0] < last[0]; k[0] += step[0])
-          out.push_back(index_of(k));
-    return out;
+    for (int d = 0; d < Dim; ++d)
+      if (first[d] >= last[d]) return out;
+    // An odometer over the colour's coordinates, the first axis turning fastest.
+    for (std::array<long, Dim> k = first;;) {
+      long index = 0;
+      for (int d = 0; d < Dim; ++d)
+        index += k[d] * stride_[d];
+      out.push_back(index);
+      int d = 0;
+      for (; d < Dim && (k[d] += step[d]) >= last[d]; ++d)
+        k[d] = first[d];
+      if (d == Dim) return out;
+    }
   }
 
 private:
   static constexpr int kCentre = Dim == 2 ? kSpan * kSpan / 2 : kSpan * kSpan * kSpan / 2;
-  long index_of(const std::array<long, Dim>& k) const {
-    long index = 0;
-    for (int d = 0; d < Dim; ++d)
-      index += k[d] * stride_[d];
-    return index;
+
+  // The occupied neighbour cells of c from stencil offset `first_offset` on, as ranges: cells
+  // next to each other along x are next to each other in memory, so a row of them is one
+  // range (see neighbours()).
+  int ranges_from(long c, int first_offset, NeighbourRange* out) const {
+    int count = 0, last_row = -1;
+    visit_neighbour_cells(
+        c,
+        [&](long index, const std::array<double, Dim>& shift, int row) {
+          const std::uint32_t b = cell_start_[static_cast<std::size_t>(index)];
+          const std::uint32_t e = cell_start_[static_cast<std::size_t>(index) + 1];
+          if (b == e) return;
+          if (count > 0 && row == last_row && out[count - 1].end == b &&
+              out[count - 1].shift == shift)
+            out[count - 1].end = e;
+          else
+            out[count++] = NeighbourRange{b, e, shift};
+          last_row = row;
+        },
+        first_offset);
+    return count;
   }
 
   // Calls f(index, shift, row) for each existing neighbour cell of c (itself included), in a

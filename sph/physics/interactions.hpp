@@ -103,17 +103,16 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
     return Visc == ViscosityModel::Artificial ? alpha_of(phase) : nu_of(phase);
   };
   constexpr bool pair_once = !Corrected;
-  if constexpr (pair_once) {
-    const std::size_t n = s.size();
+  // The sums start at zero (pair-once: earlier cells add to a particle before its own does).
+  const std::size_t n = s.size();
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      s.drho[i] = Real(0.0), s.visc_rate[i] = Real(0.0), s.neighbour_count[i] = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    s.drho[i] = Real(0.0), s.visc_rate[i] = Real(0.0), s.neighbour_count[i] = 0;
+    for (int d = 0; d < Dim; ++d)
+      s.acc[d][i] = Real(0.0);
+    if (with_xsph)
       for (int d = 0; d < Dim; ++d)
-        s.acc[d][i] = Real(0.0);
-      if (with_xsph)
-        for (int d = 0; d < Dim; ++d)
-          s.xsph[d][i] = Real(0.0);
-    }
+        s.xsph[d][i] = Real(0.0);
   }
 
   const auto particle_rates = [&](std::uint32_t i, const auto& neighbours) {
@@ -294,38 +293,24 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
       pair_loop(yes{}, yes{});
     else
       pair_loop(yes{}, no{});
-    const auto count = static_cast<std::uint32_t>(n_pairs);
-    if constexpr (pair_once) {
-      // i's own share, after whatever earlier cells gave it.
-      s.drho[i] += drho;
-      s.visc_rate[i] = std::max(s.visc_rate[i], visc_rate);
-      s.neighbour_count[i] += count;
+    // i's own share, after whatever earlier cells gave it.
+    drho_of[i] += drho;
+    visc_rate_of[i] = std::max(visc_rate_of[i], visc_rate);
+    count_of[i] += static_cast<std::uint32_t>(n_pairs);
+    for (int d = 0; d < Dim; ++d)
+      acc_of[d][i] += acc[d];
+    if (with_xsph)
       for (int d = 0; d < Dim; ++d)
-        s.acc[d][i] += acc[d];
-      if (with_xsph)
-        for (int d = 0; d < Dim; ++d)
-          s.xsph[d][i] += xsph[d];
-    } else {
-      s.drho[i] = Cont == ContinuityForm::Standard ? drho : rho_i * drho;
-      s.visc_rate[i] = visc_rate;
-      s.neighbour_count[i] = count;
-      for (int d = 0; d < Dim; ++d)
-        s.acc[d][i] = acc[d];
-      if (with_xsph)
-        for (int d = 0; d < Dim; ++d)
-          s.xsph[d][i] = xsph[d];
-    }
+        xsph_of[d][i] += xsph[d];
   };
-  if constexpr (pair_once) {
+  if constexpr (pair_once)
     for_each_particle_forward<Dim>(cells, s, support2, particle_rates);
-    if constexpr (Cont != ContinuityForm::Standard) {
-      const std::size_t n = s.size();
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i)
-        s.drho[i] *= s.rho[i];
-    }
-  } else {
+  else
     for_each_particle<Dim>(cells, s, support2, particle_rates);
+  if constexpr (Cont != ContinuityForm::Standard) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      s.drho[i] *= s.rho[i]; // 5.34: rho_i sum_j (m_j / rho_j) v_ij . grad W
   }
   // Reductions in a fixed order after the loop: the same result for any thread count.
   RateSummary summary;

@@ -230,10 +230,11 @@ template <int Dim, class Real, class Body>
 void for_each_particle_forward(const CellList<Dim>& cells, const ParticleState<Dim, Real>& s,
                                double support2, Body&& body) {
   const long colours = cells.colour_count();
+  std::vector<long> cells_in_colour; // one colour's cells, listed once, shared by the threads
 #pragma omp parallel
   {
-    thread_local std::vector<long> cells_in_colour;
     for (long colour = 0; colour < colours; ++colour) {
+#pragma omp single
       cells.cells_of_colour(colour, cells_in_colour);
       const long n_cells = static_cast<long>(cells_in_colour.size());
 #pragma omp for schedule(dynamic, 64)
