@@ -46,6 +46,33 @@ test_support::CommandResult generate_and_run(const fs::path& file, const fs::pat
   return test_support::run(kSph + " '" + run.string() + "' --quiet " + solver_args);
 }
 
+// A case solved for `steps` steps in one run (1 thread), split into `first` steps and a
+// restart (1 thread), and in one run on 2 threads: their final checkpoints, in that order.
+struct RestartBits {
+  std::string whole, split, two_threads;
+};
+RestartBits restart_bits(const fs::path& dir, const std::string& name, const std::string& sets,
+                         int steps, int first) {
+  const auto solve = [&](const fs::path& run, const std::string& args) {
+    const auto r = test_support::run(kSph + " '" + run.string() + "' --quiet " + args);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+  };
+  for (const char* run : {"whole", "split", "two"}) {
+    const auto g = test_support::run(kGen + " '" + case_file(name).string() + "' -o '" +
+                                     (dir / run).string() + "' " + sets);
+    REQUIRE(g.status == 0);
+  }
+  solve(dir / "whole", "--steps " + std::to_string(steps) + " --threads 1");
+  solve(dir / "split", "--steps " + std::to_string(first) + " --threads 1");
+  solve(dir / "split", "--steps " + std::to_string(steps - first) + " --threads 1 --restart");
+  solve(dir / "two", "--steps " + std::to_string(steps) + " --threads 2");
+  const auto bits = [&](const char* run) {
+    return test_support::read_file(dir / run / "checkpoint" / "state.bin");
+  };
+  return {bits("whole"), bits("split"), bits("two")};
+}
+
 // A case given as text, written into dir.
 fs::path write_case(const fs::path& dir, const std::string& name, const std::string& text) {
   const fs::path file = dir / (name + ".yaml");
@@ -174,6 +201,37 @@ TEST_CASE("Conduction into a half-space: erfc within 2 %, first order in dx, imp
   const double explicit_error = erfc_l2(run, alpha, 100.0, 0.0);
   CHECK(explicit_error < 0.02);
   CHECK(std::fabs(explicit_error - errors[1]) < 0.001); // the same discretisation
+}
+
+TEST_CASE("Explicit conduction held over 10 steps: erfc as when evaluated every step, and a "
+          "restart or 2 threads continue it bit for bit",
+          "[thermal][physics]") {
+  // dx 4 mm: the explicit limit 0.1 rho c h^2 / k is 2.70 s; at dt 0.25 s the rates may be
+  // held over floor(2.70 / 0.25) = 10 steps (thermal.rate_interval 10, the default).
+  const auto dir = test_support::temp_dir("erfc-held");
+  const double alpha = 1.0 / (1000.0 * 1000.0);
+  const std::string explicit_run = "--set spacing=0.004 --set thermal.solver=explicit "
+                                   "--set time.dt_initial=0.25";
+  double error[2] = {};
+  for (int interval : {1, 10}) {
+    const fs::path run = dir / ("interval_" + std::to_string(interval));
+    const auto r =
+        generate_and_run(case_file("conduction_halfspace_2d"), run,
+                         explicit_run + " --set thermal.rate_interval=" + std::to_string(interval));
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    error[interval == 10] = erfc_l2(run, alpha, 100.0, 0.0);
+    UNSCOPED_INFO("rate_interval " << interval << ": L2 error " << error[interval == 10]);
+  }
+  CHECK(error[1] < 0.02);
+  // Measured: 0.312 % every step, 0.284 % held over 10 steps.
+  CHECK(std::fabs(error[1] - error[0]) < 0.0005);
+  CHECK(error[1] != error[0]); // the rates were held (else the two runs are the same)
+  // Split at step 7, inside a held interval: the held rates come back from the checkpoint.
+  const RestartBits bits =
+      restart_bits(dir / "restart", "conduction_halfspace_2d", explicit_run, 24, 7);
+  CHECK(bits.whole == bits.split);
+  CHECK(bits.whole == bits.two_threads);
 }
 
 TEST_CASE(
@@ -571,28 +629,8 @@ TEST_CASE("Bad thermal input: one line, exit 2, nothing written", "[thermal][bad
 TEST_CASE("A thermal, implicit run restarts bit for bit and gives the same bits on 1 and 2 threads",
           "[thermal][viscosity][restart]") {
   const auto dir = test_support::temp_dir("thermal-restart");
-  const auto gen = [&](const fs::path& run) {
-    const auto g = test_support::run(kGen + " '" + case_file("heated_melt_layer_2d").string() +
-                                     "' -o '" + run.string() + "' --set spacing=5e-5");
-    REQUIRE(g.status == 0);
-  };
-  gen(dir / "whole");
-  gen(dir / "split");
-  gen(dir / "two");
-  const auto solve = [&](const fs::path& run, const std::string& args) {
-    const auto r = test_support::run(kSph + " '" + run.string() + "' --quiet " + args);
-    INFO(r.output);
-    REQUIRE(r.status == 0);
-  };
-  solve(dir / "whole", "--steps 24 --threads 1");
-  solve(dir / "split", "--steps 12 --threads 1");
-  solve(dir / "split", "--steps 12 --threads 1 --restart");
-  solve(dir / "two", "--steps 24 --threads 2");
-  const std::string whole = test_support::read_file(dir / "whole" / "checkpoint" / "state.bin");
-  const bool restart_same =
-      whole == test_support::read_file(dir / "split" / "checkpoint" / "state.bin");
-  const bool threads_same =
-      whole == test_support::read_file(dir / "two" / "checkpoint" / "state.bin");
+  const RestartBits bits = restart_bits(dir, "heated_melt_layer_2d", "--set spacing=5e-5", 24, 12);
+  const bool restart_same = bits.whole == bits.split, threads_same = bits.whole == bits.two_threads;
   CHECK(restart_same);
   CHECK(threads_same);
 }

@@ -384,7 +384,9 @@ std::vector<SchemaKey> build_schema() {
   s.push_back(real("thermal.tolerance", B, 0, "-", SchemaBounds{0, 0.01, true, false}, 1e-9,
       "implicit conduction: relative residual of the CG solve", [](Params& p) -> double& { return p.thermal.tolerance; }));
   s.push_back(integer<int>("thermal.max_iterations", B, 0, "-", closed(1, 1e7), 5000,
-      "implicit conduction: CG iterations before the run stops (exit 3)", [](Params& p) -> int& { return p.thermal.max_iterations; }));
+            "implicit conduction: CG iterations before the run stops (exit 3)", [](Params& p) -> int& { return p.thermal.max_iterations; }));
+  s.push_back(integer<int>("thermal.rate_interval", B, 0, "steps", closed(1, 1000), 10,
+      "explicit conduction: its rates are held over at most this many steps, N dt <= 0.1 rho c h^2 / k (1: every step)", [](Params& p) -> int& { return p.thermal.rate_interval; }));
   for (const std::string history : {"thermal.walls", "thermal.surface.gas", "thermal.quasi_steady.top"}) {
     if (history == "thermal.walls") {
       s.push_back(structured(history, B, 0, "-", "walls held at a temperature history, or a list of them each with faces (unnamed walls: adiabatic; none: all adiabatic)"));

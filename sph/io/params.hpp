@@ -97,6 +97,9 @@ struct ThermalOptions {
   double initial_temperature = 20.0; // C, every particle
   double tolerance = 1e-9;           // implicit: CG relative residual
   int max_iterations = 5000;
+  // explicit: the most steps one evaluation of the conduction rates is held over (never
+  // beyond the explicit limit: N dt <= 0.1 rho c h^2 / k); 1 evaluates them every step
+  int rate_interval = 10;
   // Walls held at a temperature, each entry its faces (the first that names a wall holds it);
   // walls no entry names are adiabatic. quasi_steady's bottom is the first entry.
   std::vector<WallTemperature> walls;

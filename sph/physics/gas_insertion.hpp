@@ -195,7 +195,8 @@ std::size_t insert_gas(ParticleState<Dim, Real>& s, CellList<Dim>& cells, const 
     s.phase[n] = ins.phase;
     if (s.thermal()) // the new gas takes the temperature of the gas it joins
       s.temperature[n] = s.temperature_old[n] = s.temperature[nearest], s.dtemp[n] = 0,
-      s.conduction_scale[n] = s.conduction_scale[nearest], s.thermal_group[n] = -1;
+      s.conduction_scale[n] = s.conduction_scale[nearest], s.thermal_group[n] = -1,
+      s.thermal_class[n] = s.thermal_class[nearest];
     if (!s.nu.empty()) s.nu[n] = s.nu[nearest];
     phases.refresh_pressure(s, n);
     s.kind[n] = kFluid;

@@ -22,11 +22,11 @@
 // The explicit pass uses the c of the pass before (it sums the next one's as it goes; the
 // first pass uses 1), the implicit operator the c of its own pass.
 //
-// Explicitly the pair terms are summed inside the interaction pass (interactions.hpp calls
-// conduction_pairs on the pairs it has just listed: no neighbour search of its own), each pair
-// once with its terms to both particles: m_i c_i dT_i + m_j c_j dT_j = 0 per pair, so the fluid's
-// heat changes only through the walls and the free surface. The same pair weights make the
-// implicit operator (pair_operator.hpp).
+// Explicitly the pair terms are summed inside the interaction pass (interactions.hpp: the
+// momentum terms' own pair loop, reusing its kernel gradient and reciprocals; no neighbour
+// search of its own), each pair once with its terms to both particles: m_i c_i dT_i + m_j c_j dT_j
+// = 0 per pair, so the fluid's heat changes only through the walls and the free surface. The same
+// pair weights make the implicit operator (pair_operator.hpp).
 //
 // A free-surface particle (divergence of position 5.71 below the threshold) exchanges heat with a
 // gas at T_g through the area dx^(d-1) it stands for: convection h_c (T_g - T) and radiation
@@ -46,21 +46,6 @@ namespace intusph {
 
 inline constexpr double kStefanBoltzmann = 5.670374419e-8; // W/(m^2 K^4)
 
-// The run's conduction constants, indexed by phase (Real: the inner loop's precision).
-template <class Real> struct ConductionConstants {
-  std::vector<Real> conductivity, inverse_heat_capacity;
-  bool with_div_r = false; // also sum the divergence of position (free-surface exchange)
-
-  ConductionConstants() = default;
-  ConductionConstants(const PhaseTable& phases, bool surface) : with_div_r(surface) {
-    for (std::size_t p = 0; p < phases.phase.size(); ++p) {
-      conductivity.push_back(static_cast<Real>(phases.conductivity[p]));
-      inverse_heat_capacity.push_back(
-          static_cast<Real>(phases.heat_capacity[p] > 0 ? 1.0 / phases.heat_capacity[p] : 0.0));
-    }
-  }
-};
-
 // kappa_ij of a pair: twice the harmonic mean of two fluids' conductivities, or 2 k of the
 // fluid particle against a wall held at a temperature (0 against an adiabatic wall).
 template <class Real>
@@ -75,107 +60,105 @@ template <class State> inline bool conducts(const State& s, std::size_t j) {
   return s.kind[j] == kFluid || s.thermal_group[j] >= 0;
 }
 
-// The neighbour values conduction reads, copied next to each other (one per thread, reused).
-template <class Real> struct ConductionValues {
-  std::vector<Real> T, k, inv_c, rho, mass, fluid, phase, scale, conducting;
-  template <class State, class C>
-  void fill(const State& s, const C& constants, const std::uint32_t* js, std::size_t n) {
-    if (T.size() < n) {
-      const std::size_t grown = std::max(n, 2 * T.size());
-      for (auto* a : {&T, &k, &inv_c, &rho, &mass, &fluid, &phase, &scale, &conducting})
-        a->resize(grown);
+// The run's conduction constants (Real: the inner loop's precision), by thermal class: a fluid
+// particle's class is its phase p (0..P-1), a wall held at a temperature is P, an adiabatic
+// wall (or an inactive particle) P + 1. The pair's conductance kappa_ij and the far side's 1/c
+// are table look-ups by class, so the pair loop has no division of its own.
+template <class Real> struct ConductionConstants {
+  std::vector<Real> conductivity;          // per phase, W/(m K)
+  std::vector<Real> inverse_heat_capacity; // per class (0 for walls)
+  std::vector<Real> conducting;            // per class: 1, or 0 for an adiabatic wall
+  std::vector<Real> kappa;                 // classes x classes
+
+  std::size_t phases = 0, classes = 0;
+  bool with_div_r = false; // also sum the divergence of position (free-surface exchange)
+  // Each particle's temperature, renormalisation and class side by side, made at the start of
+  // every explicit pass: the pair loop's neighbour copies then read one place per neighbour
+  // instead of three arrays (scratch, reused).
+  struct Packed {
+    Real T, scale;
+    std::int32_t klass;
+  };
+  mutable std::vector<Packed> packed;
+
+  ConductionConstants() = default;
+  ConductionConstants(const PhaseTable& table, bool surface) : with_div_r(surface) {
+    phases = table.phase.size(), classes = phases + 2;
+    for (std::size_t p = 0; p < phases; ++p)
+      conductivity.push_back(static_cast<Real>(table.conductivity[p]));
+    inverse_heat_capacity.assign(classes, Real(0));
+    conducting.assign(classes, Real(1));
+    conducting[phases + 1] = Real(0);
+    kappa.assign(classes * classes, Real(0));
+    for (std::size_t p = 0; p < phases; ++p) {
+      if (table.heat_capacity[p] > 0)
+        inverse_heat_capacity[p] = static_cast<Real>(1.0 / table.heat_capacity[p]);
+      for (std::size_t q = 0; q < phases; ++q)
+        kappa[p * classes + q] = static_cast<Real>(
+            pair_conductance(table.conductivity[p], table.conductivity[q], true, true, true));
+      const Real wall = static_cast<Real>(2.0 * table.conductivity[p]); // a wall held at T
+      kappa[p * classes + phases] = kappa[phases * classes + p] = wall;
     }
-    for (std::size_t q = 0; q < n; ++q) {
-      const std::uint32_t j = js[q];
-      const auto p = static_cast<std::size_t>(s.phase[j]);
-      T[q] = s.temperature[j], k[q] = constants.conductivity[p];
-      inv_c[q] = constants.inverse_heat_capacity[p];
-      rho[q] = s.rho[j], mass[q] = s.mass[j];
-      fluid[q] = s.kind[j] == kFluid ? Real(1.0) : Real(0.0);
-      phase[q] = static_cast<Real>(s.phase[j]);
-      scale[q] = s.conduction_scale[j];
-      conducting[q] = conducts(s, j) ? Real(1.0) : Real(0.0);
-    }
+  }
+
+  template <class State> std::int32_t class_of(const State& s, std::size_t i) const {
+    if (s.kind[i] == kFluid) return s.phase[i];
+    const bool held = s.kind[i] != kInactive && s.thermal_group[i] >= 0;
+    return static_cast<std::int32_t>(held ? phases : phases + 1);
   }
 };
-
-// Adds particle i's conduction terms over its listed pairs (and, PairOnce, the far sides to
-// the j) to dtemp, and the divergence of position to div_r where it is wanted. For fluid i
-// every neighbour is listed; for a wall i only its fluid neighbours (interactions.hpp).
-// Vectorised over the pairs; the far sides are added after each chunk, in pair order.
-template <int Dim, bool PairOnce, class Kernel, class Real>
-void conduction_pairs(ParticleState<Dim, Real>& s, std::uint32_t i,
-                      const PairList<Dim, Real>& pairs, const Kernel& kernel,
-                      const ConductionConstants<Real>& constants, ConductionValues<Real>& nv) {
-  const std::size_t n = pairs.n;
-  if (n == 0) return;
-  nv.fill(s, constants, pairs.j.data(), n);
-  const bool fluid_i = s.kind[i] == kFluid;
-  const auto p_i = static_cast<std::size_t>(s.phase[i]);
-  const Real T_i = s.temperature[i], k_i = constants.conductivity[p_i];
-  const Real inv_c_i = constants.inverse_heat_capacity[p_i];
-  const Real rho_i = s.rho[i], inv_rho_i = Real(1.0) / rho_i, m_i = s.mass[i];
-  const Real phase_i = static_cast<Real>(s.phase[i]);
-  const Real scale_i = s.conduction_scale[i];
-  const Real eta2 = Real(0.01) * kernel.h * kernel.h;
-  const Real conducting_i = conducts(s, i) ? Real(1.0) : Real(0.0);
-  const bool with_div = constants.with_div_r;
-  const Real *T_j = nv.T.data(), *k_j = nv.k.data(), *inv_c_j = nv.inv_c.data(),
-             *rho_j = nv.rho.data(), *m_j = nv.mass.data(), *fluid_j = nv.fluid.data(),
-             *phase_j = nv.phase.data(), *scale_j = nv.scale.data(),
-             *conducting_j = nv.conducting.data(), *r2s = pairs.r2.data();
-  const std::uint32_t* js = pairs.j.data();
-  Real dtemp = Real(0.0), div = Real(0.0), norm = Real(0.0);
-  constexpr std::size_t kChunk = 64;
-  for (std::size_t first = 0; first < n; first += kChunk) {
-    const std::size_t last = std::min(n, first + kChunk);
-    Real far_dtemp[kChunk], far_div[kChunk], far_norm[kChunk];
-#pragma omp simd reduction(+ : dtemp, div, norm)
-    for (std::size_t q = first; q < last; ++q) {
-      const Real r2 = r2s[q];
-      const Real F = kernel.grad_factor(std::sqrt(r2));
-      const Real r_grad = F * r2; // x_ij . grad_i W_ij
-      const Real inv_soft = Real(1.0) / (r2 + eta2);
-      const bool fluid = fluid_j[q] > Real(0.0);
-      // pair_conductance without a branch: fluid-fluid, or the fluid side against a wall;
-      // the renormalisation (c_i + c_j) / 2, or the fluid side's against a wall.
-      const Real kappa = fluid_i ? (fluid ? Real(4.0) * k_i * k_j[q] / (k_i + k_j[q])
-                                          : Real(2.0) * conducting_j[q] * k_i)
-                                 : Real(2.0) * conducting_i * k_j[q];
-      const Real scale =
-          fluid_i ? (fluid ? Real(0.5) * (scale_i + scale_j[q]) : scale_i) : scale_j[q];
-      const Real flux = kappa * scale * (T_i - T_j[q]) * r_grad * inv_rho_i * inv_soft / rho_j[q];
-      dtemp += m_j[q] * flux * inv_c_i;
-      far_dtemp[q - first] = fluid ? -m_i * flux * inv_c_j[q] : Real(0.0);
-      // The next renormalisation's sums, over the neighbours that conduct: V r^2 G.
-      const Real r2_G = -r_grad * r2 * inv_soft;
-      norm += conducting_j[q] * (m_j[q] / rho_j[q]) * r2_G;
-      far_norm[q - first] = fluid ? conducting_i * m_i * inv_rho_i * r2_G : Real(0.0);
-      // 5.71 over walls and the particle's own phase (free_surface.hpp), both sides.
-      const bool counts_i = !fluid || phase_j[q] == phase_i;
-      const bool counts_j = !fluid_i || phase_j[q] == phase_i;
-      div += counts_i ? -(m_j[q] / rho_j[q]) * r_grad : Real(0.0);
-      far_div[q - first] = fluid && counts_j ? -(m_i * inv_rho_i) * r_grad : Real(0.0);
-    }
-    if constexpr (PairOnce)
-      for (std::size_t q = 0; q < last - first; ++q) {
-        const std::uint32_t j = js[first + q];
-        s.dtemp[j] += far_dtemp[q];
-        s.conduction_norm[j] += far_norm[q];
-        if (with_div) s.div_r[j] += far_div[q];
-      }
-  }
-  if (fluid_i) {
-    s.dtemp[i] += dtemp;
-    s.conduction_norm[i] += norm;
-    if (with_div) s.div_r[i] += div;
-  }
-}
 
 // c_i = d / sum_j V_j r^2 G_ij, clamped to [1/1.1, 1.1] (1 without neighbours that conduct).
 template <int Dim> inline double conduction_scale_from(double norm) {
   if (!(norm > 0)) return 1.0;
   return std::clamp(Dim / norm, 1.0 / 1.1, 1.1);
+}
+
+// The explicit pass's geometric sums over particle i's listed pairs (and, PairOnce, the far
+// sides): the renormalisation's sum_j V_j r^2 G over the neighbours that conduct, and the
+// divergence of position (5.71: walls and the particle's own phase; with_div). They follow the
+// particle arrangement, not the temperature, so the driver asks for them only every few steps
+// (and every pass where the free surface exchanges heat).
+template <int Dim, bool PairOnce, class Kernel, class Real>
+void conduction_geometry_pairs(ParticleState<Dim, Real>& s, std::uint32_t i,
+                               const PairList<Dim, Real>& pairs, const Kernel& kernel,
+                               const Real* m_js, const Real* rho_js, const Real* fluid_js,
+                               const Real* conducting_js, const Real* class_js, Real conducting_i,
+                               Real class_i, Real wall_class, bool with_div) {
+  const bool fluid_i = s.kind[i] == kFluid;
+  const Real eta2 = Real(0.01) * kernel.h * kernel.h, m_i = s.mass[i];
+  const Real inv_rho_i = Real(1.0) / s.rho[i];
+  const Real* r2s = pairs.r2.data();
+  const std::uint32_t* js = pairs.j.data();
+  Real norm = Real(0.0), div = Real(0.0);
+  constexpr std::size_t kChunk = 64;
+  for (std::size_t first = 0; first < pairs.n; first += kChunk) {
+    const std::size_t last = std::min(pairs.n, first + kChunk);
+    Real far_norm[kChunk], far_div[kChunk];
+#pragma omp simd reduction(+ : norm, div)
+    for (std::size_t q = first; q < last; ++q) {
+      const Real r2 = r2s[q], r2_F = kernel.grad_factor(std::sqrt(r2)) * r2;
+      const Real r2_G = -r2_F * r2 / (r2 + eta2); // V r^2 G without the volume
+      const bool fluid_j = fluid_js[q] > Real(0.0);
+      const Real V_j = m_js[q] / rho_js[q], V_i = m_i * inv_rho_i;
+      norm += conducting_js[q] * V_j * r2_G;
+      far_norm[q - first] = fluid_j ? conducting_i * V_i * r2_G : Real(0.0);
+      const bool counts_i = !fluid_j || class_js[q] == class_i;
+      const bool counts_j = !fluid_i || class_js[q] == class_i || class_i >= wall_class;
+      div += counts_i ? -V_j * r2_F : Real(0.0);
+      far_div[q - first] = fluid_j && counts_j ? -V_i * r2_F : Real(0.0);
+    }
+    if constexpr (PairOnce)
+      for (std::size_t q = 0; q < last - first; ++q) {
+        const std::uint32_t j = js[first + q];
+        s.conduction_norm[j] += far_norm[q];
+        if (with_div) s.div_r[j] += far_div[q];
+      }
+  }
+  if (fluid_i) {
+    s.conduction_norm[i] += norm;
+    if (with_div) s.div_r[i] += div;
+  }
 }
 
 // After an explicit rates pass: the renormalisation the next pass uses.

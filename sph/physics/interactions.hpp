@@ -38,7 +38,32 @@ namespace intusph {
 // grows to the largest neighbour count and then never allocates). `coefficient` is the
 // neighbour phase's alpha (artificial viscosity) or nu (laminar).
 template <int Dim, class Real> struct NeighbourValues {
-  std::vector<Real> v[Dim], rho, p, mass, cs, coefficient, fluid; // fluid: 1 or 0
+  std::vector<Real> v[Dim], rho, p, mass, cs, coefficient,
+      fluid; // fluid: 1 or 0
+             // Explicit conduction: temperature, renormalisation, and by thermal class the pair's
+  // conductance with particle i, 1/c, whether it conducts (heat_conduction.hpp), the class.
+  std::vector<Real> T, scale, kappa, inv_c, conducting, klass;
+  template <class Constants>
+  void fill_thermal(const std::uint32_t* js, std::size_t n, const Constants& c,
+                    std::int32_t class_i) {
+    if (T.size() < n) {
+      const std::size_t grown = std::max(n, 2 * T.size());
+      for (auto* a : {&T, &scale, &kappa, &inv_c, &conducting, &klass})
+        a->resize(grown);
+    }
+    // From the packed copy (one place per neighbour); the by-class values looked up.
+    const Real* kappa_row = c.kappa.data() + static_cast<std::size_t>(class_i) * c.classes;
+    const Real *inv_c_of = c.inverse_heat_capacity.data(), *conducting_of = c.conducting.data();
+    const auto* packed = c.packed.data();
+    Real *T_to = T.data(), *scale_to = scale.data(), *kappa_to = kappa.data(),
+         *inv_c_to = inv_c.data(), *conducting_to = conducting.data(), *class_to = klass.data();
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& p = packed[js[k]];
+      const auto cj = static_cast<std::size_t>(p.klass);
+      T_to[k] = p.T, scale_to[k] = p.scale, class_to[k] = static_cast<Real>(p.klass);
+      kappa_to[k] = kappa_row[cj], inv_c_to[k] = inv_c_of[cj], conducting_to[k] = conducting_of[cj];
+    }
+  }
   // per_particle: the coefficient of each particle (s.nu, where eta follows the temperature)
   // instead of its phase's.
   template <class Coefficient>
@@ -93,7 +118,8 @@ template <int Dim, class Kernel, ViscosityModel Visc, ContinuityForm Cont, bool 
           class Real>
 RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
                           const Kernel& kernel, const PhaseTable& phases, bool with_xsph,
-                          const ConductionConstants<Real>* conduction = nullptr) {
+                          const ConductionConstants<Real>* conduction = nullptr,
+                          bool conduction_geometry = false) {
   const Real h = kernel.h;
   const double support2 = 4.0 * kernel.h * kernel.h;
   const Real eta2 = Real(0.01) * h * h;
@@ -110,8 +136,12 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
   constexpr bool pair_once = !Corrected;
   // Laminar viscosity per particle where eta follows the temperature (s.nu kept by the driver).
   const bool per_particle_nu = Visc == ViscosityModel::Laminar && !s.nu.empty();
+  // The conduction renormalisation's sums and the divergence of position, when they are due
+  // (conduction_geometry: a pass of their own over the same pairs, heat_conduction.hpp).
+  const bool with_div = conduction && conduction->with_div_r && conduction_geometry;
   // The sums start at zero (pair-once: earlier cells add to a particle before its own does).
   const std::size_t n = s.size();
+  if (conduction) conduction->packed.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     s.drho[i] = Real(0.0), s.visc_rate[i] = Real(0.0), s.neighbour_count[i] = 0;
@@ -121,8 +151,11 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
       for (int d = 0; d < Dim; ++d)
         s.xsph[d][i] = Real(0.0);
     if (conduction) {
-      s.dtemp[i] = Real(0.0), s.conduction_norm[i] = Real(0.0);
-      if (conduction->with_div_r) s.div_r[i] = Real(0.0);
+      s.dtemp[i] = Real(0.0);
+      if (conduction_geometry) s.conduction_norm[i] = Real(0.0);
+      if (with_div) s.div_r[i] = Real(0.0);
+      s.thermal_class[i] = conduction->class_of(s, i);
+      conduction->packed[i] = {s.temperature[i], s.conduction_scale[i], s.thermal_class[i]};
     }
   }
 
@@ -158,6 +191,22 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
     // What the physics reads of each neighbour, copied next to each other, so the pair loop
     // below reads memory in order only and vectorises (no gathers in it).
     nv.fill(s, pair_j, n_pairs, coefficient_of, per_particle_nu ? s.nu.data() : nullptr);
+    // Explicit conduction (heat_conduction.hpp) in the same pair loop: i's values, the
+    // neighbours' copied like the others.
+    // (Constants, so that the vectorised loop below keeps them in registers.)
+    const std::int32_t class_of_i = conduction ? s.thermal_class[i] : 0;
+    const auto class_index = static_cast<std::size_t>(class_of_i);
+    if (conduction) nv.fill_thermal(pair_j, n_pairs, *conduction, class_of_i);
+    const Real T_i = conduction ? s.temperature[i] : Real(0),
+               scale_i = conduction ? s.conduction_scale[i] : Real(0),
+               inv_c_i = conduction ? conduction->inverse_heat_capacity[class_index] : Real(0),
+               conducting_i = conduction ? conduction->conducting[class_index] : Real(0),
+               class_i = static_cast<Real>(class_of_i);
+    Real dtemp = Real(0.0);
+    const Real *T_js = nv.T.data(), *scale_js = nv.scale.data(), *kappa_js = nv.kappa.data(),
+               *inv_c_js = nv.inv_c.data(), *conducting_js = nv.conducting.data(),
+               *class_js = nv.klass.data();
+
     const Real* v_j[Dim];
     for (int d = 0; d < Dim; ++d)
       v_j[d] = nv.v[d].data();
@@ -169,8 +218,9 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
       acc_of[d] = s.acc[d].data(), xsph_of[d] = with_xsph ? s.xsph[d].data() : nullptr;
     // One loop per case (fluid or boundary i, with or without XSPH), each without branches,
     // so the compiler vectorises it.
-    auto pair_loop = [&](auto fluid_tag, auto xsph_tag) {
+    auto pair_loop = [&](auto fluid_tag, auto xsph_tag, auto thermal_tag) {
       constexpr bool fluid = decltype(fluid_tag)::value, with_x = decltype(xsph_tag)::value;
+      constexpr bool thermal = decltype(thermal_tag)::value;
       // The momentum terms are needed wherever one side of the pair is fluid.
       constexpr bool momentum = fluid || pair_once;
       // In chunks, each chunk's time-step criteria and far-side terms kept on the stack,
@@ -181,7 +231,8 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
       for (std::size_t first = 0; first < n_pairs; first += kChunk) {
         const std::size_t last = std::min(n_pairs, first + kChunk);
         Real chunk_visc[kChunk], far_drho[kChunk], far_acc[Dim][kChunk], far_xsph[Dim][kChunk];
-#pragma omp simd reduction(+ : drho, acc[:Dim], xsph[:Dim])
+        Real far_dtemp[thermal ? kChunk : 1];
+#pragma omp simd reduction(+ : drho, acc[:Dim], xsph[:Dim], dtemp)
         for (std::size_t k = first; k < last; ++k) {
           Real dx[Dim];
           for (int d = 0; d < Dim; ++d)
@@ -274,6 +325,22 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
               }
             }
           }
+          if constexpr (thermal) {
+            // Conduction (heat_conduction.hpp): kappa_ij (c_i + c_j) / 2 (T_j - T_i) G / (rho_i
+            // rho_j), G = -(x . grad W) / (r^2 + eta^2) >= 0, to both sides.
+            // (Every neighbour value loaded first, then selected: a load inside a select would
+            // be a masked load, which keeps the loop scalar.)
+            const Real r2_F = F * r2; // x_ij . grad_i W_ij, uncorrected
+            const Real G = -r2_F * inv_soft_r2;
+            const bool fluid_j = fluid_js[k] > Real(0.0);
+            const Real scale_j = scale_js[k];
+            const Real mean_scale = Real(0.5) * (scale_i + scale_j);
+            const Real scale = fluid ? (fluid_j ? mean_scale : scale_i) : scale_j;
+            const Real flux = kappa_js[k] * scale * (T_js[k] - T_i) * G * inv_rho_i * inv_rho_j;
+            dtemp += m_j * flux * inv_c_i;
+            const Real far = -m_i * flux * inv_c_js[k];
+            far_dtemp[k - first] = fluid_j ? far : Real(0.0);
+          }
           chunk_visc[k - first] = visc_criterion;
         }
         for (std::size_t k = 0; k < last - first; ++k)
@@ -291,24 +358,31 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
             if constexpr (with_x)
               for (int d = 0; d < Dim; ++d)
                 xsph_of[d][j] += far_xsph[d][k];
+            if constexpr (thermal) s.dtemp[j] += far_dtemp[k];
           }
       }
     };
     using yes = std::true_type;
     using no = std::false_type;
+    const auto with_thermal = [&](auto fluid_tag, auto xsph_tag) {
+      if (conduction)
+        pair_loop(fluid_tag, xsph_tag, yes{});
+      else
+        pair_loop(fluid_tag, xsph_tag, no{});
+    };
     if (!fluid_i && !(pair_once && with_xsph))
-      pair_loop(no{}, no{});
+      with_thermal(no{}, no{});
     else if (!fluid_i)
-      pair_loop(no{}, yes{});
+      with_thermal(no{}, yes{});
     else if (with_xsph)
-      pair_loop(yes{}, yes{});
+      with_thermal(yes{}, yes{});
     else
-      pair_loop(yes{}, no{});
-    // Explicit conduction over the same pairs (heat_conduction.hpp).
-    if (conduction) {
-      thread_local ConductionValues<Real> cv;
-      conduction_pairs<Dim, pair_once>(s, i, pairs, kernel, *conduction, cv);
-    }
+      with_thermal(yes{}, no{});
+    if (conduction && fluid_i) s.dtemp[i] += dtemp;
+    if (conduction && conduction_geometry)
+      conduction_geometry_pairs<Dim, pair_once>(
+          s, i, pairs, kernel, nv.mass.data(), nv.rho.data(), nv.fluid.data(), conducting_js,
+          class_js, conducting_i, class_i, static_cast<Real>(conduction->phases), with_div);
     // i's own share, after whatever earlier cells gave it.
     drho_of[i] += drho;
     visc_rate_of[i] = std::max(visc_rate_of[i], visc_rate);

@@ -57,6 +57,7 @@ template <int Dim, class Real = double> struct ParticleState {
   std::vector<Real> conduction_scale, conduction_norm;
   // A wall's entry of thermal.walls that holds its temperature (-1: adiabatic, and fluid).
   std::vector<std::int32_t> thermal_group;
+  std::vector<std::int32_t> thermal_class; // the explicit pass's class (heat_conduction.hpp)
   std::vector<Real> nu;
   std::vector<Real> div_r;
 
@@ -84,9 +85,9 @@ template <int Dim, class Real = double> struct ParticleState {
 
 private:
   bool is_unused_optional(const void* array, const Optional& used) const {
-    if ((!used.thermal &&
-         (array == &temperature || array == &temperature_old || array == &dtemp ||
-          array == &conduction_scale || array == &conduction_norm || array == &thermal_group)) ||
+    if ((!used.thermal && (array == &temperature || array == &temperature_old || array == &dtemp ||
+                           array == &conduction_scale || array == &conduction_norm ||
+                           array == &thermal_group || array == &thermal_class)) ||
         (!used.varying_viscosity && array == &nu) || (!used.surface_detection && array == &div_r))
       return true;
     for (int k = 0; k < Dim * Dim; ++k)
@@ -110,7 +111,7 @@ private:
     f(s.rho), f(s.p), f(s.cs), f(s.mass), f(s.phase), f(s.kind), f(s.id), f(s.rho_old), f(s.drho),
         f(s.visc_rate), f(s.neighbour_count), f(s.on_interface);
     f(s.temperature), f(s.temperature_old), f(s.dtemp), f(s.conduction_scale), f(s.conduction_norm),
-        f(s.thermal_group), f(s.nu), f(s.div_r);
+        f(s.thermal_group), f(s.thermal_class), f(s.nu), f(s.div_r);
   }
 };
 

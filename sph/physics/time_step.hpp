@@ -101,8 +101,15 @@ inline double largest_sound_speed(const Params& prm) {
 }
 
 // A time step a millionth of the CFL sound-speed step means the run has broken down.
+// (Or of the explicit laminar limit 0.125 h^2 / nu, where that is the smaller: an explicit run
+// of a melt steps at it by design.)
 inline double dt_floor(const Params& prm) {
-  return 1e-6 * prm.time.cfl * prm.h / largest_sound_speed(prm);
+  double floor = 1e-6 * prm.time.cfl * prm.h / largest_sound_speed(prm);
+  if (!prm.implicit_viscosity.enabled)
+    for (const auto& ph : prm.phases)
+      if (ph.viscosity_model == ViscosityModel::Laminar && ph.viscosity > 0)
+        floor = std::min(floor, 1e-6 * 0.125 * prm.h * prm.h / ph.viscosity);
+  return floor;
 }
 
 // SPHysics takes the smaller of the predictor- and corrector-stage estimates (the predictor's

@@ -93,12 +93,35 @@ public:
   // After a rates pass on `cells`: the free-surface exchange of explicit conduction, or the
   // pair weights the coming implicit solves use (`viscous`: this stage has a viscous solve;
   // `thermal`: it has the conduction solve).
+  // Whether a rates pass of step `step` (the predictor's, or the corrector's) sums explicit
+  // conduction's geometric terms: every pass where the free surface exchanges heat (it needs
+  // the divergence of position), else the renormalisation every fourth step's predictor (it
+  // follows the particle arrangement, which changes over many steps).
+  bool conduction_geometry_due(long step, bool corrector) const {
+    return explicit_conduction_ && (materials_.surface_gas || (!corrector && step % 4 == 0));
+  }
+
+  // Whether step `step` evaluates explicit conduction's rates (both of its passes). Where the
+  // step is far below conduction's own limit (a water column heated through its walls steps
+  // at the acoustic dt), the rates of one evaluation are held over N steps, N dt <=
+  // conduction_dt (0.1 rho c h^2 / k) and N <= thermal.rate_interval: the held rate is a
+  // forward-Euler step of N dt, itself within the explicit limit, and the pair loop sums
+  // conduction on one step in N. Stateless (the step count and dt decide), so a restart
+  // continues the same schedule with the held rates from its checkpoint.
+  bool conduction_rates_due(long step, double conduction_dt, double dt) const {
+    if (!explicit_conduction_) return false;
+    const double steps = conduction_dt > 0 && dt > 0 ? std::floor(conduction_dt / dt) : 1.0;
+    const long interval =
+        static_cast<long>(std::clamp(steps, 1.0, static_cast<double>(prm_.thermal.rate_interval)));
+    return step % interval == 0;
+  }
+
   template <class Kernel>
   void after_rates(State& s, const CellList<Dim>& cells, const Kernel& kernel, double t,
-                   bool viscous, bool thermal) {
-    if (explicit_conduction_) {
+                   bool viscous, bool thermal, bool conduction_rates, bool geometry) {
+    if (explicit_conduction_ && conduction_rates) {
       if (materials_.surface_gas) add_surface_exchange(s, t);
-      update_conduction_scale(s); // for the next pass
+      if (geometry) update_conduction_scale(s); // for the next passes
     }
     const bool need_thermal = thermal && implicit_conduction_;
     const bool need_viscous = viscous && implicit_viscosity_;

@@ -78,6 +78,9 @@ public:
 
   // Explicit conduction inside the rates pass (null: none); the driver owns the constants.
   void set_conduction(const ConductionConstants<Real>* conduction) { conduction_ = conduction; }
+  // Whether the next evaluation also sums conduction's geometric terms (its renormalisation,
+  // the divergence of position: heat_conduction.hpp).
+  void set_conduction_geometry(bool due) { conduction_geometry_ = due; }
   bool with_xsph() const { return fields_used(prm_).xsph; }
 
   using Exchange = DomainExchange<Dim, Real>;
@@ -187,8 +190,8 @@ private:
         halo->refresh(s.on_interface);
       }
     }
-    const RateSummary rates =
-        compute_rates<Dim, K, V, C, Corrected>(s, cells, kernel, phases_, with_xsph(), conduction_);
+    const RateSummary rates = compute_rates<Dim, K, V, C, Corrected>(
+        s, cells, kernel, phases_, with_xsph(), conduction_, conduction_geometry_);
     if (!tension_.empty() || prm_.no_penetration_xi > 0)
       add_interface_forces<Dim, K, Corrected>(s, cells, kernel, prm_.no_penetration_xi);
     if (summation)
@@ -202,6 +205,7 @@ private:
   Kernel kernel_;
   std::vector<SurfaceTensionTerm> tension_;
   const ConductionConstants<Real>* conduction_ = nullptr;
+  bool conduction_geometry_ = false;
   Evaluate evaluate_ = nullptr;
 };
 

@@ -52,7 +52,6 @@ public:
     cells_.configure(2.0 * prm_.h, box_.periodic, box_.lower, box_.upper);
     dt_ = prm_.time.dt_initial;
     dbc_interval_ = std::max(1, prm_.boundary.density_update_interval);
-    pipeline_.set_conduction(melt_.rates_conduction());
     next_id_ = static_cast<std::int64_t>(s_.size());
   }
 
@@ -76,12 +75,16 @@ private:
   // pair weights (for this stage's implicit solves) built on the pass's cell list after it.
   void evaluate_rates(double t, bool thermal_stage) {
     melt_.before_rates(s_, t);
+    const bool geometry = conduction_rates_ && melt_.conduction_geometry_due(step_, thermal_stage);
+    pipeline_.set_conduction(conduction_rates_ ? melt_.rates_conduction() : nullptr);
+    pipeline_.set_conduction_geometry(geometry);
     const RateSummary rates = pipeline_.evaluate(s_, cells_, halo());
     pairs_total_ += rates.pair_count;
     evaluations_++;
     step_visc_max_ = std::max(step_visc_max_, world_.max(rates.max_visc_rate));
-    pipeline_.visit_kernel(
-        [&](const auto& kernel) { melt_.after_rates(s_, cells_, kernel, t, true, thermal_stage); });
+    pipeline_.visit_kernel([&](const auto& kernel) {
+      melt_.after_rates(s_, cells_, kernel, t, true, thermal_stage, conduction_rates_, geometry);
+    });
   }
 
   // The viscous term uses SPHysics's visc_dt: zeroed at the start of a step and raised by
@@ -133,6 +136,7 @@ private:
     const double half = 0.5 * dt_;
     step_visc_max_ = 0.0;
     melt_.begin_step();
+    conduction_rates_ = melt_.conduction_rates_due(step_, limits_.conduction_dt, dt_);
     deactivate_escaped(false);
     evaluate_rates(time_, false);
     const DtEstimate predicted = estimate_dt();
@@ -322,6 +326,7 @@ private:
   std::int64_t next_id_ = 0;
   int dbc_interval_ = 1, nstep_dbc_ = 0;
   bool dbc_now_ = false;
+  bool conduction_rates_ = false; // this step evaluates explicit conduction (MeltStages)
 
   double time_ = 0, dt_ = 0, dt_used_ = 0, next_dt_ = 0, step_visc_max_ = 0;
   DtLimit next_limit_ = DtLimit::Initial, used_limit_ = DtLimit::Initial;
