@@ -186,6 +186,29 @@ class PostTests(unittest.TestCase):
         run(os.path.join(BIN, "intusph-post"), "slice", self.drop, "--plane", "y=0", "--times", "0,0.02", "-o", out)
         self.assertTrue(os.path.getsize(os.path.join(out, "slice.png")) > 10000)
 
+    def test_temperature_profile_against_erfc(self):
+        # The half-space at dx 4 mm: wall temperature, initial temperature, diffusivity and
+        # the held face all from the run; the printed L2 error recomputed from the CSV.
+        heated = os.path.join(self.tmp, "halfspace")
+        run(os.path.join(BIN, "intusph-gen"), os.path.join(SOURCE, "cases", "conduction_halfspace_2d", "case.yaml"),
+            "-o", heated, "--set", "spacing=0.004")
+        run(os.path.join(BIN, "intusph-sph"), heated, "--quiet")
+        out = os.path.join(self.tmp, "erfc")
+        text = run(os.path.join(BIN, "intusph-post"), "profile", heated, "--field", "temperature", "--line", "z",
+                   "--at", "0.02", "--erfc", "-o", out)
+        rows = self.rows(os.path.join(out, "profile_temperature_z.csv"))
+        self.assertGreater(len(rows), 20)
+        for r in rows:  # Tw = 100 C, T0 = 0 C, alpha = 1 / (1000 * 1000) m^2/s, t = 400 s
+            self.assertAlmostEqual(float(r["erfc_C"]), 100.0 * math.erfc(float(r["z_m"]) / (2 * math.sqrt(1e-6 * 400))), places=9)
+        l2 = math.sqrt(np.mean([(float(r["temperature_C"]) - float(r["erfc_C"])) ** 2 for r in rows])) / 100.0
+        self.assertIn(f"L2 error {100 * l2:.3g} % of the jump", text)
+        self.assertLess(l2, 0.02)  # measured 0.32 %
+        self.assertTrue(os.path.getsize(os.path.join(out, "profile_temperature_z.png")) > 10000)
+        # Not a thermal run: one line naming the file.
+        with self.assertRaises(AssertionError) as caught:
+            run(os.path.join(BIN, "intusph-post"), "profile", self.drop, "--field", "temperature", "--erfc", "--at", "0.05")
+        self.assertIn("no point array 'temperature'", str(caught.exception))
+
     def test_compare_sphysics(self):
         ref = os.path.join(REFERENCE, "sphysics2d", "case1_dambreak")
         runs = os.path.join(self.tmp, "case1")

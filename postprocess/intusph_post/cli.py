@@ -88,12 +88,16 @@ def main(argv=None):
     p.add_argument("run")
     p.add_argument("--line", choices=list("xyz"), default="z")
     p.add_argument("--at", required=True, help="the other coordinates of the line, e.g. 0.25 (2-D) or 0.1,0.1")
-    p.add_argument("--field", default="pressure", choices=["pressure", "density", "speed"])
+    p.add_argument("--field", default="pressure", choices=["pressure", "density", "speed", "temperature"])
     p.add_argument("--time", type=float)
     p.add_argument("--width", type=float, default=0.5, help="half-width of the line, in h")
     p.add_argument("--hydrostatic", type=surface_height, nargs="?", const="case", metavar="H",
                    help="draw rho0 g (H - z), rho0 and g from the run; H the surface height (m), "
                         "or the case's hydrostatic_surface if no value is given")
+    p.add_argument("--erfc", action="store_true",
+                   help="with --field temperature: draw the half-space solution T0 + (Tw - T0) erfc(s / 2 sqrt(alpha t)) "
+                        "from the wall face the line starts at, Tw, T0 and alpha = k / (rho0 c) from the run, "
+                        "and print its L2 error")
     p.set_defaults(func=profile)
     f = sub.add_parser("front", help="dam-break front against experimental data")
     f.add_argument("run")

@@ -7,7 +7,7 @@ import os
 import numpy as np
 
 from . import plots
-from .runs import PostError, _sphysics_file, read_grid, analytic_kind, analytic_rows, case_name, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
+from .runs import PostError, _sphysics_file, read_grid, analytic_kind, analytic_rows, case_name, conduction_setting, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
 from .metrics import inactive_rows, plate_top, pressure_jump, rayleigh_hemisphere, rayleigh_plesset_speed
 
 
@@ -178,11 +178,30 @@ def profile(args):
         raise PostError(f"{path}: no fluid particles within {args.width} h of the line {args.line} at {args.at}")
     s = p["x"][sel, axis]
     order = np.argsort(s)
+    if args.field not in p and args.field != "speed":
+        raise PostError(f"{path}: no point array '{args.field}' (a thermal run writes the temperature)")
     values = p[args.field][sel][order] if args.field != "speed" else np.linalg.norm(p["velocity"][sel], axis=1)[order]
     d = out_dir(args, args.run)
     z = s[order]
     hydrostatic = None
-    header = [args.line + "_m", args.field]
+    args.erfc = getattr(args, "erfc", False)  # the report builds its own arguments
+    header = [args.line + "_m", args.field + ("_C" if args.field == "temperature" else "")]
+    if args.erfc and args.field != "temperature":
+        raise PostError("--erfc is the temperature's reference: use it with --field temperature")
+    if args.erfc and args.hydrostatic is not None:
+        raise PostError("--erfc and --hydrostatic draw different references: give one")
+    if args.erfc:
+        # The half-space from the held face: the reference and its L2 error in the jump.
+        c = conduction_setting(args.run, args.line)
+        if t <= 0:
+            raise PostError(f"{path}: the erfc reference needs t > 0 (this snapshot is at t = {t:g} s)")
+        depth = c["direction"] * (z - c["face"])
+        hydrostatic = c["T0"] + (c["T_wall"] - c["T0"]) * np.array(
+            [math.erfc(d / (2.0 * math.sqrt(c["alpha"] * t))) for d in depth])
+        header.append("erfc_C")
+        l2 = math.sqrt(np.mean((values - hydrostatic) ** 2)) / abs(c["T_wall"] - c["T0"])
+        print(f"{args.run}: erfc reference Tw {c['T_wall']:g} C, T0 {c['T0']:g} C, alpha {c['alpha']:.4g} m^2/s "
+              f"({c['phase']}), from the face at {c['face']:g} m; L2 error {100 * l2:.3g} % of the jump")
     if args.hydrostatic is not None:
         # rho0 (the walls' phase) and |g| from the run; H from the command line, or the
         # case's hydrostatic_surface when --hydrostatic is given without a value.
@@ -195,6 +214,7 @@ def profile(args):
             zip(z, values, hydrostatic if hydrostatic is not None else z)]
     write_csv(os.path.join(d, f"profile_{args.field}_{args.line}.csv"), header, rows)
     plots.profile(z, values, t, hydrostatic, args.line, args.field,
+                  "T0 + (Tw - T0) erfc(s / 2 sqrt(alpha t))" if args.erfc else "rho0 g (H - z)",
                   f"{case_name(args.run)}: {args.field} along {args.line} at {args.at}",
                   os.path.join(d, f"profile_{args.field}_{args.line}.png"))
     print(f"profile of {args.field} along {args.line} at {args.at}: {len(rows)} particles, t = {t:.4g} s")

@@ -70,14 +70,14 @@ def laplace(profiles, rows, title, path):
     save(fig, path)
 
 
-def profile(s, values, t, hydrostatic, line, field, title, path):
-    """A field along a line; hydrostatic is None or the rho0 g (H - s) curve at s."""
+def profile(s, values, t, reference, line, field, reference_label, title, path):
+    """A field along a line; reference is None or a curve at s (rho0 g (H - s), an erfc)."""
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.plot(s, values, ".", ms=4, label=f"SPH, t = {t:.3g} s")
-    if hydrostatic is not None:
-        ax.plot(s, hydrostatic, "k-", label="rho0 g (H - z)")
+    if reference is not None:
+        ax.plot(s, reference, "k-", label=reference_label)
     ax.set_xlabel(f"{line} (m)")
-    units = {"pressure": " (Pa)", "density": " (kg/m^3)", "speed": " (m/s)"}
+    units = {"pressure": " (Pa)", "density": " (kg/m^3)", "speed": " (m/s)", "temperature": " (C)"}
     ax.set_ylabel(field + units.get(field, ""))
     ax.set_title(title)
     ax.legend()

@@ -53,6 +53,10 @@ def read_vtu(path):
         if array is None:
             raise PostError(f"{path}: missing point array '{name}'")
         out[name] = vtk_to_numpy(array)
+    for name in ("temperature", "dynamic_viscosity"):  # thermal runs only
+        array = data.GetArray(name)
+        if array is not None:
+            out[name] = vtk_to_numpy(array)
     ids = data.GetArray("id")
     if ids is not None:
         ids = vtk_to_numpy(ids)
@@ -267,6 +271,36 @@ def orifice_setting(run, gas=None):
                 rho=float(by_name[liquid]["rho0"]) if liquid else None,
                 sigma=float(pairs[0]["sigma"]) if len(pairs) == 1 else None,
                 orifice_radius=float(holes[0]) if len(holes) == 1 else None)
+
+
+def conduction_setting(run, line):
+    """What the half-space conduction reference needs, from the run: the wall face the line
+    starts at (the face of `axis` held at a constant temperature: its coordinate and the
+    direction into the fluid), the wall and initial temperatures (C) and the diffusivity
+    k / (rho0 c) of the one conducting phase."""
+    prm = load_yaml(os.path.join(run, "params.yaml"))
+    where = f"{run}/params.yaml"
+    thermal = prm.get("thermal") or {}
+    if not thermal.get("enabled"):
+        raise PostError(f"{where}: not a thermal run (thermal.enabled is false)")
+    phases = [ph for ph in prm["phases"] if float(ph.get("conductivity", 0)) > 0]
+    if len(phases) != 1:
+        raise PostError(f"{where}: the erfc reference needs one conducting phase, found {len(phases)}")
+    ph = phases[0]
+    dim = int(prm["dimension"])
+    name = line
+    axes = "xz" if dim == 2 else "xyz"
+    if name not in axes:
+        raise PostError(f"{where}: a {dim}-D run has no {name} axis (its axes: {', '.join(axes)})")
+    index = axes.index(name)
+    for side, sign, bound in (("-", 1.0, "min"), ("+", -1.0, "max")):
+        for wall in thermal.get("walls") or []:
+            if name + side in wall.get("faces", []) and wall.get("type") == "constant":
+                return dict(face=float(prm["domain"][bound][index]), direction=sign,
+                            T_wall=float(wall["value"]), T0=float(thermal["initial_temperature"]),
+                            alpha=float(ph["conductivity"]) / (float(ph["rho0"]) * float(ph["heat_capacity"])),
+                            phase=ph["name"])
+    raise PostError(f"{where}: no thermal.walls entry holds the {name}- or {name}+ face at a constant temperature")
 
 
 def hydrostatic_setting(run, need_surface=True):
