@@ -203,6 +203,49 @@ TEST_CASE("Conduction into a half-space: erfc within 2 %, first order in dx, imp
   CHECK(std::fabs(explicit_error - errors[1]) < 0.001); // the same discretisation
 }
 
+TEST_CASE("A wall heated at a rate, variable dt: the implicit conduction keeps to its "
+          "temperature step, T = 4 beta t i2erfc(z / 2 sqrt(alpha t)) within 1 %",
+          "[thermal][physics]") {
+  // The half-space under a wall rising at beta = 15 C/min from 0 C (Carslaw & Jaeger 2.5):
+  // T = beta t [(1 + 2 x^2) erfc x - 2 x exp(-x^2) / sqrt(pi)], x = z / (2 sqrt(alpha t)). The
+  // melt is still, so only conduction limits dt: without thermal.max_temperature_step the
+  // steps grow to 195 s (half the run) and backward Euler's time error shows.
+  const auto dir = test_support::temp_dir("rate-wall");
+  const double alpha = 1.0 / (1000.0 * 1000.0), beta = 15.0 / 60.0;
+  const auto error_with = [&](const std::string& max_step) {
+    const fs::path run = dir / ("max_" + max_step);
+    const auto r = generate_and_run(case_file("conduction_halfspace_2d"), run,
+                                    "--set 'thermal.walls={type: rate, start: 0, rate: 15}' "
+                                    "--set time.variable_dt=true "
+                                    "--set thermal.max_temperature_step=" +
+                                        max_step);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    const Snapshot last = snapshots(run).back();
+    const double t = last.time, scale = 2.0 * std::sqrt(alpha * t);
+    double sum = 0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < last.particles.size(); ++i) {
+      if (last.particles.kind[i] != 0) continue;
+      const double x = last.particles.z[i] / scale;
+      const double T =
+          beta * t *
+          ((1 + 2 * x * x) * std::erfc(x) - 2 * x * std::exp(-x * x) / std::sqrt(std::numbers::pi));
+      sum += std::pow(last.temperature[i] - T, 2), ++count;
+    }
+    const double l2 = std::sqrt(sum / double(count)) / (beta * t);
+    UNSCOPED_INFO("max_temperature_step " << max_step << " K: L2 " << l2 << " of the wall's "
+                                          << beta * t << " C at t = " << t << " s");
+    return l2;
+  };
+  // Measured: 0.57 % at the default 10 K per step, 0.20 % at 2 K, 1.40 % without the limit.
+  const double by_default = error_with("10"), finer = error_with("2"),
+               unlimited = error_with("9999");
+  CHECK(by_default < 0.01);
+  CHECK(finer < by_default);
+  CHECK(unlimited > 2 * by_default);
+}
+
 TEST_CASE("Explicit conduction held over 10 steps: erfc as when evaluated every step, and a "
           "restart or 2 threads continue it bit for bit",
           "[thermal][physics]") {

@@ -385,6 +385,8 @@ std::vector<SchemaKey> build_schema() {
       "implicit conduction: relative residual of the CG solve", [](Params& p) -> double& { return p.thermal.tolerance; }));
   s.push_back(integer<int>("thermal.max_iterations", B, 0, "-", closed(1, 1e7), 5000,
             "implicit conduction: CG iterations before the run stops (exit 3)", [](Params& p) -> int& { return p.thermal.max_iterations; }));
+  s.push_back(real("thermal.max_temperature_step", B, 0, "K", SchemaBounds{0, 1e4, true, true}, 10.0,
+      "implicit conduction: the largest temperature change of a fluid particle in one step; the next step is shortened to keep to it", [](Params& p) -> double& { return p.thermal.max_temperature_step; }));
   s.push_back(integer<int>("thermal.rate_interval", B, 0, "steps", closed(1, 1000), 10,
       "explicit conduction: its rates are held over at most this many steps, N dt <= 0.1 rho c h^2 / k (1: every step)", [](Params& p) -> int& { return p.thermal.rate_interval; }));
   for (const std::string history : {"thermal.walls", "thermal.surface.gas", "thermal.quasi_steady.top"}) {

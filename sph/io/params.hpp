@@ -100,6 +100,9 @@ struct ThermalOptions {
   // explicit: the most steps one evaluation of the conduction rates is held over (never
   // beyond the explicit limit: N dt <= 0.1 rho c h^2 / k); 1 evaluates them every step
   int rate_interval = 10;
+  // implicit: the largest change of a fluid particle's temperature in one step (K); the next
+  // step is shortened to keep to it (backward Euler is stable at any step, not accurate)
+  double max_temperature_step = 10.0;
   // Walls held at a temperature, each entry its faces (the first that names a wall holds it);
   // walls no entry names are adiabatic. quasi_steady's bottom is the first entry.
   std::vector<WallTemperature> walls;

@@ -26,10 +26,11 @@ enum class DtLimit {
   SurfaceTension,
   LaminarViscosity,
   Fixed,
-  Velocity,   // implicit viscosity: h / max |v|
-  Conduction, // explicit conduction: 0.1 rho c h^2 / k
+  Velocity,    // implicit viscosity: h / max |v|
+  Conduction,  // explicit conduction: 0.1 rho c h^2 / k
+  Temperature, // implicit conduction: thermal.max_temperature_step per step
 };
-inline constexpr DtLimit kLargestDtLimit = DtLimit::Conduction;
+inline constexpr DtLimit kLargestDtLimit = DtLimit::Temperature;
 
 inline const char* to_string(DtLimit limit) {
   switch (limit) {
@@ -49,6 +50,8 @@ inline const char* to_string(DtLimit limit) {
     return "velocity";
   case DtLimit::Conduction:
     return "conduction";
+  case DtLimit::Temperature:
+    return "temperature";
   }
   return "?";
 }

@@ -244,11 +244,26 @@ public:
                     r.residual, r.iterations, prm_.thermal.tolerance, prm_.thermal.max_iterations);
       return text;
     }
+    temperature_step_ = 0.0;
     for (std::size_t i = 0; i < n; ++i)
-      if (!fixed_[i])
+      if (!fixed_[i]) {
         s.temperature[i] = static_cast<Real>(x[static_cast<Eigen::Index>(i)] - kCelsiusZero);
+        temperature_step_ = std::max(
+            temperature_step_, std::fabs(double(s.temperature[i]) - double(s.temperature_old[i])));
+      }
     refresh_fields(s);
     return "";
+  }
+
+  // Shortens the step after one of length dt so that implicit conduction changes no fluid
+  // particle's temperature by more than thermal.max_temperature_step (the change scales with
+  // dt while the heating is smooth). Backward Euler is stable at any step,
+  // but a step longer than the layer's diffusion time D^2 / alpha smears a fire's first
+  // minutes: this is the accuracy limit it lacks.
+  void limit_by_temperature(DtEstimate& next, double dt) const {
+    if (!implicit_conduction_ || !(temperature_step_ > 0)) return;
+    const double dt_T = dt * prm_.thermal.max_temperature_step / temperature_step_;
+    if (dt_T < next.dt_new) next.dt_new = dt_T, next.limit = DtLimit::Temperature;
   }
 
   // The step limits with the implicit viscous step (time_step.hpp), from the state after a
@@ -400,6 +415,7 @@ private:
   ConductionConstants<Real> conduction_rates_;
   ConductionConstants<double> conduction_weights_;
   bool thermal_ = false, explicit_conduction_ = false, implicit_conduction_ = false;
+  double temperature_step_ = 0.0; // the last implicit solve's largest |T^{n+1} - T^n| (K)
   bool quasi_steady_ = false, implicit_viscosity_ = false, varying_viscosity_ = false;
   double surface_area_ = 0, surface_threshold_ = 0;
   PairWeights weights_;

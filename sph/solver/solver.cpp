@@ -168,7 +168,8 @@ private:
     }
     if (const std::string m = melt_.solve_temperature(s_, dt_, time_ + dt_); !m.empty())
       fail("step " + std::to_string(step_ + 1) + ": " + m);
-    const DtEstimate next = next_time_step(predicted, last_estimate_, prm_.time.variable_dt, dt_);
+    DtEstimate next = next_time_step(predicted, last_estimate_, prm_.time.variable_dt, dt_);
+    if (prm_.time.variable_dt) melt_.limit_by_temperature(next, dt_);
     next_dt_ = next.dt_new, next_limit_ = next.limit;
     if (prm_.shifting.enabled) {
       pipeline_.shift(s_, cells_, dt_used_, shifting_scratch_, halo());
