@@ -59,7 +59,8 @@ double cone_surface_given_flux(const CoatingData& c, double Q, double q) {
 } // namespace
 
 materials::XyTable read_steel_record(const std::string& file) {
-  materials::XyTable record = materials::XyTable::read_csv(file, "time_s", "steel_C");
+  materials::XyTable record = materials::XyTable::read_csv(file, materials::Column::time(),
+                                                           materials::Column::temperature("steel"));
   record.require_y_within(-50.0, 1600.0, "steel_C"); // below freezing to past melting
   return record;
 }
@@ -96,6 +97,7 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
                                        "--end says less)"
                                      : ""));
   if (s.conduction_layers < 1) throw InputError("--conduction-layers: expected at least 1");
+  if (s.fire) s.fire->require_until(s.end, s.hold_last, "--end");
   const double Ap_V = s.section();
   const int n = s.model == CoatingModel::MultiLayer ? s.conduction_layers : 1;
   const double slab = s.dft / n;

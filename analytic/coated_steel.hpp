@@ -45,9 +45,10 @@ struct Scenario {
   double dft = 1e-3;           // m
   CoatingModel model = CoatingModel::MultiLayer;
   int conduction_layers = 5;
-  double dt = 10.0;      // s (the thesis's 10 s)
-  double end = 7200.0;   // s
-  bool expansion = true; // also run the Chapter 3 expansion
+  double dt = 10.0;       // s (the thesis's 10 s)
+  double end = 7200.0;    // s
+  bool hold_last = false; // a tabulated fire shorter than `end` holds its last temperature
+  bool expansion = true;  // also run the Chapter 3 expansion
   // Measured steel temperatures (time_s -> C) in place of the steel model; see above.
   std::optional<materials::XyTable> steel_record;
   double section() const;

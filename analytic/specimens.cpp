@@ -52,9 +52,8 @@ std::vector<Specimen> read_specimens(const std::string& given) {
     double* fields[] = {nullptr,        nullptr,     &sp.steel_mm, &sp.dft_mm,
                         &sp.measured_E, &sp.zhang_E, &sp.thesis_E};
     for (std::size_t k = 2; k < required.size(); ++k) {
-      char* end = nullptr;
-      const double v = std::strtod(cells[k].c_str(), &end);
-      if (end == cells[k].c_str() || *end != '\0' || !(v > 0))
+      const double v = materials::parse_number(cells[k]).value_or(0.0);
+      if (!(v > 0))
         throw InputError(where + "column " + std::to_string(k + 1) + " (" + required[k] +
                          "): expected a positive number, got '" + cells[k] + "'");
       *fields[k] = v;

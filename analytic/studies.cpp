@@ -22,40 +22,11 @@ std::vector<std::string> split_names(const std::string& text) {
 }
 
 std::array<std::vector<double>, 3> read_history(const std::string& file) {
-  std::array<std::vector<double>, 3> out;
-  std::array<int, 3> column = {-1, -1, -1};
-  bool header = false;
-  for (const materials::CsvLine& entry : materials::read_csv_lines(file, "the steel history")) {
-    const int row = entry.line;
-    const auto& cells = entry.cells;
-    if (!header) {
-      header = true;
-      const char* names[3] = {"time_s", "gas_C", "steel_C"};
-      for (int k = 0; k < 3; ++k)
-        for (std::size_t c = 0; c < cells.size(); ++c)
-          if (cells[c] == names[k]) column[k] = static_cast<int>(c);
-      for (int k = 0; k < 3; ++k)
-        if (column[k] < 0)
-          throw InputError(file + ":" + std::to_string(row) + ": header lacks column '" + names[k] +
-                           "'");
-      continue;
-    }
-    for (int k = 0; k < 3; ++k) {
-      const std::string& cell =
-          cells.size() > std::size_t(column[k]) ? cells[column[k]] : std::string();
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || !std::isfinite(v))
-        throw InputError(file + ":" + std::to_string(row) + ": column " +
-                         std::to_string(column[k] + 1) + ": expected a number, got '" + cell + "'");
-      if (k == 0 && !out[0].empty() && !(v > out[0].back()))
-        throw InputError(file + ":" + std::to_string(row) + ": column " +
-                         std::to_string(column[k] + 1) + " (time_s): values must increase");
-      out[k].push_back(v);
-    }
-  }
-  if (out[0].size() < 2) throw InputError(file + ": a history needs at least two rows");
-  return out;
+  materials::ColumnTable t = materials::ColumnTable::read(
+      file, "the steel history",
+      {materials::Column::time(), materials::Column::temperature("gas"),
+       materials::Column::temperature("steel")});
+  return {std::move(t.values[0]), std::move(t.values[1]), std::move(t.values[2])};
 }
 
 namespace {
@@ -80,6 +51,9 @@ std::vector<ParametricRow> parametric_study(const CoatingData& coating,
         s.section_factor = sf;
         s.dft = dft_mm * 1e-3;
         s.end = 14400.0;
+        // The thesis's furnace curves are given to 3 h; its 4 h study holds their last
+        // temperature beyond (the named fires run on).
+        s.hold_last = true;
         s.expansion = false;
         return run_scenario(coating, table, s);
       };
@@ -106,6 +80,7 @@ std::vector<ParametricRow> parametric_study(const CoatingData& coating,
         p.coating_density = coating.density;
         p.coating_specific_heat = coating.specific_heat;
         p.end = 14400.0;
+        p.hold_last = true; // as the multi-layer runs above
         const auto designed = materials::protected_steel(p, heating_curve(fire));
         rows.push_back({sf, dft_mm, fire, materials::time_to_reach(ml, limit),
                         materials::time_to_reach(designed, limit), steel_at(ml, 3600.0),
@@ -140,7 +115,7 @@ void run_parametric(const CoatingData& coating, const std::vector<double>& sfs,
 }
 
 void run_screen(const std::vector<std::string>& files, const std::string& fire, double sf,
-                double dft, double limit, double end, std::ostream& csv) {
+                double dft, double limit, double end, bool hold_last, std::ostream& csv) {
   struct Entry {
     std::string name, file;
     double t_limit, E_max;
@@ -154,6 +129,7 @@ void run_screen(const std::vector<std::string>& files, const std::string& fire, 
     s.section_factor = sf;
     s.dft = dft;
     s.end = end;
+    s.hold_last = hold_last;
     const auto history = run_scenario(c, table, s);
     double E = 1;
     for (const auto& r : history)

@@ -32,7 +32,8 @@ void run_parametric(const CoatingData& coating, const std::vector<double>& secti
                     double limit, std::ostream& csv);
 
 void run_screen(const std::vector<std::string>& formulations, const std::string& fire,
-                double section_factor, double dft, double limit, double end, std::ostream& csv);
+                double section_factor, double dft, double limit, double end, bool hold_last,
+                std::ostream& csv);
 
 struct Calibration {
   double value, train_mape, validate_mape;

@@ -4,6 +4,7 @@
 #include "sph/io/error.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace intusph::materials {
 
@@ -19,7 +20,7 @@ FireCurve FireCurve::named(const std::string& name) {
 FireCurve FireCurve::from_csv(const std::string& file) {
   FireCurve curve;
   curve.name_ = file;
-  curve.table_ = XyTable::read_csv(file, "time_s", "temperature_C");
+  curve.table_ = XyTable::read_csv(file, Column::time(), Column::temperature());
   curve.table_.require_y_within(-273.15, 5000.0, "temperature_C");
   return curve;
 }
@@ -42,6 +43,17 @@ double FireCurve::temperature(double t) const {
   // smouldering
   if (minutes <= 21.0) return 154.0 * std::pow(minutes, 0.25) + 20.0;
   return 345.0 * std::log10(8.0 * (minutes - 20.0) + 1.0) + 20.0;
+}
+
+void FireCurve::require_until(double end, bool hold_last, const std::string& end_option,
+                              const std::string& hold_option) const {
+  if (!tabulated() || hold_last || !(table_.x.back() < end)) return;
+  char text[512];
+  std::snprintf(text, sizeof text,
+                ": the fire curve ends at %g s, before the run's end at %g s (%s); extend the "
+                "table, or give %s to hold its last temperature (%g C) from there",
+                table_.x.back(), end, end_option.c_str(), hold_option.c_str(), table_.y.back());
+  throw InputError(table_.file + text);
 }
 
 } // namespace intusph::materials

@@ -28,6 +28,11 @@ public:
   // The names resolve() knows besides files, for messages and --help.
   static const char* known_names() { return "iso834, hydrocarbon, smouldering, slow, fast"; }
   double temperature(double t_seconds) const;
+  // A tabulated curve that ends before `end` (s) is an InputError naming its file and
+  // `end_option`, unless hold_last: its last temperature is then held (the named curves
+  // have no end).
+  void require_until(double end, bool hold_last, const std::string& end_option,
+                     const std::string& hold_option = "--hold-last") const;
   const std::string& name() const { return name_; }
   bool tabulated() const { return !table_.x.empty(); }
   const XyTable& table() const { return table_; }

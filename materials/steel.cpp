@@ -22,7 +22,7 @@ double Conductivity::at(double temperature) const {
 
 Conductivity Conductivity::from_csv(const std::string& file) {
   Conductivity c;
-  c.table = XyTable::read_csv(file, "T_C", "lambda");
+  c.table = XyTable::read_csv(file, Column::temperature("T"), {{{"lambda"}, {"lambda_W_per_m_K"}}});
   c.table.require_y_within(1e-6, 100.0, "lambda");
   return c;
 }
@@ -31,6 +31,7 @@ std::vector<SteelSample> protected_steel(const SteelProblem& p, const FireCurve&
   if (!(p.thickness > 0)) throw InputError("--dft: expected a positive coating thickness (m)");
   if (!(p.section_factor > 0)) throw InputError("--section-factor: expected a positive Ap/V (1/m)");
   if (!(p.dt > 0) || p.dt > 30.0) throw InputError("--dt: expected 0 < dt <= 30 s (EN 1993-1-2)");
+  fire.require_until(p.end, p.hold_last, "--end");
   constexpr double rho_a = 7850.0, stefan = 5.67e-8;
   std::vector<SteelSample> out;
   double Ts = p.T0, Tg = fire.temperature(0.0);

@@ -35,8 +35,9 @@ struct SteelProblem {
   bool fire_side_resistance = false; // 4.9 instead of 4.8
   double h_conv = 25.0, emissivity = 0.7;
   double T0 = 20.0;
-  double dt = 10.0;    // s (EN 1993-1-2 allows up to 30 s)
-  double end = 7200.0; // s
+  double dt = 10.0;       // s (EN 1993-1-2 allows up to 30 s)
+  double end = 7200.0;    // s
+  bool hold_last = false; // a tabulated fire shorter than `end` holds its last temperature
 };
 
 struct SteelSample {

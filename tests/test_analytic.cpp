@@ -1,9 +1,10 @@
 // intusph-analytic against analytic and published values: Appendix B of the thesis, the fire
 // curves, EN 1993-1-2's steel specific heat, and the protected-steel step against an
-// independent quadrature; bad input names file, row and column.
+// independent quadrature; tables read by their headers; bad input names file, row and column.
 #include "analytic/bubble_growth.hpp"
 #include "materials/fire_curves.hpp"
 #include "materials/steel.hpp"
+#include "materials/xy_table.hpp"
 #include "sph/io/error.hpp"
 #include "test_support.hpp"
 
@@ -11,12 +12,16 @@
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <vector>
 
 using namespace intusph;
 using namespace intusph::analytic;
 using namespace intusph::materials;
 using Catch::Matchers::ContainsSubstring;
+namespace fs = std::filesystem;
 
 TEST_CASE("Appendix B: closed bubble 10.67 mm, constant-pressure bubble 11.17 mm at 0.05 s",
           "[analytic][patel][quick]") {
@@ -112,6 +117,128 @@ TEST_CASE(
   CHECK(error_01s < 1e-3);
   CHECK(error_1s / error_01s > 8.0);
   CHECK(error_1s / error_01s < 12.0);
+}
+
+TEST_CASE("Tables are read by their header: columns by name, units converted, whole numbers only",
+          "[analytic][materials][bad-input][quick]") {
+  const auto dir = test_support::temp_dir("strict-csv");
+  const auto curve = [&](const std::string& name, const std::string& text) {
+    test_support::write_file(dir / name, text);
+    return FireCurve::from_csv((dir / name).string());
+  };
+  // The same curve written four ways: in order, swapped, in minutes, in kelvin.
+  const FireCurve plain = curve("plain.csv", "time_s,temperature_C\n0,20\n600,620\n");
+  const FireCurve swapped = curve("swapped.csv", "temperature_C,time_s\n20,0\n620,600\n");
+  const FireCurve minutes =
+      curve("minutes.csv", "# a comment\ntime_min,temperature_C\n0,20\n10,620\n");
+  const FireCurve kelvin =
+      curve("kelvin.csv", "time_s,temperature_K, note\n0,293.15,a\n600,893.15,b\n");
+  for (const FireCurve* c : {&swapped, &minutes, &kelvin}) {
+    CHECK(c->temperature(300) == Catch::Approx(plain.temperature(300)).epsilon(1e-12));
+    CHECK(c->temperature(600) == Catch::Approx(620.0).epsilon(1e-12));
+  }
+  CHECK(plain.temperature(300) == Catch::Approx(320.0));
+  // What was read by position, or by a number's prefix, before: each refused with its line.
+  const auto refused = [&](const std::string& name, const std::string& text) {
+    test_support::write_file(dir / name, text);
+    try {
+      FireCurve::from_csv((dir / name).string());
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK_THAT(refused("suffix.csv", "time_s,temperature_C\n0,20\n600abc,300\n"),
+             ContainsSubstring("suffix.csv:3: column 1 (time_s): expected a number, got '600abc'"));
+  CHECK_THAT(refused("no_header.csv", "0,20\n600,300\n"),
+             ContainsSubstring("no_header.csv:1: expected a header naming the columns (time_s or "
+                               "time_min; temperature_C or temperature_K)"));
+  CHECK_THAT(refused("unitless.csv", "time,temperature\n0,20\n600,300\n"),
+             ContainsSubstring("unitless.csv:1: the header has no column time_s or time_min"));
+  CHECK_THAT(refused("twice.csv", "time_s,time_min,temperature_C\n0,0,20\n600,10,300\n"),
+             ContainsSubstring("twice.csv:1: the header names time_s or time_min more than once"));
+  CHECK_THAT(
+      refused("empty_cell.csv", "time_s,temperature_C\n0,20\n600,\n"),
+      ContainsSubstring("empty_cell.csv:3: column 2 (temperature_C): expected a number, got ''"));
+  CHECK_THAT(
+      refused("nan.csv", "time_s,temperature_C\n0,20\n600,nan\n"),
+      ContainsSubstring("nan.csv:3: column 2 (temperature_C): expected a number, got 'nan'"));
+  CHECK_THAT(refused("wide.csv", "time_s,temperature_C\n0,20,5\n600,300\n"),
+             ContainsSubstring("wide.csv:2: expected at most 2 columns (as the header), got 3"));
+  CHECK_THAT(refused("backwards.csv", "temperature_C,time_s\n20,600\n300,0\n"),
+             ContainsSubstring("backwards.csv:3: column 2 (time_s): values must increase"));
+  // A curve that ends before the run: one line naming the file and --hold-last, exit 2, and no
+  // CSV; with --hold-last its last temperature is held.
+  test_support::write_file(dir / "short.csv", "time_min,temperature_C\n0,20\n30,800\n");
+  const std::string tool = std::string(INTUSPH_ANALYTIC_EXE);
+  const std::string short_file = (dir / "short.csv").string();
+  const std::string short_curve = std::string("'").append(short_file).append("'");
+  const std::vector<std::string> commands = {
+      "fire " + short_curve + " --end 3600", "steel --fire " + short_curve + " --end 3600",
+      "steel --model multi-layer --fire " + short_curve + " --end 3600",
+      "expansion --fire " + short_curve + " --end 3600"};
+  for (const std::string& command : commands) {
+    const fs::path out = dir / "out.csv";
+    const auto r = test_support::run(tool + " " + command + " -o '" + out.string() + "'");
+    INFO(command << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, ContainsSubstring("short.csv: the fire curve ends at 1800 s, before the "
+                                           "run's end at 3600 s (--end); extend the table, or "
+                                           "give --hold-last"));
+    CHECK_FALSE(fs::exists(out));
+    const auto held =
+        test_support::run(tool + " " + command + " --hold-last -o '" + out.string() + "'");
+    INFO(held.output);
+    CHECK(held.status == 0);
+    fs::remove(out);
+  }
+  const auto held = test_support::run(tool + " fire " + short_curve + " --end 3600 --hold-last");
+  CHECK_THAT(held.output, ContainsSubstring("\n3600,800\n"));
+  // Whole tokens: blanks and a leading '+' are fine, an exponent too.
+  CHECK(materials::parse_number(" +1.5e3 ").value_or(0) == 1500.0);
+  CHECK_FALSE(materials::parse_number("1.5e3x"));
+  CHECK_FALSE(materials::parse_number("inf"));
+}
+
+TEST_CASE("One unit convention: --dft in mm or with its unit, --end in s or with its unit, the "
+          "same --section-factor everywhere, and implausible values refused unless --force",
+          "[analytic][units][bad-input]") {
+  const std::string tool = std::string(INTUSPH_ANALYTIC_EXE);
+  const auto output = [&](const std::string& args) {
+    const auto r = test_support::run(tool + " " + args);
+    INFO(args << ": " << r.output);
+    REQUIRE(r.status == 0);
+    return r.output;
+  };
+  // The same coating written four ways gives the same steel history.
+  const std::string steel = "steel --model en1993 --section-factor 200 --end 3600 ";
+  const std::string one_mm = output(steel + "--dft 1");
+  for (const char* dft : {"1mm", "1000um", "0.1cm", "0.001m"})
+    CHECK(output(steel + "--dft " + dft) == one_mm);
+  CHECK(output("steel --model en1993 --section-factor 200 --dft 1 --end 60min") == one_mm);
+  // expansion: a 10 mm plate heated on both faces is Ap/V = 200 1/m.
+  CHECK(output("expansion --fire iso834 --end 1800 --section-factor 200 --dft 1mm") ==
+        output("expansion --fire iso834 --end 1800 --steel 10 --dft 1"));
+  // What used to be read silently: a DFT in m where mm is meant, and the like.
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {steel + "--dft 0.001", "--dft: 0.001 mm is outside the 0.05-20 mm of an intumescent "
+                                   "coating (a bare number is in mm: 1 mm is --dft 1, or --dft "
+                                   "0.001m) (give --force to run it anyway)"},
+           {"screen analytic/data/coating.yaml --dft 0.001", "--dft: 0.001 mm is outside"},
+           {"expansion --fire iso834 --dft 30", "--dft: 30 mm is outside"},
+           {"steel --section-factor 5000", "--section-factor: 5000 1/m is outside the 10-1000 1/m"},
+           {"expansion --fire iso834 --section-factor 5", "--section-factor: 5.0"},
+           {"steel --end 7h", "--end: 25200 s (7 h) is longer than the 6 h a fire test lasts"},
+           {"inverse missing.csv --dft 0.001", "--dft: 0.001 mm is outside"}}) {
+    const auto r =
+        test_support::run("cd '" + std::string(INTUSPH_SOURCE_DIR) + "' && " + tool + " " + args);
+    INFO(args << ": " << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, ContainsSubstring(message));
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  }
+  // --force runs it anyway.
+  CHECK_FALSE(output(steel + "--dft 0.001 --force").empty());
 }
 
 TEST_CASE("Analytic bad input: non-monotonic fire curve, zero DFT, negative viscosity",

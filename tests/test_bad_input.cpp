@@ -261,7 +261,8 @@ TEST_CASE("Command-line errors of every tool are one line and exit status 2; --h
       {sph + " RUN --diagnostics-every 0", "--diagnostics-every: expected a whole number of at"},
       {analytic + " fire iso834 --every 0", "--every: expected a finite number above zero, got 0"},
       {analytic + " patel --end inf", "--end: expected a finite number above zero, got inf"},
-      {analytic + " steel --end 1e9", "--end / --dt: 1e+08 rows asked for, more than the 10"},
+      {analytic + " steel --end 1e9", "--end: 1e+09 s (2.78e+05 h) is longer than the 6 h"},
+      {analytic + " steel --end 1e9 --force", "--end / --dt: 1e+08 rows asked for, more than the"},
       // Physical quantities: a range check where one applies, and NaN / infinity refused in
       // every number option by parse_command_line even where none does (--limit).
       {analytic + " patel --Pa nan", "--Pa: expected a finite number >= 0, got nan"},

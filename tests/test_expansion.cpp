@@ -280,7 +280,7 @@ TEST_CASE("The screener ranks formulations by time to 550 C", "[analytic][screen
   test_support::write_file(dir / "stiff.yaml", "name: stiff_melt\nviscosity_scale: 1.0e5\n");
   std::ostringstream csv;
   run_screen({(dir / "stiff.yaml").string(), (dir / "thin.yaml").string()}, "iso834", 333, 0.4e-3,
-             550, 14400, csv);
+             550, 14400, false, csv);
   const std::string text = csv.str();
   INFO(text);
   // The thin melt expands far more, insulates better and ranks first.

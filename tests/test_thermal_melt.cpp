@@ -636,6 +636,8 @@ TEST_CASE("Bad thermal input: one line, exit 2, nothing written", "[thermal][bad
   test_support::write_file(dir / "decreasing.csv",
                            "temperature_C,viscosity_Pa_s\n100,1e6\n200,1e5\n150,1e4\n");
   test_support::write_file(dir / "negative.csv", "temperature_C,viscosity_Pa_s\n100,1e6\n200,-5\n");
+  // A fire of 5 minutes for a run of 400 s (the case's time.end).
+  test_support::write_file(dir / "short_fire.csv", "time_min,temperature_C\n0,20\n5,500\n");
   const std::vector<std::pair<std::string, std::string>> cases = {
       // thermal keys on a case without a temperature
       {edited("thermal:\n  initial_temperature: 0\n  solver: implicit\n  walls: {type: constant, "
@@ -653,6 +655,12 @@ TEST_CASE("Bad thermal input: one line, exit 2, nothing written", "[thermal][bad
       {edited("walls: {type: constant, value: 100}", "walls: {type: fire, curve: iso999}"),
        "unknown fire curve"},
       {edited("walls: {type: constant, value: 100}", "walls: {type: rate, start: 20}"), "rate"},
+      {edited("walls: {type: constant, value: 100}", "walls: {type: fire, curve: short_fire.csv}"),
+       "short_fire.csv: the fire curve ends at 300 s, before the run's end at 400 s (time.end); "
+       "extend the table, or give hold_last: true"},
+      {edited("walls: {type: constant, value: 100}",
+              "walls: {type: constant, value: 100, hold_last: true}"),
+       "'hold_last' belongs to type fire"},
   };
   int k = 0;
   for (const auto& [text, expected] : cases) {
@@ -667,6 +675,17 @@ TEST_CASE("Bad thermal input: one line, exit 2, nothing written", "[thermal][bad
     CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
     CHECK_FALSE(fs::exists(run));
   }
+  // Held at its last temperature, the short fire is accepted and written as it was given.
+  const fs::path held = dir / "held.yaml";
+  test_support::write_file(held,
+                           edited("walls: {type: constant, value: 100}",
+                                  "walls: {type: fire, curve: short_fire.csv, hold_last: true}"));
+  const auto r =
+      test_support::run(kGen + " '" + held.string() + "' -o '" + (dir / "held").string() + "'");
+  INFO(r.output);
+  CHECK(r.status == 0);
+  CHECK_THAT(test_support::read_file(dir / "held" / "params.yaml"),
+             ContainsSubstring("hold_last: true"));
 }
 
 TEST_CASE("A thermal, implicit run restarts bit for bit and gives the same bits on 1 and 2 threads",

@@ -38,6 +38,59 @@ CoatingData CoatingFlags::load() const {
   return c;
 }
 
+void FireEngineerFlags::add_to(CLI::App* app, bool dft, bool section_factor, bool end) {
+  has_dft_ = dft, has_section_factor_ = section_factor, has_end_ = end;
+  const auto units = [](std::map<std::string, double> table, const std::string& unit) {
+    return CLI::AsNumberWithUnit(std::move(table), CLI::AsNumberWithUnit::CASE_SENSITIVE, unit);
+  };
+  if (dft)
+    app->add_option("--dft", dft_mm,
+                    "dry film thickness, mm; or with its unit: 1mm, 1000um, 0.1cm, 0.001m "
+                    "(default 1; 0.05-20 mm unless --force)")
+        ->transform(units({{"mm", 1.0}, {"um", 1e-3}, {"cm", 10.0}, {"m", 1000.0}}, "LENGTH"))
+        ->check(finite_positive());
+  if (section_factor)
+    app->add_option("--section-factor", section_factor_per_m,
+                    "section factor Ap/V, 1/m (default 200; 10-1000 unless --force)")
+        ->check(finite_positive());
+  if (end)
+    app->add_option("--end", end_s,
+                    "end time, s; or with its unit: 120min, 2h (default " +
+                        std::to_string(static_cast<long>(end_s)) +
+                        " s; at most 6 h unless --force)")
+        ->transform(units({{"s", 1.0}, {"min", 60.0}, {"h", 3600.0}}, "TIME"))
+        ->check(finite_positive());
+  app->add_flag("--force", force,
+                "accept a DFT, section factor or duration outside the plausible "
+                "ranges");
+}
+
+void FireEngineerFlags::check() const {
+  const auto refuse = [&](const std::string& text) {
+    throw InputError(text + " (give --force to run it anyway)");
+  };
+  if (force) return;
+  char text[320];
+  if (has_dft_ && (dft_mm < 0.05 || dft_mm > 20.0)) {
+    std::snprintf(
+        text, sizeof text, "--dft: %g mm is outside the 0.05-20 mm of an intumescent coating%s",
+        dft_mm, dft_mm < 0.05 ? " (a bare number is in mm: 1 mm is --dft 1, or --dft 0.001m)" : "");
+    refuse(text);
+  }
+  if (has_section_factor_ && (section_factor_per_m < 10.0 || section_factor_per_m > 1000.0)) {
+    std::snprintf(text, sizeof text,
+                  "--section-factor: %g 1/m is outside the 10-1000 1/m of steel sections",
+                  section_factor_per_m);
+    refuse(text);
+  }
+  if (has_end_ && end_s > 6 * 3600.0) {
+    std::snprintf(text, sizeof text,
+                  "--end: %g s (%.3g h) is longer than the 6 h a fire test lasts", end_s,
+                  end_s / 3600.0);
+    refuse(text);
+  }
+}
+
 std::vector<double> parse_list(const std::string& text, const std::string& flag) {
   std::vector<double> out;
   std::stringstream s(text);

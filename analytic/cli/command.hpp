@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -43,6 +44,25 @@ struct CoatingFlags {
   double viscosity_scale = 1.0;
   void add_to(CLI::App* app);
   CoatingData load() const;
+};
+
+// The fire engineer's quantities, with one meaning in every subcommand:
+//   --dft              a length in mm; a unit may be written on it (1, 1mm, 1000um, 0.1cm, 0.001m)
+//   --section-factor   Ap/V in 1/m
+//   --end              a time in s; a unit may be written on it (7200, 120min, 2h)
+// and, unless --force, each refused outside what a fire test could mean: DFT 0.05-20 mm,
+// section factor 10-1000 1/m, at most 6 h of fire (a DFT of 0.001 "mm" is a DFT given in m).
+struct FireEngineerFlags {
+  double dft_mm = 1.0, section_factor_per_m = 200.0, end_s = 7200.0;
+  bool force = false;
+  // Declares the options this command takes (an --end default of its own: end_s).
+  void add_to(CLI::App* app, bool dft, bool section_factor, bool end);
+  // The range checks, after parsing (InputError naming the flag).
+  void check() const;
+  double dft_m() const { return dft_mm * 1e-3; }
+
+private:
+  bool has_dft_ = false, has_section_factor_ = false, has_end_ = false;
 };
 
 // "a,b,c" as positive finite numbers; `flag` names the option in the error.

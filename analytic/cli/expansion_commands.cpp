@@ -38,13 +38,17 @@ public:
         ->check(finite_non_negative());
     expansion->add_option("--steel", steel_mm, "steel plate thickness, mm (default 10)")
         ->check(finite_positive());
-    expansion->add_option("--dft", dft_mm, "dry film thickness, mm (default 1.0)")
+    quantities.add_to(expansion, true, false, false);
+    expansion
+        ->add_option("--section-factor", section_factor,
+                     "section factor Ap/V, 1/m, in place of --steel (10-1000 unless --force)")
         ->check(finite_positive());
     expansion->add_option("--model", expansion_model,
                           "coating heat transfer: one-layer | multi-layer (default)");
     expansion
         ->add_option("--steel-history", steel_history,
-                     "measured steel temperatures, CSV time_s,steel_C, in place of the steel "
+                     "measured steel temperatures, CSV time_s|time_min,steel_C|steel_K, in place "
+                     "of the steel "
                      "model (as the thesis's Chapter 3; the surface is then the fire's "
                      "temperature, or 3.6 with the steel's measured heat under the cone)")
         ->check(CLI::ExistingFile);
@@ -52,6 +56,9 @@ public:
         ->add_option("--end", expansion_end,
                      "end time, s (default 7200 furnace, 3600 cone, or the steel record's end)")
         ->check(finite_positive());
+    expansion->add_flag(
+        "--hold-last", expansion_hold_last,
+        "a tabulated fire that ends before --end holds its last temperature (refused otherwise)");
     expansion
         ->add_option("--T-end", expansion_T_end,
                      "--heating-rate: heat to this temperature, C (default 900)")
@@ -86,9 +93,15 @@ public:
         label = "specimen " + sp.id + " (" + sp.heating + ", measured E " +
                 std::to_string(sp.measured_E) + ")";
       } else {
-        if (!(dft_mm > 0)) throw InputError("--dft: expected a positive dry film thickness (mm)");
-        sc.dft = dft_mm * 1e-3;
+        quantities.check();
+        if (section_factor > 0 && !quantities.force &&
+            (section_factor < 10.0 || section_factor > 1000.0))
+          throw InputError("--section-factor: " + std::to_string(section_factor) +
+                           " 1/m is outside the 10-1000 1/m of steel sections (give --force to "
+                           "run it anyway)");
+        sc.dft = quantities.dft_m();
         sc.steel_thickness = steel_mm * 1e-3;
+        sc.section_factor = section_factor;
         if (cone_flux > 0) {
           sc.cone_flux = cone_flux * 1e3;
           sc.end = 3600;
@@ -108,6 +121,7 @@ public:
         label += ", measured steel " + steel_history;
       }
       if (expansion_end > 0) sc.end = expansion_end;
+      sc.hold_last = expansion_hold_last;
       const ConductivityTable table = ConductivityTable::build(coating, default_rates());
       const auto history = run_scenario(coating, table, sc);
       csv << "# intusph-analytic expansion: " << label << ", profile " << to_string(coating.profile)
@@ -128,8 +142,10 @@ private:
   CoatingFlags expansion_flags;
   std::string specimen_id, expansion_fire, specimens_file, steel_history,
       expansion_model = "multi-layer";
-  double heating_rate = 0, cone_flux = 0, steel_mm = 10, dft_mm = 1.0, expansion_end = 0,
-         expansion_T_end = 900;
+  FireEngineerFlags quantities;
+  double section_factor = 0;
+  double heating_rate = 0, cone_flux = 0, steel_mm = 10, expansion_end = 0, expansion_T_end = 900;
+  bool expansion_hold_last = false;
 };
 
 class TablesCommand final : public Command {

@@ -27,9 +27,13 @@ public:
     CLI::App* fire = app.add_subcommand("fire", "fire curve: gas temperature against time");
     fire->add_option(
         "curve", fire_name,
-        "iso834 | hydrocarbon | smouldering | slow | fast | FILE.csv (time_s,temperature_C)");
+        "iso834 | hydrocarbon | smouldering | slow | fast | FILE.csv (header time_s or time_min, "
+        "temperature_C or temperature_K)");
     fire->add_option("--end", fire_end, "end time, s (default 7200)")->check(finite_positive());
     fire->add_option("--every", fire_every, "interval, s (default 60)")->check(finite_positive());
+    fire->add_flag(
+        "--hold-last", fire_hold_last,
+        "a tabulated fire that ends before --end holds its last temperature (refused otherwise)");
     fire->add_option("-o,--output", output, "CSV file (default: standard output)");
     app_ = fire;
   }
@@ -37,6 +41,7 @@ public:
   void run(std::ostringstream& csv) override {
     limit_rows(fire_end, fire_every, "--end / --every");
     const materials::FireCurve curve = heating_curve(fire_name);
+    curve.require_until(fire_end, fire_hold_last, "--end");
     csv << "time_s,temperature_C\n";
     for (double t = 0; t <= fire_end + 1e-9; t += fire_every)
       csv << t << "," << curve.temperature(t) << "\n";
@@ -45,6 +50,7 @@ public:
 private:
   std::string fire_name = "iso834";
   double fire_end = 7200, fire_every = 60;
+  bool fire_hold_last = false;
 };
 
 class SteelCommand final : public Command {
@@ -55,14 +61,11 @@ public:
     steel->add_option(
         "--fire", steel_fire,
         "iso834 | hydrocarbon | smouldering | slow | fast | FILE.csv (default iso834)");
-    steel->add_option("--section-factor", problem.section_factor, "Ap/V, 1/m (default 200)")
-        ->check(finite_positive());
-    steel->add_option("--dft", problem.thickness, "coating thickness, m (default 0.001)")
-        ->check(finite_positive());
+    quantities.add_to(steel, true, true, true);
     steel->add_option("--lambda", lambda, "coating conductivity, W/(m K), constant (default 0.1)")
         ->check(finite_positive());
     steel->add_option("--lambda-table", lambda_file,
-                      "CSV T_C,lambda: conductivity against coating temperature");
+                      "CSV T_C|T_K,lambda: conductivity against coating temperature");
     steel
         ->add_option("--coating-density", problem.coating_density,
                      "kg/m^3 (default 0: heat capacity neglected)")
@@ -75,7 +78,9 @@ public:
                     "add the fire-side resistance 1/h, h = 25 + e sigma (...) (thesis 4.9-4.11)");
     steel->add_option("--dt", problem.dt, "time step, s (default 10; at most 30)")
         ->check(finite_positive());
-    steel->add_option("--end", problem.end, "end time, s (default 7200)")->check(finite_positive());
+    steel->add_flag(
+        "--hold-last", problem.hold_last,
+        "a tabulated fire that ends before --end holds its last temperature (refused otherwise)");
     steel->add_option("--limit", limit,
                       "report the time to reach this steel temperature, C (default 550)");
     steel->add_option(
@@ -88,6 +93,10 @@ public:
   }
 
   void run(std::ostringstream& csv) override {
+    quantities.check();
+    problem.section_factor = quantities.section_factor_per_m;
+    problem.thickness = quantities.dft_m();
+    problem.end = quantities.end_s;
     limit_rows(problem.end, problem.dt, "--end / --dt");
     std::vector<materials::SteelSample> history;
     if (steel_model == "one-layer" || steel_model == "multi-layer") {
@@ -98,6 +107,7 @@ public:
       sc.dft = problem.thickness;
       sc.dt = problem.dt;
       sc.end = problem.end;
+      sc.hold_last = problem.hold_last;
       sc.model = steel_model == "one-layer" ? CoatingModel::OneLayer : CoatingModel::MultiLayer;
       sc.expansion = false;
       history = steel_history(
@@ -126,6 +136,7 @@ public:
   }
 
 private:
+  FireEngineerFlags quantities;
   materials::SteelProblem problem;
   std::string steel_fire = "iso834", lambda_file;
   double lambda = 0.1, limit = 550.0;
@@ -179,10 +190,7 @@ public:
         "inverse", "EN 13381-4 effective conductivity from a steel history (4.19)");
     inverse->add_option("history", inverse_file, "CSV time_s,gas_C,steel_C (e.g. from steel)")
         ->required();
-    inverse->add_option("--section-factor", inverse_sf, "Ap/V, 1/m (default 200)")
-        ->check(finite_positive());
-    inverse->add_option("--dft", inverse_dft, "coating thickness, m (default 0.001)")
-        ->check(finite_positive());
+    quantities.add_to(inverse, true, true, false);
     inverse
         ->add_option("--coating-density", inverse_rho,
                      "kg/m^3, for phi (default 0: heat capacity neglected)")
@@ -194,6 +202,8 @@ public:
   }
 
   void run(std::ostringstream& csv) override {
+    quantities.check();
+    const double inverse_sf = quantities.section_factor_per_m, inverse_dft = quantities.dft_m();
     const auto rows = read_history(inverse_file);
     const auto lambda = en13381_inverse(rows[0], rows[1], rows[2], inverse_sf, inverse_dft,
                                         inverse_rho, inverse_cp);
@@ -206,7 +216,7 @@ public:
 
 private:
   std::string inverse_file;
-  double inverse_sf = 200, inverse_dft = 1e-3;
+  FireEngineerFlags quantities;
   double inverse_rho = 0, inverse_cp = 0;
 };
 

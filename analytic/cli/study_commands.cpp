@@ -72,26 +72,28 @@ public:
                      "coating YAML files (each may name its own curves)")
         ->required();
     screen->add_option("--fire", screen_fire, "fire (default iso834)");
-    screen->add_option("--section-factor", screen_sf, "Ap/V, 1/m (default 200)")
-        ->check(finite_positive());
-    screen->add_option("--dft", screen_dft, "dry film thickness, mm (default 1.0)")
-        ->check(finite_positive());
+    quantities.end_s = 14400;
+    quantities.add_to(screen, true, true, true);
     screen->add_option("--limit", screen_limit, "steel temperature, C (default 550)");
-    screen->add_option("--end", screen_end, "longest time simulated, s (default 14400)")
-        ->check(finite_positive());
+    screen->add_flag(
+        "--hold-last", screen_hold_last,
+        "a tabulated fire that ends before --end holds its last temperature (refused otherwise)");
     screen->add_option("-o,--output", output, "CSV file (default: standard output)");
     app_ = screen;
   }
 
   void run(std::ostringstream& csv) override {
-    run_screen(formulations, screen_fire, screen_sf, screen_dft * 1e-3, screen_limit, screen_end,
-               csv);
+    quantities.check();
+    run_screen(formulations, screen_fire, quantities.section_factor_per_m, quantities.dft_m(),
+               screen_limit, quantities.end_s, screen_hold_last, csv);
   }
 
 private:
   std::vector<std::string> formulations;
   std::string screen_fire = "iso834";
-  double screen_sf = 200, screen_dft = 1.0, screen_limit = 550, screen_end = 14400;
+  FireEngineerFlags quantities;
+  double screen_limit = 550;
+  bool screen_hold_last = false;
 };
 
 class CalibrateCommand final : public Command {

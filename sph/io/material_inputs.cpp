@@ -2,7 +2,8 @@
 
 namespace intusph {
 
-materials::TemperatureHistory make_history(const TemperatureHistorySpec& spec) {
+// A CSV fire must last the run (time.end), unless it holds its last temperature.
+materials::TemperatureHistory make_history(const TemperatureHistorySpec& spec, double end) {
   switch (spec.type) {
   case TemperatureHistorySpec::Type::Constant:
     return materials::TemperatureHistory::constant(spec.value);
@@ -11,7 +12,9 @@ materials::TemperatureHistory make_history(const TemperatureHistorySpec& spec) {
   case TemperatureHistorySpec::Type::Fire:
     break;
   }
-  return materials::TemperatureHistory::fire(materials::FireCurve::resolve(spec.curve));
+  materials::FireCurve curve = materials::FireCurve::resolve(spec.curve);
+  curve.require_until(end, spec.hold_last, "time.end", "hold_last: true");
+  return materials::TemperatureHistory::fire(std::move(curve));
 }
 
 MaterialInputs load_material_inputs(const Params& prm) {
@@ -35,11 +38,12 @@ MaterialInputs load_material_inputs(const Params& prm) {
   const ThermalOptions& t = prm.thermal;
   if (t.enabled) {
     for (const auto& wall : t.walls)
-      in.walls.push_back(make_history(wall.history));
-    if (t.surface.enabled) in.surface_gas = make_history(t.surface.gas);
+      in.walls.push_back(make_history(wall.history, prm.time.end));
+    if (t.surface.enabled) in.surface_gas = make_history(t.surface.gas, prm.time.end);
     if (t.solver == ThermalOptions::Solver::QuasiSteady) {
-      in.top = make_history(t.quasi_steady.top);
-      in.bottom = t.quasi_steady.bottom ? make_history(*t.quasi_steady.bottom) : in.walls.front();
+      in.top = make_history(t.quasi_steady.top, prm.time.end);
+      in.bottom = t.quasi_steady.bottom ? make_history(*t.quasi_steady.bottom, prm.time.end)
+                                        : in.walls.front();
     }
   }
   return in;

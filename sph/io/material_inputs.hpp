@@ -35,7 +35,7 @@ struct MaterialInputs {
   }
 };
 
-materials::TemperatureHistory make_history(const TemperatureHistorySpec& spec);
+materials::TemperatureHistory make_history(const TemperatureHistorySpec& spec, double end);
 MaterialInputs load_material_inputs(const Params& params);
 
 } // namespace intusph

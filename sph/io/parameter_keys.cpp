@@ -405,14 +405,15 @@ std::vector<SchemaKey> build_schema() {
       s.push_back(structured("thermal.quasi_steady.profile", B, 0, "-", "linear (xi) | realistic (xi^2) | lower (xi^4), Fig. 3.7"));
             s.push_back(structured(history, B, 0, "-", "the layer's top (fire-side) temperature history"));
       s.push_back(structured("thermal.quasi_steady.bottom", B, 0, "-", "the bottom's history (default: the first thermal.walls entry's)"));
-      for (const char* key : {"type", "value", "start", "rate", "curve"})
+      for (const char* key : {"type", "value", "start", "rate", "curve", "hold_last"})
         s.push_back(structured(std::string("thermal.quasi_steady.bottom.") + key, B, 0, "-", "as in thermal.walls"));
     }
     s.push_back(structured(history + ".type", B, 0, "-", "constant | rate | fire"));
     s.push_back(structured(history + ".value", B, 0, "C", "type constant: the temperature"));
     s.push_back(structured(history + ".start", B, 0, "C", "type rate: the temperature at t = 0"));
     s.push_back(structured(history + ".rate", B, 0, "C/min", "type rate: the heating rate"));
-    s.push_back(structured(history + ".curve", B, 0, "-", "type fire: iso834 | hydrocarbon | smouldering | slow | fast | a CSV time_s,temperature_C"));
+    s.push_back(structured(history + ".curve", B, 0, "-", "type fire: iso834 | hydrocarbon | smouldering | slow | fast | a CSV (header time_s or time_min, temperature_C or temperature_K)"));
+    s.push_back(structured(history + ".hold_last", B, 0, "-", "type fire, a CSV: hold its last temperature after it ends (else time.end must lie within it)"));
   }
   s.push_back(map("implicit_viscosity", B, "laminar viscosity by backward Euler and conjugate gradients (melts); in a case, the map switches it on", true));
   s.push_back(boolean("implicit_viscosity.enabled", P, false, "implicit viscous step on",

@@ -40,7 +40,7 @@ std::array<double, 3> read_vector(const YamlValue& value, int dimension) {
 } // namespace
 
 TemperatureHistorySpec read_temperature_history(const YamlValue& value, const PathOf& path_of) {
-  const YamlMap m = value.as_map({"type", "value", "start", "rate", "curve"});
+  const YamlMap m = value.as_map({"type", "value", "start", "rate", "curve", "hold_last"});
   TemperatureHistorySpec h;
   const std::string type = m.required("type").as_choice({"constant", "rate", "fire"});
   const auto refuse = [&](const char* key, const char* belongs) {
@@ -56,13 +56,14 @@ TemperatureHistorySpec read_temperature_history(const YamlValue& value, const Pa
     h.type = TemperatureHistorySpec::Type::Constant;
     h.value = temperature("value");
     refuse("start", "rate"), refuse("rate", "rate"), refuse("curve", "fire");
+    refuse("hold_last", "fire");
   } else if (type == "rate") {
     h.type = TemperatureHistorySpec::Type::Rate;
     h.value = temperature("start");
     h.rate = m.required("rate").as_double();
     if (!(std::fabs(h.rate) <= 1e8))
       m.required("rate").fail("expected a heating rate within +-1e8 C/min");
-    refuse("value", "constant"), refuse("curve", "fire");
+    refuse("value", "constant"), refuse("curve", "fire"), refuse("hold_last", "fire");
   } else {
     h.type = TemperatureHistorySpec::Type::Fire;
     const YamlValue curve = m.required("curve");
@@ -76,6 +77,7 @@ TemperatureHistorySpec read_temperature_history(const YamlValue& value, const Pa
       curve.fail("unknown fire curve '" + name +
                  "' (expected iso834, hydrocarbon, smouldering, slow, fast or a CSV file)");
     refuse("value", "constant"), refuse("start", "rate"), refuse("rate", "rate");
+    h.hold_last = m.has("hold_last") && m.required("hold_last").as_bool();
   }
   return h;
 }
@@ -91,7 +93,8 @@ void read_thermal_structure(const YamlMap& thermal, Params& prm, const PathOf& p
       if (walls->is_list()) {
         if (!entry.is_map()) entry.fail("expected a map {faces, type, ...}");
         YAML::Node history = YAML::Clone(entry.node());
-        const YamlMap m = entry.as_map({"faces", "type", "value", "start", "rate", "curve"});
+        const YamlMap m =
+            entry.as_map({"faces", "type", "value", "start", "rate", "curve", "hold_last"});
         w.faces = 0;
         for (const auto& face : m.required("faces").as_list()) {
           const std::string f = face.as_choice({"x-", "x+", "y-", "y+", "z-", "z+", "plates"});
@@ -213,6 +216,7 @@ void write_history_entries(YAML::Emitter& out, const TemperatureHistorySpec& h) 
   case TemperatureHistorySpec::Type::Fire:
     out << YAML::Key << "type" << YAML::Value << "fire" << YAML::Key << "curve" << YAML::Value
         << h.curve;
+    if (h.hold_last) out << YAML::Key << "hold_last" << YAML::Value << true;
     break;
   }
 }

@@ -73,9 +73,11 @@ struct SurfaceTensionPair {
 // or a time_s,temperature_C CSV such as the thesis's slow and fast furnace curves).
 struct TemperatureHistorySpec {
   enum class Type { Constant, Rate, Fire } type = Type::Constant;
-  double value = 20.0; // constant: the temperature; rate: the start temperature (C)
-  double rate = 0.0;   // C/min
-  std::string curve;   // fire: a curve name, or the path of a CSV
+  double value = 20.0;    // constant: the temperature; rate: the start temperature (C)
+  double rate = 0.0;      // C/min
+  std::string curve;      // fire: a curve name, or the path of a CSV
+  bool hold_last = false; // fire, a CSV: held at its last temperature after its end (else the
+                          // run must end within it)
 };
 
 // Walls held at a temperature history: the container faces and plates it names (a bit mask,
