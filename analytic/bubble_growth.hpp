@@ -5,7 +5,8 @@
 // with the gas pressure closed in one of three ways:
 //   closed            the bubble's gas mass is fixed, isothermal: Pg R^3 = Pg0 R0^3;
 //   constant_pressure Pg = Pg0 throughout (an unlimited gas supply);
-//   mass_supply       a prescribed mass rate into the bubble (DESIGN.md: B.4 as printed
+//   mass_supply       a prescribed mass rate into the bubble (docs/analytic-model.md: B.4 as
+//   printed
 //                     lost terms); the gas mass m(t) is integrated and the pressure follows
 //                     from m / V by the gas's equation of state: isothermal ideal gas,
 //                     Pg = (m / V) Rg T / M (equivalently dPg/dt = (Rg T / M) mdot / V
@@ -14,7 +15,7 @@
 // In 2-D (a cylinder per unit depth) V = pi R^2 and dR/dt = R (Pg - Pa - sigma / R) / (2 eta)
 // (radial Stokes flow u = R R'/r: wall stress 2 eta R'/R), the SPH bubble's analogue.
 // The cell model of Amon & Denson (1984), thesis 2.9-2.11, surrounds each bubble with a melt
-// shell of outer radius S, S^3 = S0^3 + R^3 - R0^3 (2.9 as corrected in DESIGN.md; the
+// shell of outer radius S, S^3 = S0^3 + R^3 - R0^3 (2.9 as corrected in docs/analytic-model.md; the
 // thesis prints R for R^3), S0 = (3 / (4 pi N))^(1/3) for N nucleation sites per m^3 (2.10),
 // and multiplies the growth rate by a shell factor: printed, (S^3 - R^3)/S^3 as 2.11 is
 // printed (the thesis's tables come from it), or reciprocal, S^3/(S^3 - R^3), which a

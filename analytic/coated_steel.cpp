@@ -220,4 +220,16 @@ std::vector<InverseRow> en13381_inverse(const std::vector<double>& t, const std:
   return out;
 }
 
+LimitBand time_to_limit_band(const CoatingData& coating, const std::vector<double>& rates,
+                             const Scenario& s, double limit, double error) {
+  if (!(error >= 0 && error < 1))
+    throw InputError("the expansion model's error must lie in [0, 1), got " +
+                     std::to_string(error));
+  const auto time_with = [&](double factor) {
+    const ConductivityTable table = ConductivityTable::build(coating, rates, 900.0, 10.0, factor);
+    return materials::time_to_reach(steel_history(run_scenario(coating, table, s)), limit);
+  };
+  return {time_with(1.0), time_with(1.0 - error), time_with(1.0 + error)};
+}
+
 } // namespace intusph::analytic

@@ -66,6 +66,16 @@ struct ScenarioSample {
 std::vector<ScenarioSample> run_scenario(const CoatingData& coating, const ConductivityTable& table,
                                          const Scenario& s);
 
+// The time a scenario's steel takes to reach `limit` (C), and the same with every expansion
+// ratio of the coating scaled by 1 - error and 1 + error (the expansion model's relative
+// error against measured, e.g. its MAPE): -1 where it is not reached within the run. More
+// expansion insulates better, so `low` comes from 1 - error and `high` from 1 + error.
+struct LimitBand {
+  double point = -1, low = -1, high = -1;
+};
+LimitBand time_to_limit_band(const CoatingData& coating, const std::vector<double>& rates,
+                             const Scenario& s, double limit, double error);
+
 // The steel part of a scenario, for time_to_reach and the EN 1993-1-2 comparisons.
 std::vector<materials::SteelSample> steel_history(const std::vector<ScenarioSample>& history);
 

@@ -152,7 +152,7 @@ std::vector<HeatingRow> uniform_heating(const CoatingData& coating, double rate,
 
 ConductivityTable ConductivityTable::build(const CoatingData& coating,
                                            const std::vector<double>& rates, double T_end,
-                                           double sample_C) {
+                                           double sample_C, double expansion_factor) {
   if (rates.empty()) throw InputError("conductivity: expected at least one heating rate");
   ConductivityTable t;
   t.rates_ = rates;
@@ -160,8 +160,10 @@ ConductivityTable ConductivityTable::build(const CoatingData& coating,
   std::vector<std::vector<HeatingRow>> runs;
   for (double r : t.rates_) {
     runs.push_back(uniform_heating(coating, r, T_end, sample_C));
-    for (const auto& row : runs.back())
+    for (auto& row : runs.back()) {
+      row.E = std::max(1.0, expansion_factor * row.E);
       t.E_max_ = std::max(t.E_max_, row.E);
+    }
   }
   for (const auto& row : runs.front())
     t.temperatures_.push_back(row.T);

@@ -78,8 +78,11 @@ std::vector<HeatingRow> uniform_heating(const CoatingData& coating, double rate_
 // rows, clamped at the ends (rates below the smallest count as the smallest).
 class ConductivityTable {
 public:
+  // expansion_factor scales every expansion ratio (E -> max(1, f E)): the expansion model's
+  // error carried into the conductivity, for a prediction's band.
   static ConductivityTable build(const CoatingData& coating, const std::vector<double>& rates,
-                                 double T_end = 900.0, double sample_C = 10.0);
+                                 double T_end = 900.0, double sample_C = 10.0,
+                                 double expansion_factor = 1.0);
   double effective(double T_C, double rate_C_per_min) const;
   const std::vector<double>& rates() const { return rates_; }
   const std::vector<HeatingRow>& rows() const { return rows_; }

@@ -104,8 +104,16 @@ int main(int argc, char** argv) {
     check_output(output);
     std::ostringstream csv;
     csv.precision(10);
+    std::string summary;
     for (const auto& command : commands)
-      if (command->chosen()) command->run(csv);
+      if (command->chosen()) command->run(csv), summary += command->summary_json();
+    // The summary beside the CSV (FILE.json for FILE.csv), written first: the CSV's presence
+    // then says that both are complete. A device or pipe gets no companion file.
+    std::error_code ec;
+    const bool device =
+        std::filesystem::exists(output, ec) && !std::filesystem::is_regular_file(output, ec);
+    if (!output.empty() && !summary.empty() && !device)
+      emit(summary, std::filesystem::path(output).replace_extension(".json").string());
     emit(csv.str(), output);
     return 0;
   } catch (const OutputError& e) {

@@ -241,6 +241,40 @@ TEST_CASE("One unit convention: --dft in mm or with its unit, --end in s or with
   CHECK_FALSE(output(steel + "--dft 0.001 --force").empty());
 }
 
+TEST_CASE("steel defaults to the intumescent multi-layer model and records its result: the CSV "
+          "header and a JSON summary beside it",
+          "[analytic][steel]") {
+  const auto dir = test_support::temp_dir("steel-default");
+  const std::string tool = std::string(INTUSPH_ANALYTIC_EXE) + " steel --end 1h -o '";
+  for (const char* name : {"default", "multi"}) {
+    const auto r = test_support::run(tool + (dir / name).string() + ".csv'" +
+                                     (std::string(name) == "multi" ? " --model multi-layer" : ""));
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+  }
+  const std::string csv = test_support::read_file(dir / "default.csv");
+  CHECK(csv == test_support::read_file(dir / "multi.csv"));
+  CHECK_THAT(csv, ContainsSubstring("# intusph-analytic steel: model multi-layer, section factor "
+                                    "200 1/m, DFT 1 mm, fire iso834; steel reaches 550 C at 40.7 "
+                                    "min (band 31.5 to 50.6 min with the expansion model's 35.6 % "
+                                    "error (MAPE against measured, table iso834); the steel "
+                                    "temperatures have not been compared with measured records "
+                                    "here)\ntime_s,gas_C,steel_C\n"));
+  CHECK_THAT(test_support::read_file(dir / "default.json"),
+             ContainsSubstring("\"validation_table\": \"iso834\",\n  "
+                               "\"steel_validated_against_measured\": false"));
+  const std::string json = test_support::read_file(dir / "default.json");
+  CHECK_THAT(json, ContainsSubstring("\"model\": \"multi-layer\""));
+  const auto at = json.find("\"time_to_limit_s\": ");
+  REQUIRE(at != std::string::npos);
+  const double t = std::stod(json.substr(at + 19));
+  CHECK(t / 60.0 == Catch::Approx(40.7).margin(0.05)); // the header's minutes
+  // EN 1993 with a constant 0.1 W/(m K) is still there, by name.
+  const auto en = test_support::run(tool + (dir / "en").string() + ".csv' --model en1993");
+  CHECK_THAT(test_support::read_file(dir / "en.csv"),
+             ContainsSubstring("model en1993, lambda 0.100000 W/(m K)"));
+}
+
 TEST_CASE("Analytic bad input: non-monotonic fire curve, zero DFT, negative viscosity",
           "[analytic][bad-input][quick]") {
   const auto dir = test_support::temp_dir("analytic-bad");

@@ -55,6 +55,32 @@ double largest(const std::vector<ScenarioSample>& h) {
 }
 } // namespace
 
+TEST_CASE("The time to 550 C as a band: it brackets the point value and widens with the "
+          "expansion model's error",
+          "[analytic][steel][band]") {
+  const CoatingData coating = CoatingData::load("", "", "", "");
+  Scenario s;
+  s.fire = materials::FireCurve::named("iso834");
+  s.section_factor = 200;
+  s.dft = 1e-3;
+  s.expansion = false;
+  const LimitBand none = time_to_limit_band(coating, default_rates(), s, 550, 0.0);
+  const LimitBand narrow = time_to_limit_band(coating, default_rates(), s, 550, 0.2);
+  const LimitBand wide = time_to_limit_band(coating, default_rates(), s, 550, 0.4);
+  UNSCOPED_INFO("point " << narrow.point / 60 << " min; 20 %: " << narrow.low / 60 << "-"
+                         << narrow.high / 60 << "; 40 %: " << wide.low / 60 << "-"
+                         << wide.high / 60);
+  REQUIRE(narrow.point > 0);
+  CHECK(none.low == none.point);
+  CHECK(none.high == none.point);
+  CHECK(narrow.low < narrow.point);
+  CHECK(narrow.point < narrow.high);
+  CHECK(wide.low < narrow.low);
+  CHECK(wide.high > narrow.high);
+  CHECK(wide.point == narrow.point);
+  CHECK_THROWS_AS(time_to_limit_band(coating, default_rates(), s, 550, 1.0), InputError);
+}
+
 TEST_CASE("Layer expansion at fixed temperature is the closed Amon & Denson cell",
           "[analytic][expansion][quick]") {
   CoatingData c = defaults();

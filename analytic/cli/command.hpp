@@ -20,6 +20,8 @@ public:
   virtual ~Command() = default;
   bool chosen() const { return app_->parsed(); }
   virtual void run(std::ostringstream& csv) = 0;
+  // A JSON summary of the result, written beside an -o file (FILE.json); "" for none.
+  virtual std::string summary_json() const { return ""; }
 
 protected:
   CLI::App* app_ = nullptr;

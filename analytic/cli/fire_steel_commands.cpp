@@ -4,6 +4,7 @@
 #include "analytic/cli/command.hpp"
 #include "analytic/coated_steel.hpp"
 #include "analytic/expansion.hpp"
+#include "analytic/specimens.hpp"
 #include "analytic/studies.hpp"
 #include "materials/fire_curves.hpp"
 #include "materials/steel.hpp"
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <numbers>
 #include <sstream>
@@ -85,8 +87,8 @@ public:
                       "report the time to reach this steel temperature, C (default 550)");
     steel->add_option(
         "--model", steel_model,
-        "en1993: the given lambda (constant or table); one-layer / multi-layer: the coating's "
-        "conductivity from its expansion (4.12-4.18; coating flags apply)");
+        "multi-layer (default) / one-layer: the coating's conductivity from its expansion "
+        "(4.12-4.18; coating flags apply); en1993: the given --lambda (constant or table)");
     steel_flags.add_to(steel);
     steel->add_option("-o,--output", output, "CSV file (default: standard output)");
     app_ = steel;
@@ -112,6 +114,18 @@ public:
       sc.expansion = false;
       history = steel_history(
           run_scenario(coating, ConductivityTable::build(coating, default_rates()), sc));
+      // The validation basis: the expansion model against the measured expansion of the
+      // table closest to this fire, and that error carried into the steel (the band).
+      validation_table_ = steel_fire == "slow" || steel_fire == "smouldering"   ? "slow"
+                          : steel_fire == "fast" || steel_fire == "hydrocarbon" ? "fast"
+                                                                                : "iso834";
+      std::vector<Specimen> in_table;
+      for (const Specimen& sp : read_specimens(""))
+        if (sp.heating == validation_table_) in_table.push_back(sp);
+      expansion_mape_ =
+          mape(expansion_table(coating, in_table), [](const TableRow& row) { return row.ours; }) /
+          100.0; // mape() is in percent
+      band_ = time_to_limit_band(coating, default_rates(), sc, limit, expansion_mape_);
     } else if (steel_model == "en1993") {
       if (!lambda_file.empty())
         problem.conductivity = materials::Conductivity::from_csv(lambda_file);
@@ -124,23 +138,87 @@ public:
       throw InputError("--model: expected en1993, one-layer or multi-layer, got '" + steel_model +
                        "'");
     }
+    const double t_limit = materials::time_to_reach(history, limit);
+    const auto minutes = [](double t) {
+      if (!(t >= 0)) return std::string("not reached");
+      char text[32];
+      std::snprintf(text, sizeof text, "%.1f", t / 60.0);
+      return std::string(text);
+    };
+    char result[640];
+    if (t_limit >= 0)
+      std::snprintf(result, sizeof result, "steel reaches %g C at %s min", limit,
+                    minutes(t_limit).c_str());
+    else
+      std::snprintf(result, sizeof result, "steel stays below %g C (%.1f C at %.1f min)", limit,
+                    history.back().Ts, history.back().t / 60.0);
+    std::string basis;
+    if (steel_model == "en1993") {
+      basis = "EN 1993-1-2 with the given conductivity: no expansion model, no band";
+    } else {
+      char text[256];
+      std::snprintf(text, sizeof text,
+                    "band %s to %s min with the expansion model's %.1f %% error (MAPE against "
+                    "measured, table %s)",
+                    minutes(band_.low).c_str(), minutes(band_.high).c_str(), 100 * expansion_mape_,
+                    validation_table_.c_str());
+      basis = text;
+    }
+    basis += "; the steel temperatures have not been compared with measured records here";
+    const std::size_t used = std::strlen(result);
+    std::snprintf(result + used, sizeof result - used, " (%s)", basis.c_str());
+    const std::string model =
+        steel_model == "en1993"
+            ? "en1993, lambda " +
+                  (lambda_file.empty() ? std::to_string(lambda) + " W/(m K)" : lambda_file)
+            : steel_model;
+    csv << "# intusph-analytic steel: model " << model << ", section factor "
+        << problem.section_factor << " 1/m, DFT " << quantities.dft_mm << " mm, fire " << steel_fire
+        << "; " << result << "\n";
     csv << "time_s,gas_C,steel_C\n";
     for (const auto& s : history)
       csv << s.t << "," << s.Tg << "," << s.Ts << "\n";
-    const double t_limit = materials::time_to_reach(history, limit);
+    std::fprintf(stderr, "%s\n", result);
+    const auto quoted = [](const std::string& text) {
+      std::string out = "\"";
+      for (const char ch : text)
+        out += ch == '"' || ch == '\\' ? std::string("\\") + ch : std::string(1, ch);
+      return out + "\"";
+    };
+    std::ostringstream json;
+    json.precision(10);
+    json << "{\n  \"tool\": \"intusph-analytic steel\",\n  \"model\": \"" << steel_model
+         << "\",\n  \"fire\": " << quoted(steel_fire)
+         << ",\n  \"section_factor_per_m\": " << problem.section_factor
+         << ",\n  \"dft_mm\": " << quantities.dft_mm << ",\n  \"limit_C\": " << limit
+         << ",\n  \"time_to_limit_s\": ";
     if (t_limit >= 0)
-      std::fprintf(stderr, "steel reaches %g C at %.1f min\n", limit, t_limit / 60.0);
+      json << t_limit;
     else
-      std::fprintf(stderr, "steel stays below %g C (%.1f C at %.1f min)\n", limit,
-                   history.back().Ts, history.back().t / 60.0);
+      json << "null";
+    if (steel_model != "en1993") {
+      const auto number = [](double t) { return t >= 0 ? std::to_string(t) : std::string("null"); };
+      json << ",\n  \"time_to_limit_band_s\": [" << number(band_.low) << ", " << number(band_.high)
+           << "],\n  \"expansion_mape\": " << expansion_mape_ << ",\n  \"validation_table\": \""
+           << validation_table_ << "\"";
+    }
+    json << ",\n  \"steel_validated_against_measured\": false";
+    json << ",\n  \"end_s\": " << problem.end << ",\n  \"steel_at_end_C\": " << history.back().Ts
+         << "\n}\n";
+    summary_ = json.str();
   }
+
+  std::string summary_json() const override { return summary_; }
 
 private:
   FireEngineerFlags quantities;
   materials::SteelProblem problem;
   std::string steel_fire = "iso834", lambda_file;
   double lambda = 0.1, limit = 550.0;
-  std::string steel_model = "en1993";
+  std::string steel_model = "multi-layer";
+  std::string summary_, validation_table_;
+  double expansion_mape_ = 0;
+  LimitBand band_;
   CoatingFlags steel_flags;
 };
 

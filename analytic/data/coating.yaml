@@ -1,7 +1,7 @@
 # Scalar properties of the coating and of the test set-ups, for intusph-analytic.
 name: zhang2012  # the coating of Zhang et al. (2012a; 2012b), as the thesis models it
 # Values marked RECONSTRUCTED have no public source for this coating (see
-# shared/analytic-inputs.md); they are physically reasonable defaults, not fitted to the
+# docs/analytic-model.md); they are physically reasonable defaults, not fitted to the
 # thesis's Tables 3.1-3.5. Pass your own file with --coating FILE.yaml (every key optional).
 density: 1300             # kg/m^3, dry film / melt. RECONSTRUCTED (typical 1200-1500)
 specific_heat: 1500       # J/(kg K). RECONSTRUCTED; used only where phi != 0
