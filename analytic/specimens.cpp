@@ -141,4 +141,18 @@ double mape(const std::vector<TableRow>& rows, double (*column)(const TableRow&)
   return rows.empty() ? 0.0 : 100.0 * sum / double(rows.size());
 }
 
+ValidationBasis expansion_validation(const std::string& fire) {
+  ValidationBasis v;
+  v.table = fire == "slow" || fire == "smouldering"   ? "slow"
+            : fire == "fast" || fire == "hydrocarbon" ? "fast"
+                                                      : "iso834";
+  std::vector<Specimen> in_table;
+  for (const Specimen& sp : read_specimens(""))
+    if (sp.heating == v.table) in_table.push_back(sp);
+  const CoatingData shipped = CoatingData::load("", "", "", "");
+  v.mape = mape(expansion_table(shipped, in_table), [](const TableRow& r) { return r.ours; }) /
+           100.0; // mape() is in percent
+  return v;
+}
+
 } // namespace intusph::analytic

@@ -48,6 +48,15 @@ double measured_column(const TableRow& row);
 double mape(const std::vector<TableRow>& rows, double (*column)(const TableRow&),
             double (*reference)(const TableRow&) = measured_column);
 
+// What a prediction in `fire` can claim: the expansion model's MAPE (a fraction) against the
+// measured expansions of the table closest to that fire (slow for slow and smouldering, fast
+// for fast and hydrocarbon, iso834 otherwise), with the shipped coating and specimens.
+struct ValidationBasis {
+  std::string table;
+  double mape = 0;
+};
+ValidationBasis expansion_validation(const std::string& fire);
+
 // Heating rates of the conductivity table every scenario uses.
 const std::vector<double>& default_rates();
 

@@ -119,7 +119,11 @@ void run_screen(const std::vector<std::string>& files, const std::string& fire, 
   struct Entry {
     std::string name, file;
     double t_limit, E_max;
+    LimitBand band;
   };
+  // Every formulation's band carries the model's error as validated on the one coating with
+  // measured tables (the shipped one), on the table closest to this fire.
+  const ValidationBasis basis = expansion_validation(fire);
   std::vector<Entry> entries;
   for (const auto& file : files) {
     const CoatingData c = CoatingData::load(file, "", "", "");
@@ -134,7 +138,9 @@ void run_screen(const std::vector<std::string>& files, const std::string& fire, 
     double E = 1;
     for (const auto& r : history)
       E = std::max(E, r.E);
-    entries.push_back({c.name, file, materials::time_to_reach(steel_history(history), limit), E});
+    s.expansion = false;
+    entries.push_back({c.name, file, materials::time_to_reach(steel_history(history), limit), E,
+                       time_to_limit_band(c, default_rates(), s, limit, basis.mape)});
   }
   std::stable_sort(entries.begin(), entries.end(), [&](const Entry& a, const Entry& b) {
     const double ta = a.t_limit < 0 ? 1e300 : a.t_limit, tb = b.t_limit < 0 ? 1e300 : b.t_limit;
@@ -142,15 +148,29 @@ void run_screen(const std::vector<std::string>& files, const std::string& fire, 
   });
   csv << "# intusph-analytic screen: fire " << fire << ", Ap/V " << sf << " 1/m, DFT " << dft * 1e3
       << " mm, limit " << limit << " C; best first; -1: not reached in " << end / 60 << " min\n";
-  csv << "rank,name,file,time_to_limit_min,largest_expansion_ratio\n";
+  csv << "# band: each formulation's run with its expansion ratios scaled by 1 -/+ "
+      << 100 * basis.mape << " %, the expansion model's MAPE against measured on table "
+      << basis.table
+      << " (the shipped coating's); the steel temperatures have not been compared with "
+         "measured records here\n";
+  csv << "rank,name,file,time_to_limit_min,band_low_min,band_high_min,overlaps_next,"
+         "largest_expansion_ratio\n";
+  const auto minutes = [](double t) { return t < 0 ? -1.0 : t / 60; };
+  // A band that is not reached within the run ends at the run's end.
+  const auto high = [&](const Entry& e) { return e.band.high < 0 ? end : e.band.high; };
+  const auto low = [&](const Entry& e) { return e.band.low < 0 ? end : e.band.low; };
   for (std::size_t k = 0; k < entries.size(); ++k) {
     const auto& e = entries[k];
-    csv << k + 1 << "," << e.name << "," << e.file << "," << (e.t_limit < 0 ? -1.0 : e.t_limit / 60)
-        << "," << e.E_max << "\n";
-    std::fprintf(stderr, "%zu. %s: %s (E %.1f)\n", k + 1, e.name.c_str(),
+    const bool overlaps = k + 1 < entries.size() && low(e) <= high(entries[k + 1]);
+    csv << k + 1 << "," << e.name << "," << e.file << "," << minutes(e.t_limit) << ","
+        << minutes(e.band.low) << "," << minutes(e.band.high) << ","
+        << (k + 1 < entries.size() ? (overlaps ? "yes" : "no") : "-") << "," << e.E_max << "\n";
+    std::fprintf(stderr, "%zu. %s: %s (band %.1f-%.1f min; E %.1f)%s\n", k + 1, e.name.c_str(),
                  e.t_limit < 0 ? "does not reach the limit"
                                : (std::to_string(e.t_limit / 60) + " min").c_str(),
-                 e.E_max);
+                 low(e) / 60, high(e) / 60, e.E_max,
+                 overlaps ? "; its band overlaps the next one's: the model cannot rank these two"
+                          : "");
   }
 }
 

@@ -22,6 +22,7 @@
 #include <iomanip>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 using namespace intusph;
 using namespace intusph::analytic;
@@ -312,6 +313,34 @@ TEST_CASE("The screener ranks formulations by time to 550 C", "[analytic][screen
   // The thin melt expands far more, insulates better and ranks first.
   CHECK_THAT(text, ContainsSubstring("\n1,thin_melt,"));
   CHECK_THAT(text, ContainsSubstring("\n2,stiff_melt,"));
+  // Each time with its band, and whether the next one's band overlaps it.
+  CHECK_THAT(text, ContainsSubstring("rank,name,file,time_to_limit_min,band_low_min,band_high_min,"
+                                     "overlaps_next,largest_expansion_ratio\n"));
+  CHECK_THAT(text, ContainsSubstring("MAPE against measured on table iso834"));
+  std::istringstream rows(text);
+  int checked = 0;
+  for (std::string line; std::getline(rows, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("rank", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::istringstream split(line);
+    for (std::string cell; std::getline(split, cell, ',');)
+      cells.push_back(cell);
+    REQUIRE(cells.size() == 8);
+    const double t = std::stod(cells[3]), lo = std::stod(cells[4]), hi = std::stod(cells[5]);
+    CHECK(lo <= t);
+    CHECK(t <= hi);
+    ++checked;
+  }
+  CHECK(checked == 2);
+  // Two coatings a viscosity factor of 1.3 apart: their bands overlap, and the screen says so.
+  test_support::write_file(dir / "shipped.yaml", "name: shipped\n");
+  test_support::write_file(dir / "bit_stiffer.yaml", "name: bit_stiffer\nviscosity_scale: 1.3\n");
+  std::ostringstream close;
+  run_screen({(dir / "shipped.yaml").string(), (dir / "bit_stiffer.yaml").string()}, "iso834", 200,
+             1e-3, 550, 14400, false, close);
+  INFO(close.str());
+  CHECK_THAT(close.str(), ContainsSubstring("\n1,shipped,"));
+  CHECK_THAT(close.str(), ContainsSubstring(",yes,"));
 }
 
 TEST_CASE("Analytic data bad input names file, row and column", "[analytic][bad-input][quick]") {

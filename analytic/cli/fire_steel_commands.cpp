@@ -115,16 +115,10 @@ public:
       history = steel_history(
           run_scenario(coating, ConductivityTable::build(coating, default_rates()), sc));
       // The validation basis: the expansion model against the measured expansion of the
-      // table closest to this fire, and that error carried into the steel (the band).
-      validation_table_ = steel_fire == "slow" || steel_fire == "smouldering"   ? "slow"
-                          : steel_fire == "fast" || steel_fire == "hydrocarbon" ? "fast"
-                                                                                : "iso834";
-      std::vector<Specimen> in_table;
-      for (const Specimen& sp : read_specimens(""))
-        if (sp.heating == validation_table_) in_table.push_back(sp);
-      expansion_mape_ =
-          mape(expansion_table(coating, in_table), [](const TableRow& row) { return row.ours; }) /
-          100.0; // mape() is in percent
+      // table closest to this fire, and that error carried into the steel (the band). It is
+      // the shipped coating's; a coating file of the user's has no measured table.
+      const ValidationBasis basis = expansion_validation(steel_fire);
+      validation_table_ = basis.table, expansion_mape_ = basis.mape;
       band_ = time_to_limit_band(coating, default_rates(), sc, limit, expansion_mape_);
     } else if (steel_model == "en1993") {
       if (!lambda_file.empty())
