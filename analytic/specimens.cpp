@@ -143,9 +143,14 @@ double mape(const std::vector<TableRow>& rows, double (*column)(const TableRow&)
 
 ValidationBasis expansion_validation(const std::string& fire) {
   ValidationBasis v;
-  v.table = fire == "slow" || fire == "smouldering"   ? "slow"
-            : fire == "fast" || fire == "hydrocarbon" ? "fast"
-                                                      : "iso834";
+  if (fire == "slow" || fire == "smouldering")
+    v.table = "slow";
+  else if (fire == "fast" || fire == "hydrocarbon")
+    v.table = "fast";
+  else if (fire == "cone50" || fire == "cone65")
+    v.table = fire;
+  else
+    v.table = "iso834";
   std::vector<Specimen> in_table;
   for (const Specimen& sp : read_specimens(""))
     if (sp.heating == v.table) in_table.push_back(sp);

@@ -50,7 +50,8 @@ double mape(const std::vector<TableRow>& rows, double (*column)(const TableRow&)
 
 // What a prediction in `fire` can claim: the expansion model's MAPE (a fraction) against the
 // measured expansions of the table closest to that fire (slow for slow and smouldering, fast
-// for fast and hydrocarbon, iso834 otherwise), with the shipped coating and specimens.
+// for fast and hydrocarbon, cone50 / cone65 for the cone tables, iso834 otherwise), with the
+// shipped coating and specimens.
 struct ValidationBasis {
   std::string table;
   double mape = 0;

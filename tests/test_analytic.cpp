@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <vector>
 
 using namespace intusph;
@@ -273,6 +274,30 @@ TEST_CASE("steel defaults to the intumescent multi-layer model and records its r
   const auto en = test_support::run(tool + (dir / "en").string() + ".csv' --model en1993");
   CHECK_THAT(test_support::read_file(dir / "en.csv"),
              ContainsSubstring("model en1993, lambda 0.100000 W/(m K)"));
+}
+
+TEST_CASE("expansion states its validation basis: the MAPE that tables reports for the closest "
+          "table",
+          "[analytic][expansion]") {
+  const std::string tool = std::string(INTUSPH_ANALYTIC_EXE);
+  const auto tables = test_support::run(tool + " tables");
+  REQUIRE(tables.status == 0);
+  for (const auto& [args, table] : std::vector<std::pair<std::string, std::string>>{
+           {"--cone 50", "cone50"}, {"--fire slow", "slow"}, {"--specimen A04H1", "cone65"}}) {
+    // tables prints "<table>  Zhang%  thesis%  ours%  ours-v-thesis%": ours is the third.
+    const auto row = tables.output.find("\n" + table + " ");
+    REQUIRE(row != std::string::npos);
+    std::istringstream cells(tables.output.substr(row + 1, 80));
+    std::string name, zhang, thesis, ours;
+    cells >> name >> zhang >> thesis >> ours;
+    const auto r = test_support::run(tool + " expansion " + args);
+    INFO(args << ": " << r.output);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.output,
+               ContainsSubstring("# validation: the expansion model's MAPE against the "
+                                 "measured expansions of table " +
+                                 table + " is " + ours.substr(0, ours.size() - 1) + " %"));
+  }
 }
 
 TEST_CASE("Analytic bad input: non-monotonic fire curve, zero DFT, negative viscosity",

@@ -86,12 +86,13 @@ public:
       std::fprintf(stderr, "expansion ratio %.2f at %g C\n", rows.back().E, rows.back().T);
     } else {
       Scenario sc;
-      std::string label;
+      std::string label, heating; // heating: the table the validation basis comes from
       if (!specimen_id.empty()) {
         const Specimen sp = find_specimen(read_specimens(specimens_file), specimen_id);
         sc = specimen_scenario(sp);
         label = "specimen " + sp.id + " (" + sp.heating + ", measured E " +
                 std::to_string(sp.measured_E) + ")";
+        heating = sp.heating;
       } else {
         quantities.check();
         if (section_factor > 0 && !quantities.force &&
@@ -104,10 +105,12 @@ public:
         sc.section_factor = section_factor;
         if (cone_flux > 0) {
           sc.cone_flux = cone_flux * 1e3;
+          heating = cone_flux < 57.5 ? "cone50" : "cone65";
           sc.end = 3600;
           label = "cone " + std::to_string(cone_flux) + " kW/m^2";
         } else {
           sc.fire = heating_curve(expansion_fire);
+          heating = expansion_fire;
           label = "fire " + expansion_fire;
         }
       }
@@ -124,8 +127,15 @@ public:
       sc.hold_last = expansion_hold_last;
       const ConductivityTable table = ConductivityTable::build(coating, default_rates());
       const auto history = run_scenario(coating, table, sc);
+      // What the prediction can claim (the shipped coating's model against measured).
+      const ValidationBasis basis = expansion_validation(heating);
+      char validation[200];
+      std::snprintf(validation, sizeof validation,
+                    "validation: the expansion model's MAPE against the measured expansions of "
+                    "table %s is %.1f %% (intusph-analytic tables)",
+                    basis.table.c_str(), 100 * basis.mape);
       csv << "# intusph-analytic expansion: " << label << ", profile " << to_string(coating.profile)
-          << ", " << expansion_model << "\n";
+          << ", " << expansion_model << "\n# " << validation << "\n";
       csv << "time_s,fire_C,surface_C,steel_C,expansion_ratio,thickness_mm,lambda_eff_W_per_mK\n";
       double E_max = 1;
       for (const auto& r : history) {
@@ -135,6 +145,7 @@ public:
       }
       std::fprintf(stderr, "largest expansion ratio %.2f (%.1f mm); steel %.0f C at %.0f min\n",
                    E_max, E_max * sc.dft * 1e3, history.back().T_steel, history.back().t / 60);
+      std::fprintf(stderr, "%s\n", validation);
     }
   }
 
