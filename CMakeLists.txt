@@ -79,6 +79,7 @@ install(DIRECTORY cases/ DESTINATION ${INTUSPH_SHARE_DESTINATION}/cases
         PATTERN "run" EXCLUDE)
 install(DIRECTORY tests/reference/ DESTINATION ${INTUSPH_SHARE_DESTINATION}/reference)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 # ---- Debian package (cpack -G DEB in build/): the same layout under /usr.
 set(CPACK_PACKAGE_NAME intusph)

@@ -169,7 +169,7 @@ TEST_CASE("Thesis finding: the expansion ratio falls as the heating rate rises (
   }
 }
 
-// Why Fig. 4.1 cannot be met by the tables' model (README): with 2.11 as printed the growth
+// Why Fig. 4.1 cannot be met by the tables' model (docs/fire-engineer.md): with 2.11 as printed the growth
 // is slowed by (S^3 - R^3)/S^3 = 1/E, so while the gas pressure is well above ambient
 // dV_b/dt = 3 V_melt Pg / (4 eta) with Pg = n Rg T / V_b, i.e. d(V_b^2)/dt = (3/2) V_melt n Rg T
 // / eta, and at a heating rate r the time at each temperature is 1/r: E ~ r^(-1/2).
@@ -182,7 +182,7 @@ TEST_CASE("The printed cell below gas saturation expands as heating rate^(-1/2)"
   UNSCOPED_INFO("E " << E2 << " / " << E20 << " / " << E100 << " at 2 / 20 / 100 C/min");
   CHECK(E2 / E20 == Catch::Approx(std::sqrt(10.0)).epsilon(0.03));
   CHECK(E20 / E100 == Catch::Approx(std::sqrt(5.0)).epsilon(0.03));
-  // The shipped default is in this regime between 20 and 100 C/min (README: Fig. 4.1).
+  // The shipped default is in this regime between 20 and 100 C/min (docs/fire-engineer.md: Fig. 4.1).
   const HeatingCheck shipped = heating_check(defaults());
   CHECK(shipped.E20 / shipped.E100 == Catch::Approx(std::sqrt(5.0)).epsilon(0.05));
   CHECK_THAT(heating_line(shipped), ContainsSubstring("at 2 / 20 / 100 C/min; 100 C/min below 8"));
@@ -218,7 +218,7 @@ TEST_CASE("Thesis findings of Chapter 4: one- and multi-layer part in the fast f
           "conductivity is unsafe in the fast fire and safe in slow and smouldering fires",
           "[analytic][steel]") {
   // The one- against multi-layer finding holds with the physical reconstruction of the
-  // curves; with the fitted default it does not (README, Chapter 4: a miss, 0.4 C fast
+  // curves; with the fitted default it does not (docs/fire-engineer.md, Chapter 4: a miss, 0.4 C fast
   // against 9.9 C slow). The ISO-conductivity finding holds with both (checked below).
   const CoatingData c = physical();
   const ConductivityTable table = ConductivityTable::build(c, default_rates());

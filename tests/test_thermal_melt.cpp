@@ -499,7 +499,7 @@ TEST_CASE("The 2-D drop's visco-capillary rate: the closed form against the boun
 TEST_CASE("A viscous drop relaxes under surface tension at 1e4 and 1e6 Pa s: the rate scales as "
           "sigma / (mu R)",
           "[viscosity][physics]") {
-  // The rate's target, lambda = sigma / (2 R mu), is missed (README, Thermal melt): the SPH
+  // The rate's target, lambda = sigma / (2 R mu), is missed (docs/thermal-melt-guide.md): the SPH
   // drop relaxes at 0.84 lambda at R / dx = 8 (0.85 at 16; an explicit run at Oh = 6 gives
   // 0.87, so the implicit step is not the cause). What is checked here is what the implicit
   // step must get right whatever the interface model: the rate at 1e6 Pa s is the rate at 1e4
@@ -596,7 +596,7 @@ fluid:
     CHECK(worst < (float_run ? 1e-3 : 1e-6));
   }
   // And the drop relaxed: D fell by at least a tenth in these 0.6 mu R / sigma (by 16 %; the
-  // rate's miss at this h / dx is in the README).
+  // rate's miss at this h / dx is in docs/thermal-melt-guide.md).
   CHECK(curves[0].back() < 0.9 * curves[0].front());
 }
 

@@ -7,7 +7,7 @@ description: >
   T = 100 erfc(z / (2 sqrt(alpha t))) at t = 400 s (the diffusion length 2 sqrt(alpha t) is
   0.04 m, the column 2.5 of them), L2 error at most 2 % of the jump, falling at first order
   with dx. The melt is held still by its viscosity (1e6 Pa s, implicit), so conduction is
-  what is tested; the wall fills the kernel support (thermal walls, see README).
+  what is tested; the wall fills the kernel support (thermal walls, see docs/thermal-melt.md).
 dimension: 2
 spacing: 0.002
 lattice: sc

@@ -9,7 +9,7 @@ description: >
   A bump on the surface (a half-disc 0.3 mm high) levels under gravity once the melt
   softens. Conduction is implicit, and so is the viscous step: at 1e6 Pa s the explicit
   viscous limit would be 1e-12 s. Compare with the thesis's quasi-steady profile by
-  --set thermal.solver=quasi_steady (see README, Thermal melt).
+  --set thermal.solver=quasi_steady (see docs/thermal-melt-guide.md).
 dimension: 2
 spacing: 2.5e-5
 lattice: sc
