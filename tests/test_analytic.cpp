@@ -228,7 +228,7 @@ TEST_CASE("One unit convention: --dft in mm or with its unit, --end in s or with
            {"screen analytic/data/coating.yaml --dft 0.001", "--dft: 0.001 mm is outside"},
            {"expansion --fire iso834 --dft 30", "--dft: 30 mm is outside"},
            {"steel --section-factor 5000", "--section-factor: 5000 1/m is outside the 10-1000 1/m"},
-           {"expansion --fire iso834 --section-factor 5", "--section-factor: 5.0"},
+           {"expansion --fire iso834 --section-factor 5", "--section-factor: 5 1/m is outside"},
            {"steel --end 7h", "--end: 25200 s (7 h) is longer than the 6 h a fire test lasts"},
            {"inverse missing.csv --dft 0.001", "--dft: 0.001 mm is outside"}}) {
     const auto r =

@@ -51,7 +51,10 @@ void FireEngineerFlags::add_to(CLI::App* app, bool dft, bool section_factor, boo
         ->check(finite_positive());
   if (section_factor)
     app->add_option("--section-factor", section_factor_per_m,
-                    "section factor Ap/V, 1/m (default 200; 10-1000 unless --force)")
+                    section_factor_per_m > 0
+                        ? "section factor Ap/V, 1/m (default 200; 10-1000 unless --force)"
+                        : "section factor Ap/V, 1/m, in place of the plate thickness (10-1000 "
+                          "unless --force)")
         ->check(finite_positive());
   if (end)
     app->add_option("--end", end_s,
@@ -77,7 +80,9 @@ void FireEngineerFlags::check() const {
         dft_mm, dft_mm < 0.05 ? " (a bare number is in mm: 1 mm is --dft 1, or --dft 0.001m)" : "");
     refuse(text);
   }
-  if (has_section_factor_ && (section_factor_per_m < 10.0 || section_factor_per_m > 1000.0)) {
+  // (0: not given where it is optional)
+  if (has_section_factor_ && section_factor_per_m > 0 &&
+      (section_factor_per_m < 10.0 || section_factor_per_m > 1000.0)) {
     std::snprintf(text, sizeof text,
                   "--section-factor: %g 1/m is outside the 10-1000 1/m of steel sections",
                   section_factor_per_m);

@@ -57,7 +57,8 @@ struct CoatingFlags {
 struct FireEngineerFlags {
   double dft_mm = 1.0, section_factor_per_m = 200.0, end_s = 7200.0;
   bool force = false;
-  // Declares the options this command takes (an --end default of its own: end_s).
+  // Declares the options this command takes (an --end default of its own: end_s; a
+  // section_factor_per_m of 0 makes --section-factor optional, in place of a plate).
   void add_to(CLI::App* app, bool dft, bool section_factor, bool end);
   // The range checks, after parsing (InputError naming the flag).
   void check() const;

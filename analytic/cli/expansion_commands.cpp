@@ -38,11 +38,8 @@ public:
         ->check(finite_non_negative());
     expansion->add_option("--steel", steel_mm, "steel plate thickness, mm (default 10)")
         ->check(finite_positive());
-    quantities.add_to(expansion, true, false, false);
-    expansion
-        ->add_option("--section-factor", section_factor,
-                     "section factor Ap/V, 1/m, in place of --steel (10-1000 unless --force)")
-        ->check(finite_positive());
+    quantities.section_factor_per_m = 0; // 0: from the plate (--steel)
+    quantities.add_to(expansion, true, true, false);
     expansion->add_option("--model", expansion_model,
                           "coating heat transfer: one-layer | multi-layer (default)");
     expansion
@@ -95,14 +92,9 @@ public:
         heating = sp.heating;
       } else {
         quantities.check();
-        if (section_factor > 0 && !quantities.force &&
-            (section_factor < 10.0 || section_factor > 1000.0))
-          throw InputError("--section-factor: " + std::to_string(section_factor) +
-                           " 1/m is outside the 10-1000 1/m of steel sections (give --force to "
-                           "run it anyway)");
         sc.dft = quantities.dft_m();
         sc.steel_thickness = steel_mm * 1e-3;
-        sc.section_factor = section_factor;
+        sc.section_factor = quantities.section_factor_per_m;
         if (cone_flux > 0) {
           sc.cone_flux = cone_flux * 1e3;
           heating = cone_flux < 57.5 ? "cone50" : "cone65";
@@ -154,7 +146,6 @@ private:
   std::string specimen_id, expansion_fire, specimens_file, steel_history,
       expansion_model = "multi-layer";
   FireEngineerFlags quantities;
-  double section_factor = 0;
   double heating_rate = 0, cone_flux = 0, steel_mm = 10, expansion_end = 0, expansion_T_end = 900;
   bool expansion_hold_last = false;
 };
