@@ -37,16 +37,18 @@ struct Rhs {
                ? (p.Pg0 / (p.gas_sound_speed * p.gas_sound_speed) + p.gas_rho0) * V0
                : p.Pg0 * V0 * p.molar_mass / (kGasConstant * p.gas_temperature);
   }
-  // S^3 - R^3 = S0^3 - R0^3 (2.9); 0 without cells.
-  double melt_cubed() const {
+  // S^D - R^D = S0^D - R0^D (2.9); 0 without cells.
+  double melt() const {
     if (p.cell_density <= 0) return 0.0;
     const double S0 = p.initial_shell_radius();
-    return S0 * S0 * S0 - p.R0 * p.R0 * p.R0;
+    return std::pow(S0, p.dimension) - std::pow(p.R0, p.dimension);
   }
-  double shell_cubed(double R) const { return melt_cubed() + R * R * R; }
+  double shell_radius(double R) const {
+    return std::pow(melt() + std::pow(R, p.dimension), 1.0 / p.dimension);
+  }
   void operator()(const State& y, State& dydt, double t) const {
     const double R = y[0], Pg = pressure(y);
-    dydt[0] = R * amon_denson_strain_rate(Pg, p.Pa, p.sigma, p.eta, R, melt_cubed(), p.shell_factor,
+    dydt[0] = R * amon_denson_strain_rate(Pg, p.Pa, p.sigma, p.eta, R, melt(), p.shell_factor,
                                           p.dimension);
     const bool supplying =
         p.supply_time > 0 && t >= p.supply_start && t < p.supply_start + p.supply_time;
@@ -57,7 +59,9 @@ struct Rhs {
 } // namespace
 
 double BubbleParameters::initial_shell_radius() const {
-  return cell_density > 0 ? std::cbrt(3.0 / (4.0 * kPi * cell_density)) : 0.0;
+  if (!(cell_density > 0)) return 0.0;
+  return dimension == 2 ? std::sqrt(1.0 / (kPi * cell_density))
+                        : std::cbrt(3.0 / (4.0 * kPi * cell_density));
 }
 
 ShellFactor parse_shell_factor(const std::string& name) {
@@ -79,12 +83,11 @@ BubbleRun integrate_bubble(const BubbleParameters& p, double end_time, double ou
   if (!(p.eta > 0)) throw InputError("--eta: expected a positive viscosity");
   if (p.sigma < 0) throw InputError("--sigma: expected a surface tension >= 0");
   if (p.cell_density < 0) throw InputError("--cells: expected a nucleation density >= 0 (per m^3)");
-  if (p.cell_density > 0 && !(p.initial_shell_radius() > p.R0))
-    throw InputError("--cells: the initial shell radius S0 = (3/(4 pi N))^(1/3) = " +
-                     std::to_string(p.initial_shell_radius()) + " m must exceed R0");
   if (p.dimension != 2 && p.dimension != 3) throw InputError("--dimension: expected 2 or 3");
-  if (p.dimension == 2 && p.cell_density > 0)
-    throw InputError("--cells: the Amon & Denson cell model is 3-D (use --dimension 3)");
+  if (p.cell_density > 0 && !(p.initial_shell_radius() > p.R0))
+    throw InputError(std::string("--cells: the initial shell radius S0 = ") +
+                     (p.dimension == 2 ? "(1/(pi N))^(1/2)" : "(3/(4 pi N))^(1/3)") + " = " +
+                     std::to_string(p.initial_shell_radius()) + " m must exceed R0");
   if (p.gas_eos == GasEos::Linear && !(p.gas_sound_speed > 0 && p.gas_rho0 > 0))
     throw InputError(
         "--gas-sound-speed and --gas-rho0: expected positive values for the linear gas EoS");
@@ -97,10 +100,10 @@ BubbleRun integrate_bubble(const BubbleParameters& p, double end_time, double ou
   auto record = [&](double t) {
     State dydt{};
     rhs(y, dydt, t);
-    const double S = p.cell_density > 0 ? std::cbrt(rhs.shell_cubed(y[0])) : 0.0;
+    const double S = p.cell_density > 0 ? rhs.shell_radius(y[0]) : 0.0;
     const double S0 = p.initial_shell_radius();
     run.samples.push_back(
-        {t, y[0], rhs.pressure(y), dydt[0], S, S0 > 0 ? std::pow(S / S0, 3) : 1.0});
+        {t, y[0], rhs.pressure(y), dydt[0], S, S0 > 0 ? std::pow(S / S0, p.dimension) : 1.0});
   };
   record(0.0);
   const long outputs = std::lround(end_time / output_interval);

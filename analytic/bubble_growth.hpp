@@ -19,7 +19,8 @@
 // thesis prints R for R^3), S0 = (3 / (4 pi N))^(1/3) for N nucleation sites per m^3 (2.10),
 // and multiplies the growth rate by a shell factor: printed, (S^3 - R^3)/S^3 as 2.11 is
 // printed (the thesis's tables come from it), or reciprocal, S^3/(S^3 - R^3), which a
-// finite-shell viscous derivation gives. N = 0 is Patel's single bubble.
+// finite-shell viscous derivation gives. N = 0 is Patel's single bubble. In 2-D the cell is a
+// cylinder: N sites per m^2, S0 = (1 / (pi N))^(1/2), S^2 = S0^2 + R^2 - R0^2.
 // Integrated with Boost.Odeint's adaptive Dormand-Prince 5(4) (error-controlled) or, as the
 // thesis did, fixed-step fourth-order Runge-Kutta at 1e-6 s.
 #pragma once
@@ -52,16 +53,16 @@ struct BubbleParameters {
   int dimension = 3;
   double gas_temperature = 293.15; // K
   double molar_mass = 0.029;       // kg/mol (air; 0.044 for CO2)
-  double cell_density = 0.0;       // nucleation sites per m^3; 0: single bubble (Patel)
+  double cell_density = 0.0;       // nucleation sites per m^3 (m^2 in 2-D); 0: single bubble
   ShellFactor shell_factor = ShellFactor::Printed;
 
-  double initial_shell_radius() const; // S0 of 2.10
+  double initial_shell_radius() const; // S0 of 2.10 (its cylinder in 2-D)
 };
 
 struct BubbleSample {
   double t, R, Pg, dRdt;
   double S;         // outer shell radius (cell model), 0 for a single bubble
-  double expansion; // cell volume over its initial volume, (S / S0)^3 (1 for a single bubble)
+  double expansion; // cell volume over its initial volume, (S / S0)^D (1 for a single bubble)
 };
 
 struct BubbleRun {
@@ -79,18 +80,21 @@ ShellFactor parse_shell_factor(const std::string& name);
 // The growth law both analytic paths use (this single bubble and the coating's cells of
 // expansion.hpp): Amon & Denson's cell model on Patel's equation, as a strain rate
 //   d(ln R)/dt = (Pg - Pa - d' sigma / R) / (2 d' eta) * shell,
-// d' = 2 in 3-D (2.8), 1 in 2-D. `melt_cubed` is S^3 - R^3 = S0^3 - R0^3 (the melt is
-// incompressible, 2.9); 0 means no shell (a single bubble, shell factor 1).
-inline double amon_denson_shell(double R, double melt_cubed, ShellFactor form) {
-  if (melt_cubed <= 0) return 1.0;
-  const double S3 = melt_cubed + R * R * R;
-  return form == ShellFactor::Printed ? melt_cubed / S3 : S3 / melt_cubed;
+// d' = 2 in 3-D (2.8), 1 in 2-D. `melt` is S^D - R^D = S0^D - R0^D in D dimensions (the melt
+// is incompressible, 2.9; in 2-D a cylindrical cell per unit depth, derived in
+// docs/coating-expansion.md); 0 means no shell (a single bubble, shell factor 1). The reciprocal
+// factor S^D / (S^D - R^D) is what the creeping radial flow u = R^(D-1) R' / r^(D-1) in a shell
+// of finite S gives in both dimensions.
+inline double amon_denson_shell(double R, double melt, ShellFactor form, int dimension = 3) {
+  if (melt <= 0) return 1.0;
+  const double SD = melt + (dimension == 2 ? R * R : R * R * R);
+  return form == ShellFactor::Printed ? melt / SD : SD / melt;
 }
 inline double amon_denson_strain_rate(double Pg, double Pa, double sigma, double eta, double R,
-                                      double melt_cubed, ShellFactor form, int dimension = 3) {
+                                      double melt, ShellFactor form, int dimension = 3) {
   const double laplace = (dimension == 2 ? 1.0 : 2.0) * sigma / R;
   const double viscous = dimension == 2 ? 2.0 * eta : 4.0 * eta;
-  return (Pg - Pa - laplace) / viscous * amon_denson_shell(R, melt_cubed, form);
+  return (Pg - Pa - laplace) / viscous * amon_denson_shell(R, melt, form, dimension);
 }
 
 } // namespace intusph::analytic

@@ -36,6 +36,13 @@ struct CoatingData {
   double plane_area = 0.01;
   int layers = 10;
   double initial_radius_fraction = 0.1;
+  // The cells' geometry where a run sets it (intusph-analytic expansion --dimension,
+  // --nucleation-density, --R0: the SPH coating's inputs): D = 2 makes each cell a cylinder
+  // per unit depth; a density > 0 (sites per m^D) replaces sites_in_plane / plane_area per
+  // layer; an initial radius > 0 replaces initial_radius_fraction S0.
+  int dimension = 3;
+  double nucleation_density = 0.0;
+  double initial_radius = 0.0;
   ShellFactor shell_factor = ShellFactor::Printed;
   TemperatureProfile profile = TemperatureProfile::Realistic;
   CharModel char_model;

@@ -15,27 +15,39 @@ constexpr double kStefan = 5.670374419e-8;
 constexpr double kKelvin = 273.15;
 } // namespace
 
-Expansion::Expansion(const CoatingData& c, double dft, double T0) : coating_(c), dft_(dft) {
+Expansion::Expansion(const CoatingData& c, double dft, double T0)
+    : coating_(c), dft_(dft), dimension_(c.dimension) {
   if (!(dft > 0))
     throw InputError("dft: expected a positive dry film thickness, got " + std::to_string(dft));
-  const double V_cell = c.plane_area * (dft / c.layers) / c.sites_in_plane;
-  S0_ = std::cbrt(3.0 * V_cell / (4.0 * kPi));
-  R0_ = c.initial_radius_fraction * S0_;
-  V_melt_ = 4.0 / 3.0 * kPi * (S0_ * S0_ * S0_ - R0_ * R0_ * R0_);
+  if (dimension_ != 2 && dimension_ != 3)
+    throw InputError("--dimension: expected 2 or 3, got " + std::to_string(dimension_));
+  if (dimension_ == 2 && !(c.nucleation_density > 0))
+    throw InputError("--dimension 2: give the nucleation density in sites per m^2");
+  const double V_cell = c.nucleation_density > 0
+                            ? 1.0 / c.nucleation_density
+                            : c.plane_area * (dft / c.layers) / c.sites_in_plane;
+  S0_ = dimension_ == 2 ? std::sqrt(V_cell / kPi) : std::cbrt(3.0 * V_cell / (4.0 * kPi));
+  R0_ = c.initial_radius > 0 ? c.initial_radius : c.initial_radius_fraction * S0_;
+  if (!(R0_ < S0_))
+    throw InputError("--R0: the nucleus (" + std::to_string(R0_) +
+                     " m) must be smaller than its cell (S0 = " + std::to_string(S0_) + " m)");
+  V_melt_ = volume(S0_) - volume(R0_);
   // The nucleus starts in equilibrium with the ambient pressure and its Laplace pressure.
-  const double V_b0 = 4.0 / 3.0 * kPi * R0_ * R0_ * R0_;
-  m0_ = (c.ambient_pressure + 2.0 * c.sigma(T0) / R0_) * V_b0 * c.gas_molar_mass /
-        (kGasConstant * (T0 + kKelvin));
+  m0_ = (c.ambient_pressure + (dimension_ - 1) * c.sigma(T0) / R0_) * volume(R0_) *
+        c.gas_molar_mass / (kGasConstant * (T0 + kKelvin));
   cells_.assign(static_cast<std::size_t>(c.layers), Cell{std::log(R0_), c.conversion.at(T0)});
   T_.assign(cells_.size(), T0);
 }
 
+double Expansion::volume(double R) const {
+  return dimension_ == 2 ? kPi * R * R : 4.0 / 3.0 * kPi * R * R * R;
+}
+
 double Expansion::pressure(const Cell& cell, double lnR, double T) const {
   const CoatingData& c = coating_;
-  const double R = std::exp(lnR);
   const double f = std::max(cell.converted, c.conversion.at(T));
   const double gas_mass = m0_ + c.gas_retained * f * c.density * V_melt_;
-  return gas_mass * kGasConstant * (T + kKelvin) / (c.gas_molar_mass * 4.0 / 3.0 * kPi * R * R * R);
+  return gas_mass * kGasConstant * (T + kKelvin) / (c.gas_molar_mass * volume(std::exp(lnR)));
 }
 
 double Expansion::gas_pressure(int k) const {
@@ -46,9 +58,9 @@ double Expansion::gas_pressure(int k) const {
 double Expansion::growth_rate(const Cell& cell, double lnR, double T) const {
   const CoatingData& c = coating_;
   const double R = std::exp(lnR);
-  const double melt = S0_ * S0_ * S0_ - R0_ * R0_ * R0_; // S^3 - R^3 stays S0^3 - R0^3
+  const double melt = std::pow(S0_, dimension_) - std::pow(R0_, dimension_); // S^D - R^D fixed
   return amon_denson_strain_rate(pressure(cell, lnR, T), c.ambient_pressure, c.sigma(T), c.eta(T),
-                                 R, melt, c.shell_factor);
+                                 R, melt, c.shell_factor, dimension_);
 }
 
 void Expansion::advance(double dt, const std::vector<double>& T_new, double max_substep) {
@@ -82,8 +94,7 @@ void Expansion::advance(double dt, const std::vector<double>& T_new, double max_
 
 double Expansion::layer_ratio(int k) const {
   const double R = std::exp(cells_[static_cast<std::size_t>(k)].lnR);
-  const double S03 = S0_ * S0_ * S0_;
-  return (S03 + R * R * R - R0_ * R0_ * R0_) / S03;
+  return (volume(S0_) + volume(R) - volume(R0_)) / volume(S0_);
 }
 
 double Expansion::ratio() const {
@@ -120,6 +131,14 @@ CharConductivity char_conductivity(const CharModel& m, double E, double E_max, d
   return {apparent, apparent / E, porosity};                                      // 4.7
 }
 
+Expansion uniform_heating_cell(const CoatingData& coating, double dft) {
+  // A uniform temperature: every layer grows alike, so one layer of the same cells stands for
+  // them (its thickness dft / layers, its sites those of one layer).
+  CoatingData one = coating;
+  one.layers = 1;
+  return Expansion(one, dft / coating.layers);
+}
+
 std::vector<HeatingRow> uniform_heating(const CoatingData& coating, double rate, double T_end,
                                         double sample_C, double dft) {
   // The model's material curves span 20-1000 C, and the time step follows the rate: outside
@@ -129,10 +148,7 @@ std::vector<HeatingRow> uniform_heating(const CoatingData& coating, double rate,
   if (!(T_end > 20.0 && T_end <= 2000.0))
     throw InputError("--T-end: expected a temperature above 20 C and at most 2000 C, got " +
                      std::to_string(T_end));
-  CoatingData one = coating;
-  one.layers = 1; // a uniform temperature: every layer grows alike
-  one.sites_in_plane = coating.sites_in_plane * coating.layers; // same cell size
-  Expansion e(one, dft / coating.layers);
+  Expansion e = uniform_heating_cell(coating, dft);
   const double dT_step = std::min(1.0, sample_C);
   const double dt = dT_step / rate * 60.0;
   std::vector<HeatingRow> rows;

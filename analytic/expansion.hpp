@@ -21,6 +21,7 @@
 
 #include "analytic/coating.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace intusph::analytic {
@@ -33,11 +34,13 @@ public:
   void advance(double dt, const std::vector<double>& T_new, double max_substep = 0.5);
   int layers() const { return static_cast<int>(cells_.size()); }
   double ratio() const;             // expanded thickness / dft
-  double layer_ratio(int k) const;  // (S/S0)^3 of layer k
+  double layer_ratio(int k) const;  // (S/S0)^D of layer k
   double gas_pressure(int k) const; // Pa, bubble of layer k
   double thickness() const { return ratio() * dft_; }
   const std::vector<double>& temperatures() const { return T_; }
   double initial_shell_radius() const { return S0_; }
+  double initial_radius() const { return R0_; }
+  double bubble_radius(int k) const { return std::exp(cells_[static_cast<std::size_t>(k)].lnR); }
 
 private:
   struct Cell {
@@ -45,12 +48,18 @@ private:
     double converted; // fraction of the melt converted so far
   };
   double growth_rate(const Cell& c, double lnR, double T_C) const; // d lnR / dt
+  double volume(double R) const; // of a bubble (per unit depth in 2-D)
   double pressure(const Cell& c, double lnR, double T_C) const;
-  const CoatingData& coating_;
-  double dft_, S0_, R0_, V_melt_, m0_;
+  CoatingData coating_; // a copy: an expansion outlives the data it was built from
+  double dft_;
+  int dimension_;
+  double S0_, R0_, V_melt_, m0_;
   std::vector<Cell> cells_;
   std::vector<double> T_;
 };
+
+// The cell a uniform heating grows (every layer alike: one layer of the coating's cells).
+Expansion uniform_heating_cell(const CoatingData& coating, double dft = 1e-3);
 
 // Thickness-averaged layer temperatures (C) of the coating for the three profiles of
 // Figure 3.7 between the steel and the exposed surface.

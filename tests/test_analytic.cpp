@@ -2,6 +2,8 @@
 // curves, EN 1993-1-2's steel specific heat, and the protected-steel step against an
 // independent quadrature; tables read by their headers; bad input names file, row and column.
 #include "analytic/bubble_growth.hpp"
+#include "analytic/coating.hpp"
+#include "analytic/expansion.hpp"
 #include "materials/fire_curves.hpp"
 #include "materials/steel.hpp"
 #include "materials/xy_table.hpp"
@@ -257,7 +259,7 @@ TEST_CASE("steel defaults to the intumescent multi-layer model and records its r
   CHECK(csv == test_support::read_file(dir / "multi.csv"));
   CHECK_THAT(csv, ContainsSubstring("# intusph-analytic steel: model multi-layer, section factor "
                                     "200 1/m, DFT 1 mm, fire iso834; steel reaches 550 C at 40.7 "
-                                    "min (band 31.5 to 50.6 min with the expansion model's 35.6 % "
+                                    "min (band 31.4 to 50.8 min with the expansion model's 34.9 % "
                                     "error (MAPE against measured, table iso834); the steel "
                                     "temperatures have not been compared with measured records "
                                     "here)\ntime_s,gas_C,steel_C\n"));
@@ -343,4 +345,63 @@ TEST_CASE(
         Catch::Approx(single).epsilon(1e-6));
   p.cell_density = 1e9; // S0 = 0.62 mm < R0
   CHECK_THROWS_AS(integrate_bubble(p, 0.05, 0.05, Integrator::Adaptive), InputError);
+}
+
+TEST_CASE("2-D cylindrical cell: the integrator follows the closed form of the derived law",
+          "[analytic][cell][quick]") {
+  // docs/analytic-model.md: in 2-D, dR/dt = R (Pg - Pa - sigma/R) / (2 eta) S^2 / (S^2 - R^2),
+  // S^2 - R^2 = A = S0^2 - R0^2. At constant Pg and sigma = 0 it integrates to
+  //   R^2 / (R^2 + A) = R0^2 / (R0^2 + A) exp((Pg - Pa) t / eta).
+  BubbleParameters p;
+  p.dimension = 2;
+  p.closure = GasClosure::ConstantPressure;
+  p.shell_factor = ShellFactor::Reciprocal;
+  p.sigma = 0.0;
+  p.R0 = 2e-4;
+  const double S0 = 5e-4;
+  p.cell_density = 1.0 / (M_PI * S0 * S0);
+  p.Pg0 = 1.2 * 101325.0;
+  p.eta = 1000.0;
+  REQUIRE(p.initial_shell_radius() == Catch::Approx(S0).epsilon(1e-12));
+  const double A = S0 * S0 - p.R0 * p.R0, end = 0.05;
+  const auto run = integrate_bubble(p, end, 0.01, Integrator::Adaptive, 1e-6, 1e-12);
+  for (const auto& s : run.samples) {
+    const double f = p.R0 * p.R0 / (p.R0 * p.R0 + A) * std::exp((p.Pg0 - p.Pa) * s.t / p.eta);
+    const double R = std::sqrt(A * f / (1.0 - f));
+    CHECK(s.R == Catch::Approx(R).epsilon(1e-7));
+    // 2.9 in 2-D: the melt's area is conserved; E = (S / S0)^2.
+    CHECK(s.S * s.S - s.R * s.R == Catch::Approx(A).epsilon(1e-12));
+    CHECK(s.expansion == Catch::Approx(s.S * s.S / (S0 * S0)).epsilon(1e-12));
+  }
+  REQUIRE(run.samples.back().R > 1.5 * p.R0); // the test covers real growth
+}
+
+TEST_CASE("2-D coating cells: slow heating reaches the ideal gas's quasi-static expansion",
+          "[analytic][expansion][quick]") {
+  // A melt of 1 Pa s at 10 C/min: the bubbles stay at Pa + sigma / R, so the cell's area is
+  // the melt's plus the gas's V = m Rg T / (M Pa) (sigma = 0 here).
+  const auto flat = [](double value) {
+    materials::XyTable t;
+    t.x = {20.0, 1000.0}, t.y = {value, value};
+    return t;
+  };
+  CoatingData c = CoatingData::load("", "", "", "");
+  c.viscosity = flat(1.0);
+  c.surface_tension = flat(0.0);
+  c.dimension = 2;
+  c.nucleation_density = 1e7; // S0 = 0.178 mm
+  c.initial_radius = 5e-5;
+  c.shell_factor = ShellFactor::Reciprocal;
+  const auto rows = uniform_heating(c, 10.0, 400.0, 10.0);
+  const Expansion cell = uniform_heating_cell(c);
+  const double S0 = cell.initial_shell_radius(), R0 = cell.initial_radius();
+  REQUIRE(S0 == Catch::Approx(std::sqrt(1.0 / (M_PI * 1e7))).epsilon(1e-12));
+  const double melt = M_PI * (S0 * S0 - R0 * R0), T = 400.0 + 273.15;
+  const double m0 = c.ambient_pressure * M_PI * R0 * R0 * c.gas_molar_mass / (8.314462618 * 293.15);
+  const double gas = m0 + c.gas_retained * c.conversion.at(400.0) * c.density * melt;
+  const double V_gas = gas * 8.314462618 * T / (c.gas_molar_mass * c.ambient_pressure);
+  const double E_quasi_static = (melt + V_gas) / (M_PI * S0 * S0);
+  UNSCOPED_INFO("E " << rows.back().E << " against " << E_quasi_static);
+  REQUIRE(E_quasi_static > 20);
+  CHECK(rows.back().E == Catch::Approx(E_quasi_static).epsilon(0.01));
 }

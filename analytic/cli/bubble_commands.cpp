@@ -120,6 +120,10 @@ public:
     cell->add_option("--sigma", cell_bubble.sigma, "surface tension, N/m (default 0.028)")
         ->check(finite_non_negative());
     cell->add_option("--shell-factor", cell_shell, "printed (2.11 as printed) | reciprocal");
+    cell->add_option("--dimension", cell_bubble.dimension,
+                     "3: a spherical cell (default); 2: a cylindrical cell per unit depth, "
+                     "S^2 = S0^2 + R^2 - R0^2 (docs/coating-expansion.md)")
+        ->check(CLI::IsMember({2, 3}));
     cell->add_option("--end", cell_end, "end time, s (default 0.05)")->check(finite_positive());
     cell->add_option("--every", cell_every, "output interval, s (default 0.001)")
         ->check(finite_positive());
@@ -131,12 +135,14 @@ public:
     limit_rows(cell_end, cell_every, "--end / --every");
     if (!(cell_S0 > cell_bubble.R0))
       throw InputError("--S0: expected a shell radius larger than --R0");
-    cell_bubble.cell_density = 3.0 / (4.0 * std::numbers::pi * cell_S0 * cell_S0 * cell_S0);
+    cell_bubble.cell_density = cell_bubble.dimension == 2
+                                   ? 1.0 / (std::numbers::pi * cell_S0 * cell_S0)
+                                   : 3.0 / (4.0 * std::numbers::pi * cell_S0 * cell_S0 * cell_S0);
     cell_bubble.Pg0 = cell_pg0 * 101325.0;
     cell_bubble.shell_factor = parse_shell_factor(cell_shell);
     const BubbleRun run = integrate_bubble(cell_bubble, cell_end, cell_every, Integrator::Adaptive);
-    csv << "# intusph-analytic cell: closed bubble, S0 = " << cell_S0 << " m, shell factor "
-        << cell_shell << "\n";
+    csv << "# intusph-analytic cell: closed bubble, " << cell_bubble.dimension
+        << "-D, S0 = " << cell_S0 << " m, shell factor " << cell_shell << "\n";
     csv << "time_s,radius_m,gas_pressure_Pa,growth_rate_m_per_s,shell_radius_m,expansion_ratio\n";
     for (const auto& r : run.samples)
       csv << r.t << "," << r.R << "," << r.Pg << "," << r.dRdt << "," << r.S << "," << r.expansion

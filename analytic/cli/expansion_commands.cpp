@@ -62,12 +62,32 @@ public:
         ->check(finite_positive());
     expansion->add_option("--specimens", specimens_file,
                           "specimen table CSV (default analytic/data/specimens.csv)");
+    expansion
+        ->add_option("--dimension", cell_dimension,
+                     "--heating-rate: cells as spheres (3, default) or as cylinders per unit "
+                     "depth (2: the 2-D SPH coating's analogue, docs/coating-expansion.md)")
+        ->check(CLI::IsMember({2, 3}));
+    expansion
+        ->add_option("--nucleation-density", nucleation_density,
+                     "--heating-rate: nucleation sites per m^3 (per m^2 with --dimension 2), in "
+                     "place of coating.yaml's sites_in_plane per layer")
+        ->check(finite_positive());
+    expansion
+        ->add_option("--R0", nucleus_radius,
+                     "--heating-rate: nucleus radius, m, in place of initial_radius_fraction S0")
+        ->check(finite_positive());
     expansion->add_option("-o,--output", output, "CSV file (default: standard output)");
     app_ = expansion;
   }
 
   void run(std::ostringstream& csv) override {
-    const CoatingData coating = expansion_flags.load();
+    CoatingData coating = expansion_flags.load();
+    const bool cell_geometry = cell_dimension != 3 || nucleation_density > 0 || nucleus_radius > 0;
+    if (cell_geometry && !(heating_rate > 0))
+      throw InputError("--dimension, --nucleation-density and --R0 go with --heating-rate");
+    coating.dimension = cell_dimension;
+    coating.nucleation_density = nucleation_density;
+    coating.initial_radius = nucleus_radius;
     const int modes =
         (!specimen_id.empty()) + (!expansion_fire.empty()) + (cone_flux > 0) + (heating_rate > 0);
     if (modes != 1)
@@ -76,7 +96,14 @@ public:
       throw InputError("--steel-history: not with --heating-rate (uniform heating has no steel)");
     if (heating_rate > 0) {
       const auto rows = uniform_heating(coating, heating_rate, expansion_T_end, 10.0);
-      csv << "# intusph-analytic expansion: uniform heating " << heating_rate << " C/min\n";
+      csv << "# intusph-analytic expansion: uniform heating " << heating_rate << " C/min";
+      if (cell_geometry) {
+        const Expansion cell = uniform_heating_cell(coating);
+        csv << ", " << cell_dimension << "-D cells, S0 " << cell.initial_shell_radius() << " m, R0 "
+            << cell.initial_radius() << " m, shell factor "
+            << (coating.shell_factor == ShellFactor::Printed ? "printed" : "reciprocal");
+      }
+      csv << "\n";
       csv << "temperature_C,time_s,expansion_ratio\n";
       for (const auto& r : rows)
         csv << r.T << "," << (r.T - 20.0) / heating_rate * 60.0 << "," << r.E << "\n";
@@ -148,6 +175,8 @@ private:
   FireEngineerFlags quantities;
   double heating_rate = 0, cone_flux = 0, steel_mm = 10, expansion_end = 0, expansion_T_end = 900;
   bool expansion_hold_last = false;
+  int cell_dimension = 3;
+  double nucleation_density = 0, nucleus_radius = 0;
 };
 
 class TablesCommand final : public Command {
