@@ -170,6 +170,10 @@ CaseSpec read_case(const std::string& file, const std::vector<std::string>& over
         .fail("expected an integer >= 1 (steps between filter passes)");
   prm.shifting.enabled = top.has("shifting"); // a case switches shifting on by its map
   prm.implicit_viscosity.enabled = top.has("implicit_viscosity");
+  prm.bubble_gas.enabled = top.has("bubble_gas");
+  if (auto gas = top.optional("bubble_gas"))
+    if (auto table = gas->as_map(schema_keys_of("bubble_gas", kCaseFile)).optional("tga_table"))
+      prm.bubble_gas.tga_table = path_of(*table);
   prm.thermal.enabled = top.has("thermal");
   if (auto thermal = top.optional("thermal"))
     read_thermal_structure(thermal->as_map(schema_keys_of("thermal", kCaseFile)), prm, path_of);
@@ -180,11 +184,38 @@ CaseSpec read_case(const std::string& file, const std::vector<std::string>& over
         .fail("the implicit viscous step needs model: laminar viscosity");
   if (auto ins = top.optional("insertion")) read_insertions(*ins, prm);
 
-  for (const auto& item : top.required("fluid").as_list()) {
+  if (auto coating = top.optional("coating")) {
+    const YamlMap m = coating->as_map(schema_keys_of("coating", kCaseFile));
+    CoatingSpec& c = spec.coating;
+    c.present = true;
+    c.where = coating->where();
+    c.dft = m.required("dft").as_positive();
+    c.phase = phase_of(m.required("phase"));
+    const YamlMap n =
+        m.required("nucleation").as_map(schema_keys_of("coating.nucleation", kCaseFile));
+    c.density = n.required("density").as_positive();
+    c.radius = n.required("radius").as_positive();
+    c.random = n.get_choice("placement", {"lattice", "random"}, "lattice") == "random";
+    if (auto seed = n.optional("seed")) c.seed = static_cast<std::uint64_t>(seed->as_int());
+    // The layer is a fluid region over the domain's width; the nuclei are cut from it.
+    FluidRegion layer;
+    layer.where = c.where;
+    layer.phase = c.phase;
+    layer.min = prm.domain_min;
+    layer.max = prm.domain_max;
+    layer.max[2] = prm.domain_min[2] + c.dft;
+    spec.fluid.push_back(layer);
+  }
+  const std::vector<YamlValue> regions = spec.coating.present && !top.has("fluid")
+                                             ? std::vector<YamlValue>{}
+                                             : top.required("fluid").as_list();
+  for (const auto& item : regions) {
     const YamlMap m = item.as_map(schema_keys_of("fluid[]", kCaseFile));
     FluidRegion region;
     region.where = item.where();
-    region.phase = phase_of(m.required("phase"));
+    // "void": a region left empty (a bubble of the bubble-gas model, cut from the melt).
+    const YamlValue phase = m.required("phase");
+    region.phase = phase.as_string() == "void" && prm.phase_id("void") < 0 ? -1 : phase_of(phase);
     const int shapes = int(m.has("box")) + int(m.has("sphere")) + int(m.has("circle")) +
                        int(m.has("ellipse")) + int(m.has("ellipsoid"));
     if (shapes != 1) item.fail("expected exactly one of box, sphere, circle, ellipse, ellipsoid");

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,20 @@ struct InitialVelocity {
   double amplitude = 0.0;
 };
 
+// A coating (the bubble-gas cases): a melt layer of thickness dft on the z- wall (the
+// substrate), with nuclei (voids of radius R0) at a density per m^D, on a lattice or at random.
+struct CoatingSpec {
+  bool present = false;
+  double dft = 0.0;
+  int phase = 0;
+  double density = 0.0, radius = 0.0; // sites per m^D; R0 (m)
+  bool random = false;
+  std::uint64_t seed = 1;
+  std::string where;                        // "case.yaml:12: 'coating'"
+  std::vector<std::array<double, 3>> sites; // placed by build_particles
+  double placed_density = 0.0;              // sites / layer volume, as placed
+};
+
 struct CaseSpec {
   std::string source;
   YAML::Node document; // the case as read, --set overrides included
@@ -55,6 +70,7 @@ struct CaseSpec {
   bool wall_face_layer = false;
   std::vector<Plate> plates;
   InitialVelocity initial_velocity;
+  CoatingSpec coating;
 };
 
 // `overrides` are --set KEY=VALUE texts, applied to the file's YAML before it is read and

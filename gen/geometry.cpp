@@ -3,9 +3,11 @@
 #include "sph/io/error.hpp"
 #include "sph/physics/equation_of_state.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
 #include <string>
 
 namespace intusph::gen {
@@ -48,6 +50,138 @@ bool in_plate(const Plate& plate, const std::array<double, 3>& c, const Axes& ax
   return d2 > radius * radius; // sites on the rim (within round-off) belong to the hole
 }
 
+// Squared distance from a to b, the minimum image along periodic axes.
+double distance2(const std::array<double, 3>& a, const std::array<double, 3>& b, const Axes& axes,
+                 const Params& prm) {
+  double d2 = 0;
+  for (int ax : axes.active) {
+    double u = a[ax] - b[ax];
+    if (prm.periodic[ax]) {
+      const double length = prm.domain_max[ax] - prm.domain_min[ax];
+      u -= length * std::round(u / length);
+    }
+    d2 += u * u;
+  }
+  return d2;
+}
+
+// The coating's nuclei (case.yaml 'coating'), checked against the lattice's resolution: each
+// cell (S0 = (1/(pi N))^(1/2) in 2-D, (3/(4 pi N))^(1/3) in 3-D) at least 2 spacings, the layer
+// at least 4, a nucleus at least 1.5 spacings and inside the layer with a spacing of melt round
+// it. On a lattice: n sites along each axis, n = round(length / N^(-1/D)), centred in their
+// cells; at random: round(N V) sites, uniform, at least 2 (R0 + dx) apart (seeded).
+void place_nuclei(CoatingSpec& c, const Params& prm, const Axes& axes) {
+  const int D = prm.dimension;
+  const double dx = prm.spacing, N = c.density;
+  const std::string at = c.where + ": ";
+  const double S0 = D == 2 ? std::sqrt(1.0 / (std::numbers::pi * N))
+                           : std::cbrt(3.0 / (4.0 * std::numbers::pi * N));
+  char text[320];
+  if (S0 < 2.0 * dx) {
+    std::snprintf(text, sizeof text,
+                  "'nucleation.density': cells of radius S0 = %.3g m are smaller than 2 particle "
+                  "spacings (%.3g m); lower the density or the spacing",
+                  S0, 2.0 * dx);
+    throw InputError(at + text);
+  }
+  if (c.dft < 4.0 * dx - 1e-9 * dx) {
+    std::snprintf(text, sizeof text,
+                  "'dft': %.3g m is below 4 particle spacings (%.3g m); the layer cannot be "
+                  "resolved",
+                  c.dft, 4.0 * dx);
+    throw InputError(at + text);
+  }
+  if (c.radius < 1.5 * dx) {
+    std::snprintf(text, sizeof text,
+                  "'nucleation.radius': %.3g m is below 1.5 particle spacings (%.3g m); the "
+                  "census could not see the nucleus",
+                  c.radius, 1.5 * dx);
+    throw InputError(at + text);
+  }
+  if (c.radius >= S0) {
+    std::snprintf(text, sizeof text,
+                  "'nucleation.radius': %.3g m is not smaller than its cell (S0 = %.3g m)",
+                  c.radius, S0);
+    throw InputError(at + text);
+  }
+  double volume = c.dft;
+  for (int a : axes.active)
+    if (a != 2) volume *= prm.domain_max[a] - prm.domain_min[a];
+  const double expected = N * volume;
+  if (expected < 0.5) {
+    std::snprintf(text, sizeof text,
+                  "'nucleation.density': %.3g per m^%d leaves no site in the layer (%.3g sites "
+                  "expected in %.3g m^%d)",
+                  N, D, expected, volume, D);
+    throw InputError(at + text);
+  }
+  const double skin = c.radius + dx; // the melt kept round a nucleus, to the layer's faces
+  const double z0 = prm.domain_min[2];
+  c.sites.clear();
+  if (!c.random) {
+    const double a = std::pow(N, -1.0 / D);
+    std::array<long, 3> n{1, 1, 1};
+    for (int ax : axes.active) {
+      const double length = ax == 2 ? c.dft : prm.domain_max[ax] - prm.domain_min[ax];
+      n[ax] = std::max(1L, std::lround(length / a));
+    }
+    for (long i = 0; i < n[0]; ++i)
+      for (long j = 0; j < n[1]; ++j)
+        for (long k = 0; k < n[2]; ++k) {
+          std::array<double, 3> p{0, 0, 0};
+          const long idx[3] = {i, j, k};
+          for (int ax : axes.active) {
+            const double lo = prm.domain_min[ax];
+            const double length = ax == 2 ? c.dft : prm.domain_max[ax] - lo;
+            p[ax] = lo + (double(idx[ax]) + 0.5) * length / double(n[ax]);
+          }
+          c.sites.push_back(p);
+        }
+    const double gap = c.dft / double(n[2]);
+    if (0.5 * gap < skin) {
+      std::snprintf(text, sizeof text,
+                    "'nucleation.radius': nuclei of %.3g m in layers %.3g m apart leave no "
+                    "melt round them (need R0 + dx <= %.3g m)",
+                    c.radius, gap, 0.5 * gap);
+      throw InputError(at + text);
+    }
+    for (int ax : axes.active)
+      if (ax != 2 && 0.5 * (prm.domain_max[ax] - prm.domain_min[ax]) / double(n[ax]) < skin)
+        throw InputError(at + "'nucleation.radius': neighbouring nuclei touch; lower the "
+                              "radius or the density");
+  } else {
+    const long count = std::max(1L, std::lround(expected));
+    if (c.dft < 2.0 * skin)
+      throw InputError(at + "'nucleation.radius': the layer is too thin for nuclei of this "
+                            "radius with a spacing of melt round them");
+    std::mt19937_64 rng(c.seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (long k = 0; k < count; ++k) {
+      bool placed = false;
+      for (int attempt = 0; attempt < 10000 && !placed; ++attempt) {
+        std::array<double, 3> p{0, 0, 0};
+        for (int ax : axes.active) {
+          const double lo = ax == 2 ? z0 + skin : prm.domain_min[ax];
+          const double hi = ax == 2 ? z0 + c.dft - skin : prm.domain_max[ax];
+          p[ax] = lo + (hi - lo) * unit(rng);
+        }
+        placed = std::none_of(c.sites.begin(), c.sites.end(), [&](const auto& q) {
+          return distance2(p, q, axes, prm) < 4.0 * skin * skin;
+        });
+        if (placed) c.sites.push_back(p);
+      }
+      if (!placed) {
+        std::snprintf(text, sizeof text,
+                      "'nucleation': only %zu of %ld nuclei fit without touching; lower the "
+                      "density or the radius",
+                      c.sites.size(), count);
+        throw InputError(at + text);
+      }
+    }
+  }
+  c.placed_density = double(c.sites.size()) / volume;
+}
+
 } // namespace
 
 ParticleSet build_particles(CaseSpec& spec, std::size_t max_particles) {
@@ -82,6 +216,20 @@ ParticleSet build_particles(CaseSpec& spec, std::size_t max_particles) {
                   dx, estimate, static_cast<double>(max_particles));
     throw InputError(spec.source + ": " + text);
   }
+
+  if (spec.coating.present) {
+    if (!spec.container[2][0])
+      throw InputError(spec.coating.where +
+                       ": a coating lies on the z- wall (the substrate): add z- to "
+                       "walls.container");
+    place_nuclei(spec.coating, prm, axes);
+  }
+  const auto in_nucleus = [&](const std::array<double, 3>& c) {
+    const double r2 = spec.coating.radius * spec.coating.radius;
+    for (const auto& site : spec.coating.sites)
+      if (distance2(c, site, axes, prm) < r2) return true;
+    return false;
+  };
 
   // Every region and plate must lie inside the domain.
   for (const auto& r : spec.fluid) {
@@ -200,8 +348,9 @@ ParticleSet build_particles(CaseSpec& spec, std::size_t max_particles) {
     int region = -1;
     for (std::size_t r = 0; r < spec.fluid.size(); ++r)
       if (in_region(spec.fluid[r], s.c, axes, tol)) region = static_cast<int>(r);
-    if (region < 0) continue;
+    if (region < 0 || in_nucleus(s.c)) continue;
     const FluidRegion& fr = spec.fluid[static_cast<std::size_t>(region)];
+    if (fr.phase < 0) continue; // a void region
     Phase& ph = prm.phases[static_cast<std::size_t>(fr.phase)];
     double rho = ph.rho0;
     double u[3] = {0, 0, 0};

@@ -28,7 +28,7 @@ using namespace intusph;
 
 namespace {
 
-void print_summary(const Params& prm, double seconds) {
+void print_summary(const Params& prm, const gen::CaseSpec& spec, double seconds) {
   std::printf("case %s: %d-D, spacing %g m, h %g m, kernel %s, lattice %s\n", prm.case_name.c_str(),
               prm.dimension, prm.spacing, prm.h, to_string(prm.kernel).c_str(),
               to_string(prm.lattice).c_str());
@@ -36,6 +36,11 @@ void print_summary(const Params& prm, double seconds) {
     std::printf(
         "  phase %-10s %9zu fluid particles  (rho0 %g kg/m^3, c0 %g m/s, particle mass %.6g kg)\n",
         ph.name.c_str(), ph.fluid_particles, ph.rho0, ph.sound_speed, ph.particle_mass);
+  if (spec.coating.present)
+    std::printf("  coating          %9zu nuclei of radius %g m in a %g m layer (%.4g per m^%d; "
+                "%.4g asked)\n",
+                spec.coating.sites.size(), spec.coating.radius, spec.coating.dft,
+                spec.coating.placed_density, prm.dimension, spec.coating.density);
   std::printf("  fixed boundary   %9zu particles\n", prm.fixed_boundary_particles);
   if (prm.moving_boundary_particles)
     std::printf("  moving boundary  %9zu particles\n", prm.moving_boundary_particles);
@@ -200,7 +205,7 @@ int main(int argc, char** argv) {
     out.commit();
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    print_summary(prm, seconds);
+    print_summary(prm, spec, seconds);
     std::printf("  wrote %s\n", run_dir.c_str());
     return 0;
   } catch (const OutputError& e) {

@@ -1,5 +1,7 @@
 #include "materials/property_tables.hpp"
 
+#include "sph/io/error.hpp"
+
 #include <algorithm>
 
 namespace intusph::materials {
@@ -20,6 +22,13 @@ XyTable read_surface_tension_table(const std::string& file) {
 XyTable read_conversion_table(const std::string& file) {
   XyTable t = XyTable::read_csv(file, Column::temperature(), Column::plain("fraction_converted"));
   t.require_y_within(0.0, 1.0, "fraction_converted");
+  // Conversion to gas is irreversible: a falling curve is a mistyped or mislabelled file.
+  for (std::size_t k = 1; k < t.y.size(); ++k)
+    if (t.y[k] < t.y[k - 1])
+      throw InputError(file + ": fraction_converted falls from " + std::to_string(t.y[k - 1]) +
+                       " at " + std::to_string(t.x[k - 1]) + " C to " + std::to_string(t.y[k]) +
+                       " at " + std::to_string(t.x[k]) +
+                       " C; a TGA conversion never decreases (expected a monotone curve)");
   return t;
 }
 

@@ -5,7 +5,7 @@ import sys
 
 from . import __doc__ as package_doc
 from .runs import PostError
-from .commands import analytic_plot, compare_sphysics, decay, film, front, laplace, merge, orifice, profile, radius, slice_images
+from .commands import analytic_plot, compare_sphysics, decay, expansion, film, front, laplace, merge, orifice, profile, radius, slice_images
 from .report import report
 
 
@@ -121,11 +121,16 @@ def main(argv=None):
     de.add_argument("run")
     de.add_argument("--re", type=float, default=100.0, help="Reynolds number U L / nu")
     de.set_defaults(func=decay)
+    ex = sub.add_parser("expansion", help="a coating's expansion E(t) (bubble_gas) against intusph-analytic's cells on the same inputs, with the bubble count and sizes")
+    ex.add_argument("run")
+    ex.add_argument("--no-analytic", action="store_true", help="draw the run alone")
+    ex.set_defaults(func=expansion)
     an = sub.add_parser("analytic", help="plot a CSV written by intusph-analytic")
     an.add_argument("csv")
     an.add_argument("--columns", help="comma-separated columns against the first (default: the main one)")
     an.set_defaults(func=analytic_plot)
     bin_dir, cases_dir, reference_dir = toolkit_layout()
+    ex.add_argument("--bin", default=bin_dir, help=f"where intusph-analytic is (default {bin_dir})")
     m = sub.add_parser("merge", help="a distributed run's .pvtu snapshots as one .vtu each (the one-process layout)")
     m.add_argument("run", help="run directory")
     m.set_defaults(func=merge)
@@ -138,7 +143,7 @@ def main(argv=None):
     r.add_argument("--precision", choices=["double", "float"], default="double",
                    help="the solver's precision for every run (default double)")
     r.set_defaults(func=report)
-    for p_ in (c, l, o, p, f, s, ra, fi, de, an, r):
+    for p_ in (c, l, o, p, f, s, ra, fi, de, ex, an, r):
         p_.add_argument("-o", "--output", help="directory for CSV and PNG (default RUNDIR/post; report: ./report)")
     args = parser.parse_args(argv)
     try:

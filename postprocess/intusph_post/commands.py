@@ -491,3 +491,111 @@ def merge(args):
     ET.ElementTree(root).write(pvd + ".part", xml_declaration=True)
     os.replace(pvd + ".part", pvd)
     print(f"{run}: {len(merged)} snapshots written as output/PART_nnnn.vtu; particles.pvd lists them")
+
+
+def expansion(args):
+    """A bubble-gas run's expansion (diagnostics.csv, bubbles.csv) against intusph-analytic's
+    cells on the same inputs: the run's heating rate, nuclei, melt tables, density, molar mass
+    and sigma, its dimension, both shell factors."""
+    import subprocess
+    import tempfile
+    from .runs import load_yaml
+    diag_path = os.path.join(args.run, "diagnostics.csv")
+    if not os.path.exists(diag_path):
+        raise PostError(f"{diag_path}: not found (not a run directory?)")
+    # (invalid_raise: a run still going may have half a row at the end)
+    diag = np.genfromtxt(diag_path, delimiter=",", names=True, dtype=None, encoding=None, invalid_raise=False)
+    if "expansion_ratio" not in diag.dtype.names:
+        raise PostError(f"{diag_path}: no expansion_ratio column (the case needs bubble_gas)")
+    t, E = np.atleast_1d(diag["time"]), np.atleast_1d(diag["expansion_ratio"])
+    prm = load_yaml(os.path.join(args.run, "params.yaml"))
+    case = load_yaml(os.path.join(args.run, "case.yaml"))
+    dim = int(prm["dimension"])
+    thermal = prm.get("thermal") or {}
+    walls = thermal.get("walls") or []
+    wall = walls[0] if isinstance(walls, list) and walls else walls
+    rate = float(wall.get("rate", 0)) if isinstance(wall, dict) and wall.get("type") == "rate" else 0.0
+    T0 = float(thermal.get("initial_temperature", 20.0))
+    coating = case.get("coating") or {}
+    events = np.genfromtxt(os.path.join(args.run, "bubble_events.csv"), delimiter=",", names=True,
+                           dtype=None, encoding=None, invalid_raise=False)
+    kinds = np.atleast_1d(events["event"])
+    nuclei = int((kinds == "nucleated").sum())
+    width = 1.0
+    lo, hi = prm["domain"]["min"], prm["domain"]["max"]
+    for a in range(dim - 1):
+        width *= float(hi[a]) - float(lo[a])
+    dft = float(coating.get("dft", 0))
+    radius = float((coating.get("nucleation") or {}).get("radius", 0))
+    rows_ref = {}
+    note = ""
+    if rate > 0 and dft > 0 and nuclei > 0 and not args.no_analytic:
+        density = nuclei / (width * dft)
+        melt = prm["phases"][0]
+        gas = prm["bubble_gas"]
+        T_end = T0 + rate * t[-1] / 60.0
+        with tempfile.TemporaryDirectory() as tmp:
+            coating_yaml = os.path.join(tmp, "coating.yaml")
+            with open(coating_yaml, "w") as f:
+                f.write(f"density: {melt['rho0']}\ngas_molar_mass: {gas['molar_mass']}\n"
+                        f"gas_retained: {gas['gas_retained']}\nambient_pressure: {gas['ambient_pressure']}\n")
+            sigma_csv = os.path.join(tmp, "sigma.csv")
+            with open(sigma_csv, "w") as f:
+                f.write(f"temperature_C,surface_tension_N_per_m\n20,{gas['sigma']}\n1000,{gas['sigma']}\n")
+            command = [os.path.join(args.bin, "intusph-analytic"), "expansion", "--heating-rate", str(rate),
+                       "--T-end", f"{max(T_end, 21.0):.6g}", "--dimension", str(dim),
+                       "--nucleation-density", f"{density:.9g}", "--R0", str(radius),
+                       "--coating", coating_yaml, "--surface-tension", sigma_csv]
+            visc = melt.get("viscosity", {}).get("eta_table")
+            if visc:
+                command += ["--viscosity", os.path.join(args.run, visc)]
+            if gas.get("tga_table"):
+                command += ["--tga", os.path.join(args.run, gas["tga_table"])]
+            for shell in ("reciprocal", "printed"):
+                try:
+                    out = subprocess.run(command + ["--shell-factor", shell], capture_output=True, text=True)
+                except OSError as e:
+                    raise PostError(f"{command[0]}: cannot run ({e.strerror}); give --bin or --no-analytic")
+                if out.returncode != 0:
+                    raise PostError(f"intusph-analytic expansion failed: {out.stderr.strip().splitlines()[-1]}")
+                data = np.loadtxt(out.stdout.splitlines()[2:], delimiter=",", ndmin=2)
+                # The analytic heating starts at 20 C, the run at T0: the same temperature is
+                # the same state, and E is taken relative to the cells at T0 (where the run's
+                # nuclei start at the ambient pressure).
+                ta = data[:, 1] - (T0 - 20.0) * 60.0 / rate
+                rows_ref[shell] = (ta, data[:, 2] / np.interp(0.0, ta, data[:, 2]))
+        note = f"{nuclei} nuclei, {density:.3g} per m^{dim}, R0 {radius:g} m, {rate:g} C/min from {T0:g} C"
+    d = out_dir(args, args.run)
+    header = ["time_s", "temperature_C", "expansion_ratio"]
+    rows = [[a, T0 + rate * a / 60.0, b] for a, b in zip(t, E)]
+    for shell, (ta, Ea) in rows_ref.items():
+        header.append(f"analytic_{shell}")
+        for r in rows:
+            r.append(float(np.interp(r[0], ta, Ea)))
+    write_csv(os.path.join(d, "expansion.csv"), header, rows)
+    b = np.genfromtxt(os.path.join(args.run, "bubbles.csv"), delimiter=",", names=True, skip_header=1,
+                      dtype=None, encoding=None, invalid_raise=False)
+    bt = np.atleast_1d(b["time_s"]) if b.size else np.array([])
+    br = np.atleast_1d(b["equivalent_radius_m"]) if b.size else np.array([])
+    plots.coating_expansion(t, E, rows_ref, bt, br, f"{case_name(args.run)}: expansion ({note})" if note
+                            else f"{case_name(args.run)}: expansion", os.path.join(d, "expansion.png"))
+    # The layer at four times: the melt (coloured by its conversion to gas) and the voids.
+    try:
+        snaps = snapshots(args.run)
+    except PostError:
+        snaps = []
+    if snaps:
+        picks = sorted({min(range(len(snaps)), key=lambda k: abs(snaps[k][0] - f * snaps[-1][0]))
+                        for f in (0.0, 1 / 3, 2 / 3, 1.0)})
+        frames = []
+        for k in picks:
+            time, path = snaps[k]
+            p = read_vtu(path)
+            field = "conversion" if "conversion" in p else ("temperature" if "temperature" in p else "pressure")
+            frames.append((time, p["x"], p["kind"], p[field], field))
+        plots.coating_snapshots(frames, float(prm["spacing"]), f"{case_name(args.run)}: the layer",
+                                os.path.join(d, "expansion_snapshots.png"))
+    text = f"expansion ratio {E[-1]:.3g} at t = {t[-1]:.4g} s (largest {E.max():.3g})"
+    for shell, (ta, Ea) in rows_ref.items():
+        text += f"; analytic {shell} {float(np.interp(t[-1], ta, Ea)):.3g}"
+    print(text)

@@ -336,3 +336,57 @@ def report_table(rows, path):
     fig.savefig(path + ".part.png", dpi=110, bbox_inches="tight")
     plt.close(fig)
     os.replace(path + ".part.png", path)
+
+
+def coating_expansion(t, E, analytic, bubble_t, bubble_r, title, path):
+    """E(t) against the analytic cells; the bubble count and radius distribution over time."""
+    fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(15, 4.2))
+    a1.plot(t, E, "-", lw=2, label="SPH coating (intusph-sph)")
+    styles = {"reciprocal": "k--", "printed": "k:"}
+    for shell, (ta, Ea) in analytic.items():
+        keep = (ta >= t[0]) & (ta <= t[-1])
+        a1.plot(ta[keep], Ea[keep], styles.get(shell, "k-"), label=f"analytic cells, {shell} shell factor")
+    a1.set_xlabel("time (s)")
+    a1.set_ylabel("expansion ratio E = thickness / DFT")
+    a1.set_yscale("log")
+    a1.legend(fontsize=8)
+    a1.set_title("expansion")
+    if len(bubble_t):
+        times = np.unique(bubble_t)
+        counts = [int((bubble_t == x).sum()) for x in times]
+        a2.step(times, counts, where="post")
+        quartiles = np.array([np.percentile(bubble_r[bubble_t == x], [10, 50, 90]) for x in times])
+        a3.fill_between(times, 1e3 * quartiles[:, 0], 1e3 * quartiles[:, 2], alpha=0.3, label="10-90 %")
+        a3.plot(times, 1e3 * quartiles[:, 1], "-", label="median")
+        a3.legend(fontsize=8)
+    a2.set_xlabel("time (s)")
+    a2.set_ylabel("bubbles")
+    a2.set_title("bubble count")
+    a3.set_xlabel("time (s)")
+    a3.set_ylabel("equivalent radius (mm)")
+    a3.set_title("bubble sizes")
+    fig.suptitle(textwrap.shorten(title, 140))
+    save(fig, path)
+
+
+def coating_snapshots(frames, spacing, title, path):
+    """The layer at a few times (x-z): melt particles by a field, walls grey, voids empty."""
+    fig, axes = plt.subplots(1, len(frames), figsize=(3.6 * len(frames), 4.2), sharey=True)
+    axes = np.atleast_1d(axes)
+    top = max(float(x[kind == 0, 2].max()) for _, x, kind, _, _ in frames) + 2 * spacing
+    values = np.concatenate([v[kind == 0] for _, _, kind, v, _ in frames])
+    vmin, vmax = float(values.min()), float(values.max())
+    for ax, (time, x, kind, value, field) in zip(axes, frames):
+        melt, wall = kind == 0, kind > 0
+        size = 2.0
+        ax.scatter(1e3 * x[wall, 0], 1e3 * x[wall, 2], s=size, c="0.6", marker="s", linewidths=0)
+        sc = ax.scatter(1e3 * x[melt, 0], 1e3 * x[melt, 2], s=size, c=value[melt], vmin=vmin,
+                        vmax=max(vmax, vmin + 1e-12), cmap="viridis", marker="s", linewidths=0)
+        ax.set_aspect("equal")
+        ax.set_ylim(1e3 * float(x[:, 2].min()), 1e3 * top)
+        ax.set_title(f"t = {time:.4g} s")
+        ax.set_xlabel("x (mm)")
+    axes[0].set_ylabel("z (mm)")
+    fig.colorbar(sc, ax=list(axes), shrink=0.8, label=frames[0][4])
+    fig.suptitle(title)
+    save(fig, path)

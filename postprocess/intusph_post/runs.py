@@ -53,7 +53,7 @@ def read_vtu(path):
         if array is None:
             raise PostError(f"{path}: missing point array '{name}'")
         out[name] = vtk_to_numpy(array)
-    for name in ("temperature", "dynamic_viscosity"):  # thermal runs only
+    for name in ("temperature", "dynamic_viscosity", "conversion"):  # thermal, bubble-gas runs only
         array = data.GetArray(name)
         if array is not None:
             out[name] = vtk_to_numpy(array)

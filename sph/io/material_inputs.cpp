@@ -19,6 +19,8 @@ materials::TemperatureHistory make_history(const TemperatureHistorySpec& spec, d
 
 MaterialInputs load_material_inputs(const Params& prm) {
   MaterialInputs in;
+  if (!prm.bubble_gas.tga_table.empty())
+    in.conversion = materials::read_conversion_table(prm.bubble_gas.tga_table);
   for (const auto& ph : prm.phases) {
     if (ph.viscosity_table.empty()) {
       in.dynamic_viscosity.emplace_back(ph.rho0 * ph.viscosity);

@@ -22,6 +22,8 @@ struct MaterialInputs {
   std::vector<materials::TemperatureProperty> sigma;
   std::vector<materials::TemperatureHistory> walls; // per thermal.walls entry
   std::optional<materials::TemperatureHistory> surface_gas, top, bottom;
+  // The melt's TGA conversion to gas (bubble_gas.tga_table), fraction against T in C.
+  std::optional<materials::XyTable> conversion;
 
   bool any_viscosity_table() const {
     for (bool v : viscosity_varies)

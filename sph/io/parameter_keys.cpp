@@ -425,8 +425,39 @@ std::vector<SchemaKey> build_schema() {
   s.push_back(boolean("implicit_viscosity.renormalised", B, true,
       "the laminar operator's lattice renormalisation (SPHysics's form is 3.7 % weak at h = 1.3 dx); false: exactly the explicit operator",
       [](Params& p) -> bool& { return p.implicit_viscosity.renormalised; }));
-  s.push_back(structured("fluid", C, C, "-", "list of fluid regions, filled in order (a later region replaces an earlier one)"));
-  s.push_back(structured("fluid[].phase", C, C, "-", "the region's phase"));
+  s.push_back(map("bubble_gas", B, "the bubble-pressure model (coatings): each void in the melt a bubble at p = m R T / (M V), fed by the melt's TGA conversion; in a case, the map switches it on", true));
+  s.push_back(boolean("bubble_gas.enabled", P, false, "bubble-pressure model on",
+      [](Params& p) -> bool& { return p.bubble_gas.enabled; }));
+  s.push_back(real("bubble_gas.molar_mass", B, 0, "kg/mol", SchemaBounds{0, 1, true, false}, 0.030,
+      "molar mass of the released gas", [](Params& p) -> double& { return p.bubble_gas.molar_mass; }));
+  s.push_back(real("bubble_gas.ambient_pressure", B, 0, "Pa", SchemaBounds{0, 1e8, true, false}, 101325.0,
+      "the atmosphere's pressure, the melt's zero gauge", [](Params& p) -> double& { return p.bubble_gas.ambient_pressure; }));
+  s.push_back(real("bubble_gas.initial_pressure", B, 0, "Pa", SchemaBounds{0, 1e9, false, false}, 0.0,
+      "the nuclei's absolute gas pressure at t = 0 (0: ambient plus Laplace)", [](Params& p) -> double& { return p.bubble_gas.initial_pressure; }));
+  s.push_back(structured("bubble_gas.tga_table", B, 0, "-", "CSV temperature_C,fraction_converted (data:tga_conversion.csv, intusph-analytic's): the melt's conversion to gas; none: closed bubbles"));
+  s.push_back(real("bubble_gas.gas_retained", B, 0, "-", closed(0, 1), 1.0,
+      "fraction of the converted mass the bubbles keep", [](Params& p) -> double& { return p.bubble_gas.gas_retained; }));
+  s.push_back(real("bubble_gas.sigma", B, 0, "N/m", closed(0, 10), 0.0,
+      "surface tension of the bubble's interface, as its Laplace pressure (D-1) sigma / R_eq", [](Params& p) -> double& { return p.bubble_gas.sigma; }));
+  s.push_back(real("bubble_gas.grid", B, 0, "dx", closed(0.1, 1), 0.5,
+      "census node spacing (the voids are found on this grid)", [](Params& p) -> double& { return p.bubble_gas.grid; }));
+  s.push_back(real("bubble_gas.min_volume", B, 0, "dx^D", closed(0, 100), 1.0,
+      "smallest void counted as a bubble", [](Params& p) -> double& { return p.bubble_gas.min_volume; }));
+  s.push_back(real("bubble_gas.volume_step", B, 0, "-", SchemaBounds{0, 1, true, false}, 0.05,
+      "largest relative change of a bubble's volume in one step (the next step is shortened to keep to it)", [](Params& p) -> double& { return p.bubble_gas.volume_step; }));
+  s.push_back(choice<bool>("bubble_gas.ghosts", B, 0, {{true, "partial"}, {false, "nodes"}}, true,
+      "the ghosts that carry a void's pressure: partial (density 1 - C on void and interface nodes) | nodes (whole void nodes)",
+      [](Params& p) -> bool& { return p.bubble_gas.partial_ghosts; }));
+  s.push_back(structured("coating", C, 0, "-", "a melt layer with nucleation sites on the z- wall: {dft, phase, nucleation: {density, radius, placement, seed}}"));
+  s.push_back(structured("coating.dft", C, 0, "m", "dry film thickness: the layer's height above the substrate (at least 4 spacings)"));
+  s.push_back(structured("coating.phase", C, 0, "-", "the melt's phase"));
+  s.push_back(structured("coating.nucleation", C, 0, "-", "{density, radius, placement, seed}"));
+  s.push_back(structured("coating.nucleation.density", C, 0, "1/m^D", "nucleation sites per m^3 (per m^2 in 2-D)"));
+  s.push_back(structured("coating.nucleation.radius", C, 0, "m", "nucleus radius R0 (at least 1.5 spacings)"));
+  s.push_back(structured("coating.nucleation.placement", C, 0, "-", "lattice (default) | random"));
+  s.push_back(structured("coating.nucleation.seed", C, 0, "-", "random placement's seed (default 1)"));
+  s.push_back(structured("fluid", C, 0, "-", "list of fluid regions, filled in order (a later region replaces an earlier one); required unless a coating gives the layer"));
+  s.push_back(structured("fluid[].phase", C, C, "-", "the region's phase, or void: left empty (a bubble of bubble_gas)"));
   s.push_back(structured("fluid[].box", C, 0, "m", "{min: point, max: point}"));
   s.push_back(structured("fluid[].sphere", C, 0, "m", "{centre: point, radius}"));
     s.push_back(structured("fluid[].circle", C, 0, "m", "{centre: point, radius} (2-D)"));

@@ -183,6 +183,8 @@ std::vector<std::pair<std::string, std::string*>> table_files(Params& prm) {
         (spec->curve.find('.') != std::string::npos || spec->curve.find('/') != std::string::npos))
       out.push_back({what, &spec->curve});
   };
+  if (!prm.bubble_gas.tga_table.empty())
+    out.push_back({"bubble_gas tga_table", &prm.bubble_gas.tga_table});
   for (auto& wall : prm.thermal.walls)
     curve("thermal.walls curve", nullptr, &wall.history);
   if (prm.thermal.surface.enabled)
@@ -304,6 +306,9 @@ void write_structured(YAML::Emitter& out, const SchemaKey& key, const Params& pr
         << (prm.phases.empty() ? std::string("none") : prm.phases[prm.boundary.phase].name);
   } else if (k == "insertion") {
     if (!prm.insertions.empty()) write_insertion(out, prm);
+  } else if (k == "bubble_gas.tga_table") {
+    if (!prm.bubble_gas.tga_table.empty())
+      out << YAML::Key << "tga_table" << YAML::Value << prm.bubble_gas.tga_table;
   } else if (k == "thermal.walls") {
     if (!prm.thermal.walls.empty()) {
       out << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;
@@ -540,6 +545,9 @@ Params read_params(const std::string& file) {
     read_thermal_structure(top.required("thermal").as_map(schema_keys_of("thermal", kParamsFile)),
                            prm, run_path);
   check_thermal_keys(prm, file);
+  if (auto gas = top.optional("bubble_gas"))
+    if (auto table = gas->as_map(schema_keys_of("bubble_gas", kParamsFile)).optional("tga_table"))
+      prm.bubble_gas.tga_table = run_path(*table);
 
   if (auto legacy = top.optional("no_penetration_xi")) { // params.yaml before the schema
     if (top.has("no_penetration")) legacy->fail("give no_penetration.xi only once");

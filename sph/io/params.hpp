@@ -232,6 +232,23 @@ struct Params {
     bool renormalised = true;
   } implicit_viscosity;
 
+  // The bubble-pressure model of a coating's gas (sph/physics/bubble_gas.hpp): the gas is
+  // not resolved by particles; each void in the melt is a bubble of uniform pressure
+  // p = m R T / (M V) acting on its interface, fed by the melt's TGA conversion.
+  struct BubbleGas {
+    bool enabled = false;
+    double molar_mass = 0.030;          // kg/mol of the released gas
+    double ambient_pressure = 101325.0; // Pa: the atmosphere and the melt's zero gauge
+    double initial_pressure = 0.0;      // Pa, absolute, of the nuclei; 0: ambient + Laplace
+    std::string tga_table;              // temperature_C,fraction_converted; "": no gas made
+    double gas_retained = 1.0;          // fraction of the converted mass kept by the bubbles
+    double sigma = 0.0;                 // N/m: the bubble's Laplace pressure (D-1) sigma / R
+    double grid = 0.5;                  // census node spacing / dx
+    double min_volume = 1.0;            // smallest bubble, in dx^D (smaller voids are melt)
+    double volume_step = 0.05;          // largest relative bubble-volume change per step
+    bool partial_ghosts = true;         // ghosts of density 1 - C (else whole void nodes)
+  } bubble_gas;
+
   // Derived, written for the reader's convenience and checked on load.
   double cell_size = 0.0;
   std::size_t total_particles = 0;

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <numeric>
 #include <omp.h>
+#include <sstream>
 #include <sys/resource.h>
 
 namespace intusph {
@@ -84,7 +85,8 @@ RunOutputs<Dim, Real>::RunOutputs(OutputSelection selection, const Params& prm)
     : selection_(std::move(selection)), case_name_(prm.case_name),
       track_bubble_(prm.bubble_phase >= 0), thermal_(prm.thermal.enabled),
       implicit_(prm.implicit_viscosity.enabled ||
-                (prm.thermal.enabled && prm.thermal.solver == ThermalOptions::Solver::Implicit)) {
+                (prm.thermal.enabled && prm.thermal.solver == ThermalOptions::Solver::Implicit)),
+      coating_(prm.bubble_gas.enabled) {
   for (const auto& ph : prm.phases)
     rho0_.push_back(ph.rho0);
   const auto ax = physical_axes<Dim>();
@@ -112,6 +114,10 @@ template <int Dim, class Real> void RunOutputs<Dim, Real>::open(bool restart) {
   // Thermal runs: fluid temperatures (C); implicit runs: the step's CG iterations.
   if (thermal_) diagnostics_ << ",T_min_C,T_max_C,T_mean_C";
   if (implicit_) diagnostics_ << ",cg_iterations_viscous,cg_iterations_thermal";
+  // Bubble-gas runs: the coating's expansion and the gas's accounts (kg; kg/m in 2-D).
+  if (coating_)
+    diagnostics_ << ",expansion_ratio,coating_thickness_m,bubbles,gas_in_bubbles_kg,gas_vented_kg,"
+                    "gas_converted_kg,gas_balance_error";
   diagnostics_ << "\n";
   if (selection_.sphysics) {
     std::ofstream(sphysics_dir() / "DT") << " time dt1 dt2 dt_new\n";
@@ -119,6 +125,58 @@ template <int Dim, class Real> void RunOutputs<Dim, Real>::open(bool restart) {
     sphysics_log_.open(sphysics_dir() / "sph.out", std::ios::trunc);
   }
   if (track_bubble_) fs::remove(run_path() / "bubble.csv");
+  if (coating_) {
+    const char* volume = Dim == 2 ? "area_m2" : "volume_m3";
+    std::ofstream bubbles(run_path() / "bubbles.csv", std::ios::trunc);
+    bubbles
+        << "# one row per bubble per output; 2-D volumes are per unit depth (m^2), masses kg/m\n"
+        << "time_s,bubble," << volume
+        << ",equivalent_radius_m,centroid_x_m,centroid_y_m,centroid_z_m,gas_mass_kg,"
+           "pressure_Pa,gauge_pressure_Pa,temperature_C\n";
+    check_written(bubbles, run_path() / "bubbles.csv");
+    std::ofstream events(run_path() / "bubble_events.csv", std::ios::trunc);
+    events << "time_s,event,bubble,from,gas_mass_kg\n";
+    check_written(events, run_path() / "bubble_events.csv");
+  }
+}
+
+template <int Dim, class Real>
+void RunOutputs<Dim, Real>::bubbles_rows(const std::vector<BubbleRecord>& bubbles, double time) {
+  if (!coating_ || !root()) return;
+  const fs::path file = run_path() / "bubbles.csv";
+  std::ofstream out(file, std::ios::app);
+  const auto ax = physical_axes<Dim>();
+  for (const auto& b : bubbles) {
+    double c3[3] = {0, 0, 0};
+    for (int d = 0; d < Dim; ++d)
+      c3[ax[d]] = b.centroid[static_cast<std::size_t>(d)];
+    char line[400];
+    std::snprintf(line, sizeof line, "%.12g,%lld,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g\n",
+                  time, static_cast<long long>(b.id), b.volume, b.radius, c3[0], c3[1], c3[2],
+                  b.gas_mass, b.pressure, b.gauge, b.temperature);
+    out << line;
+  }
+  out.flush();
+  check_written(out, file);
+}
+
+template <int Dim, class Real>
+void RunOutputs<Dim, Real>::bubble_events(const std::vector<BubbleEvent>& events) {
+  if (!coating_ || !root() || events.empty()) return;
+  const fs::path file = run_path() / "bubble_events.csv";
+  std::ofstream out(file, std::ios::app);
+  for (const auto& e : events) {
+    std::ostringstream ids; // space-separated: the column stays one CSV field
+    for (std::size_t k = 0; k < e.from.size(); ++k)
+      ids << (k ? " " : "") << e.from[k];
+    const std::string from = ids.str();
+    char line[400];
+    std::snprintf(line, sizeof line, "%.12g,%s,%lld,%s,%.9g\n", e.time, e.kind.c_str(),
+                  static_cast<long long>(e.bubble), from.c_str(), e.gas_mass);
+    out << line;
+  }
+  out.flush();
+  check_written(out, file);
 }
 
 template <int Dim, class Real>
@@ -139,8 +197,14 @@ void RunOutputs<Dim, Real>::snapshot(const ParticleState<Dim, Real>& s,
   }
   std::vector<ExtraField> extra = {{"divergence_of_position", &div_r}, {"free_surface", &surface}};
   // Thermal runs: the temperature (C) and, where it follows T, the dynamic viscosity (Pa s).
-  std::vector<double> temperature, viscosity;
+  std::vector<double> temperature, viscosity, conversion;
   thermal_fields(s, by_id, temperature, viscosity, extra);
+  if (!s.conversion.empty()) {
+    conversion.resize(s.size());
+    for (std::size_t row = 0; row < s.size(); ++row)
+      conversion[row] = s.conversion[by_id[row]];
+    extra.push_back({"conversion", &conversion});
+  }
   if (world.distributed()) {
     // One piece per rank, then rank 0's .pvtu over them once all are in place.
     const auto piece = [&](int rank) {
@@ -262,7 +326,8 @@ void RunOutputs<Dim, Real>::diagnostics_row(const ParticleState<Dim, Real>& s,
                 step.estimate.dt_sound_viscous, mass, ek, ep, vmax, rmin, rmax, pmin, pmax, fluid,
                 boundary, inactive, static_cast<unsigned long long>(step.inserted_particles),
                 step.inserted_mass);
-  if (thermal_ || implicit_) line[std::strlen(line) - 1] = '\0'; // the row goes on
+  const bool more = thermal_ || implicit_ || coating_;
+  if (more) line[std::strlen(line) - 1] = '\0'; // the row goes on
   diagnostics_ << line;
   if (thermal_) {
     std::snprintf(line, sizeof line, ",%.9g,%.9g,%.9g", tmin, tmax,
@@ -270,7 +335,12 @@ void RunOutputs<Dim, Real>::diagnostics_row(const ParticleState<Dim, Real>& s,
     diagnostics_ << line;
   }
   if (implicit_) diagnostics_ << "," << step.viscous_iterations << "," << step.thermal_iterations;
-  if (thermal_ || implicit_) diagnostics_ << "\n";
+  if (coating_)
+    for (double value : step.coating) {
+      std::snprintf(line, sizeof line, ",%.9g", value);
+      diagnostics_ << line;
+    }
+  if (more) diagnostics_ << "\n";
   check_written(diagnostics_, run_path() / "diagnostics.csv");
 }
 
@@ -402,7 +472,7 @@ void RunOutputs<Dim, Real>::summary(const ParticleState<Dim, Real>& s, const Run
         << ",\n  \"commit\": " << json_string(intusph_commit())
         << ",\n  \"case\": " << json_string(case_name_)
         << ",\n  \"run_directory\": " << json_string(selection_.run_dir) << ",\n"
-        << numbers << ranks << "  \"exit_reason\": " << json_string(end.reason)
+        << numbers << ranks << end.extra_json << "  \"exit_reason\": " << json_string(end.reason)
         << ",\n  \"message\": " << json_string(end.message) << "\n}\n";
     out.flush();
     if (!out) return; // the run's own outputs report the I/O failure

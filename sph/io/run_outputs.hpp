@@ -19,6 +19,7 @@
 #include "sph/io/params.hpp"
 #include "sph/io/particles.hpp"
 #include "sph/io/vtu_io.hpp"
+#include "sph/physics/bubble_gas.hpp"
 #include "sph/physics/bubble_tracking.hpp"
 #include "sph/physics/particle_state.hpp"
 #include "sph/physics/time_step.hpp"
@@ -50,6 +51,7 @@ struct StepRecord {
   std::uint64_t inserted_particles = 0;
   double inserted_mass = 0;
   long viscous_iterations = 0, thermal_iterations = 0; // the step's implicit CG iterations
+  std::vector<double> coating; // bubble-gas runs: the columns after them, in header order
 };
 
 // How a run ended, for summary.json.
@@ -57,6 +59,7 @@ struct RunEnd {
   std::string reason, message;
   long steps = 0, steps_this_run = 0;
   double time = 0, end_time = 0, last_good_time = 0, wall_seconds = 0;
+  std::string extra_json; // members of the run's own ("  \"coating\": {...},\n"), or ""
 };
 
 // Physical axis of each solver axis: 2-D runs in the x-z plane, as SPHysics 2-D does.
@@ -83,6 +86,9 @@ public:
                 const std::vector<double>& divergence_of_position, double surface_threshold,
                 double time, int index);
   void bubble_row(const BubbleMeasurement<Dim>& bubble, double time);
+  // Bubble-gas runs: bubbles.csv (one row per bubble) and bubble_events.csv.
+  void bubbles_rows(const std::vector<BubbleRecord>& bubbles, double time);
+  void bubble_events(const std::vector<BubbleEvent>& events);
   void diagnostics_row(const ParticleState<Dim, Real>& s, const StepRecord& step);
   void energy_row(const ParticleState<Dim, Real>& s, double time);
   // A SPHysics PART file (or EPART) and poute's log lines and DT row.
@@ -116,7 +122,7 @@ private:
                       std::vector<double>& temperature, std::vector<double>& viscosity,
                       std::vector<ExtraField>& extra) const;
 
-  bool track_bubble_ = false, thermal_ = false, implicit_ = false;
+  bool track_bubble_ = false, thermal_ = false, implicit_ = false, coating_ = false;
   std::vector<double> rho0_;          // per phase
   std::array<double, Dim> gravity_{}; // in solver axes
   std::vector<std::pair<double, std::string>> pvd_;

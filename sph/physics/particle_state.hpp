@@ -60,6 +60,9 @@ template <int Dim, class Real = double> struct ParticleState {
   std::vector<std::int32_t> thermal_class; // the explicit pass's class (heat_conduction.hpp)
   std::vector<Real> nu;
   std::vector<Real> div_r;
+  // The bubble-pressure model (bubble_gas.hpp): the fraction of the melt converted to gas, the
+  // largest TGA(T) the particle's history has reached.
+  std::vector<Real> conversion;
 
   std::size_t size() const { return rho.size(); }
   bool thermal() const { return !temperature.empty(); }
@@ -73,6 +76,7 @@ template <int Dim, class Real = double> struct ParticleState {
   struct Optional {
     bool correction = true, surface_stress = true, xsph = true;
     bool thermal = false, varying_viscosity = false, surface_detection = false;
+    bool conversion = false;
   };
   void resize(std::size_t n, const Optional& used) {
     for_each_array([&](auto& a) {
@@ -88,7 +92,8 @@ private:
     if ((!used.thermal && (array == &temperature || array == &temperature_old || array == &dtemp ||
                            array == &conduction_scale || array == &conduction_norm ||
                            array == &thermal_group || array == &thermal_class)) ||
-        (!used.varying_viscosity && array == &nu) || (!used.surface_detection && array == &div_r))
+        (!used.varying_viscosity && array == &nu) || (!used.surface_detection && array == &div_r) ||
+        (!used.conversion && array == &conversion))
       return true;
     for (int k = 0; k < Dim * Dim; ++k)
       if ((!used.correction && array == &correction[k]) ||
@@ -111,7 +116,7 @@ private:
     f(s.rho), f(s.p), f(s.cs), f(s.mass), f(s.phase), f(s.kind), f(s.id), f(s.rho_old), f(s.drho),
         f(s.visc_rate), f(s.neighbour_count), f(s.on_interface);
     f(s.temperature), f(s.temperature_old), f(s.dtemp), f(s.conduction_scale), f(s.conduction_norm),
-        f(s.thermal_group), f(s.thermal_class), f(s.nu), f(s.div_r);
+        f(s.thermal_group), f(s.thermal_class), f(s.nu), f(s.div_r), f(s.conversion);
   }
 };
 

@@ -26,11 +26,12 @@ enum class DtLimit {
   SurfaceTension,
   LaminarViscosity,
   Fixed,
-  Velocity,    // implicit viscosity: h / max |v|
-  Conduction,  // explicit conduction: 0.1 rho c h^2 / k
-  Temperature, // implicit conduction: thermal.max_temperature_step per step
+  Velocity,     // implicit viscosity: h / max |v|
+  Conduction,   // explicit conduction: 0.1 rho c h^2 / k
+  Temperature,  // implicit conduction: thermal.max_temperature_step per step
+  BubbleVolume, // bubble gas: bubble_gas.volume_step of a bubble's volume per step
 };
-inline constexpr DtLimit kLargestDtLimit = DtLimit::Temperature;
+inline constexpr DtLimit kLargestDtLimit = DtLimit::BubbleVolume;
 
 inline const char* to_string(DtLimit limit) {
   switch (limit) {
@@ -52,6 +53,8 @@ inline const char* to_string(DtLimit limit) {
     return "conduction";
   case DtLimit::Temperature:
     return "temperature";
+  case DtLimit::BubbleVolume:
+    return "bubble_volume";
   }
   return "?";
 }

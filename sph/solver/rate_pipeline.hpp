@@ -73,6 +73,7 @@ public:
     for (const auto& ph : prm.phases)
       used.varying_viscosity = used.varying_viscosity || !ph.viscosity_table.empty();
     used.surface_detection = prm.thermal.enabled && prm.thermal.surface.enabled;
+    used.conversion = prm.bubble_gas.enabled && !prm.bubble_gas.tga_table.empty();
     return used;
   }
 

@@ -7,6 +7,7 @@
 #include "sph/parallel/domain_exchange.hpp"
 #include "sph/parallel/mpi_world.hpp"
 #include "sph/parallel/rank_criteria.hpp"
+#include "sph/physics/bubble_gas.hpp"
 #include "sph/physics/bubble_tracking.hpp"
 #include "sph/physics/gas_insertion.hpp"
 #include "sph/physics/phase_table.hpp"
@@ -53,6 +54,10 @@ public:
     dt_ = prm_.time.dt_initial;
     dbc_interval_ = std::max(1, prm_.boundary.density_update_interval);
     next_id_ = static_cast<std::int64_t>(s_.size());
+    if (prm_.bubble_gas.enabled)
+      gas_ = std::make_unique<BubbleGas<Dim, Real>>(
+          prm_, materials_.conversion ? &*materials_.conversion : nullptr, box_.periodic,
+          box_.lower, box_.upper);
   }
 
   RunSummary run();
@@ -79,6 +84,7 @@ private:
     pipeline_.set_conduction(conduction_rates_ ? melt_.rates_conduction() : nullptr);
     pipeline_.set_conduction_geometry(geometry);
     const RateSummary rates = pipeline_.evaluate(s_, cells_, halo());
+    if (gas_) pipeline_.visit_kernel([&](const auto& kernel) { gas_->add_traction(s_, kernel); });
     pairs_total_ += rates.pair_count;
     evaluations_++;
     step_visc_max_ = std::max(step_visc_max_, world_.max(rates.max_visc_rate));
@@ -177,6 +183,46 @@ private:
     }
     if (halo()) exchange_->migrate(s_, cells_);
     if (melt_.thermal()) melt_.before_rates(s_, time_ + dt_); // walls and fields at t^{n+1}
+    if (gas_) bubble_census(time_ + dt_);
+  }
+
+  // ---- bubble gas (sph/physics/bubble_gas.hpp) ----------------------------------------------
+  // The census on the step's final state; its volume-rate limit shortens the next step.
+  void bubble_census(double t) {
+    pipeline_.visit_kernel([&](const auto& kernel) { gas_->census(s_, kernel, t); });
+    expansion_max_ = std::max(expansion_max_, gas_->expansion_ratio());
+    const double limit = gas_->take_dt_limit();
+    if (prm_.time.variable_dt && limit < next_dt_)
+      next_dt_ = limit, next_limit_ = DtLimit::BubbleVolume;
+    outputs_.bubble_events(gas_->take_events());
+  }
+
+  std::vector<double> coating_columns() const {
+    if (!gas_) return {};
+    const GasLedger& g = gas_->ledger();
+    return {gas_->expansion_ratio(),
+            gas_->thickness(),
+            double(gas_->bubbles().size()),
+            g.in_bubbles,
+            g.vented,
+            g.converted,
+            g.error()};
+  }
+
+  std::string coating_json() const {
+    if (!gas_) return "";
+    const GasLedger& g = gas_->ledger();
+    char text[768];
+    std::snprintf(text, sizeof text,
+                  "  \"coating\": {\"expansion_ratio\": %.9g, \"expansion_ratio_max\": %.9g, "
+                  "\"thickness_m\": %.9g, \"bubbles\": %zu, \"coalescences\": %ld, \"bursts\": "
+                  "%ld, \"gas_kg\": {\"initial\": %.9g, \"nucleated\": %.9g, \"converted\": "
+                  "%.9g, \"in_bubbles\": %.9g, \"vented\": %.9g, \"collapsed\": %.9g, "
+                  "\"balance_error\": %.3g}},\n",
+                  gas_->expansion_ratio(), expansion_max_, gas_->thickness(),
+                  gas_->bubbles().size(), gas_->coalescences(), gas_->bursts(), g.initial,
+                  g.nucleated, g.converted, g.in_bubbles, g.vented, g.collapsed, g.error());
+    return text;
   }
 
   // ---- distributed run (sph/parallel) ----------------------------------------------------
@@ -222,6 +268,7 @@ private:
       outputs_.snapshot(s_, scratch_, free_surface_threshold(Dim, prm_.free_surface_threshold),
                         time_, index);
     }
+    if (gas_) outputs_.bubbles_rows(gas_->bubbles(), time_);
     if (with_bubble_row && prm_.bubble_phase >= 0)
       on_whole_set([&] {
         cells_.rebuild(s_);
@@ -241,7 +288,8 @@ private:
                        insertions_.inserted_particles(),
                        insertions_.inserted_mass(),
                        melt.step_viscous,
-                       melt.step_thermal};
+                       melt.step_thermal,
+                       coating_columns()};
     outputs_.diagnostics_row(s_, r);
   }
 
@@ -252,7 +300,7 @@ private:
 
   void summary(const std::string& reason, const std::string& message) {
     outputs_.summary(s_, {reason, message, step_, step_ - first_step_, time_, prm_.time.end, time_,
-                          seconds_since(wall_start_)});
+                          seconds_since(wall_start_), coating_json()});
   }
 
   [[noreturn]] void fail(const std::string& message) {
@@ -321,6 +369,8 @@ private:
   CellList<Dim> cells_;
   const MpiWorld& world_ = MpiWorld::get();
   std::unique_ptr<DomainExchange<Dim, Real>> exchange_;
+  std::unique_ptr<BubbleGas<Dim, Real>> gas_;
+  double expansion_max_ = 1.0;
   std::size_t global_particles_ = 0;
   std::array<double, Dim> gravity_{};
   ShiftingScratch shifting_scratch_;
@@ -341,10 +391,14 @@ private:
 
 template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
   const bool tty = opt_.progress && world_.root() && ::isatty(STDERR_FILENO);
-  if (world_.distributed() && (melt_.thermal() || melt_.implicit_viscosity()))
+  if (world_.distributed() && (melt_.thermal() || melt_.implicit_viscosity() || gas_))
     throw InputError(opt_.run_dir +
-                     ": thermal runs and the implicit viscous step run on one "
-                     "process (not yet under mpirun: their solves are not distributed)");
+                     ": thermal runs, the implicit viscous step and the bubble gas run on one "
+                     "process (not yet under mpirun: their solves and census are not distributed)");
+  if (gas_ && opt_.restart)
+    throw InputError(opt_.run_dir +
+                     ": a bubble-gas run cannot be continued with --restart yet (its bubbles' "
+                     "gas is not in the checkpoint); run it again from the start");
   if (opt_.restart) read_checkpoint();
   // Every rank holds the whole set here; a distributed run keeps each rank's slab.
   global_particles_ = s_.size();
@@ -358,6 +412,10 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
   } else {
     melt_.start(s_, time_);
     outputs_.open(false);
+    if (gas_) {
+      pipeline_.visit_kernel([&](const auto& kernel) { gas_->start(s_, kernel, time_); });
+      outputs_.bubble_events(gas_->take_events());
+    }
     world_.barrier(); // the folders exist before any rank writes its piece
     outputs_.energy_row(s_, time_);
     snapshot(0);

@@ -1,0 +1,181 @@
+// The coating's expansion (sph/physics/bubble_gas.hpp, docs/coating-expansion.md): the
+// bubble-pressure model against the 2-D Amon & Denson cell of intusph-analytic, the census's
+// volume, the gas's accounts to round-off, and the generator's refusals.
+#include "analytic/bubble_growth.hpp"
+#include "test_support.hpp"
+
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using Catch::Matchers::ContainsSubstring;
+
+namespace {
+
+const std::string kSph = std::string(INTUSPH_SPH_EXE);
+const std::string kGen = std::string(INTUSPH_GEN_EXE);
+
+fs::path case_file(const std::string& name) {
+  return fs::path(INTUSPH_SOURCE_DIR) / "cases" / name / "case.yaml";
+}
+
+test_support::CommandResult generate_and_run(const fs::path& file, const fs::path& run,
+                                             const std::string& sets = "",
+                                             const std::string& solver_args = "") {
+  const auto g =
+      test_support::run(kGen + " '" + file.string() + "' -o '" + run.string() + "' " + sets);
+  if (g.status != 0) return g;
+  return test_support::run(kSph + " '" + run.string() + "' --quiet " + solver_args);
+}
+
+// A CSV's rows (after its '#' lines and header) as columns by name.
+std::map<std::string, std::vector<std::string>> read_columns(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<std::string>> out;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');)
+      cells.push_back(cell);
+    if (names.empty()) {
+      names = cells;
+      continue;
+    }
+    for (std::size_t k = 0; k < names.size() && k < cells.size(); ++k)
+      out[names[k]].push_back(cells[k]);
+  }
+  return out;
+}
+
+double last_number(const std::vector<std::string>& column) {
+  return std::stod(column.back());
+}
+
+} // namespace
+
+TEST_CASE("Bubble gas: one 2-D cell grows as the Amon & Denson cylinder within 10 %",
+          "[coating][physics]") {
+  // cases/bubble_cell_2d at dx = R0 / 5 (CI), to 0.1 s: a closed bubble at 3 atm in a
+  // 1000 Pa s disc. Measured: -2.5 % at 0.01 s, +0.9 % at the end (dx = R0 / 10: the same
+  // within 1 %).
+  const auto dir = test_support::temp_dir("coating_cell");
+  const fs::path run = dir / "cell";
+  const auto r =
+      generate_and_run(case_file("bubble_cell_2d"), run, "--set spacing=4e-5 --set time.end=0.1");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  auto rows = read_columns(run / "bubbles.csv");
+  REQUIRE(rows["time_s"].size() >= 10);
+  intusph::analytic::BubbleParameters p;
+  p.dimension = 2;
+  p.R0 = 2e-4;
+  p.cell_density = 1.0 / (M_PI * 5e-4 * 5e-4);
+  p.Pg0 = 3.0 * 101325.0;
+  p.Pa = 101325.0;
+  p.eta = 1000.0;
+  p.sigma = 0.0;
+  p.closure = intusph::analytic::GasClosure::Closed;
+  p.shell_factor = intusph::analytic::ShellFactor::Reciprocal;
+  double worst = 0;
+  for (std::size_t k = 1; k < rows["time_s"].size(); ++k) {
+    const double t = std::stod(rows["time_s"][k]), R = std::stod(rows["equivalent_radius_m"][k]);
+    const auto cell = intusph::analytic::integrate_bubble(
+        p, t, t, intusph::analytic::Integrator::Adaptive, 1e-6, 1e-12);
+    const double error = R / cell.samples.back().R - 1;
+    UNSCOPED_INFO("t " << t << " s: R " << R << " m, cell " << cell.samples.back().R << " m");
+    worst = std::max(worst, std::fabs(error));
+    if (k + 1 == rows["time_s"].size()) CHECK(std::fabs(error) < 0.02);
+  }
+  UNSCOPED_INFO("largest relative difference " << worst);
+  CHECK(worst < 0.10);
+  // One bubble throughout: no spurious void opened, nothing vented.
+  const auto events = read_columns(run / "bubble_events.csv");
+  CHECK(events.at("event").size() == 1);
+  CHECK(events.at("event").front() == "nucleated");
+}
+
+TEST_CASE("Bubble gas: the census sees the nuclei, the melt's gas is conserved to round-off",
+          "[coating][quick]") {
+  // The coating case, coarse (dx 50 um, nuclei 80 um), from 200 C (the TGA starts
+  // converting) for 30 s: 18 nuclei, gas released into them, the ledger balanced.
+  const auto dir = test_support::temp_dir("coating_mass");
+  const fs::path run = dir / "layer";
+  const auto r =
+      generate_and_run(case_file("coating_expansion_2d"), run,
+                       "--set spacing=5e-5 --set coating.nucleation.radius=8e-5 --set time.end=30 "
+                       "--set time.output_interval=10 --set thermal.initial_temperature=220 "
+                       "--set thermal.walls.start=220 --set thermal.quasi_steady.top.start=220");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const auto events = read_columns(run / "bubble_events.csv");
+  std::size_t nucleated = 0;
+  for (const auto& e : events.at("event"))
+    nucleated += e == "nucleated";
+  CHECK(nucleated == 18);
+  const auto d = read_columns(run / "diagnostics.csv");
+  const double converted = last_number(d.at("gas_converted_kg"));
+  const double in_bubbles = last_number(d.at("gas_in_bubbles_kg"));
+  CHECK(converted > 0);
+  CHECK(in_bubbles > 0);
+  for (const auto& e : d.at("gas_balance_error"))
+    CHECK(std::fabs(std::stod(e)) < 1e-12);
+  CHECK(last_number(d.at("expansion_ratio")) >= 1.0);
+  // bubbles.csv: one row per bubble per output (t = 0, 10, 20, 30 s).
+  const auto b = read_columns(run / "bubbles.csv");
+  CHECK(b.at("bubble").size() == 18 * 4);
+  // summary.json carries the coating's numbers.
+  const std::string summary = test_support::read_file(run / "summary.json");
+  CHECK_THAT(summary, ContainsSubstring("\"coating\": {\"expansion_ratio\""));
+  CHECK_THAT(summary, ContainsSubstring("\"balance_error\""));
+}
+
+TEST_CASE("Bubble gas: the census's volume of a void at rest is its lattice area",
+          "[coating][quick]") {
+  const auto dir = test_support::temp_dir("coating_census");
+  for (const char* dx : {"4e-5", "2e-5"}) {
+    const fs::path run = dir / dx;
+    const auto r = generate_and_run(case_file("bubble_cell_2d"), run,
+                                    std::string("--set spacing=") + dx, "--steps 1");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    const auto b = read_columns(run / "bubbles.csv");
+    const double area = std::stod(b.at("area_m2").front());
+    UNSCOPED_INFO("dx " << dx << ": census area " << area << " m^2, pi R0^2 " << M_PI * 4e-8);
+    // Measured: +1.8 % (dx = R0 / 5), +0.6 % (R0 / 10): the void's lattice area.
+    CHECK(std::fabs(area / (M_PI * 4e-8) - 1) < 0.03);
+  }
+}
+
+TEST_CASE("Coating bad input: one line, exit 2, nothing written", "[coating][bad-input][quick]") {
+  const auto dir = test_support::temp_dir("coating_bad");
+  const fs::path tga = dir / "falling.csv";
+  test_support::write_file(tga, "temperature_C,fraction_converted\n20,0\n300,0.2\n400,0.1\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--set coating.nucleation.density=1e9", "smaller than 2 particle spacings"},
+      {"--set coating.dft=5e-5", "below 4 particle spacings"},
+      {"--set coating.nucleation.density=1", "leaves no site"},
+      {"--set coating.nucleation.radius=2e-5", "below 1.5 particle spacings"},
+      {"--set bubble_gas.tga_table=" + tga.string(), "never decreases"},
+  };
+  int k = 0;
+  for (const auto& [sets, message] : cases) {
+    const fs::path run = dir / ("run" + std::to_string(k++));
+    const auto r = test_support::run(kGen + " '" + case_file("coating_expansion_2d").string() +
+                                     "' -o '" + run.string() + "' " + sets);
+    INFO(sets << "\n" << r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, ContainsSubstring(message));
+    CHECK(!fs::exists(run));
+  }
+}
