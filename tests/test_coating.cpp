@@ -67,8 +67,7 @@ double last_number(const std::vector<std::string>& column) {
 TEST_CASE("Bubble gas: one 2-D cell grows as the Amon & Denson cylinder within 10 %",
           "[coating][physics]") {
   // cases/bubble_cell_2d at dx = R0 / 5 (CI), to 0.1 s: a closed bubble at 3 atm in a
-  // 1000 Pa s disc. Measured: -2.5 % at 0.01 s, +0.9 % at the end (dx = R0 / 10: the same
-  // within 1 %).
+  // 1000 Pa s disc. Measured: -1.3 % at 0.01 s, -0.1 % at 0.02 s, +0.9 % at the end.
   const auto dir = test_support::temp_dir("coating_cell");
   const fs::path run = dir / "cell";
   const auto r =
@@ -137,6 +136,8 @@ TEST_CASE("Bubble gas: the census sees the nuclei, the melt's gas is conserved t
   // summary.json carries the coating's numbers.
   const std::string summary = test_support::read_file(run / "summary.json");
   CHECK_THAT(summary, ContainsSubstring("\"coating\": {\"expansion_ratio\""));
+  CHECK_THAT(summary, ContainsSubstring("\"ghost_scale\""));
+  CHECK_THAT(summary, ContainsSubstring("\"background_pressure_Pa\""));
   CHECK_THAT(summary, ContainsSubstring("\"balance_error\""));
 }
 

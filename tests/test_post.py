@@ -209,6 +209,32 @@ class PostTests(unittest.TestCase):
             run(os.path.join(BIN, "intusph-post"), "profile", self.drop, "--field", "temperature", "--erfc", "--at", "0.05")
         self.assertIn("no point array 'temperature'", str(caught.exception))
 
+    def test_coating_expansion_against_the_analytic_cells(self):
+        # The coating case, coarse and short (from 220 C, 30 s): E(t) from diagnostics.csv, the
+        # analytic cells run on the run's own inputs (its heating, nuclei, tables), both figures.
+        layer = os.path.join(self.tmp, "coating")
+        run(os.path.join(BIN, "intusph-gen"), os.path.join(SOURCE, "cases", "coating_expansion_2d", "case.yaml"),
+            "-o", layer, "--set", "spacing=5e-5", "--set", "coating.nucleation.radius=8e-5",
+            "--set", "time.end=30", "--set", "time.output_interval=10", "--set", "thermal.initial_temperature=220",
+            "--set", "thermal.walls.start=220", "--set", "thermal.quasi_steady.top.start=220")
+        run(os.path.join(BIN, "intusph-sph"), layer, "--quiet")
+        out = os.path.join(self.tmp, "coating_post")
+        text = run(os.path.join(BIN, "intusph-post"), "expansion", layer, "-o", out)
+        rows = self.rows(os.path.join(out, "expansion.csv"))
+        self.assertGreater(len(rows), 5)
+        self.assertEqual(float(rows[0]["temperature_C"]), 220.0)
+        for r in rows:
+            self.assertGreaterEqual(float(r["analytic_printed"]), 0.999)  # relative to 220 C
+            self.assertGreater(float(r["analytic_reciprocal"]), 0.999)
+        self.assertAlmostEqual(float(rows[0]["analytic_printed"]), 1.0, places=6)
+        self.assertIn("analytic reciprocal", text)
+        for name in ("expansion.png", "expansion_snapshots.png"):
+            self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000)
+        # Not a bubble-gas run: one line naming the file.
+        with self.assertRaises(AssertionError) as caught:
+            run(os.path.join(BIN, "intusph-post"), "expansion", self.drop)
+        self.assertIn("no expansion_ratio column", str(caught.exception))
+
     def test_compare_sphysics(self):
         ref = os.path.join(REFERENCE, "sphysics2d", "case1_dambreak")
         runs = os.path.join(self.tmp, "case1")

@@ -3,8 +3,7 @@ description: >
   One Amon & Denson cell in 2-D: a void of radius R0 = 0.2 mm (the bubble) at the centre of a
   melt disc of radius S0 = 0.5 mm, free outside, no gravity; the bubble's gas starts at 3 atm
   and stays at 20 C (a closed bubble, bubble_gas without a TGA table). The melt is a Newtonian
-  1000 Pa s (implicit viscous step), its density Shepard-filtered every 10 steps (without it
-  the interface's pressure is noisy, +-600 kPa, and R overshoots by 10 %). Target: R(t) within
+  1000 Pa s (implicit viscous step), its density Shepard-filtered every 10 steps. Target: R(t) within
   10 % of the 2-D cylindrical cell, intusph-analytic cell --dimension 2 --R0 2e-4 --S0 5e-4
   --Pg0 3 --eta 1000 --sigma 0 --shell-factor reciprocal (docs/coating-expansion.md).
 dimension: 2

@@ -533,7 +533,8 @@ def expansion(args):
         density = nuclei / (width * dft)
         melt = prm["phases"][0]
         gas = prm["bubble_gas"]
-        T_end = T0 + rate * t[-1] / 60.0
+        # intusph-analytic writes a row every 10 C: one row beyond the run's last temperature
+        T_end = 10.0 * math.ceil((T0 + rate * t[-1] / 60.0) / 10.0 + 1.0)
         with tempfile.TemporaryDirectory() as tmp:
             coating_yaml = os.path.join(tmp, "coating.yaml")
             with open(coating_yaml, "w") as f:

@@ -344,7 +344,11 @@ def coating_expansion(t, E, analytic, bubble_t, bubble_r, title, path):
     a1.plot(t, E, "-", lw=2, label="SPH coating (intusph-sph)")
     styles = {"reciprocal": "k--", "printed": "k:"}
     for shell, (ta, Ea) in analytic.items():
+        # every row within the run, and the first beyond its end (the curve reaches it)
         keep = (ta >= t[0]) & (ta <= t[-1])
+        beyond = np.nonzero(ta > t[-1])[0]
+        if beyond.size:
+            keep[beyond[0]] = True
         a1.plot(ta[keep], Ea[keep], styles.get(shell, "k-"), label=f"analytic cells, {shell} shell factor")
     a1.set_xlabel("time (s)")
     a1.set_ylabel("expansion ratio E = thickness / DFT")
@@ -387,6 +391,8 @@ def coating_snapshots(frames, spacing, title, path):
         ax.set_title(f"t = {time:.4g} s")
         ax.set_xlabel("x (mm)")
     axes[0].set_ylabel("z (mm)")
-    fig.colorbar(sc, ax=list(axes), shrink=0.8, label=frames[0][4])
     fig.suptitle(title)
-    save(fig, path)
+    fig.tight_layout(rect=(0, 0, 0.92, 1))
+    fig.colorbar(sc, cax=fig.add_axes((0.93, 0.2, 0.012, 0.6)), label=frames[0][4])
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

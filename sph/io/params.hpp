@@ -247,6 +247,7 @@ struct Params {
     double min_volume = 1.0;            // smallest bubble, in dx^D (smaller voids are melt)
     double volume_step = 0.05;          // largest relative bubble-volume change per step
     bool partial_ghosts = true;         // ghosts of density 1 - C (else whole void nodes)
+    double background_factor = 0.0;     // > 0: the melt's background pressure follows f P_max
   } bubble_gas;
 
   // Derived, written for the reader's convenience and checked on load.

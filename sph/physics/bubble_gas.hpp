@@ -96,7 +96,8 @@ public:
             const std::array<bool, Dim>& periodic, const std::array<double, Dim>& lower,
             const std::array<double, Dim>& upper)
       : opt_(prm.bubble_gas), conversion_(conversion), dx_(prm.spacing), h_(prm.h),
-        background_(prm.phases.front().background_pressure), periodic_(periodic) {
+        background_(prm.phases.front().background_pressure),
+        bcc_(prm.lattice == LatticeType::BodyCentredCubic), periodic_(periodic) {
     const double target = opt_.grid * dx_;
     for (int d = 0; d < Dim; ++d) {
       origin_[d] = lower[d];
@@ -126,7 +127,107 @@ public:
         s.conversion[i] = s.kind[i] == kFluid
                               ? static_cast<Real>(conversion_->at(temperature_of(s, i)))
                               : Real(0);
+    if (opt_.partial_ghosts) ghost_scale_ = flat_surface_ghost_scale(kernel);
     census(s, kernel, t);
+  }
+
+  // The partial ghosts' density 1 - C fills the missing support as the double-smoothed
+  // colour does, which pushes less than the particles' own complement: at a flat surface of
+  // the run's lattice they are scaled by kappa = -g / G, g = sum_j V_j grad W the particles'
+  // share at the surface row, G the ghosts' (the lattice renormalisation of the census, as
+  // conduction's is of its Laplacian). Measured: kappa = 1.46 (Wendland, h = 1.3 dx, grid dx/2).
+  double ghost_scale() const { return ghost_scale_; }
+  double background() const { return background_; }
+  // The melt's background pressure X as it follows the bubbles (bubble_gas.background_factor
+  // f > 0): X = max(X, f max_b P_b), never lowered, so that the melt's tension round the
+  // bubbles (below their gauge pressure) stays within it. Returns the change (Pa), which the
+  // caller applies to the EoS and to every pressure of the melt's phase.
+  double follow_bubbles() {
+    if (!(opt_.background_factor > 0)) return 0.0;
+    double largest = 0;
+    for (const auto& b : bubbles_)
+      largest = std::max(largest, b.gauge);
+    const double X = std::max(background_, opt_.background_factor * largest);
+    const double change = X - background_;
+    background_ = X;
+    return change;
+  }
+  template <class Kernel> double flat_surface_ghost_scale(const Kernel& kernel) const {
+    using R = std::decay_t<decltype(kernel.h)>;
+    const double dx = dx_, reach = 2.0 * h_;
+    const long L = static_cast<long>(std::ceil(2.0 * reach / dx)) + 2;
+    const double V = bcc_ ? 0.5 * std::pow(dx, Dim) : std::pow(dx, Dim);
+    // The half-space z < 0: sites (i + 1/2) dx (and the BCC centres i dx); the surface row's
+    // particle at lateral 1/2 dx, z = -dx/2.
+    std::vector<std::array<double, Dim>> sites;
+    for (int sub = 0; sub < (bcc_ ? 2 : 1); ++sub) {
+      const double shift = sub == 0 ? 0.5 : 0.0;
+      std::array<long, Dim> c{};
+      for (int d = 0; d < Dim; ++d)
+        c[d] = -L;
+      while (true) {
+        std::array<double, Dim> x{};
+        for (int d = 0; d < Dim; ++d)
+          x[d] = (double(c[d]) + shift) * dx;
+        if (x[Dim - 1] < 0) sites.push_back(x);
+        int d = 0;
+        while (d < Dim && ++c[d] > L)
+          c[d] = -L, ++d;
+        if (d == Dim) break;
+      }
+    }
+    std::array<double, Dim> xi{};
+    for (int d = 0; d < Dim - 1; ++d)
+      xi[d] = 0.5 * dx;
+    xi[Dim - 1] = -0.5 * dx;
+    const auto colour_at = [&](const std::array<double, Dim>& x) {
+      double c = 0;
+      for (const auto& xj : sites) {
+        double r2 = 0;
+        for (int d = 0; d < Dim; ++d)
+          r2 += (x[d] - xj[d]) * (x[d] - xj[d]);
+        if (r2 < reach * reach) c += V * double(kernel.w(static_cast<R>(std::sqrt(r2))));
+      }
+      return c;
+    };
+    double g = 0; // the particles' share, along z
+    for (const auto& xj : sites) {
+      double r2 = 0;
+      for (int d = 0; d < Dim; ++d)
+        r2 += (xi[d] - xj[d]) * (xi[d] - xj[d]);
+      if (r2 > 0 && r2 < reach * reach)
+        g += V * double(kernel.grad_factor(static_cast<R>(std::sqrt(r2)))) *
+             (xi[Dim - 1] - xj[Dim - 1]);
+    }
+    // The ghosts: nodes (n + 1/2) step about the particle, void or within the band below it.
+    const double delta = step_[0];
+    const long N = static_cast<long>(std::ceil((reach + dx) / delta)) + 1;
+    const long band = static_cast<long>(std::ceil(1.5 * h_ / delta));
+    double G = 0, node_volume = std::pow(delta, Dim);
+    std::array<long, Dim> c{};
+    for (int d = 0; d < Dim; ++d)
+      c[d] = -N;
+    while (true) {
+      std::array<double, Dim> x{};
+      for (int d = 0; d < Dim; ++d)
+        x[d] = (double(c[d]) + 0.5) * delta; // the census's alignment: a face at z = 0
+      double r2 = 0;
+      for (int d = 0; d < Dim; ++d)
+        r2 += (xi[d] - x[d]) * (xi[d] - x[d]);
+      // melt nodes farther below the surface than the band carry no ghost
+      const bool in_band = x[Dim - 1] > -(double(band) + 0.5) * delta;
+      if (r2 > 0 && r2 < reach * reach && in_band) {
+        const double f = std::clamp(1.0 - colour_at(x), 0.0, 1.0);
+        G += f * node_volume * double(kernel.grad_factor(static_cast<R>(std::sqrt(r2)))) *
+             (xi[Dim - 1] - x[Dim - 1]);
+      }
+      int d = 0;
+      while (d < Dim && ++c[d] > N)
+        c[d] = -N, ++d;
+      if (d == Dim) break;
+    }
+    const double kappa = G != 0 ? -g / G : 1.0;
+    return std::isfinite(kappa) && kappa > 0.25 && kappa < 4.0 ? kappa : 1.0;
   }
 
   // The census of the header's steps 1-5, on the state at time t.
@@ -573,7 +674,7 @@ private:
         // Ghosts of density 1 - C: the support the particles leave empty, void and melt nodes
         // alike, so that ghosts and particles fill the kernel smoothly (no lattice staircase).
         if (l < 0 && distance_[node] >= 0 && distance_[node] <= band) l = nearest_[node];
-        fraction = std::clamp(1.0 - colour_[node], 0.0, 1.0);
+        fraction = ghost_scale_ * std::clamp(1.0 - colour_[node], 0.0, 1.0);
         if (!(fraction > 0)) return;
       }
       if (l < (with_atmosphere ? 0 : 1)) return;
@@ -671,6 +772,8 @@ private:
   const materials::XyTable* conversion_;
   double dx_, h_;
   double background_; // the melt's (the first phase's) EoS background pressure, Pa
+  bool bcc_;          // the lattice (the ghosts' flat-surface scale is measured on it)
+  double ghost_scale_ = 1.0;
   std::array<bool, Dim> periodic_;
   std::array<double, Dim> origin_{}, step_{};
   std::array<long, Dim> n_{};

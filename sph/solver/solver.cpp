@@ -191,6 +191,11 @@ private:
   void bubble_census(double t) {
     pipeline_.visit_kernel([&](const auto& kernel) { gas_->census(s_, kernel, t); });
     expansion_max_ = std::max(expansion_max_, gas_->expansion_ratio());
+    if (const double change = gas_->follow_bubbles(); change != 0) {
+      phases_.phase.front().background_pressure = gas_->background();
+      for (std::size_t i = 0; i < s_.size(); ++i)
+        if (s_.phase[i] == 0) s_.p[i] = static_cast<Real>(double(s_.p[i]) + change);
+    }
     const double limit = gas_->take_dt_limit();
     if (prm_.time.variable_dt && limit < next_dt_)
       next_dt_ = limit, next_limit_ = DtLimit::BubbleVolume;
@@ -215,13 +220,15 @@ private:
     char text[768];
     std::snprintf(text, sizeof text,
                   "  \"coating\": {\"expansion_ratio\": %.9g, \"expansion_ratio_max\": %.9g, "
+                  "\"ghost_scale\": %.6g, \"background_pressure_Pa\": %.6g, "
                   "\"thickness_m\": %.9g, \"bubbles\": %zu, \"coalescences\": %ld, \"bursts\": "
                   "%ld, \"gas_kg\": {\"initial\": %.9g, \"nucleated\": %.9g, \"converted\": "
                   "%.9g, \"in_bubbles\": %.9g, \"vented\": %.9g, \"collapsed\": %.9g, "
                   "\"balance_error\": %.3g}},\n",
-                  gas_->expansion_ratio(), expansion_max_, gas_->thickness(),
-                  gas_->bubbles().size(), gas_->coalescences(), gas_->bursts(), g.initial,
-                  g.nucleated, g.converted, g.in_bubbles, g.vented, g.collapsed, g.error());
+                  gas_->expansion_ratio(), expansion_max_, gas_->ghost_scale(), gas_->background(),
+                  gas_->thickness(), gas_->bubbles().size(), gas_->coalescences(), gas_->bursts(),
+                  g.initial, g.nucleated, g.converted, g.in_bubbles, g.vented, g.collapsed,
+                  g.error());
     return text;
   }
 
