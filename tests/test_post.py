@@ -323,7 +323,9 @@ class PostTests(unittest.TestCase):
         for name in ("compare_sphysics.png", "profile_pressure_z.png", "laplace.png", "patel.png", "slice.png"):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
             self.assertIn(name, html)
-        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 12)
+        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 13)
+        # The coating's cell (the other coating rows need the full report).
+        self.assertIn("| Coating: one 2-D cell", md)
         # Chapter 3: one row per table, each scored against measured and the thesis's column,
         # and the 45 specimens in one scatter plot.
         for table in ("Table 3.1", "Table 3.2", "Table 3.3", "Table 3.4", "Table 3.5"):

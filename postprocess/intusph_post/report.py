@@ -29,6 +29,76 @@ def _variant_run(bindir, cases, runs, case_name, run_name, overrides, *solver_ar
     return run
 
 
+def _expansion_at(run, bindir, out, time=None):
+    """E of a bubble-gas run and of the printed and reciprocal cells on its inputs (intusph-post
+    expansion), at `time` (default: the run's end)."""
+    from .commands import expansion
+    post = os.path.join(out, "coating", os.path.basename(run))
+    expansion(argparse.Namespace(run=run, bin=bindir, no_analytic=False, output=post))
+    with open(os.path.join(post, "expansion.csv")) as f:
+        rows = list(csv.DictReader(f))
+    if time is not None:
+        rows = [r for r in rows if float(r["time_s"]) <= time + 1e-9] or rows[:1]
+    return rows, post
+
+
+def coating_rows(bindir, cases, runs, out, quick, solver):
+    rows = []
+    # 6a: the closed 3-atm bubble of cases/bubble_cell_2d at dx = R0 / 5.
+    end = "0.05" if quick else "0.1"
+    run = _variant_run(bindir, cases, runs, "bubble_cell_2d", "coating_cell",
+                       ["spacing=4e-5", f"time.end={end}"], "--no-vtu", *solver)
+    bubbles = np.genfromtxt(os.path.join(run, "bubbles.csv"), delimiter=",", names=True, skip_header=1)
+    cell = os.path.join(out, "coating_cell_2d.csv")
+    _tool(bindir, "intusph-analytic", "cell", "--dimension", "2", "--R0", "2e-4", "--S0", "5e-4", "--Pg0", "3",
+          "--eta", "1000", "--sigma", "0", "--shell-factor", "reciprocal", "--end", end, "--every", "0.0005", "-o", cell)
+    ref = np.loadtxt(cell, delimiter=",", skiprows=2, ndmin=2)
+    t, R = np.atleast_1d(bubbles["time_s"]), np.atleast_1d(bubbles["equivalent_radius_m"])
+    worst = float(np.abs(R[1:] / np.interp(t[1:], ref[:, 0], ref[:, 1]) - 1).max())
+    rows.append(("Coating: one 2-D cell, closed bubble at 3 atm in 1000 Pa s, dx = R0 / 5", "2.9-2.11 (2-D)",
+                 "R(t) within 10 % of the 2-D Amon & Denson cylinder (intusph-analytic cell --dimension 2)",
+                 f"{100 * worst:.1f} %", worst < 0.10, "-"))
+    if quick:
+        return rows
+    # 6b: the shipped layer against the cells on its own inputs.
+    layer = _variant_run(bindir, cases, runs, "coating_expansion_2d", "coating_layer", [], *solver)
+    series, post = _expansion_at(layer, bindir, out)
+    worst = max(abs(float(r["expansion_ratio"]) / float(r["analytic_printed"]) - 1) for r in series)
+    last = series[-1]
+    rows.append(("Coating: the layer at 10 C/min, 150-235 C (cases/coating_expansion_2d)", "3.8, 4.1",
+                 "E(t) within 25 % of the analytic cells on the same inputs (printed, the default)",
+                 f"{100 * worst:.1f} % (E {float(last['expansion_ratio']):.2f} against {float(last['analytic_printed']):.2f}"
+                 f" printed, {float(last['analytic_reciprocal']):.2f} reciprocal, at 235 C)", worst < 0.25,
+                 os.path.relpath(os.path.join(post, "expansion.png"), out)))
+    # 6d: 100 C/min against 10 C/min, at the same temperature (235 C).
+    fast = _variant_run(bindir, cases, runs, "coating_expansion_2d", "coating_layer_fast",
+                        ["thermal.walls.rate=100", "thermal.quasi_steady.top.rate=100", "time.end=51",
+                         "time.output_interval=3"], *solver)
+    fast_last = _expansion_at(fast, bindir, out)[0][-1]
+    sph = float(fast_last["expansion_ratio"]) / float(last["expansion_ratio"])
+    cells = float(fast_last["analytic_printed"]) / float(last["analytic_printed"])
+    rows.append(("Coating: 100 against 10 C/min, E at 235 C", "4.1",
+                 "the SPH ratio on the same side of 1 as the analytic cells'",
+                 f"SPH {sph:.3f}, cells (printed) {cells:.3f}", (sph - 1) * (cells - 1) > 0, "-"))
+    # 6c: two and four times the nucleation density (nuclei of 2 spacings, so that four times
+    # the density still fits), E at 235 C within 10 % of each other.
+    ratios, failed = [], []
+    for factor in (1, 2, 4):
+        try:
+            dense = _variant_run(bindir, cases, runs, "coating_expansion_2d", f"coating_layer_N{factor}",
+                                 [f"coating.nucleation.density={factor}e7", "coating.nucleation.radius=5e-5"],
+                                 *solver)
+            ratios.append(float(_expansion_at(dense, bindir, out)[0][-1]["expansion_ratio"]))
+        except PostError as e:  # a run that breaks down is a miss, shown with its reason
+            failed.append(f"{factor}x: {str(e).splitlines()[-1][-160:]}")
+    spread = max(ratios) / min(ratios) - 1 if len(ratios) == 3 else float("nan")
+    measured = " / ".join(f"{e:.3f}" for e in ratios) + (f" ({100 * spread:.1f} %)" if not failed else "")
+    rows.append(("Coating: 1x, 2x, 4x the nucleation density, E at 235 C", "3.8-3.9",
+                 "within 10 % of each other", measured + ("; broke down: " + "; ".join(failed) if failed else ""),
+                 not failed and spread < 0.10, "-"))
+    return rows
+
+
 def report(args):
     bindir, cases, reference = args.bin, args.cases, args.reference
     # Every solver run of the report in the chosen precision (report --precision).
@@ -160,6 +230,11 @@ def report(args):
                      f"{speed:.2f} m/s against {theory:.2f} ({100 * (speed / theory - 1):+.0f} %)",
                      abs(speed / theory - 1) < 0.2, "orifice.png"))
 
+    # 9. The coating (docs/coating-expansion.md): one 2-D cell against the analytic cylinder;
+    # without --quick, the layer against the analytic cells, its heating-rate order and its
+    # insensitivity to the nucleation density.
+    rows += coating_rows(bindir, cases, runs, out, args.quick, solver)
+
     # Markdown and HTML twins.
     md = ["# intusph validation report", "", f"Solver precision: {args.precision}.", "", "| case | thesis figure | target | ours | result |", "|---|---|---|---|---|"]
     html = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>intusph validation report</title>",
@@ -174,7 +249,7 @@ def report(args):
                     f"<td class='{verdict}'>{verdict}</td></tr>")
     html.append("</table>")
     md.append("")
-    for image in dict.fromkeys(r[5] for r in rows):
+    for image in dict.fromkeys(r[5] for r in rows if r[5] and r[5] != "-"):
         md.append(f"![{image}]({image})")
         html.append(f"<h2>{image}</h2><img src='{image}' alt='{image}'>")
     html.append("<h2>slice.png</h2><img src='slice.png' alt='slice'></body></html>")
