@@ -180,3 +180,14 @@ TEST_CASE("Coating bad input: one line, exit 2, nothing written", "[coating][bad
     CHECK(!fs::exists(run));
   }
 }
+
+TEST_CASE("A creeping melt's Mach check uses the viscous speed, dp L / (4 eta)",
+          "[coating][quick]") {
+  // bubble_cell_resolved_2d: 2 atm of gas at c0 3.18 m/s would be Mach 1.15 inertially; in the
+  // 1000 Pa s melt it drives 0.08 m/s (Mach 0.025), and the run is accepted.
+  const auto dir = test_support::temp_dir("coating_mach");
+  const auto r = generate_and_run(case_file("bubble_cell_resolved_2d"), dir / "resolved",
+                                  "--set spacing=4e-5", "--steps 2 --no-vtu");
+  INFO(r.output);
+  CHECK(r.status == 0);
+}

@@ -19,9 +19,15 @@ void check_weak_compressibility(const Params& prm, const std::string& source) {
   // number U / c0 well below one (density errors ~ Ma^2). Refused above 0.3. A reservoir
   // phase is not checked as the driven one: its pressure is held, not read from its
   // density, so its sound speed bounds no density error (the phases it drives are checked).
+  // With the implicit viscous step the melt creeps: the speed is bounded by the viscous one,
+  // dp L / (4 eta) for the larger dynamic viscosity of the pair and the domain's largest
+  // extent L (a bubble's Stokes growth), whichever is lower.
   double worst_mach = 0, worst_dp = 0, worst_speed = 0;
   std::size_t worst = 0;
   std::string worst_other;
+  double extent = 0;
+  for (int axis = 0; axis < 3; ++axis)
+    extent = std::max(extent, prm.domain_max[axis] - prm.domain_min[axis]);
   for (std::size_t a = 0; a < prm.phases.size(); ++a) {
     const Phase& pa = prm.phases[a];
     if (pa.reservoir) continue;
@@ -29,7 +35,12 @@ void check_weak_compressibility(const Params& prm, const std::string& source) {
       if (a == b) continue;
       const Phase& pb = prm.phases[b];
       const double dp = std::fabs(eos_pressure(pa, pa.rho0) - eos_pressure(pb, pb.rho0));
-      const double speed = std::sqrt(2.0 * dp / pa.rho0), mach = speed / pa.sound_speed;
+      double speed = std::sqrt(2.0 * dp / pa.rho0);
+      if (prm.implicit_viscosity.enabled) {
+        const double eta = std::max(pa.rho0 * pa.viscosity, pb.rho0 * pb.viscosity);
+        if (eta > 0) speed = std::min(speed, dp * extent / (4.0 * eta));
+      }
+      const double mach = speed / pa.sound_speed;
       if (mach > worst_mach)
         worst_mach = mach, worst_dp = dp, worst_speed = speed, worst = a, worst_other = pb.name;
     }
@@ -40,7 +51,8 @@ void check_weak_compressibility(const Params& prm, const std::string& source) {
     std::snprintf(
         text, sizeof text,
         ": phase '%s': the pressure difference of %.6g Pa to phase '%s' drives speeds up to "
-        "sqrt(2 dp / rho0) = %.4g m/s, Mach %.3g at sound_speed %.4g m/s; weakly compressible "
+        "%.4g m/s (sqrt(2 dp / rho0), or dp L / (4 eta) in a creeping melt), Mach %.3g at "
+        "sound_speed %.4g m/s; weakly compressible "
         "SPH needs Mach < 0.3 (sound_speed >= %.4g m/s, or a smaller difference)",
         pa.name.c_str(), worst_dp, worst_other.c_str(), worst_speed, worst_mach, pa.sound_speed,
         worst_speed / 0.3);
