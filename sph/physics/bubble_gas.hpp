@@ -97,7 +97,8 @@ public:
             const std::array<double, Dim>& upper)
       : opt_(prm.bubble_gas), conversion_(conversion), dx_(prm.spacing), h_(prm.h),
         background_(prm.phases.front().background_pressure),
-        bcc_(prm.lattice == LatticeType::BodyCentredCubic), periodic_(periodic) {
+        bcc_(prm.lattice == LatticeType::BodyCentredCubic), periodic_(periodic),
+        top_limit_(upper[Dim - 1]) {
     const double target = opt_.grid * dx_;
     for (int d = 0; d < Dim; ++d) {
       origin_[d] = lower[d];
@@ -392,9 +393,12 @@ private:
   }
 
   template <class Kernel> void build_colour(const State& s, const Kernel& kernel) {
+    // (A particle thrown far up by a breakdown must not size the grid: the domain's top
+    // bounds it, and the breakdown check stops the run at the next step.)
     double top = origin_[Dim - 1];
     for (std::size_t i = 0; i < s.size(); ++i)
-      if (s.kind[i] == kFluid) top = std::max(top, s.x[Dim - 1][i]);
+      if (s.kind[i] == kFluid && std::isfinite(s.x[Dim - 1][i]))
+        top = std::max(top, std::min(s.x[Dim - 1][i], top_limit_));
     n_[Dim - 1] =
         static_cast<long>(std::ceil((top + 2.0 * h_ - origin_[Dim - 1]) / step_[Dim - 1])) + 2;
     colour_.assign(lateral_ * static_cast<std::size_t>(n_[Dim - 1]), 0.0);
@@ -775,6 +779,7 @@ private:
   bool bcc_;          // the lattice (the ghosts' flat-surface scale is measured on it)
   double ghost_scale_ = 1.0;
   std::array<bool, Dim> periodic_;
+  double top_limit_; // the domain's top: the grid never reaches beyond it
   std::array<double, Dim> origin_{}, step_{};
   std::array<long, Dim> n_{};
   std::size_t lateral_ = 1;
