@@ -136,7 +136,7 @@ public:
   // colour does, which pushes less than the particles' own complement: at a flat surface of
   // the run's lattice they are scaled by kappa = -g / G, g = sum_j V_j grad W the particles'
   // share at the surface row, G the ghosts' (the lattice renormalisation of the census, as
-  // conduction's is of its Laplacian). Measured: kappa = 1.46 (Wendland, h = 1.3 dx, grid dx/2).
+  // conduction's is of its Laplacian). Measured: kappa = 1.224 (Wendland, h = 1.3 dx, grid dx/2).
   double ghost_scale() const { return ghost_scale_; }
   double background() const { return background_; }
   // The melt's background pressure X as it follows the bubbles (bubble_gas.background_factor
