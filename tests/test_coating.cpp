@@ -191,3 +191,37 @@ TEST_CASE("A creeping melt's Mach check uses the viscous speed, dp L / (4 eta)",
   INFO(r.output);
   CHECK(r.status == 0);
 }
+
+TEST_CASE("Bubble gas in 3-D: one spherical cell grows as Amon & Denson's within 10 %",
+          "[coating][physics]") {
+  // cases/bubble_cell_3d (dx = R0 / 5) to 7.5 ms, the growth's first half. Measured:
+  // +0.05 % at 2.5 ms, -0.7 % at 5 ms (docs/coating-expansion.md has the whole run).
+  const auto dir = test_support::temp_dir("coating_cell_3d");
+  const fs::path run = dir / "cell";
+  const auto r = generate_and_run(case_file("bubble_cell_3d"), run, "--set time.end=0.0075");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  auto rows = read_columns(run / "bubbles.csv");
+  REQUIRE(rows["time_s"].size() >= 3);
+  intusph::analytic::BubbleParameters p;
+  p.dimension = 3;
+  p.R0 = 2e-4;
+  p.cell_density = 3.0 / (4.0 * M_PI * std::pow(5e-4, 3));
+  p.Pg0 = 3.0 * 101325.0;
+  p.eta = 1000.0;
+  p.sigma = 0.0;
+  p.closure = intusph::analytic::GasClosure::Closed;
+  p.shell_factor = intusph::analytic::ShellFactor::Reciprocal;
+  double worst = 0;
+  for (std::size_t k = 1; k < rows["time_s"].size(); ++k) {
+    const double t = std::stod(rows["time_s"][k]), R = std::stod(rows["equivalent_radius_m"][k]);
+    const double cell = intusph::analytic::integrate_bubble(
+                            p, t, t, intusph::analytic::Integrator::Adaptive, 1e-6, 1e-12)
+                            .samples.back()
+                            .R;
+    UNSCOPED_INFO("t " << t << " s: R " << R << " m, cell " << cell << " m");
+    worst = std::max(worst, std::fabs(R / cell - 1));
+  }
+  CHECK(worst < 0.10);
+  CHECK(rows.at("volume_m3").size() == rows["time_s"].size());
+}
