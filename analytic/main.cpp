@@ -25,7 +25,10 @@ namespace {
 
 void emit(const std::string& text, const std::string& file) {
   if (file.empty()) {
+    // Standard output may fail too (a full disk, /dev/full, a closed pipe): exit 4, not 0.
     std::cout << text;
+    std::cout.flush();
+    if (!std::cout) throw OutputError("standard output: write failed");
     return;
   }
   // A device or pipe (-o /dev/stdout, a FIFO) is written in place: renaming a file over it

@@ -18,6 +18,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -149,6 +150,12 @@ int main(int argc, char** argv) {
       "--list-keys",
       [] {
         print_schema(std::cout);
+        std::cout.flush();
+        // A failed write (a full disk, /dev/full) is exit 4 with one line, not exit 0.
+        if (!std::cout) {
+          std::fprintf(stderr, "intusph-gen: error: standard output: write failed\n");
+          std::exit(4);
+        }
         throw CLI::Success();
       },
       "print every case.yaml and params.yaml key (type, unit, range, default, files, "

@@ -405,3 +405,14 @@ TEST_CASE("2-D coating cells: slow heating reaches the ideal gas's quasi-static 
   REQUIRE(E_quasi_static > 20);
   CHECK(rows.back().E == Catch::Approx(E_quasi_static).epsilon(0.01));
 }
+
+TEST_CASE("A failed write to standard output is exit 4 with one line, not exit 0",
+          "[analytic][bad-input][quick]") {
+  for (const std::string& command : {std::string(INTUSPH_ANALYTIC_EXE) + " fire iso834",
+                                     std::string(INTUSPH_GEN_EXE) + " --list-keys"}) {
+    const auto r = test_support::run("sh -c '" + command + " > /dev/full'");
+    INFO(command << "\n" << r.output);
+    CHECK(r.status == 4);
+    CHECK_THAT(r.output, Catch::Matchers::ContainsSubstring("standard output: write failed"));
+  }
+}
