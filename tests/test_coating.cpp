@@ -20,21 +20,11 @@ using Catch::Matchers::ContainsSubstring;
 
 namespace {
 
+using test_support::case_file;
+using test_support::generate_and_run;
+
 const std::string kSph = std::string(INTUSPH_SPH_EXE);
 const std::string kGen = std::string(INTUSPH_GEN_EXE);
-
-fs::path case_file(const std::string& name) {
-  return fs::path(INTUSPH_SOURCE_DIR) / "cases" / name / "case.yaml";
-}
-
-test_support::CommandResult generate_and_run(const fs::path& file, const fs::path& run,
-                                             const std::string& sets = "",
-                                             const std::string& solver_args = "") {
-  const auto g =
-      test_support::run(kGen + " '" + file.string() + "' -o '" + run.string() + "' " + sets);
-  if (g.status != 0) return g;
-  return test_support::run(kSph + " '" + run.string() + "' --quiet " + solver_args);
-}
 
 // A CSV's rows (after its '#' lines and header) as columns by name.
 std::map<std::string, std::vector<std::string>> read_columns(const fs::path& file) {
@@ -62,6 +52,42 @@ double last_number(const std::vector<std::string>& column) {
   return std::stod(column.back());
 }
 
+// The relative differences R_sph / R_cell - 1 at each output after t = 0, for a run of
+// bubble_cell_2d or bubble_cell_3d: a closed 3-atm bubble (R0 0.2 mm) in a 1000 Pa s cell of
+// S0 0.5 mm, against intusph-analytic's cell of the same dimension (the reciprocal factor).
+std::vector<double> cell_differences(const fs::path& run, int dimension) {
+  auto rows = read_columns(run / "bubbles.csv");
+  intusph::analytic::BubbleParameters p;
+  p.dimension = dimension;
+  p.R0 = 2e-4;
+  const double S0 = 5e-4;
+  p.cell_density = dimension == 2 ? 1.0 / (M_PI * S0 * S0) : 3.0 / (4.0 * M_PI * std::pow(S0, 3));
+  p.Pg0 = 3.0 * 101325.0;
+  p.Pa = 101325.0;
+  p.eta = 1000.0;
+  p.sigma = 0.0;
+  p.closure = intusph::analytic::GasClosure::Closed;
+  p.shell_factor = intusph::analytic::ShellFactor::Reciprocal;
+  std::vector<double> out;
+  for (std::size_t k = 1; k < rows["time_s"].size(); ++k) {
+    const double t = std::stod(rows["time_s"][k]), R = std::stod(rows["equivalent_radius_m"][k]);
+    const double cell = intusph::analytic::integrate_bubble(
+                            p, t, t, intusph::analytic::Integrator::Adaptive, 1e-6, 1e-12)
+                            .samples.back()
+                            .R;
+    UNSCOPED_INFO("t " << t << " s: R " << R << " m, cell " << cell << " m");
+    out.push_back(R / cell - 1);
+  }
+  return out;
+}
+
+double largest_magnitude(const std::vector<double>& values) {
+  double worst = 0;
+  for (double v : values)
+    worst = std::max(worst, std::fabs(v));
+  return worst;
+}
+
 } // namespace
 
 TEST_CASE("Bubble gas: one 2-D cell grows as the Amon & Denson cylinder within 10 %",
@@ -74,30 +100,10 @@ TEST_CASE("Bubble gas: one 2-D cell grows as the Amon & Denson cylinder within 1
       generate_and_run(case_file("bubble_cell_2d"), run, "--set spacing=4e-5 --set time.end=0.1");
   INFO(r.output);
   REQUIRE(r.status == 0);
-  auto rows = read_columns(run / "bubbles.csv");
-  REQUIRE(rows["time_s"].size() >= 10);
-  intusph::analytic::BubbleParameters p;
-  p.dimension = 2;
-  p.R0 = 2e-4;
-  p.cell_density = 1.0 / (M_PI * 5e-4 * 5e-4);
-  p.Pg0 = 3.0 * 101325.0;
-  p.Pa = 101325.0;
-  p.eta = 1000.0;
-  p.sigma = 0.0;
-  p.closure = intusph::analytic::GasClosure::Closed;
-  p.shell_factor = intusph::analytic::ShellFactor::Reciprocal;
-  double worst = 0;
-  for (std::size_t k = 1; k < rows["time_s"].size(); ++k) {
-    const double t = std::stod(rows["time_s"][k]), R = std::stod(rows["equivalent_radius_m"][k]);
-    const auto cell = intusph::analytic::integrate_bubble(
-        p, t, t, intusph::analytic::Integrator::Adaptive, 1e-6, 1e-12);
-    const double error = R / cell.samples.back().R - 1;
-    UNSCOPED_INFO("t " << t << " s: R " << R << " m, cell " << cell.samples.back().R << " m");
-    worst = std::max(worst, std::fabs(error));
-    if (k + 1 == rows["time_s"].size()) CHECK(std::fabs(error) < 0.02);
-  }
-  UNSCOPED_INFO("largest relative difference " << worst);
-  CHECK(worst < 0.10);
+  const std::vector<double> differences = cell_differences(run, 2);
+  REQUIRE(differences.size() >= 10);
+  CHECK(std::fabs(differences.back()) < 0.02);
+  CHECK(largest_magnitude(differences) < 0.10);
   // One bubble throughout: no spurious void opened, nothing vented.
   const auto events = read_columns(run / "bubble_events.csv");
   CHECK(events.at("event").size() == 1);
@@ -201,27 +207,8 @@ TEST_CASE("Bubble gas in 3-D: one spherical cell grows as Amon & Denson's within
   const auto r = generate_and_run(case_file("bubble_cell_3d"), run, "--set time.end=0.0075");
   INFO(r.output);
   REQUIRE(r.status == 0);
-  auto rows = read_columns(run / "bubbles.csv");
-  REQUIRE(rows["time_s"].size() >= 3);
-  intusph::analytic::BubbleParameters p;
-  p.dimension = 3;
-  p.R0 = 2e-4;
-  p.cell_density = 3.0 / (4.0 * M_PI * std::pow(5e-4, 3));
-  p.Pg0 = 3.0 * 101325.0;
-  p.eta = 1000.0;
-  p.sigma = 0.0;
-  p.closure = intusph::analytic::GasClosure::Closed;
-  p.shell_factor = intusph::analytic::ShellFactor::Reciprocal;
-  double worst = 0;
-  for (std::size_t k = 1; k < rows["time_s"].size(); ++k) {
-    const double t = std::stod(rows["time_s"][k]), R = std::stod(rows["equivalent_radius_m"][k]);
-    const double cell = intusph::analytic::integrate_bubble(
-                            p, t, t, intusph::analytic::Integrator::Adaptive, 1e-6, 1e-12)
-                            .samples.back()
-                            .R;
-    UNSCOPED_INFO("t " << t << " s: R " << R << " m, cell " << cell << " m");
-    worst = std::max(worst, std::fabs(R / cell - 1));
-  }
-  CHECK(worst < 0.10);
-  CHECK(rows.at("volume_m3").size() == rows["time_s"].size());
+  const std::vector<double> differences = cell_differences(run, 3);
+  REQUIRE(differences.size() >= 3);
+  CHECK(largest_magnitude(differences) < 0.10);
+  CHECK(read_columns(run / "bubbles.csv").count("volume_m3") == 1);
 }

@@ -74,6 +74,24 @@ inline CommandResult generate_and_solve(const std::filesystem::path& case_file,
   if (generated.status != 0) return generated;
   return run(std::string(INTUSPH_SPH_EXE) + " '" + run_dir.string() + "' --quiet " + solver_args);
 }
+
+// As generate_and_solve, with intusph-gen options (`--set KEY=VALUE ...`) as well.
+inline CommandResult generate_and_run(const std::filesystem::path& case_file,
+                                      const std::filesystem::path& run_dir,
+                                      const std::string& sets = "",
+                                      const std::string& solver_args = "") {
+  const CommandResult generated = run(std::string(INTUSPH_GEN_EXE) + " '" + case_file.string() +
+                                      "' -o '" + run_dir.string() + "' " + sets);
+  if (generated.status != 0) return generated;
+  return run(std::string(INTUSPH_SPH_EXE) + " '" + run_dir.string() + "' --quiet " + solver_args);
+}
+#endif
+
+#ifdef INTUSPH_SOURCE_DIR
+// A shipped case: cases/NAME/case.yaml.
+inline std::filesystem::path case_file(const std::string& name) {
+  return std::filesystem::path(INTUSPH_SOURCE_DIR) / "cases" / name / "case.yaml";
+}
 #endif
 
 } // namespace test_support

@@ -29,22 +29,11 @@ using Catch::Matchers::ContainsSubstring;
 
 namespace {
 
+using test_support::case_file;
+using test_support::generate_and_run;
+
 const std::string kSph = std::string(INTUSPH_SPH_EXE);
 const std::string kGen = std::string(INTUSPH_GEN_EXE);
-
-fs::path case_file(const std::string& name) {
-  return fs::path(INTUSPH_SOURCE_DIR) / "cases" / name / "case.yaml";
-}
-
-// Generates `file` (with --set overrides) into run and solves it; the solver's result.
-test_support::CommandResult generate_and_run(const fs::path& file, const fs::path& run,
-                                             const std::string& sets = "",
-                                             const std::string& solver_args = "") {
-  const auto g =
-      test_support::run(kGen + " '" + file.string() + "' -o '" + run.string() + "' " + sets);
-  if (g.status != 0) return g;
-  return test_support::run(kSph + " '" + run.string() + "' --quiet " + solver_args);
-}
 
 // A case solved for `steps` steps in one run (1 thread), split into `first` steps and a
 // restart (1 thread), and in one run on 2 threads: their final checkpoints, in that order.

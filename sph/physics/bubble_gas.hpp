@@ -161,21 +161,16 @@ public:
     // The half-space z < 0: sites (i + 1/2) dx (and the BCC centres i dx); the surface row's
     // particle at lateral 1/2 dx, z = -dx/2.
     std::vector<std::array<double, Dim>> sites;
+    std::array<long, Dim> lo{}, hi{};
+    lo.fill(-L), hi.fill(L);
     for (int sub = 0; sub < (bcc_ ? 2 : 1); ++sub) {
       const double shift = sub == 0 ? 0.5 : 0.0;
-      std::array<long, Dim> c{};
-      for (int d = 0; d < Dim; ++d)
-        c[d] = -L;
-      while (true) {
+      for_each_index(lo, hi, [&](const std::array<long, Dim>& c) {
         std::array<double, Dim> x{};
         for (int d = 0; d < Dim; ++d)
           x[d] = (double(c[d]) + shift) * dx;
         if (x[Dim - 1] < 0) sites.push_back(x);
-        int d = 0;
-        while (d < Dim && ++c[d] > L)
-          c[d] = -L, ++d;
-        if (d == Dim) break;
-      }
+      });
     }
     std::array<double, Dim> xi{};
     for (int d = 0; d < Dim - 1; ++d)
@@ -205,10 +200,8 @@ public:
     const long N = static_cast<long>(std::ceil((reach + dx) / delta)) + 1;
     const long band = static_cast<long>(std::ceil(1.5 * h_ / delta));
     double G = 0, node_volume = std::pow(delta, Dim);
-    std::array<long, Dim> c{};
-    for (int d = 0; d < Dim; ++d)
-      c[d] = -N;
-    while (true) {
+    lo.fill(-N), hi.fill(N);
+    for_each_index(lo, hi, [&](const std::array<long, Dim>& c) {
       std::array<double, Dim> x{};
       for (int d = 0; d < Dim; ++d)
         x[d] = (double(c[d]) + 0.5) * delta; // the census's alignment: a face at z = 0
@@ -222,11 +215,7 @@ public:
         G += f * node_volume * double(kernel.grad_factor(static_cast<R>(std::sqrt(r2)))) *
              (xi[Dim - 1] - x[Dim - 1]);
       }
-      int d = 0;
-      while (d < Dim && ++c[d] > N)
-        c[d] = -N, ++d;
-      if (d == Dim) break;
-    }
+    });
     const double kappa = G != 0 ? -g / G : 1.0;
     return std::isfinite(kappa) && kappa > 0.25 && kappa < 4.0 ? kappa : 1.0;
   }
@@ -376,8 +365,7 @@ private:
         lo[d] = std::max(lo[d], 0L), hi[d] = std::min(hi[d], n_[d] - 1);
       if (hi[d] < lo[d]) return;
     }
-    std::array<long, Dim> c = lo;
-    while (true) {
+    for_each_index(lo, hi, [&](const std::array<long, Dim>& c) {
       std::array<long, Dim> wrapped = c;
       double r[Dim];
       for (int d = 0; d < Dim; ++d) {
@@ -385,10 +373,20 @@ private:
         if (periodic_[d] && d < Dim - 1) wrapped[d] = ((c[d] % n_[d]) + n_[d]) % n_[d];
       }
       f(index_of(wrapped), r);
+    });
+  }
+
+  // f(c) for every integer point c of the box lo..hi (inclusive), the first axis fastest.
+  template <class F>
+  static void for_each_index(const std::array<long, Dim>& lo, const std::array<long, Dim>& hi,
+                             F&& f) {
+    std::array<long, Dim> c = lo;
+    while (true) {
+      f(c);
       int d = 0;
       while (d < Dim && ++c[d] > hi[d])
         c[d] = lo[d], ++d;
-      if (d == Dim) break;
+      if (d == Dim) return;
     }
   }
 
