@@ -44,6 +44,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonMisc IOXML)
 find_package(Catch2 3 REQUIRED)
 find_package(ZLIB REQUIRED) # CRC-32 of the checkpoint
+find_package(OpenSSL REQUIRED COMPONENTS Crypto) # SHA-256 of the input files (provenance)
 find_package(Threads REQUIRED) # the interrupt watcher (interrupt_cleanup.hpp)
 find_package(MPI REQUIRED COMPONENTS CXX) # distributed runs (sph/parallel); Open MPI on Debian
 find_package(Python3 COMPONENTS Interpreter)

@@ -108,12 +108,14 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
   double Ts = record ? record->at(0.0) : 20.0;
   double Tf = s.fire ? s.fire->temperature(0.0) : c.cone_ambient;
   double Tsurf = record && s.fire ? Tf : Ts;
-  std::vector<double> T_layer(static_cast<std::size_t>(n), 20.0), T_prev = T_layer;
+  constexpr double kLayerStart = 20.0; // C: the layers' and the table's start
+  std::vector<double> T_layer(static_cast<std::size_t>(n), kLayerStart), T_prev = T_layer;
   std::optional<Expansion> expansion;
   if (s.expansion) expansion.emplace(c, s.dft);
   std::deque<std::pair<double, double>> surface_history; // for the cone's time shift
   std::vector<ScenarioSample> out;
-  out.push_back({0.0, Tf, Tsurf, Ts, 1.0, table.effective(20.0, min_rate)});
+  out.push_back(
+      {0.0, Tf, Tsurf, Ts, 1.0, table.effective(20.0, min_rate), table.expansion(20.0, min_rate)});
 
   const long steps = std::lround(s.end / s.dt);
   for (long k = 1; k <= steps; ++k) {
@@ -121,13 +123,16 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
     const double Tf_new = s.fire ? s.fire->temperature(t) : c.cone_ambient;
     // Steady conduction through the coating at the start of the step (fixed point: the
     // layer conductivities depend on the layer temperatures they produce).
-    std::vector<double> R(static_cast<std::size_t>(n));
+    std::vector<double> R(static_cast<std::size_t>(n)), layer_rate(R.size());
     double R_coating = 0, q = 0, h = 0;
     for (int pass = 0; pass < 4; ++pass) {
       R_coating = 0;
       for (int j = 0; j < n; ++j) {
-        const double rate = std::max(min_rate, (T_layer[j] - T_prev[j]) / s.dt * 60.0);
+        const double rate = std::max(min_rate, s.layer_rate == LayerRate::Step
+                                                   ? (T_layer[j] - T_prev[j]) / s.dt * 60.0
+                                                   : (T_layer[j] - kLayerStart) / t * 60.0);
         R[j] = slab / table.effective(T_layer[j], rate);
+        layer_rate[j] = rate;
         R_coating += R[j];
       }
       if (record && s.fire) { // 3.4.1: the exposed surface at the fire's temperature
@@ -166,6 +171,9 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
     } else {
       dTs = q * Ap_V / (ca * kSteelDensity) * s.dt;
     }
+    double E_conduction = 0;
+    for (int j = 0; j < n; ++j)
+      E_conduction += table.expansion(T_layer[j], layer_rate[j]) / n;
     T_prev = T_layer;
     Ts += dTs;
     Tf = Tf_new;
@@ -184,9 +192,21 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
       expansion->advance(s.dt, layer_temperatures(c, expansion->layers(), Ts, T_exp_surface));
       E = expansion->ratio();
     }
-    out.push_back({t, Tf, record && s.fire ? Tf : Tsurf, Ts, E, s.dft / R_coating});
+    out.push_back({t, Tf, record && s.fire ? Tf : Tsurf, Ts, E, s.dft / R_coating, E_conduction});
   }
   return out;
+}
+
+LayerRate parse_layer_rate(const std::string& name) {
+  if (name == "step") return LayerRate::Step;
+  if (name == "mean") return LayerRate::Mean;
+  throw InputError("--layer-rate: expected step (the thesis's 4.14) or mean (since the start), "
+                   "got '" +
+                   name.substr(0, 80) + "'");
+}
+
+const char* to_string(LayerRate rate) {
+  return rate == LayerRate::Step ? "step" : "mean";
 }
 
 std::vector<materials::SteelSample> steel_history(const std::vector<ScenarioSample>& history) {

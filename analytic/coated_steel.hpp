@@ -37,6 +37,19 @@ namespace intusph::analytic {
 
 enum class CoatingModel { OneLayer, MultiLayer };
 
+// The heating rate at which a coating layer reads its conductivity from the uniform-heating
+// table (4.2). Step is the thesis's 4.14, the change over the last step: the layers follow
+// steady conduction, so a layer whose conductivity moves jumps in temperature, which moves
+// its rate and so its conductivity again; the conductivity then flickers from step to step
+// by up to 2x and the time to 550 C depends on the step (ISO 834, 1 mm, 200 1/m: 40.7 min at
+// the thesis's 10 s, 49.1 at 2 s, 48.6 at 1 s). Mean is the layer's mean rate since the
+// start, (T - 20 C) / t: the rate of the constant-rate heating from 20 C that the table was
+// built from which reaches the same temperature at the same time. It does not depend on the
+// step (37.6 min at 10, 2, 1 and 0.5 s). docs/analytic-model.md has the comparison.
+enum class LayerRate { Step, Mean };
+LayerRate parse_layer_rate(const std::string& name); // "step" | "mean", else InputError
+const char* to_string(LayerRate rate);
+
 struct Scenario {
   std::optional<materials::FireCurve> fire; // furnace; empty: cone calorimeter
   double cone_flux = 50e3;                  // W/m^2 (cone)
@@ -44,6 +57,7 @@ struct Scenario {
   double section_factor = 0.0; // 1/m; 0: 2/t in a furnace (both faces), 1/t under the cone
   double dft = 1e-3;           // m
   CoatingModel model = CoatingModel::MultiLayer;
+  LayerRate layer_rate = LayerRate::Step; // the thesis's; the fire-engineer commands use Mean
   int conduction_layers = 5;
   double dt = 10.0;       // s (the thesis's 10 s)
   double end = 7200.0;    // s
@@ -59,8 +73,13 @@ struct Scenario {
 materials::XyTable read_steel_record(const std::string& file);
 void check_steel_record(const materials::XyTable& record, double end);
 
+// E is the Chapter 3 expansion model's ratio (1 where Scenario::expansion is off);
+// E_conduction the one the conduction used: the mean over the coating's layers of the
+// uniform-heating ratio at each layer's temperature and heating rate (the conductivity
+// table's), which is the coating's thickness over its DFT in the steel model.
+// lambda_coating is the coating's effective conductivity, W/(m K): DFT over its resistance.
 struct ScenarioSample {
-  double t, T_fire, T_surface, T_steel, E, lambda_coating;
+  double t, T_fire, T_surface, T_steel, E, lambda_coating, E_conduction;
 };
 
 std::vector<ScenarioSample> run_scenario(const CoatingData& coating, const ConductivityTable& table,

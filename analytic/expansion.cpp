@@ -184,20 +184,31 @@ ConductivityTable ConductivityTable::build(const CoatingData& coating,
   for (const auto& row : runs.front())
     t.temperatures_.push_back(row.T);
   for (auto& run : runs) {
-    std::vector<double> lambda;
+    std::vector<double> lambda, expansion;
     for (auto& row : run) {
       const CharConductivity k = char_conductivity(coating.char_model, row.E, t.E_max_, row.T);
       row.apparent = k.apparent;
       row.effective = k.effective;
       lambda.push_back(k.effective);
+      expansion.push_back(row.E);
       t.rows_.push_back(row);
     }
     t.lambda_.push_back(lambda);
+    t.expansion_.push_back(expansion);
   }
   return t;
 }
 
 double ConductivityTable::effective(double T, double rate) const {
+  return interpolate(lambda_, T, rate);
+}
+
+double ConductivityTable::expansion(double T, double rate) const {
+  return interpolate(expansion_, T, rate);
+}
+
+double ConductivityTable::interpolate(const std::vector<std::vector<double>>& grid, double T,
+                                      double rate) const {
   auto bracket = [](const std::vector<double>& x, double v, std::size_t& k, double& f, bool log) {
     // A non-finite rate or temperature (a run that has already failed) must not index past
     // the table: NaN passes neither end test below.
@@ -219,7 +230,7 @@ double ConductivityTable::effective(double T, double rate) const {
   bracket(rates_, rate, i, fi, true);
   bracket(temperatures_, T, j, fj, false);
   auto at = [&](std::size_t r) {
-    const auto& l = lambda_[r];
+    const auto& l = grid[r];
     return l.size() == 1 ? l[0] : l[j] + fj * (l[j + 1] - l[j]);
   };
   if (rates_.size() == 1) return at(0);

@@ -93,16 +93,19 @@ public:
                                  double T_end = 900.0, double sample_C = 10.0,
                                  double expansion_factor = 1.0);
   double effective(double T_C, double rate_C_per_min) const;
+  // The uniform-heating expansion ratio at (T, rate), interpolated as `effective` is.
+  double expansion(double T_C, double rate_C_per_min) const;
   const std::vector<double>& rates() const { return rates_; }
   const std::vector<HeatingRow>& rows() const { return rows_; }
   double max_expansion() const { return E_max_; }
 
 private:
   std::vector<double> rates_, temperatures_;
-  std::vector<std::vector<double>> lambda_; // [rate][temperature]
+  std::vector<std::vector<double>> lambda_, expansion_; // [rate][temperature]
   std::vector<HeatingRow> rows_;
   double E_max_ = 1.0;
   void index();
+  double interpolate(const std::vector<std::vector<double>>& grid, double T, double rate) const;
 };
 
 } // namespace intusph::analytic

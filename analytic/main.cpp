@@ -8,6 +8,7 @@
 #include "analytic/cli/command.hpp"
 #include "sph/io/command_line.hpp"
 #include "sph/io/error.hpp"
+#include "sph/io/input_record.hpp"
 #include "sph/io/interrupt_cleanup.hpp"
 
 #include <CLI/CLI.hpp>
@@ -68,6 +69,18 @@ void emit(const std::string& text, const std::string& file) {
   }
 }
 
+// The provenance line (version, command line, every input file with its SHA-256) goes last in
+// the CSV's leading comment block, so the command's own first line (its result) stays first.
+std::string with_provenance(const std::string& csv, const std::string& command_line) {
+  std::size_t at = 0;
+  while (at < csv.size() && csv[at] == '#') {
+    const std::size_t end = csv.find('\n', at);
+    if (end == std::string::npos) return csv + "\n" + provenance_line(command_line);
+    at = end + 1;
+  }
+  return csv.substr(0, at) + provenance_line(command_line) + csv.substr(at);
+}
+
 // -o names a file: refuse a folder (or a path under a missing folder) before any work.
 void check_output(const std::string& file) {
   if (file.empty()) return;
@@ -117,7 +130,7 @@ int main(int argc, char** argv) {
         std::filesystem::exists(output, ec) && !std::filesystem::is_regular_file(output, ec);
     if (!output.empty() && !summary.empty() && !device)
       emit(summary, std::filesystem::path(output).replace_extension(".json").string());
-    emit(csv.str(), output);
+    emit(with_provenance(csv.str(), command_line), output);
     return 0;
   } catch (const OutputError& e) {
     std::fprintf(stderr, "intusph-analytic: error: %s\n", e.what());

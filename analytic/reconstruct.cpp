@@ -1,5 +1,7 @@
 #include "analytic/reconstruct.hpp"
 
+#include "sph/io/input_record.hpp"
+
 #include "sph/io/error.hpp"
 
 #include <unsupported/Eigen/NonLinearOptimization>
@@ -259,7 +261,7 @@ void write_reconstruction(const Reconstruction& r, const CoatingData& base,
   if (!fs::is_directory(dir, ec))
     throw InputError(dir + ": expected an existing folder for the fitted data files");
   std::ostringstream header;
-  header << "# Written by: " << command << "\n"
+  header << provenance_line(command)
          << "# An explicit inversion (intusph-analytic reconstruct, analytic/reconstruct.hpp):\n"
          << "# log10 eta(T) a polynomial of order " << o.order << " over " << o.T_lo << "-"
          << o.T_hi << " C (held at its ends outside),\n"

@@ -40,7 +40,8 @@ double steel_at(const std::vector<materials::SteelSample>& h, double t) {
 std::vector<ParametricRow> parametric_study(const CoatingData& coating,
                                             const std::vector<double>& section_factors,
                                             const std::vector<double>& dfts_mm,
-                                            const std::vector<std::string>& fires, double limit) {
+                                            const std::vector<std::string>& fires, double limit,
+                                            LayerRate layer_rate) {
   const ConductivityTable table = ConductivityTable::build(coating, default_rates());
   std::vector<ParametricRow> rows;
   for (double sf : section_factors)
@@ -55,6 +56,7 @@ std::vector<ParametricRow> parametric_study(const CoatingData& coating,
         // temperature beyond (the named fires run on).
         s.hold_last = true;
         s.expansion = false;
+        s.layer_rate = layer_rate;
         return run_scenario(coating, table, s);
       };
       // EN 13381-4: the conductivity the ISO 834 test implies (4.19, no fire-side
@@ -92,11 +94,13 @@ std::vector<ParametricRow> parametric_study(const CoatingData& coating,
 
 void run_parametric(const CoatingData& coating, const std::vector<double>& sfs,
                     const std::vector<double>& dfts, const std::vector<std::string>& fires,
-                    double limit, std::ostream& csv) {
-  const auto rows = parametric_study(coating, sfs, dfts, fires, limit);
-  csv << "# intusph-analytic parametric: multi-layer steel temperatures (4.9, 4.15-4.18) against "
-         "the ISO 834"
-         " conductivity of EN 13381-4 (4.19) applied with 4.8; -1: not reached in 4 h\n";
+                    double limit, std::ostream& csv, LayerRate layer_rate) {
+  const auto rows = parametric_study(coating, sfs, dfts, fires, limit, layer_rate);
+  csv << "# intusph-analytic parametric: multi-layer steel temperatures (4.9, 4.15-4.18, layer "
+         "heating rate "
+      << to_string(layer_rate)
+      << ") against the ISO 834 conductivity of EN 13381-4 (4.19) applied with 4.8; -1: not "
+         "reached in 4 h\n";
   csv << "section_factor_per_m,dft_mm,fire,t_limit_multilayer_min,t_limit_iso_lambda_min,"
          "steel60_multilayer_C,steel60_iso_lambda_C\n";
   int unsafe = 0, conservative = 0;
@@ -115,7 +119,8 @@ void run_parametric(const CoatingData& coating, const std::vector<double>& sfs,
 }
 
 void run_screen(const std::vector<std::string>& files, const std::string& fire, double sf,
-                double dft, double limit, double end, bool hold_last, std::ostream& csv) {
+                double dft, double limit, double end, bool hold_last, std::ostream& csv,
+                LayerRate layer_rate) {
   struct Entry {
     std::string name, file;
     double t_limit, E_max;
@@ -134,6 +139,7 @@ void run_screen(const std::vector<std::string>& files, const std::string& fire, 
     s.dft = dft;
     s.end = end;
     s.hold_last = hold_last;
+    s.layer_rate = layer_rate;
     const auto history = run_scenario(c, table, s);
     double E = 1;
     for (const auto& r : history)
@@ -147,7 +153,8 @@ void run_screen(const std::vector<std::string>& files, const std::string& fire, 
     return ta > tb;
   });
   csv << "# intusph-analytic screen: fire " << fire << ", Ap/V " << sf << " 1/m, DFT " << dft * 1e3
-      << " mm, limit " << limit << " C; best first; -1: not reached in " << end / 60 << " min\n";
+      << " mm, limit " << limit << " C, layer heating rate " << to_string(layer_rate)
+      << "; best first; -1: not reached in " << end / 60 << " min\n";
   csv << "# band: each formulation's run with its expansion ratios scaled by 1 -/+ "
       << 100 * basis.mape << " %, the expansion model's MAPE against measured on table "
       << basis.table

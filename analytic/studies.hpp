@@ -26,14 +26,15 @@ struct ParametricRow {
 std::vector<ParametricRow> parametric_study(const CoatingData& coating,
                                             const std::vector<double>& section_factors,
                                             const std::vector<double>& dfts_mm,
-                                            const std::vector<std::string>& fires, double limit);
+                                            const std::vector<std::string>& fires, double limit,
+                                            LayerRate layer_rate = LayerRate::Step);
 void run_parametric(const CoatingData& coating, const std::vector<double>& section_factors,
                     const std::vector<double>& dfts_mm, const std::vector<std::string>& fires,
-                    double limit, std::ostream& csv);
+                    double limit, std::ostream& csv, LayerRate layer_rate = LayerRate::Step);
 
 void run_screen(const std::vector<std::string>& formulations, const std::string& fire,
                 double section_factor, double dft, double limit, double end, bool hold_last,
-                std::ostream& csv);
+                std::ostream& csv, LayerRate layer_rate = LayerRate::Mean);
 
 struct Calibration {
   double value, train_mape, validate_mape;

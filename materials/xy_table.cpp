@@ -1,6 +1,7 @@
 #include "materials/xy_table.hpp"
 
 #include "sph/io/error.hpp"
+#include "sph/io/input_record.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -13,6 +14,7 @@ namespace intusph::materials {
 std::vector<CsvLine> read_csv_lines(const std::string& file, const std::string& what) {
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open " + what);
+  record_input_file(file);
   std::vector<CsvLine> out;
   std::string line;
   int row = 0;

@@ -9,6 +9,7 @@ add_library(intusph_core STATIC
   io/parameter_schema.cpp
   io/params.cpp
   io/install_layout.cpp
+  io/input_record.cpp
   io/interrupt_cleanup.cpp)
 target_include_directories(intusph_core PUBLIC ${PROJECT_SOURCE_DIR})
 # The build tree's bin folder (to tell a build-tree executable from an installed one), the
@@ -17,7 +18,8 @@ target_compile_definitions(intusph_core PRIVATE
   INTUSPH_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   INTUSPH_VERSION="${PROJECT_VERSION}"
   INTUSPH_COMMIT="${INTUSPH_COMMIT}")
-target_link_libraries(intusph_core PUBLIC ${INTUSPH_YAML} Threads::Threads)
+# OpenSSL's libcrypto: the SHA-256 of every input file in the provenance lines (input_record).
+target_link_libraries(intusph_core PUBLIC ${INTUSPH_YAML} Threads::Threads OpenSSL::Crypto)
 
 # intusph_io: particle files (VTU, the SPHysics formats) and staged run directories.
 add_library(intusph_io STATIC

@@ -8,6 +8,7 @@
 #include "materials/steel.hpp"
 #include "materials/xy_table.hpp"
 #include "sph/io/error.hpp"
+#include "sph/io/input_record.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch_approx.hpp>
@@ -211,7 +212,7 @@ TEST_CASE("One unit convention: --dft in mm or with its unit, --end in s or with
     const auto r = test_support::run(tool + " " + args);
     INFO(args << ": " << r.output);
     REQUIRE(r.status == 0);
-    return r.output;
+    return test_support::without_provenance(r.output);
   };
   // The same coating written four ways gives the same steel history.
   const std::string steel = "steel --model en1993 --section-factor 200 --end 3600 ";
@@ -219,6 +220,12 @@ TEST_CASE("One unit convention: --dft in mm or with its unit, --end in s or with
   for (const char* dft : {"1mm", "1000um", "0.1cm", "0.001m"})
     CHECK(output(steel + "--dft " + dft) == one_mm);
   CHECK(output("steel --model en1993 --section-factor 200 --dft 1 --end 60min") == one_mm);
+  // Every time option takes its unit; every DFT list too.
+  CHECK(output("fire iso834 --end 1h --every 1min") == output("fire iso834 --end 3600 --every 60"));
+  CHECK(output("expansion --fire iso834 --end 30min") ==
+        output("expansion --fire iso834 --end 1800"));
+  CHECK(output("parametric --section-factors 200 --fires iso834 --dfts 0.8,1200um") ==
+        output("parametric --section-factors 200 --fires iso834 --dfts 0.8,1.2"));
   // expansion: a 10 mm plate heated on both faces is Ap/V = 200 1/m.
   CHECK(output("expansion --fire iso834 --end 1800 --section-factor 200 --dft 1mm") ==
         output("expansion --fire iso834 --end 1800 --steel 10 --dft 1"));
@@ -256,13 +263,18 @@ TEST_CASE("steel defaults to the intumescent multi-layer model and records its r
     REQUIRE(r.status == 0);
   }
   const std::string csv = test_support::read_file(dir / "default.csv");
-  CHECK(csv == test_support::read_file(dir / "multi.csv"));
-  CHECK_THAT(csv, ContainsSubstring("# intusph-analytic steel: model multi-layer, section factor "
-                                    "200 1/m, DFT 1 mm, fire iso834; steel reaches 550 C at 40.7 "
-                                    "min (band 31.4 to 50.8 min with the expansion model's 34.9 % "
+  CHECK(test_support::without_provenance(csv) ==
+        test_support::without_provenance(test_support::read_file(dir / "multi.csv")));
+  CHECK_THAT(csv, ContainsSubstring("# intusph-analytic steel: model multi-layer, layer heating "
+                                    "rate mean, section factor 200 1/m, DFT 1 mm, fire iso834; "
+                                    "steel reaches 550 C at 37.6 min (band 26.9 to 47.9 min with "
+                                    "the expansion model's 34.9 % "
                                     "error (MAPE against measured, table iso834); the steel "
                                     "temperatures have not been compared with measured records "
-                                    "here)\ntime_s,gas_C,steel_C\n"));
+                                    "here)\n# provenance: intusph "));
+  // The coating the steel saw: its expansion and conductivity beside the temperatures.
+  CHECK_THAT(csv, ContainsSubstring(
+                      "\ntime_s,gas_C,steel_C,expansion_ratio,coating_conductivity_W_per_mK\n"));
   CHECK_THAT(test_support::read_file(dir / "default.json"),
              ContainsSubstring("\"validation_table\": \"iso834\",\n  "
                                "\"steel_validated_against_measured\": false"));
@@ -271,11 +283,60 @@ TEST_CASE("steel defaults to the intumescent multi-layer model and records its r
   const auto at = json.find("\"time_to_limit_s\": ");
   REQUIRE(at != std::string::npos);
   const double t = std::stod(json.substr(at + 19));
-  CHECK(t / 60.0 == Catch::Approx(40.7).margin(0.05)); // the header's minutes
+  CHECK(t / 60.0 == Catch::Approx(37.6).margin(0.05)); // the header's minutes
+  CHECK_THAT(json, ContainsSubstring("\"layer_rate\": \"mean\""));
   // EN 1993 with a constant 0.1 W/(m K) is still there, by name.
   const auto en = test_support::run(tool + (dir / "en").string() + ".csv' --model en1993");
   CHECK_THAT(test_support::read_file(dir / "en.csv"),
              ContainsSubstring("model en1993, lambda 0.100000 W/(m K)"));
+}
+
+TEST_CASE("Every CSV intusph-analytic writes carries its provenance: version, commit, the "
+          "command line and each input file with its SHA-256",
+          "[analytic][provenance]") {
+  // The digest itself, on the FIPS 180-2 test vector "abc".
+  const auto dir = test_support::temp_dir("provenance");
+  test_support::write_file(dir / "abc.txt", "abc");
+  CHECK(sha256_of_file((dir / "abc.txt").string()) ==
+        "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  CHECK(sha256_of_file((dir / "missing.txt").string()).empty());
+
+  const std::string coating = std::string(INTUSPH_SOURCE_DIR) + "/analytic/data/coating.yaml";
+  const std::string coating_hash = sha256_of_file(coating);
+  REQUIRE(coating_hash.size() == 64);
+  const std::string steel = (dir / "steel.csv").string();
+  const std::string tool = std::string(INTUSPH_ANALYTIC_EXE);
+  REQUIRE(test_support::run(tool + " steel --end 1h -o '" + steel + "'").status == 0);
+  const std::string steel_hash = sha256_of_file(steel);
+  for (const auto& [args, input] : std::vector<std::pair<std::string, std::string>>{
+           {"patel", ""},
+           {"cell", ""},
+           {"fire iso834 --end 600", ""},
+           {"steel --end 1h --coating " + coating, coating + " sha256 " + coating_hash},
+           {"conductivity", "coating.yaml sha256 " + coating_hash},
+           {"inverse " + steel, steel + " sha256 " + steel_hash},
+           {"expansion --fire iso834 --end 1800", "tga_conversion.csv sha256 "},
+           {"insensitivity", "specimens.csv sha256 "},
+           {"screen " + coating + " --end 1h", coating + " sha256 " + coating_hash},
+           {"parametric --section-factors 200 --dfts 1 --fires iso834", "viscosity.csv sha256 "},
+           {"tables", "specimens.csv sha256 "}}) {
+    const std::string out = (dir / "out.csv").string();
+    const auto r = test_support::run(tool + " " + args + " -o '" + out + "'");
+    INFO(args << ": " << r.output);
+    REQUIRE(r.status == 0);
+    const std::string csv = test_support::read_file(out);
+    // One line, last in the leading comment block, just before the column header.
+    const auto at = csv.find("# provenance: intusph ");
+    REQUIRE(at != std::string::npos);
+    std::istringstream before(csv.substr(0, at));
+    for (std::string line; std::getline(before, line);)
+      CHECK(line.rfind('#', 0) == 0);
+    const std::string line = csv.substr(at, csv.find('\n', at) - at);
+    CHECK_THAT(line, ContainsSubstring("; command: intusph-analytic " + args + " -o " + out +
+                                       "; inputs: "));
+    CHECK_THAT(line, ContainsSubstring(input.empty() ? "; inputs: none" : input));
+    CHECK(csv[csv.find('\n', at) + 1] != '#');
+  }
 }
 
 TEST_CASE("expansion states its validation basis: the MAPE that tables reports for the closest "

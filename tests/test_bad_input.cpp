@@ -259,8 +259,10 @@ TEST_CASE("Command-line errors of every tool are one line and exit status 2; --h
       {sph + " RUN --threads 0", "--threads: expected a whole number of at least 1, got 0"},
       {sph + " RUN --steps -1", "--steps: expected a whole number of at least 0, got -1"},
       {sph + " RUN --diagnostics-every 0", "--diagnostics-every: expected a whole number of at"},
-      {analytic + " fire iso834 --every 0", "--every: expected a finite number above zero, got 0"},
-      {analytic + " patel --end inf", "--end: expected a finite number above zero, got inf"},
+      {analytic + " fire iso834 --every 0", "--every: expected a time above zero in s, or with its "
+                                            "unit (0.5ms, 90s, 120min, 2h), got 0"},
+      {analytic + " patel --end inf", "--end: expected a time above zero in s, or with its unit "
+                                      "(0.5ms, 90s, 120min, 2h), got inf"},
       {analytic + " steel --end 1e9", "--end: 1e+09 s (2.78e+05 h) is longer than the 6 h"},
       {analytic + " steel --end 1e9 --force", "--end / --dt: 1e+08 rows asked for, more than the"},
       // Physical quantities: a range check where one applies, and NaN / infinity refused in
@@ -270,7 +272,12 @@ TEST_CASE("Command-line errors of every tool are one line and exit status 2; --h
       {analytic + " patel --molar-mass 0", "--molar-mass: expected a finite number above zero"},
       {analytic + " steel --limit nan", "--limit: expected a finite number, got nan"},
       {analytic + " expansion --specimen B08ISO --cone -1", "--cone: expected a finite number >="},
-      {analytic + " parametric --dfts 1e308", "--dfts: expected values up to 100, got 1e+308"},
+      {analytic + " parametric --dfts 1e308", "--dfts: 1e+308 mm is outside the 0.05-20 mm"},
+      {analytic + " parametric --dfts 0.001", "--dfts: 0.001 mm is outside the 0.05-20 mm of an "
+                                              "intumescent coating (a bare number is in mm"},
+      {analytic + " parametric --dfts 1ft", "--dfts: expected thicknesses in mm (or with a unit"},
+      {analytic + " parametric --section-factors 5000", "--section-factors: 5000 1/m is outside"},
+      {analytic + " expansion --fire iso834 --end 1y", "--end: "},
   };
   for (const auto& [command, message] : errors) {
     const auto r = test_support::run(command);

@@ -28,6 +28,7 @@ using namespace intusph;
 using namespace intusph::analytic;
 using namespace intusph::materials;
 using Catch::Matchers::ContainsSubstring;
+using Catch::Matchers::StartsWith;
 
 namespace {
 XyTable constant(double value) {
@@ -80,6 +81,50 @@ TEST_CASE("The time to 550 C as a band: it brackets the point value and widens w
   CHECK(wide.high > narrow.high);
   CHECK(wide.point == narrow.point);
   CHECK_THROWS_AS(time_to_limit_band(coating, default_rates(), s, 550, 1.0), InputError);
+}
+
+TEST_CASE("The multi-layer steel with the mean layer heating rate does not depend on the time "
+          "step; the thesis's step rate (4.14) does",
+          "[analytic][steel][layer-rate]") {
+  const CoatingData coating = CoatingData::load("", "", "", "");
+  const ConductivityTable table = ConductivityTable::build(coating, default_rates());
+  const auto time_to_550 = [&](LayerRate rate, double dt) {
+    Scenario s;
+    s.fire = materials::FireCurve::named("iso834");
+    s.section_factor = 200;
+    s.dft = 1e-3;
+    s.expansion = false;
+    s.layer_rate = rate;
+    s.dt = dt;
+    s.end = 3600;
+    return materials::time_to_reach(steel_history(run_scenario(coating, table, s)), 550) / 60;
+  };
+  const double mean_10 = time_to_550(LayerRate::Mean, 10), mean_1 = time_to_550(LayerRate::Mean, 1);
+  const double step_10 = time_to_550(LayerRate::Step, 10), step_1 = time_to_550(LayerRate::Step, 1);
+  UNSCOPED_INFO("time to 550 C: mean " << mean_10 << " / " << mean_1 << " min at 10 / 1 s; step "
+                                       << step_10 << " / " << step_1 << " min");
+  // Converged in the step to 0.1 min (0.3 %); the step rate moved by 8 min (40.7 / 48.6).
+  CHECK(mean_10 == Catch::Approx(mean_1).margin(0.1));
+  CHECK(std::abs(step_10 - step_1) > 5.0);
+  // And smooth: the coating's conductivity changes by at most 5 % between 10 s steps once
+  // the char has formed (the step rate flickered by 2x).
+  Scenario s;
+  s.fire = materials::FireCurve::named("iso834");
+  s.section_factor = 200;
+  s.dft = 1e-3;
+  s.expansion = false;
+  s.layer_rate = LayerRate::Mean;
+  s.end = 3600;
+  const auto history = run_scenario(coating, table, s);
+  double worst = 0;
+  for (std::size_t k = 1; k < history.size(); ++k)
+    if (history[k].t > 900)
+      worst =
+          std::max(worst, std::abs(history[k].lambda_coating / history[k - 1].lambda_coating - 1));
+  UNSCOPED_INFO("largest step-to-step change of the conductivity after 15 min: " << worst);
+  CHECK(worst < 0.05);
+  CHECK(parse_layer_rate("mean") == LayerRate::Mean);
+  CHECK_THROWS_AS(parse_layer_rate("instant"), InputError);
 }
 
 TEST_CASE("Layer expansion at fixed temperature is the closed Amon & Denson cell",
@@ -169,8 +214,8 @@ TEST_CASE("Thesis finding: the expansion ratio falls as the heating rate rises (
   }
 }
 
-// Why Fig. 4.1 cannot be met by the tables' model (docs/fire-engineer.md): with 2.11 as printed the growth
-// is slowed by (S^3 - R^3)/S^3 = 1/E, so while the gas pressure is well above ambient
+// Why Fig. 4.1 cannot be met by the tables' model (docs/fire-engineer.md): with 2.11 as printed the
+// growth is slowed by (S^3 - R^3)/S^3 = 1/E, so while the gas pressure is well above ambient
 // dV_b/dt = 3 V_melt Pg / (4 eta) with Pg = n Rg T / V_b, i.e. d(V_b^2)/dt = (3/2) V_melt n Rg T
 // / eta, and at a heating rate r the time at each temperature is 1/r: E ~ r^(-1/2).
 TEST_CASE("The printed cell below gas saturation expands as heating rate^(-1/2)",
@@ -182,7 +227,8 @@ TEST_CASE("The printed cell below gas saturation expands as heating rate^(-1/2)"
   UNSCOPED_INFO("E " << E2 << " / " << E20 << " / " << E100 << " at 2 / 20 / 100 C/min");
   CHECK(E2 / E20 == Catch::Approx(std::sqrt(10.0)).epsilon(0.03));
   CHECK(E20 / E100 == Catch::Approx(std::sqrt(5.0)).epsilon(0.03));
-  // The shipped default is in this regime between 20 and 100 C/min (docs/fire-engineer.md: Fig. 4.1).
+  // The shipped default is in this regime between 20 and 100 C/min (docs/fire-engineer.md:
+  // Fig. 4.1).
   const HeatingCheck shipped = heating_check(defaults());
   CHECK(shipped.E20 / shipped.E100 == Catch::Approx(std::sqrt(5.0)).epsilon(0.05));
   CHECK_THAT(heating_line(shipped), ContainsSubstring("at 2 / 20 / 100 C/min; 100 C/min below 8"));
@@ -218,8 +264,8 @@ TEST_CASE("Thesis findings of Chapter 4: one- and multi-layer part in the fast f
           "conductivity is unsafe in the fast fire and safe in slow and smouldering fires",
           "[analytic][steel]") {
   // The one- against multi-layer finding holds with the physical reconstruction of the
-  // curves; with the fitted default it does not (docs/fire-engineer.md, Chapter 4: a miss, 0.4 C fast
-  // against 9.9 C slow). The ISO-conductivity finding holds with both (checked below).
+  // curves; with the fitted default it does not (docs/fire-engineer.md, Chapter 4: a miss, 0.4 C
+  // fast against 9.9 C slow). The ISO-conductivity finding holds with both (checked below).
   const CoatingData c = physical();
   const ConductivityTable table = ConductivityTable::build(c, default_rates());
   auto steel_end = [&](const std::string& fire, CoatingModel model) {
@@ -412,7 +458,8 @@ TEST_CASE("reconstruct: a short Levenberg-Marquardt fit lowers the misfit to the
   const auto dir = test_support::temp_dir("reconstruct");
   write_reconstruction(r, c, o, "intusph-analytic reconstruct --train cone50", dir.string());
   const std::string text = test_support::read_file(dir / "viscosity.csv");
-  CHECK_THAT(text, ContainsSubstring("# Written by: intusph-analytic reconstruct --train cone50"));
+  CHECK_THAT(text, StartsWith("# provenance: intusph "));
+  CHECK_THAT(text, ContainsSubstring("; command: intusph-analytic reconstruct --train cone50; "));
   CHECK_THAT(text, ContainsSubstring("training tables cone50; validated on cone65"));
   const XyTable back =
       XyTable::read_csv((dir / "viscosity.csv").string(), "temperature_C", "viscosity_Pa_s");

@@ -1,6 +1,7 @@
 """intusph-post on small runs made here: every subcommand writes its CSV and PNG, and the
 numbers in them agree with an independent reading of the solver's own output."""
 import csv
+import json
 import math
 import os
 import subprocess
@@ -379,6 +380,34 @@ class PostTests(unittest.TestCase):
             run(os.path.join(BIN, "intusph-analytic"), *command, "-o", path)
             run(os.path.join(BIN, "intusph-post"), "analytic", path, "-o", out)
             self.assertTrue(os.path.getsize(os.path.join(out, command[0] + ".png")) > 10000, command[0])
+        # The fire engineer's figures: each titled from the CSV's own lines, with the limit, its
+        # time and band read back from the steel CSV's first line.
+        from intusph_post import analytic_figures
+        steel = os.path.join(out, "steel.csv")
+        for command in (["steel", "--end", "1h", "--dft", "1mm", "--section-factor", "200"],
+                        ["fire", "iso834", "--end", "10min"], ["screen", os.path.join(SOURCE, "analytic", "data", "coating.yaml"), "--end", "1h"],
+                        ["patel"]):
+            path = os.path.join(out, command[0] + ".csv")
+            run(os.path.join(BIN, "intusph-analytic"), *command, "-o", path)
+            run(os.path.join(BIN, "intusph-post"), "analytic", path, "-o", out)
+            self.assertTrue(os.path.getsize(os.path.join(out, command[0] + ".png")) > 10000, command[0])
+        run(os.path.join(BIN, "intusph-analytic"), "inverse", steel, "-o", os.path.join(out, "inverse.csv"))
+        run(os.path.join(BIN, "intusph-post"), "analytic", os.path.join(out, "inverse.csv"), "-o", out)
+        info = intusph_post.analytic_header(steel)
+        self.assertEqual(info["kind"], "steel")
+        self.assertEqual(info["options"]["--section-factor"], "200")
+        limit, t, low, high = analytic_figures.limit_result(info)
+        with open(steel.replace(".csv", ".json")) as f:
+            summary = json.load(f)
+        self.assertEqual(limit, 550.0)
+        self.assertAlmostEqual(t, summary["time_to_limit_s"] / 60, delta=0.05)
+        self.assertAlmostEqual(low, summary["time_to_limit_band_s"][0] / 60, delta=0.05)
+        self.assertAlmostEqual(high, summary["time_to_limit_band_s"][1] / 60, delta=0.05)
+        # A CSV whose first line is its provenance (fire has no line of its own) still says
+        # which command wrote it.
+        self.assertEqual(intusph_post.analytic_kind(os.path.join(out, "fire.csv")), "fire")
+        self.assertEqual(analytic_figures.axis_label("radius_m"), "bubble radius (m)")
+        self.assertEqual(analytic_figures.legend_name("gas_C"), "gas (fire curve)")
         # The conductivity figure reads the long table: one curve per heating rate.
         rows = intusph_post.analytic_rows(os.path.join(out, "conductivity.csv"))
         self.assertEqual(sorted(intusph_post.group_by(rows, "rate_C_per_min")), ["100", "2"])

@@ -63,6 +63,16 @@ inline std::string read_file(const std::filesystem::path& file) {
   return s.str();
 }
 
+// An intusph-analytic output less its provenance line (which names the command line), for
+// comparing what two spellings of one input computed.
+inline std::string without_provenance(const std::string& csv) {
+  std::string out;
+  std::istringstream lines(csv);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("# provenance: ", 0) != 0) out += line + "\n";
+  return out;
+}
+
 #if defined(INTUSPH_GEN_EXE) && defined(INTUSPH_SPH_EXE)
 // Generates case_file into run_dir and runs the solver on it with solver_args: the result of
 // the generator if it failed, else the solver's.

@@ -70,9 +70,8 @@ public:
         ->check(finite_non_negative());
     patel->add_option("--shell-factor", shell,
                       "cell model growth factor: printed (2.11 as in the thesis) or reciprocal");
-    patel->add_option("--end", end, "end time, s (default 0.05)")->check(finite_positive());
-    patel->add_option("--every", every, "output interval, s (default 0.001)")
-        ->check(finite_positive());
+    add_time_option(patel, "--end", end, "end time (default 0.05 s)");
+    add_time_option(patel, "--every", every, "output interval (default 0.001 s)");
     patel
         ->add_option("--integrator", integrator,
                      "adaptive (Dormand-Prince 5(4)) or rk4 (fixed 1e-6 s, as the thesis)")
@@ -124,9 +123,8 @@ public:
                      "3: a spherical cell (default); 2: a cylindrical cell per unit depth, "
                      "S^2 = S0^2 + R^2 - R0^2 (docs/coating-expansion.md)")
         ->check(CLI::IsMember({2, 3}));
-    cell->add_option("--end", cell_end, "end time, s (default 0.05)")->check(finite_positive());
-    cell->add_option("--every", cell_every, "output interval, s (default 0.001)")
-        ->check(finite_positive());
+    add_time_option(cell, "--end", cell_end, "end time (default 0.05 s)");
+    add_time_option(cell, "--every", cell_every, "output interval (default 0.001 s)");
     cell->add_option("-o,--output", output, "CSV file (default: standard output)");
     app_ = cell;
   }

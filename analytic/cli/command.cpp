@@ -3,6 +3,7 @@
 #include "sph/io/command_line.hpp"
 #include "sph/io/error.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -57,15 +58,44 @@ void FireEngineerFlags::add_to(CLI::App* app, bool dft, bool section_factor, boo
                           "unless --force)")
         ->check(finite_positive());
   if (end)
-    app->add_option("--end", end_s,
-                    "end time, s; or with its unit: 120min, 2h (default " +
-                        std::to_string(static_cast<long>(end_s)) +
-                        " s; at most 6 h unless --force)")
-        ->transform(units({{"s", 1.0}, {"min", 60.0}, {"h", 3600.0}}, "TIME"))
-        ->check(finite_positive());
+    add_time_option(app, "--end", end_s,
+                    "end time (default " + std::to_string(static_cast<long>(end_s)) +
+                        " s; at most 6 h unless --force)");
   app->add_flag("--force", force,
                 "accept a DFT, section factor or duration outside the plausible "
                 "ranges");
+}
+
+void add_layer_rate_option(CLI::App* app, std::string& name) {
+  app->add_option("--layer-rate", name,
+                  "heating rate each coating layer reads its conductivity at: mean (since the "
+                  "start; independent of the step) or step (the thesis's 4.14, which makes the "
+                  "result depend on the step) (default " +
+                      name + ")")
+      ->check(CLI::IsMember({"step", "mean"}));
+}
+
+CLI::Option* add_time_option(CLI::App* app, const std::string& name, double& seconds,
+                             const std::string& text) {
+  // Parsed here rather than by CLI11's unit transform, whose message for a bad value
+  // ("inf unit not recognized") does not say what a time is.
+  const auto to_seconds = [](std::string& value) -> std::string {
+    const std::map<std::string, double> units{
+        {"", 1.0}, {"ms", 1e-3}, {"s", 1.0}, {"min", 60.0}, {"h", 3600.0}};
+    double number = 0;
+    const char* begin = value.c_str();
+    const auto [end, error] = std::from_chars(begin, begin + value.size(), number);
+    const auto unit = units.find(std::string(end, begin + value.size()));
+    if (error != std::errc() || unit == units.end() || !std::isfinite(number) || !(number > 0))
+      return "expected a time above zero in s, or with its unit (0.5ms, 90s, 120min, 2h), got " +
+             value.substr(0, 80);
+    char text[64];
+    std::snprintf(text, sizeof text, "%.17g", number * unit->second);
+    value = text;
+    return "";
+  };
+  return app->add_option(name, seconds, text + "; s, or with its unit: 0.5ms, 90s, 120min, 2h")
+      ->transform(CLI::Validator(to_seconds, "TIME"));
 }
 
 void FireEngineerFlags::check() const {
@@ -108,6 +138,51 @@ std::vector<double> parse_list(const std::string& text, const std::string& flag)
     out.push_back(v);
   }
   if (out.empty()) throw InputError(flag + ": expected at least one value");
+  return out;
+}
+
+std::vector<double> parse_dft_list_mm(const std::string& text, const std::string& flag,
+                                      bool force) {
+  std::vector<double> out;
+  std::stringstream s(text);
+  for (std::string item; std::getline(s, item, ',');) {
+    double value = 0;
+    const char* begin = item.c_str();
+    const auto [end, error] = std::from_chars(begin, begin + item.size(), value);
+    const std::string unit(end, begin + item.size());
+    const std::map<std::string, double> to_mm{
+        {"", 1.0}, {"mm", 1.0}, {"um", 1e-3}, {"cm", 10.0}, {"m", 1000.0}};
+    const auto factor = to_mm.find(unit);
+    if (error != std::errc() || factor == to_mm.end() || !(value > 0) || !std::isfinite(value))
+      throw InputError(flag + ": expected thicknesses in mm (or with a unit: 1mm, 1000um, " +
+                       "0.1cm, 0.001m) separated by commas, got '" + item.substr(0, 80) + "'");
+    out.push_back(value * factor->second);
+    if (!force && (out.back() < 0.05 || out.back() > 20.0)) {
+      char message[240];
+      std::snprintf(message, sizeof message,
+                    "%s: %g mm is outside the 0.05-20 mm of an intumescent coating%s (give "
+                    "--force to run it anyway)",
+                    flag.c_str(), out.back(),
+                    out.back() < 0.05 ? " (a bare number is in mm: 1 mm is 1, or 0.001m)" : "");
+      throw InputError(message);
+    }
+  }
+  if (out.empty()) throw InputError(flag + ": expected at least one value");
+  return out;
+}
+
+std::vector<double> parse_section_factor_list(const std::string& text, const std::string& flag,
+                                              bool force) {
+  std::vector<double> out = parse_list(text, flag);
+  for (double v : out)
+    if (!force && (v < 10.0 || v > 1000.0)) {
+      char message[200];
+      std::snprintf(message, sizeof message,
+                    "%s: %g 1/m is outside the 10-1000 1/m of steel sections (give --force to "
+                    "run it anyway)",
+                    flag.c_str(), v);
+      throw InputError(message);
+    }
   return out;
 }
 

@@ -3,6 +3,7 @@
 // whole (emit). The shared pieces: the material-data flags, number lists and the row limit.
 #pragma once
 
+#include "analytic/coated_steel.hpp"
 #include "analytic/coating.hpp"
 
 #include <CLI/CLI.hpp>
@@ -68,8 +69,24 @@ private:
   bool has_dft_ = false, has_section_factor_ = false, has_end_ = false;
 };
 
+// --layer-rate step|mean (coated_steel.hpp, LayerRate): `name` holds the default, which the
+// help line states.
+void add_layer_rate_option(CLI::App* app, std::string& name);
+
+// A positive time option in s that also takes its unit (0.5ms, 90s, 120min, 2h): the one
+// spelling of a time in every subcommand. `text` is the help line without the units.
+CLI::Option* add_time_option(CLI::App* app, const std::string& name, double& seconds,
+                             const std::string& text);
+
 // "a,b,c" as positive finite numbers; `flag` names the option in the error.
 std::vector<double> parse_list(const std::string& text, const std::string& flag);
+
+// "0.4,0.8mm,1200um" as DFTs in mm (a bare number is mm; um, cm and m convert), and
+// "333,200" as section factors in 1/m; each refused outside 0.05-20 mm or 10-1000 1/m as
+// FireEngineerFlags::check does, unless `force`.
+std::vector<double> parse_dft_list_mm(const std::string& text, const std::string& flag, bool force);
+std::vector<double> parse_section_factor_list(const std::string& text, const std::string& flag,
+                                              bool force);
 
 // A time series is written whole before it is renamed into place: refuse one of more than 10
 // million rows (a mistyped --end or --every) before spending memory on it.

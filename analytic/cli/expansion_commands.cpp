@@ -49,10 +49,9 @@ public:
                      "model (as the thesis's Chapter 3; the surface is then the fire's "
                      "temperature, or 3.6 with the steel's measured heat under the cone)")
         ->check(CLI::ExistingFile);
-    expansion
-        ->add_option("--end", expansion_end,
-                     "end time, s (default 7200 furnace, 3600 cone, or the steel record's end)")
-        ->check(finite_positive());
+    add_layer_rate_option(expansion, expansion_layer_rate);
+    add_time_option(expansion, "--end", expansion_end,
+                    "end time (default 7200 s furnace, 3600 s cone, or the steel record's end)");
     expansion->add_flag(
         "--hold-last", expansion_hold_last,
         "a tabulated fire that ends before --end holds its last temperature (refused otherwise)");
@@ -114,8 +113,10 @@ public:
       if (!specimen_id.empty()) {
         const Specimen sp = find_specimen(read_specimens(specimens_file), specimen_id);
         sc = specimen_scenario(sp);
-        label = "specimen " + sp.id + " (" + sp.heating + ", measured E " +
-                std::to_string(sp.measured_E) + ")";
+        char text[200];
+        std::snprintf(text, sizeof text, "specimen %s (%s, measured E %g)", sp.id.c_str(),
+                      sp.heating.c_str(), sp.measured_E);
+        label = text;
         heating = sp.heating;
       } else {
         quantities.check();
@@ -126,7 +127,9 @@ public:
           sc.cone_flux = cone_flux * 1e3;
           heating = cone_flux < 57.5 ? "cone50" : "cone65";
           sc.end = 3600;
-          label = "cone " + std::to_string(cone_flux) + " kW/m^2";
+          char text[80];
+          std::snprintf(text, sizeof text, "cone %g kW/m^2", cone_flux);
+          label = text;
         } else {
           sc.fire = heating_curve(expansion_fire);
           heating = expansion_fire;
@@ -137,6 +140,7 @@ public:
         throw InputError("--model: expected one-layer or multi-layer, got '" + expansion_model +
                          "'");
       sc.model = expansion_model == "one-layer" ? CoatingModel::OneLayer : CoatingModel::MultiLayer;
+      sc.layer_rate = parse_layer_rate(expansion_layer_rate);
       if (!steel_history.empty()) {
         sc.steel_record = read_steel_record(steel_history);
         sc.end = sc.steel_record->x.back();
@@ -153,8 +157,12 @@ public:
                     "validation: the expansion model's MAPE against the measured expansions of "
                     "table %s is %.1f %% (intusph-analytic tables)",
                     basis.table.c_str(), 100 * basis.mape);
-      csv << "# intusph-analytic expansion: " << label << ", profile " << to_string(coating.profile)
-          << ", " << expansion_model << "\n# " << validation << "\n";
+      char geometry[96];
+      std::snprintf(geometry, sizeof geometry, ", DFT %.4g mm, Ap/V %.4g 1/m", sc.dft * 1e3,
+                    sc.section());
+      csv << "# intusph-analytic expansion: " << label << geometry << ", profile "
+          << to_string(coating.profile) << ", " << expansion_model << ", layer heating rate "
+          << expansion_layer_rate << "\n# " << validation << "\n";
       csv << "time_s,fire_C,surface_C,steel_C,expansion_ratio,thickness_mm,lambda_eff_W_per_mK\n";
       double E_max = 1;
       for (const auto& r : history) {
@@ -171,7 +179,8 @@ public:
 private:
   CoatingFlags expansion_flags;
   std::string specimen_id, expansion_fire, specimens_file, steel_history,
-      expansion_model = "multi-layer";
+      expansion_model = "multi-layer",
+      expansion_layer_rate = "step"; // Chapter 3's tables, as the thesis ran them
   FireEngineerFlags quantities;
   double heating_rate = 0, cone_flux = 0, steel_mm = 10, expansion_end = 0, expansion_T_end = 900;
   bool expansion_hold_last = false;

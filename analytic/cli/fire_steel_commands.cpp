@@ -31,8 +31,8 @@ public:
         "curve", fire_name,
         "iso834 | hydrocarbon | smouldering | slow | fast | FILE.csv (header time_s or time_min, "
         "temperature_C or temperature_K)");
-    fire->add_option("--end", fire_end, "end time, s (default 7200)")->check(finite_positive());
-    fire->add_option("--every", fire_every, "interval, s (default 60)")->check(finite_positive());
+    add_time_option(fire, "--end", fire_end, "end time (default 7200 s)");
+    add_time_option(fire, "--every", fire_every, "interval (default 60 s)");
     fire->add_flag(
         "--hold-last", fire_hold_last,
         "a tabulated fire that ends before --end holds its last temperature (refused otherwise)");
@@ -54,6 +54,13 @@ private:
   double fire_end = 7200, fire_every = 60;
   bool fire_hold_last = false;
 };
+
+// A number as %g writes it (0.1, not std::to_string's 0.100000).
+std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
 
 class SteelCommand final : public Command {
 public:
@@ -90,6 +97,7 @@ public:
         "multi-layer (default) / one-layer: the coating's conductivity from its expansion "
         "(4.12-4.18; coating flags apply); en1993: the given --lambda (constant or table)");
     steel_flags.add_to(steel);
+    add_layer_rate_option(steel, layer_rate);
     steel->add_option("-o,--output", output, "CSV file (default: standard output)");
     app_ = steel;
   }
@@ -111,9 +119,10 @@ public:
       sc.end = problem.end;
       sc.hold_last = problem.hold_last;
       sc.model = steel_model == "one-layer" ? CoatingModel::OneLayer : CoatingModel::MultiLayer;
+      sc.layer_rate = parse_layer_rate(layer_rate);
       sc.expansion = false;
-      history = steel_history(
-          run_scenario(coating, ConductivityTable::build(coating, default_rates()), sc));
+      scenario_ = run_scenario(coating, ConductivityTable::build(coating, default_rates()), sc);
+      history = steel_history(scenario_);
       // The validation basis: the expansion model against the measured expansion of the
       // table closest to this fire, and that error carried into the steel (the band). It is
       // the shipped coating's; a coating file of the user's has no measured table.
@@ -164,14 +173,21 @@ public:
     const std::string model =
         steel_model == "en1993"
             ? "en1993, lambda " +
-                  (lambda_file.empty() ? std::to_string(lambda) + " W/(m K)" : lambda_file)
-            : steel_model;
+                  (lambda_file.empty() ? number_text(lambda) + " W/(m K)" : lambda_file)
+            : steel_model + ", layer heating rate " + layer_rate;
     csv << "# intusph-analytic steel: model " << model << ", section factor "
         << problem.section_factor << " 1/m, DFT " << quantities.dft_mm << " mm, fire " << steel_fire
         << "; " << result << "\n";
-    csv << "time_s,gas_C,steel_C\n";
-    for (const auto& s : history)
-      csv << s.t << "," << s.Tg << "," << s.Ts << "\n";
+    if (scenario_.empty()) {
+      csv << "time_s,gas_C,steel_C\n";
+      for (const auto& s : history)
+        csv << s.t << "," << s.Tg << "," << s.Ts << "\n";
+    } else { // the coating the steel saw: its expansion and conductivity
+      csv << "time_s,gas_C,steel_C,expansion_ratio,coating_conductivity_W_per_mK\n";
+      for (const auto& s : scenario_)
+        csv << s.t << "," << s.T_fire << "," << s.T_steel << "," << s.E_conduction << ","
+            << s.lambda_coating << "\n";
+    }
     std::fprintf(stderr, "%s\n", result);
     const auto quoted = [](const std::string& text) {
       std::string out = "\"";
@@ -182,7 +198,9 @@ public:
     std::ostringstream json;
     json.precision(10);
     json << "{\n  \"tool\": \"intusph-analytic steel\",\n  \"model\": \"" << steel_model
-         << "\",\n  \"fire\": " << quoted(steel_fire)
+         << "\",\n  \"layer_rate\": "
+         << (steel_model == "en1993" ? std::string("null") : "\"" + layer_rate + "\"")
+         << ",\n  \"fire\": " << quoted(steel_fire)
          << ",\n  \"section_factor_per_m\": " << problem.section_factor
          << ",\n  \"dft_mm\": " << quantities.dft_mm << ",\n  \"limit_C\": " << limit
          << ",\n  \"time_to_limit_s\": ";
@@ -209,8 +227,9 @@ private:
   materials::SteelProblem problem;
   std::string steel_fire = "iso834", lambda_file;
   double lambda = 0.1, limit = 550.0;
-  std::string steel_model = "multi-layer";
+  std::string steel_model = "multi-layer", layer_rate = "mean";
   std::string summary_, validation_table_;
+  std::vector<ScenarioSample> scenario_; // the multi- or one-layer run; empty under en1993
   double expansion_mape_ = 0;
   LimitBand band_;
   CoatingFlags steel_flags;
@@ -279,8 +298,8 @@ public:
     const auto rows = read_history(inverse_file);
     const auto lambda = en13381_inverse(rows[0], rows[1], rows[2], inverse_sf, inverse_dft,
                                         inverse_rho, inverse_cp);
-    csv << "# intusph-analytic inverse: EN 13381-4 (4.19), Ap/V " << inverse_sf << " 1/m, dft "
-        << inverse_dft << " m\n";
+    csv << "# intusph-analytic inverse: EN 13381-4 (4.19), Ap/V " << inverse_sf << " 1/m, DFT "
+        << quantities.dft_mm << " mm\n";
     csv << "time_s,mean_C,steel_C,lambda_W_per_mK\n";
     for (const auto& r : lambda)
       csv << r.t << "," << r.T_mean << "," << r.T_steel << "," << r.lambda << "\n";

@@ -27,9 +27,14 @@ public:
         "Chapter 4 study: section factors x DFT x fires; ISO-extracted conductivity elsewhere");
     parametric_flags.add_to(parametric);
     parametric->add_option("--section-factors", sf_text,
-                           "Ap/V values, 1/m (default 333,200,100,50: A-D)");
+                           "Ap/V values, 1/m (default 333,200,100,50: A-D; 10-1000 unless "
+                           "--force)");
     parametric->add_option("--dfts", dft_text,
-                           "coating thicknesses, mm (default 0.4,0.8,1.2,1.6,2.0)");
+                           "coating thicknesses, mm, or each with its unit: 0.4,800um,0.12cm "
+                           "(default 0.4,0.8,1.2,1.6,2.0; 0.05-20 mm unless --force)");
+    add_layer_rate_option(parametric, parametric_layer_rate);
+    parametric->add_flag("--force", parametric_force,
+                         "accept a DFT or section factor outside the plausible ranges");
     parametric->add_option("--fires", fires_text, "fires (default fast,iso834,slow,smouldering)");
     parametric->add_option("--limit", parametric_limit,
                            "steel temperature for the time column, C (default 550)");
@@ -39,20 +44,10 @@ public:
 
   void run(std::ostringstream& csv) override {
     const CoatingData coating = parametric_flags.load();
-    // Steel sections span Ap/V of about 10-1000 1/m and coatings a few mm at most.
-    const auto within = [](std::vector<double> values, double hi, const char* flag) {
-      for (double v : values)
-        if (v > hi) {
-          char text[160];
-          std::snprintf(text, sizeof text, "%s: expected values up to %g, got %g", flag, hi, v);
-          throw InputError(text);
-        }
-      return values;
-    };
     run_parametric(coating,
-                   within(parse_list(sf_text, "--section-factors"), 5000, "--section-factors"),
-                   within(parse_list(dft_text, "--dfts"), 100, "--dfts"), split_names(fires_text),
-                   parametric_limit, csv);
+                   parse_section_factor_list(sf_text, "--section-factors", parametric_force),
+                   parse_dft_list_mm(dft_text, "--dfts", parametric_force), split_names(fires_text),
+                   parametric_limit, csv, parse_layer_rate(parametric_layer_rate));
   }
 
 private:
@@ -60,6 +55,8 @@ private:
   std::string sf_text = "333,200,100,50", dft_text = "0.4,0.8,1.2,1.6,2.0",
               fires_text = "fast,iso834,slow,smouldering";
   double parametric_limit = 550;
+  bool parametric_force = false;
+  std::string parametric_layer_rate = "step"; // the thesis's study, as it ran it
 };
 
 class ScreenCommand final : public Command {
@@ -78,6 +75,7 @@ public:
     screen->add_flag(
         "--hold-last", screen_hold_last,
         "a tabulated fire that ends before --end holds its last temperature (refused otherwise)");
+    add_layer_rate_option(screen, screen_layer_rate);
     screen->add_option("-o,--output", output, "CSV file (default: standard output)");
     app_ = screen;
   }
@@ -85,7 +83,8 @@ public:
   void run(std::ostringstream& csv) override {
     quantities.check();
     run_screen(formulations, screen_fire, quantities.section_factor_per_m, quantities.dft_m(),
-               screen_limit, quantities.end_s, screen_hold_last, csv);
+               screen_limit, quantities.end_s, screen_hold_last, csv,
+               parse_layer_rate(screen_layer_rate));
   }
 
 private:
@@ -94,6 +93,7 @@ private:
   FireEngineerFlags quantities;
   double screen_limit = 550;
   bool screen_hold_last = false;
+  std::string screen_layer_rate = "mean";
 };
 
 class CalibrateCommand final : public Command {

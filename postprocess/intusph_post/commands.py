@@ -6,8 +6,8 @@ import os
 
 import numpy as np
 
-from . import plots
-from .runs import PostError, _sphysics_file, read_grid, analytic_kind, analytic_rows, case_name, conduction_setting, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
+from . import analytic_figures, plots
+from .runs import PostError, _sphysics_file, read_grid, analytic_array, analytic_header, analytic_rows, case_name, conduction_setting, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
 from .metrics import inactive_rows, plate_top, pressure_jump, rayleigh_hemisphere, rayleigh_plesset_speed
 
 
@@ -403,7 +403,7 @@ def radius(args):
     header = ["time_s", "radius_interface_m", "radius_volume_m"]
     ref = None
     if args.analytic:
-        ref = np.loadtxt(args.analytic, delimiter=",", skiprows=2, ndmin=2)
+        ref = analytic_array(args.analytic)
         theory = np.interp(t, ref[:, 0], ref[:, 1])
         rows = [r + [th] for r, th in zip(rows, theory)]
         header.append("radius_analytic_m")
@@ -417,7 +417,7 @@ def radius(args):
 
 def analytic_plot(args):
     """Figures for intusph-analytic CSV: the thesis's Chapter 3-4 figure types by command."""
-    kind = analytic_kind(args.csv)
+    info = analytic_header(args.csv)
     rows = analytic_rows(args.csv)
     if not rows:
         raise PostError(f"{args.csv}: no data rows")
@@ -427,7 +427,7 @@ def analytic_plot(args):
     image = os.path.join(d, os.path.splitext(os.path.basename(args.csv))[0] + ".png")
     columns = args.columns.split(",") if args.columns else None
     try:
-        plots.analytic_figure(kind, rows, header, columns, image)
+        analytic_figures.figure(info, rows, columns, image)
     except KeyError as e:
         raise PostError(f"{args.csv}: no column '{e.args[0]}' (columns: {', '.join(header)})")
     print(f"{args.csv} -> {image}")
@@ -559,7 +559,7 @@ def expansion(args):
                     raise PostError(f"{command[0]}: cannot run ({e.strerror}); give --bin or --no-analytic")
                 if out.returncode != 0:
                     raise PostError(f"intusph-analytic expansion failed: {out.stderr.strip().splitlines()[-1]}")
-                data = np.loadtxt(out.stdout.splitlines()[2:], delimiter=",", ndmin=2)
+                data = analytic_array(out.stdout.splitlines())
                 # The analytic heating starts at 20 C, the run at T0: the same temperature is
                 # the same state, and E is taken relative to the cells at T0 (where the run's
                 # nuclei start at the ambient pressure).

@@ -6,7 +6,7 @@ import os
 import numpy as np
 
 from . import plots
-from .runs import PostError, analytic_rows, column
+from .runs import PostError, analytic_array, analytic_rows, column
 from .metrics import chapter3_scores, chapter3_tables, hydrostatic_layer_error
 from .commands import compare_sphysics, decay, front, laplace, orifice, profile, radius, slice_images
 
@@ -52,7 +52,7 @@ def coating_rows(bindir, cases, runs, out, quick, solver):
     cell = os.path.join(out, "coating_cell_2d.csv")
     _tool(bindir, "intusph-analytic", "cell", "--dimension", "2", "--R0", "2e-4", "--S0", "5e-4", "--Pg0", "3",
           "--eta", "1000", "--sigma", "0", "--shell-factor", "reciprocal", "--end", end, "--every", "0.0005", "-o", cell)
-    ref = np.loadtxt(cell, delimiter=",", skiprows=2, ndmin=2)
+    ref = analytic_array(cell)
     t, R = np.atleast_1d(bubbles["time_s"]), np.atleast_1d(bubbles["equivalent_radius_m"])
     worst = float(np.abs(R[1:] / np.interp(t[1:], ref[:, 0], ref[:, 1]) - 1).max())
     rows.append(("Coating: one 2-D cell, closed bubble at 3 atm in 1000 Pa s, dx = R0 / 5", "2.9-2.11 (2-D)",
@@ -147,7 +147,7 @@ def report(args):
     for gas in ("closed", "constant_pressure"):
         csv_path = os.path.join(out, f"patel_{gas}.csv")
         _tool(bindir, "intusph-analytic", "patel", "--gas", gas, "-o", csv_path)
-        data = np.loadtxt(csv_path, delimiter=",", skiprows=2, ndmin=2)
+        data = analytic_array(csv_path)
         radii[gas] = data
     plots.patel(radii, os.path.join(out, "patel.png"))
     for gas, target in (("closed", 10.67), ("constant_pressure", 11.17)):
@@ -187,7 +187,7 @@ def report(args):
           "--gas-mass", repr(float(bubble["gas_mass"][0])), "--supply-mass", repr(inserted), "--supply-time", "0.05",
           "--eta", "10", "--sigma", "0.5", "--end", "0.05", "--every", "0.001", "-o", patel)
     radius(argparse.Namespace(run=run, analytic=patel, output=out))
-    ref = np.loadtxt(patel, delimiter=",", skiprows=2, ndmin=2)
+    ref = analytic_array(patel)
     window = (bubble["time"] >= 0.01 - 1e-9) & (bubble["time"] <= 0.05 + 1e-6)
     theory = np.interp(bubble["time"][window], ref[:, 0], ref[:, 1])
     worst = max(np.abs(bubble[name][window] / theory - 1).max() for name in ("radius_interface", "radius_volume"))

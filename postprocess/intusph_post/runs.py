@@ -3,6 +3,7 @@ phases every tool reads from the run, never a default that fits one case), the S
 formats, and writing CSV and PNG outputs."""
 import csv
 import os
+import re
 import xml.etree.ElementTree as ET
 
 import math
@@ -114,12 +115,55 @@ def write_csv(path, header, rows):
     os.replace(tmp, path)
 
 
-def analytic_kind(path):
-    """The intusph-analytic command that wrote a CSV, from its first header line."""
+def analytic_header(path):
+    """What an intusph-analytic CSV says about itself in its '#' lines: kind (the subcommand),
+    first (the command's own first line, after 'intusph-analytic KIND: '), lines (every
+    comment line after its '# '), command (the command line of the provenance line) and
+    options (that command line's --flag value pairs)."""
+    import shlex
+    lines = []
     with open(path) as f:
-        first = f.readline()
-    words = first.split()
-    return words[2].rstrip(":") if len(words) > 2 and words[1] == "intusph-analytic" else ""
+        for line in f:
+            if not line.startswith("#"):
+                break
+            lines.append(line[1:].strip())
+    info = {"kind": "", "first": "", "lines": lines, "command": "", "options": {}}
+    for line in lines:
+        m = re.match(r"intusph-analytic (\S+?): (.*)", line)
+        if m and not info["kind"]:
+            info["kind"], info["first"] = m.group(1), m.group(2)
+        m = re.match(r"provenance: .*?; command: (.*?); inputs: ", line)
+        if m:
+            info["command"] = m.group(1)
+    try:
+        words = shlex.split(info["command"])
+    except ValueError:
+        words = info["command"].split()
+    if not info["kind"] and len(words) > 1 and words[0].endswith("intusph-analytic"):
+        info["kind"] = words[1]
+    for k, word in enumerate(words):
+        if word.startswith("--"):
+            value = words[k + 1] if k + 1 < len(words) and not words[k + 1].startswith("--") else True
+            info["options"][word] = value
+    return info
+
+
+def analytic_kind(path):
+    """The intusph-analytic command that wrote a CSV: from its first line, or its provenance."""
+    return analytic_header(path)["kind"]
+
+
+def analytic_array(source):
+    """An intusph-analytic CSV's numbers as a 2-D array: its '#' lines (the command's own
+    lines and the provenance line) and the column header skipped. source is a path or the
+    CSV's lines."""
+    if isinstance(source, str):
+        with open(source) as f:
+            lines = f.read().splitlines()
+    else:
+        lines = list(source)
+    body = [line for line in lines if line and not line.startswith("#")]
+    return np.loadtxt(body[1:], delimiter=",", ndmin=2)
 
 
 def analytic_rows(path):

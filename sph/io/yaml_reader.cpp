@@ -1,4 +1,5 @@
 #include "sph/io/yaml_reader.hpp"
+#include "sph/io/input_record.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -272,6 +273,7 @@ YamlValue load_yaml_file(const std::string& file,
                          const std::vector<std::pair<std::string, std::string>>& overrides) {
   try {
     YAML::Node root = YAML::LoadFile(file);
+    record_input_file(file);
     for (const auto& [path, text] : overrides)
       apply_override(root, path, text);
     return YamlValue(root, file, "");
