@@ -371,6 +371,35 @@ class PostTests(unittest.TestCase):
         self.assertAlmostEqual(float(rows[-1]["theory"]), np.exp(-16 * np.pi ** 2 / 100), places=12)
         self.assertTrue(os.path.getsize(os.path.join(out, "decay.png")) > 10000)
 
+    def test_readme_fire_engineer_walkthrough(self):
+        # The README's three commands, run as written (build/bin/ is this build's), and the
+        # statement the README quotes is the one the first prints.
+        with open(os.path.join(SOURCE, "README.md")) as f:
+            readme = f.read()
+        block = readme.split("<!-- walkthrough: fire-engineer")[1].split("<!-- end walkthrough -->")[0]
+        commands = [line for line in block.split("```")[1].splitlines()[1:] if line.strip()]
+        self.assertEqual(len(commands), 3)
+        folder = os.path.join(self.tmp, "walkthrough")
+        os.makedirs(folder)
+        printed = []
+        for line in commands:
+            words = line.split()
+            words[0] = os.path.join(os.path.abspath(BIN), os.path.basename(words[0]))
+            out = subprocess.run(words, cwd=folder, capture_output=True, text=True)
+            self.assertEqual(out.returncode, 0, line + "\n" + out.stderr)
+            printed.append(out.stdout + out.stderr)
+        statement = next(text for text in printed[0].splitlines() if text.startswith("steel reaches"))
+        quoted = " ".join(readme.split("its band, and what it is validated against:")[1].split("```")[1].split())
+        self.assertEqual(" ".join(statement.split()), quoted)
+        self.assertIn("band", statement)
+        self.assertIn("have not been compared with measured records", statement)
+        self.assertTrue(os.path.getsize(os.path.join(folder, "steel.png")) > 10000)
+        self.assertTrue(os.path.exists(os.path.join(folder, "steel.json")))
+        # The band's error is the tables' iso834 row.
+        mape = statement.split("model's ")[1].split(" %")[0]
+        row = next(text for text in printed[2].splitlines() if text.startswith("iso834 "))
+        self.assertEqual(row.split()[3], mape + "%")
+
     def test_chapter_3_4_figures(self):
         out = os.path.join(self.tmp, "chapter34")
         os.makedirs(out, exist_ok=True)

@@ -99,7 +99,9 @@ def steel(rows, info, path):
     if t_limit is not None:
         if low is not None or high is not None:
             ax.axvspan(low if low is not None else t[0], high if high is not None else t[-1],
-                       color="C3", alpha=0.12, label="band: the expansion model's error")
+                       color="C3", alpha=0.12,
+                       label=f"band {low if low is not None else t[0]:.1f}-"
+                             f"{high if high is not None else t[-1]:.1f} min: the expansion model's error")
         ax.axvline(t_limit, color="C3", lw=1)
         ax.annotate(f"{limit:g} C at {t_limit:.1f} min", (t_limit, limit), xytext=(6, -16),
                     textcoords="offset points", color="C3")
