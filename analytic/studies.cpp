@@ -101,6 +101,18 @@ void run_parametric(const CoatingData& coating, const std::vector<double>& sfs,
       << to_string(layer_rate)
       << ") against the ISO 834 conductivity of EN 13381-4 (4.19) applied with 4.8; -1: not "
          "reached in 4 h\n";
+  // What the prediction can claim, per fire: the expansion model against measured on the
+  // closest table, and no steel record.
+  csv << "# validation: the expansion model's MAPE against measured, by the table closest to "
+         "each fire:";
+  for (std::size_t k = 0; k < fires.size(); ++k) {
+    const ValidationBasis basis = expansion_validation(fires[k]);
+    char text[96];
+    std::snprintf(text, sizeof text, "%s %s %.1f %%", k == 0 ? "" : ",", fires[k].c_str(),
+                  100 * basis.mape);
+    csv << text;
+  }
+  csv << "; the steel temperatures have not been compared with measured records here\n";
   csv << "section_factor_per_m,dft_mm,fire,t_limit_multilayer_min,t_limit_iso_lambda_min,"
          "steel60_multilayer_C,steel60_iso_lambda_C\n";
   int unsafe = 0, conservative = 0;

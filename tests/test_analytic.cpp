@@ -288,7 +288,7 @@ TEST_CASE("steel defaults to the intumescent multi-layer model and records its r
   // EN 1993 with a constant 0.1 W/(m K) is still there, by name.
   const auto en = test_support::run(tool + (dir / "en").string() + ".csv' --model en1993");
   CHECK_THAT(test_support::read_file(dir / "en.csv"),
-             ContainsSubstring("model en1993, lambda 0.100000 W/(m K)"));
+             ContainsSubstring("model en1993, lambda 0.1 W/(m K)"));
 }
 
 TEST_CASE("Every CSV intusph-analytic writes carries its provenance: version, commit, the "

@@ -257,6 +257,10 @@ public:
         ConductivityTable::build(coating, parse_list(rates_text, "--rates"), conductivity_T_end);
     csv << "# intusph-analytic conductivity: uniform heating, E_max = " << table.max_expansion()
         << ", profile-free (uniform temperature)\n";
+    csv << "# validation: no measured expansion under uniform heating; the expansion model's MAPE "
+           "against the measured expansions of the fire tests is printed per table by "
+           "intusph-analytic tables, and the char conductivity has not been compared with "
+           "measured conductivities here\n";
     csv << "rate_C_per_min,temperature_C,expansion_ratio,apparent_W_per_mK,effective_W_per_mK\n";
     for (const auto& r : table.rows())
       csv << r.rate << "," << r.T << "," << r.E << "," << r.apparent << "," << r.effective << "\n";
