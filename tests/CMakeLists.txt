@@ -73,3 +73,9 @@ add_test(NAME mpi_ranks_match_one_process
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(mpi_ranks_match_one_process PROPERTIES LABELS "mpi" TIMEOUT 900
                      ENVIRONMENT "PYTHON=${INTUSPH_PYTHON}")
+# Every option that changes a neighbour pass, in a pairwise design of nine small cells, on
+# 2 and 3 ranks against one process, bit for bit (tests/mpi/option_matrix.sh; about 80 s).
+add_test(NAME mpi_option_matrix
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/option_matrix.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(mpi_option_matrix PROPERTIES LABELS "mpi" TIMEOUT 900
+                     ENVIRONMENT "PYTHON=${INTUSPH_PYTHON}")

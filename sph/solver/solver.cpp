@@ -458,7 +458,7 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
     }
     if (prm_.density_filter.type != DensityFilterType::None && prm_.density_filter.interval > 0 &&
         step_ % prm_.density_filter.interval == 0)
-      pipeline_.filter_density(s_, cells_, scratch_);
+      pipeline_.filter_density(s_, cells_, scratch_, halo()); // the slab edges see their ghosts
     if (opt_.sphysics_output && schedule_.energy_row_due(time_, dt_))
       outputs_.energy_row(s_, time_);
     if (opt_.diagnostics_every > 0 && step_ % opt_.diagnostics_every == 0) diagnostics_row();
