@@ -156,6 +156,10 @@ SphysicsCase read_sphysics_answers(const std::string& file, std::size_t max_part
   from_this_line({ix::viscosity_value});
   d[ix::vorticity] = in.next_int("vorticity printing");
   from_this_line({ix::vorticity});
+  // The original writes VORT_nnnn files of its own vorticity pass; intusph writes none, so
+  // the option is refused rather than silently ignored.
+  if (d.integer(ix::vorticity) != 0)
+    in.unsupported("vorticity printing (VORT_nnnn files; answer 0)");
   const int eos = in.next_int("equation of state");
   d[ix::eos] = eos;
   from_this_line({ix::eos, ix::rho0, ix::gamma, ix::te0});
@@ -164,7 +168,13 @@ SphysicsCase read_sphysics_answers(const std::string& file, std::size_t max_part
   if (eos == 2)
     in.unsupported("equation of state 2 (ideal gas: the original generator leaves B = 0 and "
                    "writes non-finite densities)");
-  if (eos != 1 && eos != 3) in.unsupported("equation of state " + std::to_string(eos));
+  // Morris: the original sets its sound speed cs0 only for Tait (getdata_2D), so under EoS 3
+  // cs0 is 0, every pressure is 0 and the fluid falls freely. intusph would run a real
+  // Morris fluid instead, which the original never ran: refused, as the ideal gas is.
+  if (eos == 3)
+    in.unsupported("equation of state 3 (Morris: the original sets no sound speed for it, so "
+                   "its pressures are all 0)");
+  if (eos != 1) in.unsupported("equation of state " + std::to_string(eos));
   gen.h_SWL = in.next_real4("maximum depth h_SWL");
   in.require(std::isfinite(gen.h_SWL) && gen.h_SWL > 0.0f, "a positive depth h_SWL");
   from_this_line({ix::h_swl});

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <filesystem>
 #include <regex>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace intusph;
@@ -239,6 +240,8 @@ TEST_CASE("Answer-file refusals name the answer line, and the ideal gas is refus
       {answer_lines(1, 1, 1, 1, 0), "answers.txt:5:", "kernel correction 1"},
       {answer_lines(1, 2, 0, 1, 1), "answers.txt:36:", "Riemann solver"},
       {answer_lines(1, 1, 0, 2, 0), "answers.txt:9:", "equation of state 2 (ideal gas"},
+      // Morris: the original's pressures are all 0 (no sound speed); vorticity: no VORT files.
+      {answer_lines(1, 1, 0, 3, 0), "answers.txt:9:", "equation of state 3 (Morris"},
   };
   // Values the original generator accepts but no run can use, and sizes no machine holds.
   const auto edited = [&](int line, const std::string& value) {
@@ -254,8 +257,29 @@ TEST_CASE("Answer-file refusals name the answer line, and the ideal gas is refus
       {edited(30, "-1,0.0005"), "answers.txt:30:", "expected a positive tmax"},
       {edited(27, "0.02,2.5"), "answers.txt:27-28:", "expected a region inside the 0..2"},
       {edited(17, "1e-6,1e-6"), "answers.txt:17:", "raise it with --max-particles"},
+      {edited(8, "1"), "answers.txt:8:", "vorticity printing (VORT_nnnn files; answer 0)"},
   };
   refusals.insert(refusals.end(), values.begin(), values.end());
+  // The same two refused in an INDAT the solver is given directly, on the INDAT's line.
+  {
+    const fs::path dir = test_support::temp_dir("refusal-indat");
+    REQUIRE(generate(answer_lines(1, 1, 0, 1, 0), dir).status == 0);
+    fs::remove(dir / "run" / "params.yaml"); // the solver then reads the SPHysics files
+    const std::string indat = test_support::read_file(dir / "run" / "INDAT");
+    for (const auto& [entry, message] : std::vector<std::pair<int, std::string>>{
+             {44, "INDAT:44: vorticity printing"}, {10, "INDAT:10: equation of state 3 (Morris"}}) {
+      std::istringstream lines(indat);
+      std::string edited_indat, line;
+      for (int n = 1; std::getline(lines, line); ++n)
+        edited_indat += (n == entry ? std::string(entry == 10 ? "3" : "1") : line) + "\n";
+      test_support::write_file(dir / "run" / "INDAT", edited_indat);
+      const auto r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" +
+                                       (dir / "run").string() + "' --steps 1");
+      INFO(r.output);
+      CHECK(r.status == 2);
+      CHECK_THAT(r.output, ContainsSubstring(message));
+    }
+  }
   int k = 0;
   for (const auto& refusal : refusals) {
     for (const char* format : {"sphysics", "native"}) {

@@ -93,12 +93,15 @@ Params params_from_indat(const Indat& d, int dimension, const std::string& sourc
   case 2:
     water.eos = EosType::IdealGas;
     break;
-  case 3:
-    water.eos = EosType::Morris;
+  case 3: // the original sets cs0 only for Tait: under Morris its pressures are all 0
+    unsupported(indat::eos, "equation of state 3 (Morris: the original sets no sound speed for "
+                            "it, so its pressures are all 0)");
     break;
   default:
     unsupported(indat::eos, "equation of state " + std::to_string(d.integer(indat::eos)));
   }
+  if (d.integer(indat::vorticity) != 0) // the original's VORT_nnnn files: intusph writes none
+    unsupported(indat::vorticity, "vorticity printing (VORT_nnnn files; 0)");
   water.rho0 = d[indat::rho0];
   water.gamma = d[indat::gamma];
   water.B = d[indat::B];
