@@ -119,6 +119,22 @@ TEST_CASE("Every kernel integrates to one in 2-D and 3-D and its gradient is dW/
   check_gradient_matches_derivative(kernels::Gaussian<3>(h));
 }
 
+TEST_CASE("Kernel gradient correction applies where the original's does: |det M| > 0.01 and "
+          "each diagonal entry of the symmetrised M above 0.25",
+          "[kernels][sphysics][quick]") {
+  using M2 = Eigen::Matrix2d;
+  CHECK(gradient_correction_applies(M2::Identity().eval()));
+  // The first particle the earlier test (|det M| > 1e-6 max|M|^2) corrected and the original
+  // did not: M22 = 0.2498.
+  CHECK_FALSE(gradient_correction_applies((M2() << 1.0, 0.0, 0.0, 0.2498).finished()));
+  CHECK(gradient_correction_applies((M2() << 1.0, 0.0, 0.0, 0.2502).finished()));
+  // Diagonals fine, determinant not: 0.3 * 0.3 - 0.29 * 0.29 = 0.0059.
+  CHECK_FALSE(gradient_correction_applies((M2() << 0.3, 0.29, 0.29, 0.3).finished()));
+  CHECK(gradient_correction_applies(Eigen::Matrix3d::Identity().eval()));
+  CHECK_FALSE(
+      gradient_correction_applies((Eigen::Matrix3d() << 1, 0, 0, 0, 1, 0, 0, 0, 0.2).finished()));
+}
+
 TEST_CASE(
     "Divergence of a linear velocity field: close on a lattice, exact with gradient correction",
     "[kernels][interactions][quick]") {

@@ -10,6 +10,7 @@
 #include "sph/physics/particle_state.hpp"
 #include "sph/physics/phase_table.hpp"
 #include "sph/physics/time_step.hpp"
+#include "sph/solver/schedule.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch_approx.hpp>
@@ -291,4 +292,47 @@ TEST_CASE("Answer-file refusals name the answer line, and the ideal gas is refus
       CHECK_FALSE(fs::exists(dir / "run"));
     }
   }
+}
+
+TEST_CASE("The SPHysics clock is REAL*4 as the original's: 400 fixed steps of 5e-5 read "
+          "0.020000052, 2,400 steps end a 0.12 s run, and a fixed dt's DT rows are zeros",
+          "[sphysics][defects][sph][quick]") {
+  Params::Time time;
+  time.output_interval = 0.01;
+  time.first_output = 0;
+  OutputSchedule clock(time, true), physical(time, false);
+  double t = 0, dt = static_cast<float>(5e-5), t_physical = 0, dt_physical = dt;
+  long steps = 0;
+  while (clock.before_end(t, 0.12)) {
+    clock.advance(t, dt, dt, dt);
+    physical.advance(t_physical, dt_physical, dt_physical, dt_physical);
+    if (++steps == 400) {
+      CHECK(static_cast<float>(t) == 0.020000052f);
+      CHECK(t_physical == Catch::Approx(0.0199999995).epsilon(1e-9)); // a double sum
+    }
+  }
+  CHECK(steps == 2400);
+  // The answer file above runs a fixed dt of 5e-4 s: its DT rows carry the time and zeros,
+  // as the original's (which never calls its time-step routine then).
+  const fs::path dir = test_support::temp_dir("fixed-dt");
+  REQUIRE(generate(answer_lines(1, 1, 0, 1, 0), dir).status == 0);
+  const auto r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + (dir / "run").string() +
+                                   "' --sphysics-output --quiet");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::istringstream rows(test_support::read_file(dir / "run" / "sphysics" / "DT"));
+  std::string line;
+  std::getline(rows, line); // the header
+  int checked = 0;
+  while (std::getline(rows, line)) {
+    std::istringstream cells(line);
+    double when = 0, dt1 = 1, dt2 = 1, dt_new = 1;
+    cells >> when >> dt1 >> dt2 >> dt_new;
+    CHECK(when > 0);
+    CHECK(dt1 == 0.0);
+    CHECK(dt2 == 0.0);
+    CHECK(dt_new == 0.0);
+    ++checked;
+  }
+  CHECK(checked >= 2);
 }

@@ -4,7 +4,10 @@
 // so that gradients of linear fields are exact on any particle arrangement. Without it the
 // SPH divergence of a smooth velocity field is biased on a strained lattice, by an amount set
 // by the strain rather than the spacing. Fluid particles are corrected over all their
-// neighbours; boundary particles keep L = I. A singular M leaves L = I.
+// neighbours; boundary particles keep L = I. As the original (ac_KGC_2D), M is symmetrised
+// first, and corrected only where it is well conditioned: |det M| > 0.01 and every diagonal
+// entry above 0.25 in magnitude (M is I on a full support, so the thresholds are absolute).
+// Elsewhere, e.g. at a free surface or in a splash, L = I. The 3-D path applies the same test.
 #pragma once
 
 #include "sph/physics/cell_list.hpp"
@@ -32,6 +35,15 @@ inline void kernel_gradient(const Real* L, Real F, const Real* dx, Real* grad) {
   }
 }
 
+// The original's test on the symmetrised M (ac_KGC_2D): invert only a well-conditioned M.
+template <class Matrix> bool gradient_correction_applies(const Matrix& symmetric) {
+  using Real = typename Matrix::Scalar;
+  bool ok = std::fabs(symmetric.determinant()) > Real(0.01);
+  for (int a = 0; a < symmetric.rows(); ++a)
+    ok = ok && std::fabs(symmetric(a, a)) > Real(0.25);
+  return ok;
+}
+
 template <int Dim, class Kernel, class Real>
 void compute_gradient_correction(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
                                  const Kernel& kernel) {
@@ -46,11 +58,8 @@ void compute_gradient_correction(ParticleState<Dim, Real>& s, const CellList<Dim
         M.noalias() -=
             (s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2))) * r * r.transpose();
       });
-      // Closed-form inverse of the small matrix; near-singular (a particle with too few
-      // neighbours, e.g. isolated in a splash) keeps L = I.
-      const Real scale = M.cwiseAbs().maxCoeff();
-      if (scale > 0 && std::fabs(M.determinant()) > Real(1e-6) * std::pow(scale, Dim))
-        L = M.inverse();
+      const Matrix symmetric = Real(0.5) * (M + M.transpose());
+      if (gradient_correction_applies(symmetric)) L = symmetric.inverse();
     }
     for (int a = 0; a < Dim; ++a)
       for (int b = 0; b < Dim; ++b)

@@ -6,7 +6,11 @@
 // skipped, not written late). The SPHysics clock reproduces the original exactly, with its
 // quirks: it advances time by the *new* step, decides at the start of a step whether the
 // state after it is written, writes ENERGY rows on its own counter, and (see
-// breakdown_checks.hpp) deactivates particles that leave instead of stopping.
+// breakdown_checks.hpp) deactivates particles that leave instead of stopping. Its clock is
+// REAL*4, as the original's time, dt, tmax, out, trec_ini and grab_E are (implicit typing):
+// the time is summed, compared and tested against the end in single precision, so that
+// after 400 fixed steps of 5e-5 it reads 0.020000052 as the original's does, not the
+// 0.0199999995 of a double sum (which wrote every snapshot a step late and ran one step more).
 #pragma once
 
 #include "sph/io/params.hpp"
@@ -26,14 +30,26 @@ public:
 
   // Called before each step, at the step's start time.
   void begin_step(double time) {
-    sphysics_output_due_ = (time - first_) - interval_ * snapshots_ >= interval_;
+    if (sphysics_clock_) { // (time-trec_ini)-out*ngrab.ge.out, in REAL*4
+      const float t = static_cast<float>(time), first = static_cast<float>(first_),
+                  out = static_cast<float>(interval_);
+      sphysics_output_due_ = (t - first) - out * static_cast<float>(snapshots_) >= out;
+    } else {
+      sphysics_output_due_ = (time - first_) - interval_ * snapshots_ >= interval_;
+    }
+  }
+
+  // Whether the run goes on at `time` (do while (time.lt.tmax) under the SPHysics clock).
+  bool before_end(double time, double end) const {
+    return sphysics_clock_ ? static_cast<float>(time) < static_cast<float>(end) : time < end;
   }
 
   // After the step: the clock moves on; dt becomes the next step's.
   void advance(double& time, double& dt, double dt_used, double next_dt) const {
     if (sphysics_clock_) {
       dt = next_dt;
-      time += dt; // SPHysics advances the clock by the new step
+      // SPHysics advances the clock by the new step, time=time+dt in REAL*4.
+      time = static_cast<double>(static_cast<float>(time) + static_cast<float>(dt));
     } else {
       time += dt_used;
       dt = next_dt;
@@ -62,6 +78,16 @@ public:
   // SPHysics's ENERGY rows: one when the energy counter has passed output_interval (and at
   // the first output time), counted in the new dt.
   bool energy_row_due(double time, double dt) {
+    if (sphysics_clock_) { // grab_E, time and trec_ini are REAL*4
+      if (static_cast<float>(energy_clock_) > static_cast<float>(interval_) ||
+          static_cast<float>(time) == static_cast<float>(first_)) {
+        energy_clock_ = 0;
+        return true;
+      }
+      energy_clock_ =
+          static_cast<double>(static_cast<float>(energy_clock_) + static_cast<float>(dt));
+      return false;
+    }
     if (energy_clock_ > interval_ || time == first_) {
       energy_clock_ = 0;
       return true;

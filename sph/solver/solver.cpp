@@ -302,7 +302,10 @@ private:
 
   void sphysics_part(const std::string& name) {
     if (!opt_.sphysics_output) return;
-    on_whole_set([&] { outputs_.sphysics_part(s_, name, step_, time_, dt_, last_estimate_); });
+    // Under a fixed dt the original never calls its time-step routine: its DT rows carry the
+    // time and zeros.
+    const DtEstimate estimate = prm_.time.variable_dt ? last_estimate_ : DtEstimate{};
+    on_whole_set([&] { outputs_.sphysics_part(s_, name, step_, time_, dt_, estimate); });
   }
 
   void summary(const std::string& reason, const std::string& message) {
@@ -437,7 +440,8 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
   RunSummary result;
   result.particles = global_particles_;
 
-  while (time_ < end && !(opt_.max_steps >= 0 && step_ - start_step >= opt_.max_steps)) {
+  while (schedule_.before_end(time_, end) &&
+         !(opt_.max_steps >= 0 && step_ - start_step >= opt_.max_steps)) {
     schedule_.begin_step(time_);
     dt_used_ = dt_;
     used_limit_ = step_ == 0 && !opt_.restart ? DtLimit::Initial : next_limit_;
@@ -479,7 +483,7 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
   const double wall = seconds_since(start);
   // The checkpoint comes first, so that a continuation is the same as an uninterrupted run.
   write_checkpoint();
-  const bool finished = time_ >= end;
+  const bool finished = !schedule_.before_end(time_, end);
   // The final state as a last snapshot (after the checkpoint: the reorder cannot touch it).
   if (finished && opt_.write_vtu && !outputs_.written_at(time_))
     snapshot(schedule_.index() + 1, false);

@@ -21,14 +21,23 @@ cells=[
  ('c13_leakytank_wendland_none_pc_art_bcc','wendland','none',0,'pc','art',0.1,'bcc',(1.0,0.8),0.02,[(0.02,0.98,0.02,0.5)],0.5,10,0.2,0.92,0.14,0.01),
  ('c12_tank_wendland_mls_sym_art_bcc','wendland','mls',30,'sym','art',0.3,'bcc',(2.2,1.2),0.025,[(0.025,2.175,0.025,0.3)],0.3,20,0.2,1.0,0.5,0.05),
 ]
-for (name,k,f,fe,s,v,vv,l,box,dx,regions,hswl,coef,cfl,hc,tmax,out) in cells:
+# The option paths the first thirteen leave out (issue 31), each with an extra: kernel
+# gradient correction, a fixed dt, and periodicity in x on both lattices.
+extra_cells=[
+ (('c14_column_wendland_kgc_pc_art_sc','wendland','none',0,'pc','art',0.1,'sc',(1.6,1.0),0.02,[(0.02,0.5,0.02,0.6)],0.6,12,0.2,0.92,0.2,0.02), {'kgc':2}),
+ (('c15_column_cubic_fixeddt_sym_art_sc','cubic','shepard',30,'sym','art',0.1,'sc',(1.2,0.8),0.02,[(0.02,0.4,0.02,0.5)],0.5,12,0.2,0.92,0.12,0.01), {'dt':'5e-05,0'}),
+ (('c16_periodic_wendland_none_pc_art_sc','wendland','none',0,'pc','art',0.1,'sc',(1.0,0.6),0.02,[(0.0,1.0,0.02,0.2),(0.0,0.3,0.2,0.4)],0.4,12,0.2,0.92,0.2,0.02), {'periodic':1}),
+ (('c17_periodic_quadratic_mls_pc_art_bcc','quadratic','mls',20,'pc','art',0.1,'bcc',(1.0,0.6),0.02,[(0.0,1.0,0.02,0.2),(0.0,0.3,0.2,0.4)],0.4,12,0.2,1.0,0.2,0.02), {'periodic':1}),
+]
+cells=[(c,{}) for c in cells]+extra_cells
+for (name,k,f,fe,s,v,vv,l,box,dx,regions,hswl,coef,cfl,hc,tmax,out),extra in cells:
     a=[]
     a.append('0                       Starting option: 0=new')
     a.append(f'{K[k]}                       Kernel: 1=gaussian, 2=quadratic, 3=cubic, 5=Wendland')
     a.append(f'{S[s]}                       Time-stepping: 1=predictor-corrector, 3=symplectic')
     a.append(f'{F[f]}                       Density filter: 0=none, 1=Shepard, 2=MLS')
     if F[f]>0: a.append(f'{fe}                      ndt_FilterPerform')
-    a.append('0                       Kernel correction: 0=none')
+    a.append(f"{extra.get('kgc',0)}                       Kernel correction: 0=none" + (", 2=gradient (KGC)" if 'kgc' in extra else ""))
     a.append(f'{V[v]}                       Viscosity: 1=artificial, 2=laminar')
     a.append(f'{vv:g}                     Viscosity value (alpha or kinematic viscosity)')
     a.append('0                       Vorticity printing')
@@ -42,7 +51,7 @@ for (name,k,f,fe,s,v,vv,l,box,dx,regions,hswl,coef,cfl,hc,tmax,out) in cells:
     a.append(f'{box[0]:g},{box[1]:g}                 Box LX,LZ')
     a.append(f'{dx:g},{dx:g}             Spacing dx,dz')
     a.append('0                       Floor inclination beta')
-    a.append('0,0,0                   Periodic X,Y,Z')
+    a.append(f"{extra.get('periodic',0)},0,0                   Periodic X,Y,Z")
     for what in ('wall','obstacle','wavemaker','gate','floating body'):
         a.append(f'0                       Add {what}')
     a.append('2                       Initial conditions: 2=filled regions')
@@ -54,7 +63,7 @@ for (name,k,f,fe,s,v,vv,l,box,dx,regions,hswl,coef,cfl,hc,tmax,out) in cells:
     a.append(f'{tmax:g},{out:g}               tmax, out')
     a.append('0.                      Initial time of output')
     a.append('0.0005,1.0,-1.0         Detailed recording: out_detail, start, end (off)')
-    a.append('0.0001,1                dt, i_var_dt')
+    a.append(f"{extra.get('dt','0.0001,1'):<24}dt, i_var_dt")
     a.append(f'{cfl:g}                     CFL number')
     a.append(f'{hc:g}                    h = coefficient*sqrt(dx*dx+dz*dz)')
     a.append('0                       Riemann solver: 0=none')
