@@ -432,6 +432,7 @@ SphysicsCase read_sphysics_answers(const std::string& file, std::size_t max_part
                             : n < nb ? ParticleKind::MovingBoundary
                                      : ParticleKind::Fluid);
   out.params = sphysics::params_from_indat(d, 2, file);
+  sphysics::apply_periodic_window(out.params, out.particles);
   out.params.phases[0].fluid_particles = np - nb;
   return out;
 }

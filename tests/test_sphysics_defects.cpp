@@ -3,6 +3,7 @@
 // correction, where check_limits leaves a deactivated particle and what it prints, and the
 // answer-file refusals (the line they name, the ideal gas). The same behaviours are checked
 // against the original's own output by the reference matrix (tests/sphysics_matrix.sh).
+#include "sph/io/particles.hpp"
 #include "sph/io/sphysics_format.hpp"
 #include "sph/physics/cell_list.hpp"
 #include "sph/physics/interactions.hpp"
@@ -335,4 +336,32 @@ TEST_CASE("The SPHysics clock is REAL*4 as the original's: 400 fixed steps of 5e
     ++checked;
   }
   CHECK(checked >= 2);
+}
+
+TEST_CASE("A periodic x answer file wraps over the original's window: the boundary particles' "
+          "x range plus vnorm_mass dx (LX + dx/2 on SC, LX shifted by dx/2 on BCC)",
+          "[sphysics][defects][quick]") {
+  Params prm;
+  prm.periodic = {true, false, false};
+  prm.spacing = 0.02;
+  prm.domain_min = {0, 0, 0}, prm.domain_max = {1.0, 0, 0.6};
+  ParticleSet p;
+  p.dimension = 2;
+  for (int k = 0; k < 50; ++k) // a floor of boundary particles at x = 0.01 .. 0.99 (+ 1.0)
+    p.push_back(0.01 + 0.02 * k, 0, 0, 0, 0, 0, 1000, 0, 0.4, 0, ParticleKind::FixedBoundary);
+  p.push_back(1.0, 0, -0.01, 0, 0, 0, 1000, 0, 0.4, 0, ParticleKind::FixedBoundary);
+  p.push_back(1.5, 0, 0.1, 0, 0, 0, 1000, 0, 0.4, 0, ParticleKind::Fluid); // not counted
+  Params sc = prm;
+  sphysics::apply_periodic_window(sc, p);
+  CHECK(sc.domain_min[0] == static_cast<double>(0.01f));
+  CHECK(sc.domain_max[0] == static_cast<double>(1.0f + 0.02f));
+  Params bcc = prm;
+  bcc.lattice = LatticeType::BodyCentredCubic;
+  sphysics::apply_periodic_window(bcc, p);
+  CHECK(bcc.domain_max[0] == static_cast<double>(1.0f + 0.5f * 0.02f));
+  // Not periodic: the domain stands.
+  Params closed = prm;
+  closed.periodic = {false, false, false};
+  sphysics::apply_periodic_window(closed, p);
+  CHECK(closed.domain_max[0] == 1.0);
 }

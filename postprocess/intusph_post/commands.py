@@ -7,7 +7,7 @@ import os
 import numpy as np
 
 from . import analytic_figures, plots
-from .runs import PostError, _sphysics_file, read_grid, analytic_array, analytic_header, analytic_rows, case_name, conduction_setting, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
+from .runs import PostError, _sphysics_file, periodic_period_x, read_grid, analytic_array, analytic_header, analytic_rows, case_name, conduction_setting, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
 from .metrics import inactive_rows, plate_top, pressure_jump, rayleigh_hemisphere, rayleigh_plesset_speed
 
 
@@ -32,6 +32,14 @@ def compare_sphysics(args):
     our_order = sorted(our_snaps, key=lambda n: our_snaps[n][0])
     rows, first = [], None
     threshold = args.threshold * box
+    # A particle that crossed a periodic seam in one code and not (yet) in the other is one
+    # period apart: positions are compared through their nearest periodic image.
+    period = periodic_period_x(indat, read_part(_sphysics_file(ref, "IPART"), 7)) if _sphysics_file(ref, "IPART") else None
+
+    def gap_x(xa, xb):
+        d = xa - xb
+        return d - period * np.round(d / period) if period else d
+
     for name in names:
         a = read_part(os.path.join(ours_dir, name), 7)
         b = read_part(_sphysics_file(ref, name), 7)
@@ -41,8 +49,8 @@ def compare_sphysics(args):
         lost_a = inactive_rows(our_lost, our_order, name) if our_log else set(fluid[(a[nb:, 2] == 0) & (a[nb:, 3] == 0)])
         lost_b = inactive_rows(ref_lost, ref_order, name) if ref_log else set(fluid[(b[nb:, 2] == 0) & (b[nb:, 3] == 0)])
         active = np.array(sorted(set(fluid) - lost_a - lost_b), dtype=int)
-        dpos_all = np.hypot(a[nb:, 0] - b[nb:, 0], a[nb:, 1] - b[nb:, 1])
-        dpos = np.hypot(a[active, 0] - b[active, 0], a[active, 1] - b[active, 1])
+        dpos_all = np.hypot(gap_x(a[nb:, 0], b[nb:, 0]), a[nb:, 1] - b[nb:, 1])
+        dpos = np.hypot(gap_x(a[active, 0], b[active, 0]), a[active, 1] - b[active, 1])
         dvel = np.hypot(a[active, 2] - b[active, 2], a[active, 3] - b[active, 3])
         drho = np.abs(a[:, 4] - b[:, 4])
         dp = np.abs(a[:, 5] - b[:, 5])
@@ -51,8 +59,8 @@ def compare_sphysics(args):
         flags = []
         if it_a >= 0 and it_b >= 0 and it_a != it_b:
             flags.append("step")
-        # The clocks are summed in REAL*4 there and double here: only a gap of half a mean
-        # step or more means the snapshots belong to different steps.
+        # The printed times are rounded: only a gap of half a mean step or more means the
+        # snapshots belong to different steps.
         if it_b > 0 and np.isfinite(t_a) and abs(t_a - t_b) > 0.5 * t_b / it_b:
             flags.append("time")
         if lost_a != lost_b:
@@ -79,14 +87,14 @@ def compare_sphysics(args):
     if first is not None:
         name, row, a, b = first
         print(f"first divergence past {threshold:.3g} m: {name}, IPART row {row + 1} "
-              f"({np.hypot(a[row, 0] - b[row, 0], a[row, 1] - b[row, 1]):.3e} m apart); "
+              f"({np.hypot(gap_x(a[row, 0], b[row, 0]), a[row, 1] - b[row, 1]):.3e} m apart); "
               f"it and its neighbours within 2h = {2 * indat['h']:.4g} m in the original:")
-        r2 = (b[:, 0] - b[row, 0]) ** 2 + (b[:, 1] - b[row, 1]) ** 2
+        r2 = gap_x(b[:, 0], b[row, 0]) ** 2 + (b[:, 1] - b[row, 1]) ** 2
         near = np.argsort(r2)[: int(np.sum(r2 < (2 * indat["h"]) ** 2))]
         print("    row  kind       x_ref        z_ref    |dx| (m)    |du| (m/s)   rho_ref    drho       p_ref       dp")
         for j in near:
             print(f"  {j + 1:5d}  {'fluid' if j >= nb else 'wall ':5s}  {b[j, 0]:11.6f}  {b[j, 1]:11.6f}  "
-                  f"{math.hypot(a[j, 0] - b[j, 0], a[j, 1] - b[j, 1]):10.3e}  {math.hypot(a[j, 2] - b[j, 2], a[j, 3] - b[j, 3]):10.3e}  "
+                  f"{math.hypot(gap_x(a[j, 0], b[j, 0]), a[j, 1] - b[j, 1]):10.3e}  {math.hypot(a[j, 2] - b[j, 2], a[j, 3] - b[j, 3]):10.3e}  "
                   f"{b[j, 4]:9.3f}  {a[j, 4] - b[j, 4]:9.2e}  {b[j, 5]:10.2f}  {a[j, 5] - b[j, 5]:9.2e}")
     if args.check:
         failures = []

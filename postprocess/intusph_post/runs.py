@@ -211,7 +211,21 @@ def read_indat(folder):
     v = _open_text(path).read().split()
     if len(v) < 47:
         raise PostError(f"{path}: {len(v)} values, expected 47")
-    return {"vlx": float(v[18]), "vlz": float(v[20]), "h": float(v[24]), "np": int(v[25]), "nb": int(v[26])}
+    return {"vlx": float(v[18]), "vlz": float(v[20]), "h": float(v[24]), "np": int(v[25]), "nb": int(v[26]),
+            "periodic_x": int(float(v[5])) == 1, "lattice": int(float(v[8])), "dx": float(v[21])}
+
+
+def periodic_period_x(indat, initial):
+    """The original's period along x (getdata_2D): from the smallest boundary x to the largest
+    plus vnorm_mass dx (1 on SC, 0.5 on BCC), in REAL*4; None when x is not periodic or there
+    are no boundary rows. initial: the run's IPART rows (x in the first column)."""
+    nb = indat["nb"]
+    if not indat["periodic_x"] or nb == 0:
+        return None
+    x = initial[:nb, 0].astype(np.float32)
+    vnorm = np.float32(0.5 if indat["lattice"] == 2 else 1.0)
+    top = np.float32(x.max() + vnorm * np.float32(indat["dx"]))
+    return float(top) - float(x.min())
 
 
 def read_sphysics_log(path):

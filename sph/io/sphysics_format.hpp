@@ -111,6 +111,13 @@ void write_matlabin(const Indat& data, const std::string& file);
 
 // INDAT -> native parameters (documented mapping; see README "SPHysics input").
 Params params_from_indat(const Indat& data, int dimension, const std::string& source);
+
+// The original's periodic window along x (getdata_2D): from the smallest boundary-particle x
+// to the largest plus vnorm_mass dx (vnorm_mass 1 on SC, 0.5 on BCC), in REAL*4 as the
+// original computes it. On SC that is a period of LX + dx/2, on BCC LX shifted by dx/2, not
+// the domain's [0, LX). Sets prm.domain_min/max along x when x is periodic; `particles` are
+// the run's (boundary particles first or not: the kind says which).
+void apply_periodic_window(Params& prm, const ParticleSet& particles);
 // Native parameters -> INDAT, for the options SPHysics has.
 Indat indat_from_params(const Params& params);
 

@@ -10,6 +10,21 @@
 
 namespace intusph::sphysics {
 
+void apply_periodic_window(Params& prm, const ParticleSet& particles) {
+  if (!prm.periodic[0]) return;
+  float lo = 3.0e38f, hi = -3.0e38f;
+  bool any = false;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (particles.kind[i] == static_cast<std::uint8_t>(ParticleKind::Fluid)) continue;
+    const float x = static_cast<float>(particles.x[i]);
+    lo = std::min(lo, x), hi = std::max(hi, x), any = true;
+  }
+  if (!any) return; // no boundary particles: the domain's own window stands
+  const float vnorm_mass = prm.lattice == LatticeType::BodyCentredCubic ? 0.5f : 1.0f;
+  prm.domain_min[0] = static_cast<double>(lo);
+  prm.domain_max[0] = static_cast<double>(hi + vnorm_mass * static_cast<float>(prm.spacing));
+}
+
 int indat_dimension(const Indat& data) {
   return (data[indat::vly] == 0.0 && data[indat::dy] == 0.0) ? 2 : 3;
 }

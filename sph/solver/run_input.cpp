@@ -83,6 +83,7 @@ RunInput load_run(const std::string& run_dir) {
         (dir / "IPART").string(), dimension, in.params.total_particles,
         in.params.fixed_boundary_particles + in.params.moving_boundary_particles,
         in.params.fixed_boundary_particles);
+    sphysics::apply_periodic_window(in.params, in.particles);
     in.sphysics_clock = true;
   } else {
     throw InputError(run_dir + ": neither params.yaml (intusph-gen) nor INDAT (SPHysics) found");

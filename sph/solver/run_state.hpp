@@ -66,15 +66,20 @@ template <int Dim> struct PeriodicBox {
     return axis;
   }
 
+  // A deactivated particle stays where check_limits put it (the trash point), as in the
+  // original, which never moves it again.
   template <class State> void wrap(State& s) const {
     for (int d = 0; d < Dim; ++d) {
       if (!periodic[d]) continue;
       const double lo = lower[d], length = upper[d] - lower[d];
-      for (double& x : s.x[d])
-        if (x < lo)
-          x += length;
-        else if (x >= lo + length)
-          x -= length;
+      auto& x = s.x[d];
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        if (s.kind[i] == kInactive) continue;
+        if (x[i] < lo)
+          x[i] += length;
+        else if (x[i] >= lo + length)
+          x[i] -= length;
+      }
     }
   }
 };

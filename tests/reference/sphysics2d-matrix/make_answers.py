@@ -27,7 +27,7 @@ extra_cells=[
  (('c14_column_wendland_kgc_pc_art_sc','wendland','none',0,'pc','art',0.1,'sc',(1.6,1.0),0.02,[(0.02,0.5,0.02,0.6)],0.6,12,0.2,0.92,0.2,0.02), {'kgc':2}),
  (('c15_column_cubic_fixeddt_sym_art_sc','cubic','shepard',30,'sym','art',0.1,'sc',(1.2,0.8),0.02,[(0.02,0.4,0.02,0.5)],0.5,12,0.2,0.92,0.12,0.01), {'dt':'5e-05,0'}),
  (('c16_periodic_wendland_none_pc_art_sc','wendland','none',0,'pc','art',0.1,'sc',(1.0,0.6),0.02,[(0.0,1.0,0.02,0.2),(0.0,0.3,0.2,0.4)],0.4,12,0.2,0.92,0.2,0.02), {'periodic':1}),
- (('c17_periodic_quadratic_mls_pc_art_bcc','quadratic','mls',20,'pc','art',0.1,'bcc',(1.0,0.6),0.02,[(0.0,1.0,0.02,0.2),(0.0,0.3,0.2,0.4)],0.4,12,0.2,1.0,0.2,0.02), {'periodic':1}),
+ (('c17_periodic_wendland_mls_pc_art_bcc','wendland','mls',20,'pc','art',0.1,'bcc',(1.0,0.6),0.02,[(0.0,1.0,0.02,0.2),(0.0,0.3,0.2,0.4)],0.4,12,0.2,1.0,0.2,0.02), {'periodic':1}),
 ]
 cells=[(c,{}) for c in cells]+extra_cells
 for (name,k,f,fe,s,v,vv,l,box,dx,regions,hswl,coef,cfl,hc,tmax,out),extra in cells:
