@@ -131,6 +131,14 @@ SphysicsCase read_sphysics_answers(const std::string& file, std::size_t max_part
 
   d[ix::restart] = in.next_int("starting option");
   from_this_line({ix::restart});
+  // 1 and 3 continue an old run from its RESTART file, which intusph does not read (its own
+  // continuation is intusph-sph --restart); 2 is a new run with checkpoints, as 0 here.
+  if (d.integer(ix::restart) == 1 || d.integer(ix::restart) == 3)
+    in.unsupported("starting option " + std::to_string(d.integer(ix::restart)) +
+                   " (restarting an old run from its RESTART file; start a new run, 0, and "
+                   "continue it with intusph-sph --restart)");
+  if (d.integer(ix::restart) != 0 && d.integer(ix::restart) != 2)
+    in.require(false, "a starting option of 0 or 2 (a new run)");
   d[ix::kernel] = in.next_int("kernel");
   from_this_line({ix::kernel});
   d[ix::algorithm] = in.next_int("time-stepping algorithm");

@@ -260,6 +260,10 @@ TEST_CASE("Answer-file refusals name the answer line, and the ideal gas is refus
       {edited(27, "0.02,2.5"), "answers.txt:27-28:", "expected a region inside the 0..2"},
       {edited(17, "1e-6,1e-6"), "answers.txt:17:", "raise it with --max-particles"},
       {edited(8, "1"), "answers.txt:8:", "vorticity printing (VORT_nnnn files; answer 0)"},
+      {edited(1, "1"), "answers.txt:1:", "starting option 1 (restarting an old run"},
+      {edited(1, "3"), "answers.txt:1:", "starting option 3 (restarting an old run"},
+      {edited(1, "5"), "answers.txt:1:", "expected a starting option of 0 or 2"},
+      {edited(32, "0.0005,0.0,0.001"), "answers.txt:32:", "detailed recording (DETPART_nnnn"},
   };
   refusals.insert(refusals.end(), values.begin(), values.end());
   // The same two refused in an INDAT the solver is given directly, on the INDAT's line.

@@ -115,6 +115,17 @@ Params params_from_indat(const Indat& d, int dimension, const std::string& sourc
   default:
     unsupported(indat::eos, "equation of state " + std::to_string(d.integer(indat::eos)));
   }
+  if (d.integer(indat::restart) == 1 || d.integer(indat::restart) == 3) // reads RESTART
+    unsupported(indat::restart, "restart option " + std::to_string(d.integer(indat::restart)) +
+                                    " (continuing an old run from its RESTART file; use "
+                                    "intusph-sph --restart)");
+  // Detailed recording writes DETPART_nnnn files between its start and end; intusph writes
+  // none, so a window that meets the run is refused (the shipped answer files switch it off
+  // with a start after the end).
+  if (d[indat::t_sta_det] <= d[indat::t_end_det] && d[indat::t_sta_det] <= d[indat::tmax] &&
+      d[indat::t_end_det] >= 0.0)
+    unsupported(indat::t_sta_det, "detailed recording (DETPART_nnnn files; switch it off with a "
+                                  "start after the end, e.g. 0.0005,1.0,-1.0)");
   if (d.integer(indat::vorticity) != 0) // the original's VORT_nnnn files: intusph writes none
     unsupported(indat::vorticity, "vorticity printing (VORT_nnnn files; 0)");
   water.rho0 = d[indat::rho0];
