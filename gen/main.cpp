@@ -191,6 +191,12 @@ int main(int argc, char** argv) {
       if (!overrides.empty())
         throw InputError("--set overrides keys of a case.yaml, not of an SPHysics answer file");
       gen::SphysicsCase sc = gen::read_sphysics_answers(answers_file, max_particles);
+      if (sc.coincident > 0)
+        std::fprintf(stderr,
+                     "intusph-gen: warning: %s: %zu fluid particles sit on another (the original "
+                     "fills every region from the floor up, so overlapping regions hold them "
+                     "twice); they run, but their separation starts from round-off\n",
+                     answers_file.c_str(), sc.coincident);
       particles = std::move(sc.particles);
       prm = sc.params;
       prm.case_name = std::filesystem::path(answers_file).stem().string();

@@ -2,6 +2,7 @@
 
 #include "sph/io/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -441,6 +442,12 @@ SphysicsCase read_sphysics_answers(const std::string& file, std::size_t max_part
                                      : ParticleKind::Fluid);
   out.params = sphysics::params_from_indat(d, 2, file);
   sphysics::apply_periodic_window(out.params, out.particles);
+  std::vector<std::pair<double, double>> fluid;
+  for (std::size_t n = nb; n < np; ++n)
+    fluid.emplace_back(gen.xp[n], gen.zp[n]);
+  std::sort(fluid.begin(), fluid.end());
+  for (std::size_t n = 1; n < fluid.size(); ++n)
+    out.coincident += fluid[n] == fluid[n - 1];
   out.params.phases[0].fluid_particles = np - nb;
   return out;
 }

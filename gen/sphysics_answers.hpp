@@ -20,6 +20,11 @@ struct SphysicsCase {
   sphysics::Indat indat;
   ParticleSet particles;
   Params params;
+  // Fluid particles at the very position of another: the original fills every region from
+  // the floor up, so regions that overlap hold particles twice. It runs them (as intusph
+  // does), but their separation then starts from round-off, and with a kernel whose gradient
+  // does not vanish at r = 0 (quadratic) the two codes part from the first steps.
+  std::size_t coincident = 0;
 };
 
 // max_particles: refuse (naming the spacing line) a box estimated above this many particles.

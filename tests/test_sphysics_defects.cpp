@@ -266,6 +266,17 @@ TEST_CASE("Answer-file refusals name the answer line, and the ideal gas is refus
       {edited(32, "0.0005,0.0,0.001"), "answers.txt:32:", "detailed recording (DETPART_nnnn"},
   };
   refusals.insert(refusals.end(), values.begin(), values.end());
+  // Overlapping regions: the original fills each from the floor up, so the overlap holds
+  // its particles twice. Accepted as the original does, with a warning.
+  {
+    const fs::path dir = test_support::temp_dir("overlap");
+    const auto r = generate(edited(29, "1   answer\n0.02,0.2   answer\n0.02,0.1   answer\n0"), dir);
+    INFO(r.output);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.output, ContainsSubstring("fluid particles sit on another"));
+    const auto plain = generate(answer_lines(1, 1, 0, 1, 0), test_support::temp_dir("no-overlap"));
+    CHECK_THAT(plain.output, !ContainsSubstring("sit on another"));
+  }
   // The same two refused in an INDAT the solver is given directly, on the INDAT's line.
   {
     const fs::path dir = test_support::temp_dir("refusal-indat");
