@@ -729,3 +729,44 @@ TEST_CASE("A run computes the same trajectory with or without its VTU and SPHysi
   const std::string rows = read_text(dir / "all" / "bubble.csv");
   CHECK(std::count(rows.begin(), rows.end(), '\n') == 7); // header, t = 0 and five outputs
 }
+
+TEST_CASE("A run from scratch removes the snapshots an earlier run left, so its folder holds only "
+          "the files its PVD lists; --restart keeps them",
+          "[solver][outputs][quick]") {
+  const auto dir = test_support::temp_dir("rerun");
+  const fs::path run = dir / "run";
+  const std::string sph = std::string(INTUSPH_SPH_EXE) + " '" + run.string() + "' ";
+  auto r = test_support::generate_and_run(source("cases/taylor_green_2d/case.yaml"), run,
+                                          "--set spacing=0.05 --set time.output_interval=0.002",
+                                          "--end 0.02 --sphysics-output");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const auto count = [&](const fs::path& folder, const std::string& prefix) {
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(folder))
+      n += e.path().filename().string().rfind(prefix, 0) == 0;
+    return n;
+  };
+  const std::size_t first = count(run / "output", "PART_");
+  REQUIRE(first > 2);
+  // Again from scratch, shorter: fewer snapshots, and nothing of the first run beside them.
+  r = test_support::run(sph + "--quiet --end 0.005 --sphysics-output");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, ContainsSubstring("a run from scratch: removed"));
+  const std::string pvd = test_support::read_file(run / "output" / "particles.pvd");
+  std::size_t in_pvd = 0;
+  for (std::size_t at = pvd.find("file=\""); at != std::string::npos;
+       at = pvd.find("file=\"", at + 1))
+    ++in_pvd;
+  CHECK(count(run / "output", "PART_") == in_pvd);
+  CHECK(in_pvd < first);
+  CHECK(count(run / "sphysics", "PART_") < first);
+  // A continuation keeps what the run wrote.
+  const std::size_t before = count(run / "output", "PART_");
+  r = test_support::run(sph + "--quiet --restart --end 0.01");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.output, !ContainsSubstring("removed"));
+  CHECK(count(run / "output", "PART_") >= before);
+}

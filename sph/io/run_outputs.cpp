@@ -94,8 +94,39 @@ RunOutputs<Dim, Real>::RunOutputs(OutputSelection selection, const Params& prm)
     gravity_[d] = prm.gravity[static_cast<std::size_t>(ax[d])];
 }
 
-template <int Dim, class Real> void RunOutputs<Dim, Real>::open(bool restart) {
-  if (!root()) return; // rank 0 writes every file but the snapshot pieces
+namespace {
+// The snapshot files of an earlier run: output/PART_nnnn.vtu and .pvtu, their pieces,
+// particles.pvd, last_good.vtu; sphysics/PART_nnnn and EPART.
+std::size_t remove_earlier_snapshots(const fs::path& output, const fs::path& sphysics) {
+  std::size_t removed = 0;
+  std::error_code ec;
+  const auto sweep = [&](const fs::path& dir, auto&& ours) {
+    if (!fs::is_directory(dir, ec)) return;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (entry.is_regular_file(ec) && ours(name) && fs::remove(entry.path(), ec)) ++removed;
+    }
+  };
+  const auto snapshot = [](const std::string& name) {
+    const bool part = name.rfind("PART_", 0) == 0;
+    const auto ends = [&](const std::string& tail) {
+      return name.size() > tail.size() &&
+             name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+    };
+    return (part && (ends(".vtu") || ends(".pvtu"))) || name == "particles.pvd" ||
+           name == "last_good.vtu";
+  };
+  sweep(output, snapshot);
+  sweep(output / "pieces", [](const std::string& name) { return name.rfind("PART_", 0) == 0; });
+  sweep(sphysics,
+        [](const std::string& name) { return name.rfind("PART_", 0) == 0 || name == "EPART"; });
+  return removed;
+}
+} // namespace
+
+template <int Dim, class Real> std::size_t RunOutputs<Dim, Real>::open(bool restart) {
+  if (!root()) return 0; // rank 0 writes every file but the snapshot pieces
+  const std::size_t removed = restart ? 0 : remove_earlier_snapshots(output_dir(), sphysics_dir());
   if (selection_.vtu) fs::create_directories(output_dir());
   if (selection_.vtu && MpiWorld::get().distributed())
     fs::create_directories(output_dir() / "pieces");
@@ -105,7 +136,7 @@ template <int Dim, class Real> void RunOutputs<Dim, Real>::open(bool restart) {
   if (!diagnostics_) throw OutputError(file.string() + ": cannot write");
   if (restart) {
     if (selection_.sphysics) sphysics_log_.open(sphysics_dir() / "sph.out", std::ios::app);
-    return;
+    return removed;
   }
   diagnostics_ << "step,time,dt,dt_limit,dt_force,dt_sound_viscous,total_mass,kinetic_energy,"
                   "potential_energy,"
@@ -138,6 +169,7 @@ template <int Dim, class Real> void RunOutputs<Dim, Real>::open(bool restart) {
     events << "time_s,event,bubble,from,gas_mass_kg\n";
     check_written(events, run_path() / "bubble_events.csv");
   }
+  return removed;
 }
 
 template <int Dim, class Real>

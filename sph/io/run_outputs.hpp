@@ -80,7 +80,11 @@ public:
 
   // Creates the output folders and starts the text files (headers) for a fresh run, or
   // appends to them for a restart (after resume()).
-  void open(bool restart);
+  // Opens the run's files. From scratch (not restart), the snapshots an earlier run left in
+  // output/ and sphysics/ are removed first: they are this tool's own, and left beside the
+  // new ones a ParaView file-group open would mix the two runs. Returns how many were removed
+  // (rank 0; 0 elsewhere).
+  std::size_t open(bool restart);
 
   void snapshot(const ParticleState<Dim, Real>& s,
                 const std::vector<double>& divergence_of_position, double surface_threshold,

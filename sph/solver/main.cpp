@@ -124,13 +124,14 @@ int run_main(int argc, char** argv) {
       input.params.precision = precision == "float" ? Precision::Float : Precision::Double;
     const std::size_t n = input.particles.size();
     if (world.root())
-      std::printf("intusph-sph: %s, %d-D, %zu particles, %d ranks x %d threads, kernel %s, %s, "
-                  "%s, %s build, end %g s\n",
-                  options.run_dir.c_str(), input.params.dimension, n, world.size(),
-                  omp_get_max_threads(), to_string(input.params.kernel).c_str(),
-                  to_string(input.params.time.scheme).c_str(),
-                  to_string(input.params.precision).c_str(), build_isa(),
-                  options.end_time > 0 ? options.end_time : input.params.time.end);
+      std::printf(
+          "intusph-sph: %s, %d-D, %zu particles, %d %s x %d %s, kernel %s, %s, "
+          "%s, %s build, end %g s\n",
+          options.run_dir.c_str(), input.params.dimension, n, world.size(),
+          world.size() == 1 ? "rank" : "ranks", omp_get_max_threads(),
+          omp_get_max_threads() == 1 ? "thread" : "threads", to_string(input.params.kernel).c_str(),
+          to_string(input.params.time.scheme).c_str(), to_string(input.params.precision).c_str(),
+          build_isa(), options.end_time > 0 ? options.end_time : input.params.time.end);
     const RunSummary summary = run_simulation(std::move(input), options);
     if (world.distributed()) {
       // The halo: ghosts per pass against owned particles, and the traffic per step.

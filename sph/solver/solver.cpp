@@ -421,7 +421,10 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
     if (world_.root()) std::printf("restarting at step %ld, t = %.9g s\n", step_, time_);
   } else {
     melt_.start(s_, time_);
-    outputs_.open(false);
+    if (const std::size_t removed = outputs_.open(false); removed > 0)
+      std::printf("intusph-sph: a run from scratch: removed %zu snapshot files of an earlier run "
+                  "from %s (continue a run with --restart to keep them)\n",
+                  removed, opt_.run_dir.c_str());
     if (gas_) {
       pipeline_.visit_kernel([&](const auto& kernel) { gas_->start(s_, kernel, time_); });
       outputs_.bubble_events(gas_->take_events());
