@@ -37,6 +37,29 @@ class PostTests(unittest.TestCase):
         with open(path) as f:
             return list(csv.DictReader(f))
 
+    def test_snapshots_carry_their_time_and_phase_names_for_paraview(self):
+        # Each VTU holds its time as the TimeValue field data ParaView reads (a file opened
+        # alone still has it), the phase names by id, and the free-surface flag as integers.
+        import vtk
+        import xml.etree.ElementTree as ET
+        rundir = os.path.join(self.tmp, "fielddata")
+        run(os.path.join(BIN, "intusph-gen"), os.path.join(SOURCE, "cases", "static_bubble_water_air_2d_dxR025", "case.yaml"), "-o", rundir)
+        run(os.path.join(BIN, "intusph-sph"), rundir, "--quiet", "--end", "0.004")
+        entries = ET.parse(os.path.join(rundir, "output", "particles.pvd")).getroot().iter("DataSet")
+        entries = [(float(e.get("timestep")), e.get("file")) for e in entries]
+        self.assertGreater(len(entries), 1)
+        for time, name in entries:
+            reader = vtk.vtkXMLUnstructuredGridReader()
+            reader.SetFileName(os.path.join(rundir, "output", name))
+            reader.Update()
+            grid = reader.GetOutput()
+            fields = grid.GetFieldData()
+            self.assertAlmostEqual(fields.GetArray("TimeValue").GetValue(0), time, places=12)
+            phases = fields.GetAbstractArray("phase_names")
+            self.assertEqual([phases.GetValue(k) for k in range(phases.GetNumberOfValues())][:2], ["water", "air"])
+            flag = grid.GetPointData().GetArray("free_surface")
+            self.assertEqual(flag.GetDataTypeAsString(), "int")
+
     def test_laplace_matches_an_independent_reading(self):
         out = os.path.join(self.tmp, "laplace")
         # Sigma, the drop's phase, centre and radius all come from the run.

@@ -88,7 +88,7 @@ RunOutputs<Dim, Real>::RunOutputs(OutputSelection selection, const Params& prm)
                 (prm.thermal.enabled && prm.thermal.solver == ThermalOptions::Solver::Implicit)),
       coating_(prm.bubble_gas.enabled) {
   for (const auto& ph : prm.phases)
-    rho0_.push_back(ph.rho0);
+    rho0_.push_back(ph.rho0), phase_names_.push_back(ph.name);
   const auto ax = physical_axes<Dim>();
   for (int d = 0; d < Dim; ++d)
     gravity_[d] = prm.gravity[static_cast<std::size_t>(ax[d])];
@@ -227,7 +227,9 @@ void RunOutputs<Dim, Real>::snapshot(const ParticleState<Dim, Real>& s,
     div_r[row] = divergence_of_position[i];
     surface[row] = s.kind[i] == kFluid && divergence_of_position[i] < surface_threshold ? 1.0 : 0.0;
   }
-  std::vector<ExtraField> extra = {{"divergence_of_position", &div_r}, {"free_surface", &surface}};
+  std::vector<ExtraField> extra = {{"divergence_of_position", &div_r, false},
+                                   {"free_surface", &surface, true}};
+  const SnapshotInfo info{time, true, phase_names_};
   // Thermal runs: the temperature (C) and, where it follows T, the dynamic viscosity (Pa s).
   std::vector<double> temperature, viscosity, conversion;
   thermal_fields(s, by_id, temperature, viscosity, extra);
@@ -244,7 +246,8 @@ void RunOutputs<Dim, Real>::snapshot(const ParticleState<Dim, Real>& s,
       std::snprintf(text, sizeof text, "pieces/PART_%04d_r%04d.vtu", index, rank);
       return std::string(text);
     };
-    write_particles_vtu(to_particle_set(s), (output_dir() / piece(world.rank())).string(), extra);
+    write_particles_vtu(to_particle_set(s), (output_dir() / piece(world.rank())).string(), extra,
+                        info);
     world.barrier();
     std::snprintf(name, sizeof name, "PART_%04d.pvtu", index);
     pvd_.emplace_back(time, name);
@@ -252,12 +255,9 @@ void RunOutputs<Dim, Real>::snapshot(const ParticleState<Dim, Real>& s,
     std::vector<std::string> pieces;
     for (int r = 0; r < world.size(); ++r)
       pieces.push_back(piece(r));
-    std::vector<std::string> names;
-    for (const auto& field : extra)
-      names.push_back(field.name);
-    write_pvtu((output_dir() / name).string(), pieces, names);
+    write_pvtu((output_dir() / name).string(), pieces, extra);
   } else {
-    write_particles_vtu(to_particle_set(s), (output_dir() / name).string(), extra);
+    write_particles_vtu(to_particle_set(s), (output_dir() / name).string(), extra, info);
     pvd_.emplace_back(time, name);
   }
   write_pvd((output_dir() / "particles.pvd").string(), pvd_);
@@ -447,7 +447,7 @@ std::string RunOutputs<Dim, Real>::last_good(const ParticleState<Dim, Real>& s,
     std::vector<ExtraField> extra;
     std::vector<double> temperature, viscosity;
     thermal_fields(s, slots_by_id(s), temperature, viscosity, extra);
-    write_particles_vtu(to_particle_set(s), file, extra);
+    write_particles_vtu(to_particle_set(s), file, extra, SnapshotInfo{time, true, phase_names_});
     return "; last good state (t = " + std::to_string(time) + " s) written to " + file;
   } catch (const std::exception&) {
     return "";

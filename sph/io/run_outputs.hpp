@@ -127,8 +127,9 @@ private:
                       std::vector<ExtraField>& extra) const;
 
   bool track_bubble_ = false, thermal_ = false, implicit_ = false, coating_ = false;
-  std::vector<double> rho0_;          // per phase
-  std::array<double, Dim> gravity_{}; // in solver axes
+  std::vector<double> rho0_;             // per phase
+  std::vector<std::string> phase_names_; // per phase id, for the snapshots' field data
+  std::array<double, Dim> gravity_{};    // in solver axes
   std::vector<std::pair<double, std::string>> pvd_;
   std::ofstream diagnostics_, sphysics_log_;
 };

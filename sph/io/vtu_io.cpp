@@ -8,6 +8,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkLogger.h>
 #include <vtkObjectFactory.h>
@@ -15,6 +16,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
@@ -91,7 +93,7 @@ std::string first_line(std::string text) {
 } // namespace
 
 void write_particles_vtu(const ParticleSet& particles, const std::string& file,
-                         const std::vector<ExtraField>& extra) {
+                         const std::vector<ExtraField>& extra, const SnapshotInfo& info) {
   silence_vtk_output_window();
   const vtkIdType n = static_cast<vtkIdType>(particles.size());
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
@@ -143,8 +145,34 @@ void write_particles_vtu(const ParticleSet& particles, const std::string& file,
   for (vtkIdType i = 0; i < n; ++i)
     id->SetValue(i, particles.id[i]);
   data->AddArray(id);
-  for (const auto& field : extra)
-    data->AddArray(scalar_array(field.name.c_str(), *field.values));
+  for (const auto& field : extra) {
+    if (!field.flag) {
+      data->AddArray(scalar_array(field.name.c_str(), *field.values));
+      continue;
+    }
+    auto flag = vtkSmartPointer<vtkIntArray>::New();
+    flag->SetName(field.name.c_str());
+    flag->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i)
+      flag->SetValue(i, (*field.values)[static_cast<std::size_t>(i)] != 0.0 ? 1 : 0);
+    data->AddArray(flag);
+  }
+  // Field data for ParaView: the time of this file, and the names of the phase ids.
+  if (info.has_time) {
+    auto time = vtkSmartPointer<vtkDoubleArray>::New();
+    time->SetName("TimeValue");
+    time->SetNumberOfValues(1);
+    time->SetValue(0, info.time);
+    grid->GetFieldData()->AddArray(time);
+  }
+  if (!info.phase_names.empty()) {
+    auto names = vtkSmartPointer<vtkStringArray>::New();
+    names->SetName("phase_names");
+    names->SetNumberOfValues(static_cast<vtkIdType>(info.phase_names.size()));
+    for (std::size_t k = 0; k < info.phase_names.size(); ++k)
+      names->SetValue(static_cast<vtkIdType>(k), info.phase_names[k]);
+    grid->GetFieldData()->AddArray(names);
+  }
 
   const std::string temporary = file + ".part";
   auto writer = vtkSmartPointer<vtkXMLUnstructuredGridWriter>::New();
@@ -401,7 +429,7 @@ void write_pvd(const std::string& file,
 }
 
 void write_pvtu(const std::string& file, const std::vector<std::string>& pieces,
-                const std::vector<std::string>& extra_names) {
+                const std::vector<ExtraField>& extra) {
   const std::string temporary = file + ".part";
   {
     std::ofstream out(temporary);
@@ -419,8 +447,9 @@ void write_pvtu(const std::string& file, const std::vector<std::string>& pieces,
            "      <PDataArray type=\"Int32\" Name=\"phase\"/>\n"
            "      <PDataArray type=\"UInt8\" Name=\"kind\"/>\n"
            "      <PDataArray type=\"Int64\" Name=\"id\"/>\n";
-    for (const auto& name : extra_names)
-      out << "      <PDataArray type=\"Float64\" Name=\"" << name << "\"/>\n";
+    for (const auto& field : extra)
+      out << "      <PDataArray type=\"" << (field.flag ? "Int32" : "Float64") << "\" Name=\""
+          << field.name << "\"/>\n";
     out << "    </PPointData>\n"
            "    <PPoints>\n"
            "      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"

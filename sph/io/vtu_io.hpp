@@ -15,12 +15,22 @@ namespace intusph {
 struct ExtraField {
   std::string name;
   const std::vector<double>* values;
+  bool flag = false; // 0/1 values: written as an integer array (Int32), not Float64
+};
+
+// What a snapshot says about itself as VTK field data, for ParaView: its time (the
+// "TimeValue" array ParaView reads as the data set's time, so one VTU opened alone still
+// carries it) and the phase names, index by `phase` id ("phase_names", a string array).
+struct SnapshotInfo {
+  double time = 0;
+  bool has_time = false;
+  std::vector<std::string> phase_names;
 };
 
 // Writes to a temporary name beside `file` and renames it into place, so a reader never
 // sees a half-written file under the final name.
 void write_particles_vtu(const ParticleSet& particles, const std::string& file,
-                         const std::vector<ExtraField>& extra = {});
+                         const std::vector<ExtraField>& extra = {}, const SnapshotInfo& info = {});
 
 // Reads a file written by write_particles_vtu. Missing arrays, a truncated file or a
 // count mismatch throw InputError naming the file.
@@ -34,7 +44,7 @@ std::vector<double> read_vtu_scalar(const std::string& file, const std::string& 
 // named (piece names relative to the .pvtu): one snapshot of a distributed run, which
 // ParaView opens as one data set.
 void write_pvtu(const std::string& file, const std::vector<std::string>& pieces,
-                const std::vector<std::string>& extra_names);
+                const std::vector<ExtraField>& extra);
 
 // A ParaView time-series index: (time, file name relative to the .pvd) pairs.
 void write_pvd(const std::string& file, const std::vector<std::pair<double, std::string>>& entries);
