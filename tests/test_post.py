@@ -347,7 +347,14 @@ class PostTests(unittest.TestCase):
         for name in ("compare_sphysics.png", "profile_pressure_z.png", "laplace.png", "patel.png", "slice.png"):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
             self.assertIn(name, html)
-        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 13)
+        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 14)
+        # It says what made it, counts its misses beside its passes, and printed each row as
+        # it was measured.
+        self.assertRegex(md, r"Made by intusph \S+ \(commit \S+\); \d{4}-\d\d-\d\d \d\d:\d\d UTC; machine .*; threads .*; quick report")
+        self.assertIn(f"{md.count('| pass |')} pass, {md.count('| miss |')} miss.", md)
+        self.assertIn("[14] ", text)
+        # The growth rate with the thesis's shifting is a row of its own (a known miss).
+        self.assertIn("| Bubble growth 2-D, growth rate with the thesis's shifting", md)
         # The coating's cell (the other coating rows need the full report).
         self.assertIn("| Coating: one 2-D cell", md)
         # Chapter 3: one row per table, each scored against measured and the thesis's column,

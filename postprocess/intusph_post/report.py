@@ -99,6 +99,39 @@ def coating_rows(bindir, cases, runs, out, quick, solver):
     return rows
 
 
+class _Rows(list):
+    """The report's rows, each printed as it is measured: a report runs for minutes."""
+
+    def append(self, row):
+        super().append(row)
+        print(f"  [{len(self):2d}] {'pass' if row[4] else 'MISS'}  {row[0]}: {row[3]}", flush=True)
+
+    def __iadd__(self, more):
+        for row in more:
+            self.append(row)
+        return self
+
+
+def _provenance(bindir, runs, quick, precision):
+    """What the report ran on: the toolkit's version and commit (from a run's summary.json),
+    the date, the machine, its cores, the threads and whether it was --quick."""
+    import datetime
+    import json
+    import platform
+    version, commit = "unknown", "unknown"
+    for name in sorted(os.listdir(runs)) if os.path.isdir(runs) else []:
+        path = os.path.join(runs, name, "summary.json")
+        if os.path.exists(path):
+            with open(path) as f:
+                summary = json.load(f)
+            version, commit = summary.get("version", version), summary.get("commit", commit)
+            break
+    threads = os.environ.get("OMP_NUM_THREADS") or f"all ({os.cpu_count()})"
+    return (f"intusph {version} (commit {commit}); {datetime.datetime.now(datetime.timezone.utc):%Y-%m-%d %H:%M} UTC; "
+            f"machine {platform.node()} ({platform.machine()}, {os.cpu_count()} cores); threads {threads}; "
+            f"{'quick' if quick else 'full'} report; solver precision {precision}")
+
+
 def report(args):
     bindir, cases, reference = args.bin, args.cases, args.reference
     # Every solver run of the report in the chosen precision (report --precision).
@@ -106,7 +139,8 @@ def report(args):
     out = args.output or "report"
     runs = os.path.join(out, "runs")
     os.makedirs(runs, exist_ok=True)
-    rows = []  # (case, thesis figure, target, measured, pass, image)
+    rows = _Rows()  # (case, thesis figure, target, measured, pass, image)
+    print(f"report: running the {'quick' if args.quick else 'full'} validation suite into {out}", flush=True)
 
     # 1. Side by side with the original SPHysics 2-D.
     ref = os.path.join(reference, "sphysics2d", "case1_dambreak")
@@ -194,6 +228,15 @@ def report(args):
     rows.append(("Bubble growth 2-D by gas insertion, dx/R = 0.2 (Table 6.2)", "6.19-6.21",
                  "radius within 5 % of Patel (same gas EoS and supply), 0.01-0.05 s, no time shift",
                  f"{100 * worst:.2f} %", worst < 0.05, "radius.png"))
+    # The growth rate of the same run: slopes of R(t) over the window, fitted by least squares.
+    t = bubble["time"][window]
+    slope = {name: np.polyfit(t, bubble[name][window], 1)[0] for name in ("radius_interface", "radius_volume")}
+    slope_theory = np.polyfit(t, theory, 1)[0]
+    rate = {name: value / slope_theory - 1 for name, value in slope.items()}
+    rows.append(("Bubble growth 2-D, growth rate with the thesis's shifting, dx/R = 0.2", "6.19-6.21",
+                 "dR/dt within 15 % of Patel, 0.01-0.05 s (interface and volume radii)",
+                 f"interface {100 * rate['radius_interface']:+.0f} %, volume {100 * rate['radius_volume']:+.0f} %",
+                 max(abs(v) for v in rate.values()) < 0.15, "radius.png"))
 
     # 8. Chapter 3: the expansion ratios of Tables 3.1-3.5 with the default (fitted) data, one
     # row per table against issue 12's targets, and every specimen in one scatter plot.
@@ -236,11 +279,15 @@ def report(args):
     rows += coating_rows(bindir, cases, runs, out, args.quick, solver)
 
     # Markdown and HTML twins.
-    md = ["# intusph validation report", "", f"Solver precision: {args.precision}.", "", "| case | thesis figure | target | ours | result |", "|---|---|---|---|---|"]
+    made = _provenance(bindir, runs, args.quick, args.precision)
+    misses = sum(1 for r in rows if not r[4])
+    md = ["# intusph validation report", "", f"Made by {made}.", "",
+          f"{len(rows) - misses} pass, {misses} miss.", "", "| case | thesis figure | target | ours | result |", "|---|---|---|---|---|"]
     html = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>intusph validation report</title>",
             "<style>body{font-family:sans-serif;max-width:1000px;margin:auto}table{border-collapse:collapse}"
             "td,th{border:1px solid #999;padding:4px 8px}.pass{color:#060}.miss{color:#a00}img{max-width:100%}</style>",
-            "</head><body><h1>intusph validation report</h1><table><tr><th>case</th><th>thesis figure</th>"
+            f"</head><body><h1>intusph validation report</h1><p>Made by {made}.</p>"
+            f"<p>{len(rows) - misses} pass, {misses} miss.</p><table><tr><th>case</th><th>thesis figure</th>"
             "<th>target</th><th>ours</th><th>result</th></tr>"]
     for case_name, figure, target, ours, ok, image in rows:
         verdict = "pass" if ok else "miss"
@@ -253,12 +300,13 @@ def report(args):
         md.append(f"![{image}]({image})")
         html.append(f"<h2>{image}</h2><img src='{image}' alt='{image}'>")
     html.append("<h2>slice.png</h2><img src='slice.png' alt='slice'></body></html>")
-    md.insert(2, "![the report at a glance](index.png)")
-    md.insert(3, "")
+    md.insert(6, "![the report at a glance](index.png)")
+    md.insert(7, "")
     html.insert(2, "<img src='index.png' alt='the report at a glance'>")
     plots.report_table(rows, os.path.join(out, "index.png"))
     open(os.path.join(out, "report.md"), "w").write("\n".join(md) + "\n")
     open(os.path.join(out, "index.html"), "w").write("\n".join(html) + "\n")
     for r in rows:
         print(f"{'pass' if r[4] else 'MISS'}  {r[0]}: {r[3]} (target {r[2]})")
+    print(f"report: {len(rows) - misses} pass, {misses} miss; {made}")
     print(f"report: {os.path.join(out, 'index.html')} and report.md")
