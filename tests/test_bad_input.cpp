@@ -225,6 +225,37 @@ TEST_CASE("A key given twice is an error naming both lines, not a silent first-w
                "duplicate key 'time.end'");
 }
 
+TEST_CASE("A case file of two YAML documents is refused, not read as its first (issue 32)",
+          "[gen][bad-input][quick]") {
+  expect_error(run_gen(kGoodCase + "---\n" + kGoodCase, "two-documents"),
+               "case.yaml: holds 2 YAML documents (separated by '---'); expected one");
+}
+
+TEST_CASE("A summary.json that cannot be replaced is exit 4 with one line, not exit 0 beside the "
+          "old one; more threads than 4 per core are refused (issue 32)",
+          "[sph][bad-input][quick]") {
+  const fs::path dir = test_support::temp_dir("summary-blocked");
+  const fs::path run = dir / "run";
+  test_support::write_file(dir / "case.yaml", kGoodCase);
+  REQUIRE(test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
+                            "' -o '" + run.string() + "'")
+              .status == 0);
+  // (As root a read-only folder is still writable; a folder in the summary's place is not.)
+  fs::create_directories(run / "summary.json" / "keep");
+  const auto r =
+      test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + run.string() + "' --quiet --steps 3");
+  INFO(r.output);
+  CHECK(r.status == 4);
+  CHECK_THAT(r.output, ContainsSubstring("intusph-sph: error: ") &&
+                           ContainsSubstring("summary.json: cannot be replaced"));
+  CHECK(r.output.find("error:") == r.output.rfind("error:")); // one line
+  CHECK_THAT(r.output, !ContainsSubstring("finished:"));
+  const auto threads =
+      test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + run.string() + "' --threads 100000");
+  CHECK(threads.status == 2);
+  CHECK_THAT(threads.output, ContainsSubstring("--threads: 100000 is more than 4 per core"));
+}
+
 TEST_CASE("A YAML syntax error names the line", "[gen][bad-input][quick]") {
   expect_error(run_gen(replace(kGoodCase, "dimension: 2", "dimension: [2"), "syntax"),
                "YAML syntax error");

@@ -507,10 +507,20 @@ void RunOutputs<Dim, Real>::summary(const ParticleState<Dim, Real>& s, const Run
         << numbers << ranks << end.extra_json << "  \"exit_reason\": " << json_string(end.reason)
         << ",\n  \"message\": " << json_string(end.message) << "\n}\n";
     out.flush();
-    if (!out) return; // the run's own outputs report the I/O failure
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(part, ignored);
+      throw OutputError(file.string() + ": cannot write (read-only folder or full disk?); the " +
+                        "summary of an earlier run there is not this run's");
+    }
   }
   std::error_code ec;
   fs::rename(part, file, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(part, ignored);
+    throw OutputError(file.string() + ": cannot be replaced (" + ec.message() + ")");
+  }
 }
 
 template <int Dim, class Real> bool RunOutputs<Dim, Real>::root() const {

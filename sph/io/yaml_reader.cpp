@@ -272,7 +272,12 @@ void apply_override(YAML::Node root, const std::string& path, const std::string&
 YamlValue load_yaml_file(const std::string& file,
                          const std::vector<std::pair<std::string, std::string>>& overrides) {
   try {
-    YAML::Node root = YAML::LoadFile(file);
+    // Every document, so that a second one (after a '---') is refused rather than ignored.
+    const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(file);
+    if (documents.size() > 1)
+      throw InputError(file + ": holds " + std::to_string(documents.size()) +
+                       " YAML documents (separated by '---'); expected one");
+    YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
     record_input_file(file);
     for (const auto& [path, text] : overrides)
       apply_override(root, path, text);

@@ -9,8 +9,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <omp.h>
+#include <thread>
 #include <unistd.h>
 
 using namespace intusph;
@@ -111,6 +113,16 @@ int run_main(int argc, char** argv) {
     ::close(saved_stderr);
   }
   if (stop) return *stop;
+  // More threads than a few per core only slows a run, and far more makes the OpenMP runtime
+  // fail on its own (libgomp's "Thread creation failed", exit 1): refused before any work.
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  if (threads > 0 && static_cast<unsigned>(threads) > 4 * cores) {
+    std::fprintf(stderr,
+                 "intusph-sph: error: --threads: %d is more than 4 per core of the %u cores "
+                 "here (at most %u)\n",
+                 threads, cores, 4 * cores);
+    return 2;
+  }
   if (threads > 0) omp_set_num_threads(threads);
   options.clock = clock == "auto" ? -1 : clock == "sphysics" ? 1 : 0;
 

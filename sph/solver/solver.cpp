@@ -308,9 +308,17 @@ private:
     on_whole_set([&] { outputs_.sphysics_part(s_, name, step_, time_, dt_, estimate); });
   }
 
+  // Rank 0 writes it; a failure to is every rank's (exit 4), so none waits in a later sum.
   void summary(const std::string& reason, const std::string& message) {
-    outputs_.summary(s_, {reason, message, step_, step_ - first_step_, time_, prm_.time.end, time_,
-                          seconds_since(wall_start_), coating_json()});
+    std::string error;
+    try {
+      outputs_.summary(s_, {reason, message, step_, step_ - first_step_, time_, prm_.time.end,
+                            time_, seconds_since(wall_start_), coating_json()});
+    } catch (const OutputError& e) {
+      error = e.what();
+    }
+    error = world_.first_line(error);
+    if (!error.empty()) throw OutputError(error);
   }
 
   [[noreturn]] void fail(const std::string& message) {
@@ -318,8 +326,14 @@ private:
     std::string where;
     on_whole_set([&] { where = outputs_.last_good(s_, time_); });
     outputs_.flush();
-    summary("broke down", message);
-    throw SimulationError(message + where);
+    std::string
+        unwritten; // the breakdown is what the run reports; a summary it could not write follows
+    try {
+      summary("broke down", message);
+    } catch (const OutputError& e) {
+      unwritten = std::string("; ") + e.what();
+    }
+    throw SimulationError(message + where + unwritten);
   }
 
   // ---- checkpoint (sph/solver/run_checkpoint.hpp; format and checks in io/checkpoint.hpp) ---
