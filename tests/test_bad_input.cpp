@@ -1,5 +1,6 @@
 // Bad input to intusph-gen: a one-line error naming file, line and key, exit status 2, and
 // the run directory left untouched.
+#include "sph/io/error.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch_test_macros.hpp>
@@ -254,6 +255,27 @@ TEST_CASE("A summary.json that cannot be replaced is exit 4 with one line, not e
       test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + run.string() + "' --threads 100000");
   CHECK(threads.status == 2);
   CHECK_THAT(threads.output, ContainsSubstring("--threads: 100000 is more than 4 per core"));
+}
+
+TEST_CASE("A 100 kB --set key or value is quoted cut to 80 characters, on one line (issue 32)",
+          "[gen][bad-input][quick]") {
+  const fs::path dir = test_support::temp_dir("long-set");
+  test_support::write_file(dir / "case.yaml", kGoodCase);
+  const std::string gen = std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
+                          "' -o '" + (dir / "run").string() + "' --set ";
+  const std::string huge(100000, 'k');
+  for (const auto& [set, what] : std::vector<std::pair<std::string, std::string>>{
+           {huge + "=1", ": unknown key; intusph-gen --list-keys lists them"},
+           {"spacing=[" + huge, ": not a YAML value"},
+           {huge, "': expected KEY=VALUE"}}) {
+    const auto r = test_support::run(gen + "'" + set + "'");
+    INFO(r.output.substr(0, 300));
+    CHECK(r.status == 2);
+    CHECK(r.output.size() < 300);
+    CHECK_THAT(r.output, ContainsSubstring("kkk...") && ContainsSubstring(what));
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  }
+  CHECK(intusph::echoed(std::string("a\nb")) == "a?b");
 }
 
 TEST_CASE("A YAML syntax error names the line", "[gen][bad-input][quick]") {

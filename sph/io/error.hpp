@@ -23,6 +23,15 @@ public:
   explicit OutputError(const std::string& message) : std::runtime_error(message) {}
 };
 
+// User input quoted in a message, cut to 80 characters ("..." marks the cut), with control
+// characters shown as '?': a 100 kB key or a line of a binary file stays one readable line.
+inline std::string echoed(const std::string& text) {
+  std::string out = text.size() > 80 ? text.substr(0, 77) + "..." : text;
+  for (char& c : out)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return out;
+}
+
 // Levenshtein distance, used to suggest the nearest valid key for a misspelt one.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 

@@ -140,13 +140,13 @@ void print_schema(std::ostream& out) {
 std::pair<std::string, std::string> parse_override(const std::string& text, SchemaFile file) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError("--set '" + text + "': expected KEY=VALUE (e.g. --set time.end=0.2)");
+    throw InputError("--set '" + echoed(text) + "': expected KEY=VALUE (e.g. --set time.end=0.2)");
   const std::string path = text.substr(0, eq), value = text.substr(eq + 1);
   // The schema's path: list indices become "[]" ("phases.1.rho0" -> "phases[].rho0").
   std::string schema_path;
   for (const auto& segment : path_segments(path)) {
     const bool index = !segment.empty() && std::all_of(segment.begin(), segment.end(), ::isdigit);
-    if (segment.empty()) throw InputError("--set " + path + ": empty key segment");
+    if (segment.empty()) throw InputError("--set " + echoed(path) + ": empty key segment");
     schema_path += index ? "[]" : (schema_path.empty() ? "" : ".") + segment;
   }
   // A key inside a structured key the schema does not spell out (fluid[].box.min) is left to
@@ -162,12 +162,13 @@ std::pair<std::string, std::string> parse_override(const std::string& text, Sche
   std::string best;
   std::size_t best_distance = 1000;
   for (const auto& key : parameter_schema()) {
-    if (!(key.files & file)) continue;
+    // (no suggestion for a key far longer than any: its distance is no help, and slow)
+    if (!(key.files & file) || schema_path.size() > 200) continue;
     const std::size_t d = edit_distance(schema_path, key.path);
     if (d < best_distance) best_distance = d, best = key.path;
   }
-  std::string message = "--set " + path + ": unknown key";
-  if (best_distance <= std::max<std::size_t>(2, schema_path.size() / 3))
+  std::string message = "--set " + echoed(path) + ": unknown key";
+  if (!best.empty() && best_distance <= std::max<std::size_t>(2, schema_path.size() / 3))
     message += " (did you mean '" + best + "'?)";
   throw InputError(message + "; intusph-gen --list-keys lists them");
 }

@@ -202,7 +202,7 @@ void YamlMap::check_keys() const {
       if (d < best_distance) best_distance = d, best = candidate;
     }
     std::string message = file_ + mark_text(it->first) + ": unknown key '" +
-                          (path_.empty() ? key : path_ + "." + key) + "'";
+                          echoed(path_.empty() ? key : path_ + "." + key) + "'";
     if (!best.empty() && best_distance <= std::max<std::size_t>(2, key.size() / 3))
       message += " (did you mean '" + best + "'?)";
     else
@@ -219,21 +219,22 @@ void tag_override(YAML::Node node) {
       tag_override(node.IsMap() ? it->second : *it);
 }
 
-void apply_override(YAML::Node root, const std::string& path, const std::string& text) {
+void apply_override(YAML::Node root, const std::string& full_path, const std::string& text) {
+  const std::string path = echoed(full_path); // as the messages quote it
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError("--set " + path + "=" + text + ": not a YAML value (" + e.msg + ")");
+    throw InputError("--set " + path + "=" + echoed(text) + ": not a YAML value (" + e.msg + ")");
   }
   if (!value.IsDefined() || value.IsNull())
     throw InputError("--set " + path + "=: expected a value after '='");
   tag_override(value);
   std::vector<std::string> segments;
   std::size_t start = 0;
-  for (std::size_t dot; (dot = path.find('.', start)) != std::string::npos; start = dot + 1)
-    segments.push_back(path.substr(start, dot - start));
-  segments.push_back(path.substr(start));
+  for (std::size_t dot; (dot = full_path.find('.', start)) != std::string::npos; start = dot + 1)
+    segments.push_back(full_path.substr(start, dot - start));
+  segments.push_back(full_path.substr(start));
   // Walk (and where needed create) the maps down to the key; a numeric segment indexes a
   // list that must already hold that entry.
   std::vector<YAML::Node> chain = {root};
@@ -248,7 +249,8 @@ void apply_override(YAML::Node root, const std::string& path, const std::string&
       try {
         index = std::stoul(key);
       } catch (const std::exception&) {
-        throw InputError("--set " + path + ": '" + walked + "' is a list; expected an index");
+        throw InputError("--set " + path + ": '" + echoed(walked) +
+                         "' is a list; expected an index");
       }
       if (index >= here.size())
         throw InputError("--set " + path + ": the list has " + std::to_string(here.size()) +
@@ -259,7 +261,8 @@ void apply_override(YAML::Node root, const std::string& path, const std::string&
         chain.push_back(here[index]);
     } else {
       if (here.IsDefined() && !here.IsMap() && !here.IsNull()) // (a new key: not defined yet)
-        throw InputError("--set " + path + ": '" + walked + "' is inside a value, not a map");
+        throw InputError("--set " + path + ": '" + echoed(walked) +
+                         "' is inside a value, not a map");
       if (last)
         here[key] = value;
       else
