@@ -114,8 +114,8 @@ std::vector<ScenarioSample> run_scenario(const CoatingData& c, const Conductivit
   if (s.expansion) expansion.emplace(c, s.dft);
   std::deque<std::pair<double, double>> surface_history; // for the cone's time shift
   std::vector<ScenarioSample> out;
-  out.push_back(
-      {0.0, Tf, Tsurf, Ts, 1.0, table.effective(20.0, min_rate), table.expansion(20.0, min_rate)});
+  out.push_back({0.0, Tf, Tsurf, Ts, 1.0, table.effective(kLayerStart, min_rate),
+                 table.expansion(kLayerStart, min_rate)});
 
   const long steps = std::lround(s.end / s.dt);
   for (long k = 1; k <= steps; ++k) {
@@ -202,7 +202,7 @@ LayerRate parse_layer_rate(const std::string& name) {
   if (name == "mean") return LayerRate::Mean;
   throw InputError("--layer-rate: expected step (the thesis's 4.14) or mean (since the start), "
                    "got '" +
-                   name.substr(0, 80) + "'");
+                   echoed(name) + "'");
 }
 
 const char* to_string(LayerRate rate) {

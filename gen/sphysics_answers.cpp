@@ -138,8 +138,8 @@ SphysicsCase read_sphysics_answers(const std::string& file, std::size_t max_part
     in.unsupported("starting option " + std::to_string(d.integer(ix::restart)) +
                    " (restarting an old run from its RESTART file; start a new run, 0, and "
                    "continue it with intusph-sph --restart)");
-  if (d.integer(ix::restart) != 0 && d.integer(ix::restart) != 2)
-    in.require(false, "a starting option of 0 or 2 (a new run)");
+  in.require(d.integer(ix::restart) == 0 || d.integer(ix::restart) == 2,
+             "a starting option of 0 or 2 (a new run)");
   d[ix::kernel] = in.next_int("kernel");
   from_this_line({ix::kernel});
   d[ix::algorithm] = in.next_int("time-stepping algorithm");

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <optional>
 
 namespace intusph::analytic::cli {
 
@@ -39,17 +41,73 @@ CoatingData CoatingFlags::load() const {
   return c;
 }
 
+namespace {
+// A value with an optional unit on it ("1", "1000um", "2h"), in the table's base unit; empty
+// where the number is not a whole positive finite token or the unit is not in the table.
+using UnitTable = std::map<std::string, double>;
+const UnitTable kMillimetres{{"", 1.0}, {"mm", 1.0}, {"um", 1e-3}, {"cm", 10.0}, {"m", 1000.0}};
+const UnitTable kSeconds{{"", 1.0}, {"ms", 1e-3}, {"s", 1.0}, {"min", 60.0}, {"h", 3600.0}};
+
+std::optional<double> with_unit(const std::string& text, const UnitTable& units) {
+  double number = 0;
+  const char* begin = text.c_str();
+  const auto [end, error] = std::from_chars(begin, begin + text.size(), number);
+  const auto unit = units.find(std::string(end, begin + text.size()));
+  if (error != std::errc() || unit == units.end() || !std::isfinite(number) || !(number > 0))
+    return std::nullopt;
+  return number * unit->second;
+}
+
+// CLI11's transform of such a value into the base unit, with our own message (CLI11's unit
+// transform says "inf unit not recognized", not what the option expects).
+CLI::Validator unit_transform(const UnitTable& units, const std::string& expected,
+                              const std::string& name) {
+  return CLI::Validator(
+      [&units, expected](std::string& value) -> std::string {
+        const auto converted = with_unit(value, units);
+        if (!converted) return "expected " + expected + ", got " + echoed(value);
+        char text[64];
+        std::snprintf(text, sizeof text, "%.17g", *converted);
+        value = text;
+        return "";
+      },
+      name);
+}
+
+// The plausibility ranges of a fire test (see command.hpp), refused unless --force.
+[[noreturn]] void refuse(const std::string& text) {
+  throw InputError(text + " (give --force to run it anyway)");
+}
+void check_dft_mm(double mm, const std::string& flag) {
+  if (mm >= 0.05 && mm <= 20.0) return;
+  char text[320];
+  std::snprintf(
+      text, sizeof text, "%s: %g mm is outside the 0.05-20 mm of an intumescent coating%s",
+      flag.c_str(), mm,
+      mm < 0.05
+          ? (" (a bare number is in mm: 1 mm is " + flag + " 1, or " + flag + " 0.001m)").c_str()
+          : "");
+  refuse(text);
+}
+void check_section_factor(double per_m, const std::string& flag) {
+  if (per_m >= 10.0 && per_m <= 1000.0) return;
+  char text[200];
+  std::snprintf(text, sizeof text, "%s: %g 1/m is outside the 10-1000 1/m of steel sections",
+                flag.c_str(), per_m);
+  refuse(text);
+}
+} // namespace
+
 void FireEngineerFlags::add_to(CLI::App* app, bool dft, bool section_factor, bool end) {
   has_dft_ = dft, has_section_factor_ = section_factor, has_end_ = end;
-  const auto units = [](std::map<std::string, double> table, const std::string& unit) {
-    return CLI::AsNumberWithUnit(std::move(table), CLI::AsNumberWithUnit::CASE_SENSITIVE, unit);
-  };
   if (dft)
     app->add_option("--dft", dft_mm,
                     "dry film thickness, mm; or with its unit: 1mm, 1000um, 0.1cm, 0.001m "
                     "(default 1; 0.05-20 mm unless --force)")
-        ->transform(units({{"mm", 1.0}, {"um", 1e-3}, {"cm", 10.0}, {"m", 1000.0}}, "LENGTH"))
-        ->check(finite_positive());
+        ->transform(unit_transform(kMillimetres,
+                                   "a thickness above zero in mm, or with its unit (1mm, "
+                                   "1000um, 0.1cm, 0.001m)",
+                                   "LENGTH"));
   if (section_factor)
     app->add_option("--section-factor", section_factor_per_m,
                     section_factor_per_m > 0
@@ -77,48 +135,19 @@ void add_layer_rate_option(CLI::App* app, std::string& name) {
 
 CLI::Option* add_time_option(CLI::App* app, const std::string& name, double& seconds,
                              const std::string& text) {
-  // Parsed here rather than by CLI11's unit transform, whose message for a bad value
-  // ("inf unit not recognized") does not say what a time is.
-  const auto to_seconds = [](std::string& value) -> std::string {
-    const std::map<std::string, double> units{
-        {"", 1.0}, {"ms", 1e-3}, {"s", 1.0}, {"min", 60.0}, {"h", 3600.0}};
-    double number = 0;
-    const char* begin = value.c_str();
-    const auto [end, error] = std::from_chars(begin, begin + value.size(), number);
-    const auto unit = units.find(std::string(end, begin + value.size()));
-    if (error != std::errc() || unit == units.end() || !std::isfinite(number) || !(number > 0))
-      return "expected a time above zero in s, or with its unit (0.5ms, 90s, 120min, 2h), got " +
-             value.substr(0, 80);
-    char text[64];
-    std::snprintf(text, sizeof text, "%.17g", number * unit->second);
-    value = text;
-    return "";
-  };
   return app->add_option(name, seconds, text + "; s, or with its unit: 0.5ms, 90s, 120min, 2h")
-      ->transform(CLI::Validator(to_seconds, "TIME"));
+      ->transform(unit_transform(
+          kSeconds, "a time above zero in s, or with its unit (0.5ms, 90s, 120min, 2h)", "TIME"));
 }
 
 void FireEngineerFlags::check() const {
-  const auto refuse = [&](const std::string& text) {
-    throw InputError(text + " (give --force to run it anyway)");
-  };
   if (force) return;
-  char text[320];
-  if (has_dft_ && (dft_mm < 0.05 || dft_mm > 20.0)) {
-    std::snprintf(
-        text, sizeof text, "--dft: %g mm is outside the 0.05-20 mm of an intumescent coating%s",
-        dft_mm, dft_mm < 0.05 ? " (a bare number is in mm: 1 mm is --dft 1, or --dft 0.001m)" : "");
-    refuse(text);
-  }
+  if (has_dft_) check_dft_mm(dft_mm, "--dft");
   // (0: not given where it is optional)
-  if (has_section_factor_ && section_factor_per_m > 0 &&
-      (section_factor_per_m < 10.0 || section_factor_per_m > 1000.0)) {
-    std::snprintf(text, sizeof text,
-                  "--section-factor: %g 1/m is outside the 10-1000 1/m of steel sections",
-                  section_factor_per_m);
-    refuse(text);
-  }
+  if (has_section_factor_ && section_factor_per_m > 0)
+    check_section_factor(section_factor_per_m, "--section-factor");
   if (has_end_ && end_s > 6 * 3600.0) {
+    char text[200];
     std::snprintf(text, sizeof text,
                   "--end: %g s (%.3g h) is longer than the 6 h a fire test lasts", end_s,
                   end_s / 3600.0);
@@ -146,26 +175,12 @@ std::vector<double> parse_dft_list_mm(const std::string& text, const std::string
   std::vector<double> out;
   std::stringstream s(text);
   for (std::string item; std::getline(s, item, ',');) {
-    double value = 0;
-    const char* begin = item.c_str();
-    const auto [end, error] = std::from_chars(begin, begin + item.size(), value);
-    const std::string unit(end, begin + item.size());
-    const std::map<std::string, double> to_mm{
-        {"", 1.0}, {"mm", 1.0}, {"um", 1e-3}, {"cm", 10.0}, {"m", 1000.0}};
-    const auto factor = to_mm.find(unit);
-    if (error != std::errc() || factor == to_mm.end() || !(value > 0) || !std::isfinite(value))
+    const auto mm = with_unit(item, kMillimetres);
+    if (!mm)
       throw InputError(flag + ": expected thicknesses in mm (or with a unit: 1mm, 1000um, " +
-                       "0.1cm, 0.001m) separated by commas, got '" + item.substr(0, 80) + "'");
-    out.push_back(value * factor->second);
-    if (!force && (out.back() < 0.05 || out.back() > 20.0)) {
-      char message[240];
-      std::snprintf(message, sizeof message,
-                    "%s: %g mm is outside the 0.05-20 mm of an intumescent coating%s (give "
-                    "--force to run it anyway)",
-                    flag.c_str(), out.back(),
-                    out.back() < 0.05 ? " (a bare number is in mm: 1 mm is 1, or 0.001m)" : "");
-      throw InputError(message);
-    }
+                       "0.1cm, 0.001m) separated by commas, got '" + echoed(item) + "'");
+    if (!force) check_dft_mm(*mm, flag);
+    out.push_back(*mm);
   }
   if (out.empty()) throw InputError(flag + ": expected at least one value");
   return out;
@@ -174,15 +189,9 @@ std::vector<double> parse_dft_list_mm(const std::string& text, const std::string
 std::vector<double> parse_section_factor_list(const std::string& text, const std::string& flag,
                                               bool force) {
   std::vector<double> out = parse_list(text, flag);
-  for (double v : out)
-    if (!force && (v < 10.0 || v > 1000.0)) {
-      char message[200];
-      std::snprintf(message, sizeof message,
-                    "%s: %g 1/m is outside the 10-1000 1/m of steel sections (give --force to "
-                    "run it anyway)",
-                    flag.c_str(), v);
-      throw InputError(message);
-    }
+  if (!force)
+    for (double v : out)
+      check_section_factor(v, flag);
   return out;
 }
 

@@ -35,9 +35,8 @@ def split_unit(name):
 
 
 def legend_name(name):
-    base, unit = split_unit(name)
-    words = WORDS.get(base, base.replace("_", " "))
-    return words
+    base = split_unit(name)[0]
+    return WORDS.get(base, base.replace("_", " "))
 
 
 def axis_label(name):
@@ -52,19 +51,29 @@ def wrapped(text, width):
 
 
 def time_axis(ax, seconds):
-    """Minutes for runs longer than 10 min, else seconds; at most 8 readable ticks."""
+    """Minutes for runs longer than 10 min, else seconds; at most 8 readable ticks. Returns
+    the times in the axis's unit, and the unit."""
     minutes = seconds.size and seconds[-1] - seconds[0] > 600
-    ax.set_xlabel("time (min)" if minutes else "time (s)")
+    unit = "min" if minutes else "s"
+    ax.set_xlabel(f"time ({unit})")
     ax.xaxis.set_major_locator(MaxNLocator(nbins=8, steps=[1, 2, 2.5, 5, 10]))
-    return seconds / 60.0 if minutes else seconds
+    return (seconds / 60.0 if minutes else seconds), unit
 
 
 def coating_name(info):
     """The coating's file when the command named one, else the shipped coating."""
-    for flag in ("--coating",):
-        if flag in info["options"]:
-            return os.path.splitext(os.path.basename(info["options"][flag]))[0]
-    return "shipped coating"
+    coating = info["options"].get("--coating")
+    return os.path.splitext(os.path.basename(coating))[0] if isinstance(coating, str) else "shipped coating"
+
+
+def single_curve(x, y, xlabel, ylabel, title, path, log_x=False):
+    """One line of y against x, titled (the figures of one series)."""
+    fig, ax = plt.subplots(figsize=(7, 4.6))
+    (ax.semilogx if log_x else ax.plot)(x, y, "o-" if log_x else "-", lw=2)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(wrapped(title, 75), fontsize=10)
+    save(fig, path)
 
 
 def _number(text):
@@ -80,7 +89,8 @@ def limit_result(info):
     if m:
         return float(m.group(1)), float(m.group(2)), _number(m.group(3)), _number(m.group(4))
     m = re.search(r"steel stays below ([-\d.e+]+) C", first)
-    return (float(m.group(1)) if m else 550.0), None, None, None
+    limit = float(m.group(1)) if m else float(info["options"].get("--limit", 550.0))
+    return limit, None, None, None
 
 
 def steel(rows, info, path):
@@ -91,28 +101,28 @@ def steel(rows, info, path):
     fig, axes = plt.subplots(1, 2 if coated else 1, figsize=(12.5 if coated else 7, 4.6))
     axes = np.atleast_1d(axes)
     ax = axes[0]
-    t = time_axis(ax, column(rows, "time_s"))
+    t, unit = time_axis(ax, column(rows, "time_s"))
     ax.plot(t, column(rows, "gas_C"), label="gas (fire curve)")
     ax.plot(t, column(rows, "steel_C"), lw=2, label="steel")
     limit, t_limit, low, high = limit_result(info)
     ax.axhline(limit, color="C3", ls="--", lw=1, label=f"limit {limit:g} C")
     if t_limit is not None:
         if low is not None or high is not None:
-            ax.axvspan(low if low is not None else t[0], high if high is not None else t[-1],
-                       color="C3", alpha=0.12,
-                       label=f"band {low if low is not None else t[0]:.1f}-"
-                             f"{high if high is not None else t[-1]:.1f} min: the expansion model's error")
+            # A band end the run does not reach is the run's end.
+            start, stop = low if low is not None else t[0], high if high is not None else t[-1]
+            ax.axvspan(start, stop, color="C3", alpha=0.12,
+                       label=f"band {start:.1f}-{stop:.1f} min: the expansion model's error")
         ax.axvline(t_limit, color="C3", lw=1)
         ax.annotate(f"{limit:g} C at {t_limit:.1f} min", (t_limit, limit), xytext=(6, -16),
                     textcoords="offset points", color="C3")
     else:
-        ax.annotate(f"{limit:g} C not reached in {t[-1]:.4g} {'min' if t[-1] != rows[-1]['time_s'] else 's'}",
+        ax.annotate(f"{limit:g} C not reached in {t[-1]:.4g} {unit}",
                     (t[0], limit), xytext=(4, 6), textcoords="offset points", color="C3")
     ax.set_ylabel("temperature (C)")
     ax.legend(loc="lower right", fontsize=9)
     if coated:
         a2 = axes[1]
-        t2 = time_axis(a2, column(rows, "time_s"))
+        t2 = time_axis(a2, column(rows, "time_s"))[0]
         a2.plot(t2, column(rows, "expansion_ratio"), color="C2", label="expansion ratio")
         a2.set_ylabel("expansion ratio (thickness / DFT)", color="C2")
         a3 = a2.twinx()
@@ -143,7 +153,7 @@ def expansion(rows, info, path):
     """Figures 3.10-3.26: E(t) with the measured E where the specimen has one, and the
     temperatures that drove it."""
     fig, axes = plt.subplots(1, 2, figsize=(12.5, 4.6))
-    t = time_axis(axes[0], column(rows, "time_s"))
+    t = time_axis(axes[0], column(rows, "time_s"))[0]
     axes[0].plot(t, column(rows, "expansion_ratio"), lw=2, label="predicted (Chapter 3 model)")
     m = re.search(r"measured E ([\d.e+-]+)", info["first"])
     if m:
@@ -169,12 +179,9 @@ def expansion(rows, info, path):
 
 def uniform_expansion(rows, info, path):
     """expansion --heating-rate: E against temperature (Figure 4.1's curve for one rate)."""
-    fig, ax = plt.subplots(figsize=(7, 4.6))
-    ax.plot(column(rows, "temperature_C"), column(rows, "expansion_ratio"), lw=2)
-    ax.set_xlabel("temperature (C)")
-    ax.set_ylabel("expansion ratio (thickness / DFT)")
-    ax.set_title(wrapped(f"Coating expansion, {coating_name(info)}: {info['first']}", 70), fontsize=10)
-    save(fig, path)
+    single_curve(column(rows, "temperature_C"), column(rows, "expansion_ratio"), "temperature (C)",
+                 "expansion ratio (thickness / DFT)",
+                 f"Coating expansion, {coating_name(info)}: {info['first']}", path)
 
 
 def calibrate(rows, info, path):
@@ -277,12 +284,9 @@ def parametric(rows, info, path):
 
 def insensitivity(rows, info, path):
     """Figure 3.8: final thickness against the number of nucleation sites."""
-    fig, ax = plt.subplots(figsize=(7, 4.6))
-    ax.semilogx(column(rows, "bubbles"), column(rows, "final_thickness_mm"), "o-")
-    ax.set_xlabel("number of bubbles (nucleation sites)")
-    ax.set_ylabel("final thickness (mm)")
-    ax.set_title(wrapped(f"Insensitivity to the nucleation sites (Fig. 3.8): {info['first']}", 80), fontsize=10)
-    save(fig, path)
+    single_curve(column(rows, "bubbles"), column(rows, "final_thickness_mm"),
+                 "number of bubbles (nucleation sites)", "final thickness (mm)",
+                 f"Insensitivity to the nucleation sites (Fig. 3.8): {info['first']}", path, log_x=True)
 
 
 def tables(rows, info, path):
@@ -303,7 +307,7 @@ def curves(rows, info, columns, path):
     data = np.array([[float(r[h]) for h in header] for r in rows])
     fig, ax = plt.subplots(figsize=(7, 4.6))
     if header[0] == "time_s":
-        x = time_axis(ax, data[:, 0])
+        x = time_axis(ax, data[:, 0])[0]
     else:
         x = data[:, 0]
         ax.set_xlabel(axis_label(header[0]))
@@ -322,12 +326,9 @@ def curves(rows, info, columns, path):
 
 def inverse(rows, info, path):
     """EN 13381-4 (4.19): the effective conductivity against the mean temperature."""
-    fig, ax = plt.subplots(figsize=(7, 4.6))
-    ax.plot(column(rows, "mean_C"), column(rows, "lambda_W_per_mK"), "-")
-    ax.set_xlabel("mean of gas and steel temperature (C)")
-    ax.set_ylabel("effective conductivity (W/(m K))")
-    ax.set_title(wrapped(f"Effective conductivity by {info['first']}", 80), fontsize=10)
-    save(fig, path)
+    single_curve(column(rows, "mean_C"), column(rows, "lambda_W_per_mK"),
+                 "mean of gas and steel temperature (C)", "effective conductivity (W/(m K))",
+                 f"Effective conductivity by {info['first']}", path)
 
 
 def figure(info, rows, columns, path):

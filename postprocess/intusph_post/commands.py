@@ -34,7 +34,8 @@ def compare_sphysics(args):
     threshold = args.threshold * box
     # A particle that crossed a periodic seam in one code and not (yet) in the other is one
     # period apart: positions are compared through their nearest periodic image.
-    period = periodic_period_x(indat, read_part(_sphysics_file(ref, "IPART"), 7)) if _sphysics_file(ref, "IPART") else None
+    ipart = _sphysics_file(ref, "IPART") if indat["periodic_x"] else None
+    period = periodic_period_x(indat, read_part(ipart, 7)) if ipart else None
 
     def gap_x(xa, xb):
         d = xa - xb

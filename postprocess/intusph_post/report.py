@@ -1,7 +1,10 @@
 """intusph-post report: the coarse validation suite, its table (passes and misses) and images."""
 import argparse
 import csv
+import datetime
+import json
 import os
+import platform
 
 import numpy as np
 
@@ -115,9 +118,6 @@ class _Rows(list):
 def _provenance(bindir, runs, quick, precision):
     """What the report ran on: the toolkit's version and commit (from a run's summary.json),
     the date, the machine, its cores, the threads and whether it was --quick."""
-    import datetime
-    import json
-    import platform
     version, commit = "unknown", "unknown"
     for name in sorted(os.listdir(runs)) if os.path.isdir(runs) else []:
         path = os.path.join(runs, name, "summary.json")

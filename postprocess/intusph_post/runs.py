@@ -4,6 +4,7 @@ formats, and writing CSV and PNG outputs."""
 import csv
 import os
 import re
+import shlex
 import xml.etree.ElementTree as ET
 
 import math
@@ -120,7 +121,6 @@ def analytic_header(path):
     first (the command's own first line, after 'intusph-analytic KIND: '), lines (every
     comment line after its '# '), command (the command line of the provenance line) and
     options (that command line's --flag value pairs)."""
-    import shlex
     lines = []
     with open(path) as f:
         for line in f:

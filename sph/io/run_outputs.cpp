@@ -102,24 +102,21 @@ std::size_t remove_earlier_snapshots(const fs::path& output, const fs::path& sph
   std::error_code ec;
   const auto sweep = [&](const fs::path& dir, auto&& ours) {
     if (!fs::is_directory(dir, ec)) return;
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-      const std::string name = entry.path().filename().string();
-      if (entry.is_regular_file(ec) && ours(name) && fs::remove(entry.path(), ec)) ++removed;
-    }
+    std::vector<fs::path> doomed; // listed first: removing while iterating is unspecified
+    for (const auto& entry : fs::directory_iterator(dir, ec))
+      if (entry.is_regular_file(ec) && ours(entry.path().filename().string()))
+        doomed.push_back(entry.path());
+    for (const auto& file : doomed)
+      removed += fs::remove(file, ec) ? 1 : 0;
   };
   const auto snapshot = [](const std::string& name) {
-    const bool part = name.rfind("PART_", 0) == 0;
-    const auto ends = [&](const std::string& tail) {
-      return name.size() > tail.size() &&
-             name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
-    };
-    return (part && (ends(".vtu") || ends(".pvtu"))) || name == "particles.pvd" ||
-           name == "last_good.vtu";
+    return (name.starts_with("PART_") && (name.ends_with(".vtu") || name.ends_with(".pvtu"))) ||
+           name == "particles.pvd" || name == "last_good.vtu";
   };
   sweep(output, snapshot);
-  sweep(output / "pieces", [](const std::string& name) { return name.rfind("PART_", 0) == 0; });
+  sweep(output / "pieces", [](const std::string& name) { return name.starts_with("PART_"); });
   sweep(sphysics,
-        [](const std::string& name) { return name.rfind("PART_", 0) == 0 || name == "EPART"; });
+        [](const std::string& name) { return name.starts_with("PART_") || name == "EPART"; });
   return removed;
 }
 } // namespace
@@ -229,7 +226,7 @@ void RunOutputs<Dim, Real>::snapshot(const ParticleState<Dim, Real>& s,
   }
   std::vector<ExtraField> extra = {{"divergence_of_position", &div_r, false},
                                    {"free_surface", &surface, true}};
-  const SnapshotInfo info{time, true, phase_names_};
+  const SnapshotInfo info{time, phase_names_};
   // Thermal runs: the temperature (C) and, where it follows T, the dynamic viscosity (Pa s).
   std::vector<double> temperature, viscosity, conversion;
   thermal_fields(s, by_id, temperature, viscosity, extra);
@@ -447,7 +444,7 @@ std::string RunOutputs<Dim, Real>::last_good(const ParticleState<Dim, Real>& s,
     std::vector<ExtraField> extra;
     std::vector<double> temperature, viscosity;
     thermal_fields(s, slots_by_id(s), temperature, viscosity, extra);
-    write_particles_vtu(to_particle_set(s), file, extra, SnapshotInfo{time, true, phase_names_});
+    write_particles_vtu(to_particle_set(s), file, extra, SnapshotInfo{time, phase_names_});
     return "; last good state (t = " + std::to_string(time) + " s) written to " + file;
   } catch (const std::exception&) {
     return "";

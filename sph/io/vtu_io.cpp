@@ -158,11 +158,11 @@ void write_particles_vtu(const ParticleSet& particles, const std::string& file,
     data->AddArray(flag);
   }
   // Field data for ParaView: the time of this file, and the names of the phase ids.
-  if (info.has_time) {
+  if (info.time) {
     auto time = vtkSmartPointer<vtkDoubleArray>::New();
     time->SetName("TimeValue");
     time->SetNumberOfValues(1);
-    time->SetValue(0, info.time);
+    time->SetValue(0, *info.time);
     grid->GetFieldData()->AddArray(time);
   }
   if (!info.phase_names.empty()) {

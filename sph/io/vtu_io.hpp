@@ -6,6 +6,7 @@
 
 #include "sph/io/particles.hpp"
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,8 +23,7 @@ struct ExtraField {
 // "TimeValue" array ParaView reads as the data set's time, so one VTU opened alone still
 // carries it) and the phase names, index by `phase` id ("phase_names", a string array).
 struct SnapshotInfo {
-  double time = 0;
-  bool has_time = false;
+  std::optional<double> time;
   std::vector<std::string> phase_names;
 };
 

@@ -78,21 +78,16 @@ public:
   // SPHysics's ENERGY rows: one when the energy counter has passed output_interval (and at
   // the first output time), counted in the new dt.
   bool energy_row_due(double time, double dt) {
-    if (sphysics_clock_) { // grab_E, time and trec_ini are REAL*4
-      if (static_cast<float>(energy_clock_) > static_cast<float>(interval_) ||
-          static_cast<float>(time) == static_cast<float>(first_)) {
-        energy_clock_ = 0;
-        return true;
-      }
-      energy_clock_ =
-          static_cast<double>(static_cast<float>(energy_clock_) + static_cast<float>(dt));
-      return false;
-    }
-    if (energy_clock_ > interval_ || time == first_) {
+    // grab_E, time and trec_ini are REAL*4 under the SPHysics clock (a sum of two floats
+    // rounded once from double is the float sum).
+    const auto real = [&](double v) {
+      return sphysics_clock_ ? static_cast<double>(static_cast<float>(v)) : v;
+    };
+    if (real(energy_clock_) > real(interval_) || real(time) == real(first_)) {
       energy_clock_ = 0;
       return true;
     }
-    energy_clock_ += dt;
+    energy_clock_ = real(real(energy_clock_) + real(dt));
     return false;
   }
 

@@ -8,14 +8,7 @@
 # ranks than cell layers, and a checkpoint with a piece missing (one line, exit 2, no hang).
 # Usage: mpi_test.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
-bin=$1
-src=$2
-py=${PYTHON:-/usr/bin/python3}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export OMP_NUM_THREADS=1
-mpi=(mpirun --oversubscribe -x OMP_NUM_THREADS)
-[ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 compare() { "$py" "$src/tests/mpi/compare_runs.py" "$1" "$2"; }
 
 case_run() { # NAME CASE_YAML SETTINGS...

@@ -18,18 +18,12 @@
 #   periodic_kgc     Taylor-Green               Gaussian kernel, kernel gradient correction,
 #                                               density summation (5.30)
 #   sphysics_case1   SPHysics Case 1 (default)  the SPHysics clock, MLS every 30, cubic, DBC 1
-#   sphysics_leaky   SPHysics matrix c13        check_limits and deactivation (16 particles leave)
+#   sphysics_leaky   SPHysics matrix c13        check_limits and deactivation (6 particles out by
+#                                               step 500, the stretch run here)
 #
 # Usage: option_matrix.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
-bin=$1
-src=$2
-py=${PYTHON:-/usr/bin/python3}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export OMP_NUM_THREADS=1
-mpi=(mpirun --oversubscribe -x OMP_NUM_THREADS)
-[ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
 
 dambreak="$src/cases/dambreak_2d_dualsphysics/case.yaml"
 bubble="$src/cases/bubble_growth_2d_dxR020/case.yaml"
