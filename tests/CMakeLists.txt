@@ -79,3 +79,11 @@ add_test(NAME mpi_option_matrix
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/option_matrix.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(mpi_option_matrix PROPERTIES LABELS "mpi" TIMEOUT 900
                      ENVIRONMENT "PYTHON=${INTUSPH_PYTHON}")
+
+# intusph's outputs in real ParaView (Debian's pvpython under Xvfb): a one-process and a
+# 2-rank .pvtu run read and rendered by postprocess/paraview/intusph_view.py, and checked
+# against the runs (tests/paraview/paraview_test.sh; about 20 s).
+add_test(NAME paraview_opens_runs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraview_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(paraview_opens_runs PROPERTIES LABELS "paraview" TIMEOUT 600
+                     ENVIRONMENT "PYTHON=${INTUSPH_PYTHON}")

@@ -114,8 +114,8 @@ TEST_CASE("Bubble tracking (thesis 6.8) finds the static bubble's centre and rad
   std::ifstream in(dir / "run" / "bubble.csv");
   std::string header, line, last;
   std::getline(in, header);
-  CHECK(header == "time,centre_x,centre_y,centre_z,radius_interface,radius_volume,gas_mass,gas_"
-                  "particles,interface_particles");
+  CHECK(header == "time_s,centre_x_m,centre_y_m,centre_z_m,radius_interface_m,radius_volume_m,gas_"
+                  "mass_kg,gas_particles,interface_particles");
   int rows = 0;
   while (std::getline(in, line))
     last = line, ++rows;

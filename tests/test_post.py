@@ -60,6 +60,33 @@ class PostTests(unittest.TestCase):
             flag = grid.GetPointData().GetArray("free_surface")
             self.assertEqual(flag.GetDataTypeAsString(), "int")
 
+    def test_open_run_gives_every_output_with_its_units(self):
+        r = intusph_post.open_run(self.drop)
+        self.assertEqual((r.name, r.dimension), ("static_drop_water_water_2d_dxR025", 2))
+        self.assertEqual(r.phase_names, {0: "water", 1: "drop"})
+        self.assertEqual(r.params["spacing"], 0.005)
+        self.assertEqual(r.case["fluid"][1]["phase"], "drop")
+        d = r.diagnostics
+        # Every column of diagnostics.csv names its unit, or is a count, a name or a ratio.
+        self.assertEqual(d.column_name("time"), "time_s")
+        self.assertEqual((d.unit("time"), d.unit("p_max"), d.unit("rho_min"), d.unit("kinetic_energy")),
+                         ("s", "Pa", "kg/m^3", "J"))
+        self.assertEqual([n for n in d.names if not d.units[n]],
+                         ["step", "dt_limit", "fluid", "boundary", "inactive", "inserted_particles"])
+        self.assertTrue(np.all(np.diff(d["time"]) > 0))
+        self.assertEqual(int(d["step"][-1]), r.summary["steps"])
+        with self.assertRaises(KeyError):
+            d["no_such_column"]
+        snaps = r.snapshots
+        self.assertEqual(snaps[0].time, 0.0)
+        last = r.snapshot_at(1e9).read()
+        for name in ("x", "velocity", "pressure", "id", "free_surface", "divergence_of_position"):
+            self.assertIn(name, last)
+        self.assertEqual(len(last["id"]), int(d["fluid"][-1] + d["boundary"][-1]))
+        self.assertIsNone(r.bubbles)
+        with self.assertRaises(intusph_post.PostError):
+            intusph_post.open_run(self.tmp)
+
     def test_laplace_matches_an_independent_reading(self):
         out = os.path.join(self.tmp, "laplace")
         # Sigma, the drop's phase, centre and radius all come from the run.
@@ -376,10 +403,10 @@ class PostTests(unittest.TestCase):
         out = os.path.join(self.tmp, "radius")
         run(os.path.join(BIN, "intusph-post"), "radius", bubble, "--analytic", patel, "-o", out)
         rows = self.rows(os.path.join(out, "radius.csv"))
-        with open(os.path.join(bubble, "bubble.csv")) as f:
-            tracked = list(csv.DictReader(f))
+        tracked = intusph_post.open_run(bubble).bubble
         self.assertEqual(len(rows), len(tracked))
-        self.assertAlmostEqual(float(rows[-1]["radius_volume_m"]), float(tracked[-1]["radius_volume"]), places=12)
+        self.assertEqual(tracked.unit("radius_volume"), "m")
+        self.assertAlmostEqual(float(rows[-1]["radius_volume_m"]), tracked["radius_volume"][-1], places=12)
         for name in ("radius.png", "time_step.png"):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
         run(os.path.join(BIN, "intusph-post"), "analytic", patel, "-o", out)

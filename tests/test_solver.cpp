@@ -298,7 +298,10 @@ TEST_CASE("Taylor-Green vortex, Re = 100: velocity decays at 8 pi^2 / Re within 
   REQUIRE(r.status == 0);
   std::ifstream in(dir / "run" / "diagnostics.csv");
   std::string line;
-  std::getline(in, line); // header: step,time,...,kinetic_energy (column 7)
+  std::getline(in, line); // the header: every column with its unit
+  CHECK(line == "step,time_s,dt_s,dt_limit,dt_force_s,dt_sound_viscous_s,total_mass_kg,kinetic_"
+                "energy_J,potential_energy_J,max_speed_m_s,rho_min_kg_m3,rho_max_kg_m3,p_min_Pa,p_"
+                "max_Pa,fluid,boundary,inactive,inserted_particles,inserted_mass_kg");
   double n = 0, st = 0, sy = 0, stt = 0, sty = 0, t_end = 0;
   while (std::getline(in, line)) {
     std::stringstream row(line);

@@ -16,6 +16,7 @@ Subcommands (each writes CSV and PNG into --output, default RUNDIR/post):
 
 Runs under Debian's /usr/bin/python3 (numpy, matplotlib, vtk, yaml).
 """
+from .api import Run, Snapshot, Table, open_run, split_unit
 from .runs import PostError, snapshots, read_vtu, read_params, case_name, phase_names, out_dir, write_csv, load_yaml, analytic_array, analytic_header, analytic_kind, analytic_rows, group_by, column, hydrostatic_setting, point3, drop_geometry, orifice_setting, read_part, read_indat, read_sphysics_log
 from .metrics import pressure_jump, plate_top, rayleigh_hemisphere, rayleigh_plesset_speed, hydrostatic_layer_error, inactive_rows, chapter3_scores, chapter3_tables
 from .plots import save
@@ -25,6 +26,11 @@ from .cli import toolkit_layout, plane_argument, OneLineParser, main
 
 # The package's interface (the tests and scripts use these names).
 __all__ = [
+    "open_run",
+    "Run",
+    "Snapshot",
+    "Table",
+    "split_unit",
     "PostError",
     "snapshots",
     "read_vtu",

@@ -126,16 +126,16 @@ def main(argv=None):
     ex.add_argument("--no-analytic", action="store_true", help="draw the run alone")
     ex.set_defaults(func=expansion)
     an = sub.add_parser("analytic", help="plot a CSV written by intusph-analytic")
-    an.add_argument("csv")
+    an.add_argument("csv_path", metavar="FILE.csv")
     an.add_argument("--columns", help="comma-separated columns against the first (default: the main one)")
     an.set_defaults(func=analytic_plot)
     bin_dir, cases_dir, reference_dir = toolkit_layout()
-    ex.add_argument("--bin", default=bin_dir, help=f"where intusph-analytic is (default {bin_dir})")
+    ex.add_argument("--bin", dest="bin_dir", default=bin_dir, help=f"where intusph-analytic is (default {bin_dir})")
     m = sub.add_parser("merge", help="a distributed run's .pvtu snapshots as one .vtu each (the one-process layout)")
     m.add_argument("run", help="run directory")
     m.set_defaults(func=merge)
     r = sub.add_parser("report", help="run the coarse validation suite and write report/index.html and report.md")
-    r.add_argument("--bin", default=bin_dir, help=f"where the intusph executables are (default {bin_dir})")
+    r.add_argument("--bin", dest="bin_dir", default=bin_dir, help=f"where the intusph executables are (default {bin_dir})")
     r.add_argument("--cases", default=cases_dir, help=f"the shipped case folders (default {cases_dir})")
     r.add_argument("--reference", default=reference_dir,
                    help=f"the SPHysics and experimental reference data (default {reference_dir})")
@@ -146,8 +146,10 @@ def main(argv=None):
     for p_ in (c, l, o, p, f, s, ra, fi, de, ex, an, r):
         p_.add_argument("-o", "--output", help="directory for CSV and PNG (default RUNDIR/post; report: ./report)")
     args = parser.parse_args(argv)
+    # Each subcommand is a plain function of keyword arguments (the Python API calls the same).
+    options = {k: v for k, v in vars(args).items() if k not in ("func", "command")}
     try:
-        args.func(args)
+        args.func(**options)
     except PostError as e:
         print(f"intusph-post: error: {e}", file=sys.stderr)
         return 2

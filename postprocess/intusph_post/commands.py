@@ -8,16 +8,17 @@ import numpy as np
 
 from . import analytic_figures, plots
 from .runs import PostError, _sphysics_file, periodic_period_x, read_grid, analytic_array, analytic_header, analytic_rows, case_name, conduction_setting, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
+from .api import Table
 from .metrics import inactive_rows, plate_top, pressure_jump, rayleigh_hemisphere, rayleigh_plesset_speed
 
 
-def compare_sphysics(args):
-    ours_dir = os.path.join(args.run, "sphysics")
+def compare_sphysics(run, reference, box=None, threshold=1e-4, check=False, output=None):
+    ours_dir = os.path.join(run, "sphysics")
     if not os.path.isdir(ours_dir):
         raise PostError(f"{ours_dir}: not found (run intusph-sph with --sphysics-output)")
-    ref = args.reference
+    ref = reference
     indat = read_indat(ref)
-    box = args.box or max(indat["vlx"], indat["vlz"])
+    box = box or max(indat["vlx"], indat["vlz"])
     nb = indat["nb"]
     names = sorted({n[:9] for n in os.listdir(ref) if n.startswith("PART_")})
     names += ["EPART"] if _sphysics_file(ref, "EPART") else []
@@ -31,7 +32,7 @@ def compare_sphysics(args):
     ref_order = sorted(ref_snaps, key=lambda n: ref_snaps[n][0])
     our_order = sorted(our_snaps, key=lambda n: our_snaps[n][0])
     rows, first = [], None
-    threshold = args.threshold * box
+    limit = threshold * box  # the tolerance in metres
     # A particle that crossed a periodic seam in one code and not (yet) in the other is one
     # period apart: positions are compared through their nearest periodic image.
     ipart = _sphysics_file(ref, "IPART") if indat["periodic_x"] else None
@@ -71,14 +72,14 @@ def compare_sphysics(args):
                      math.sqrt(np.mean(dpos ** 2)) if len(active) else 0.0, dpos_all.max(),
                      dvel.max() if len(active) else 0.0, drho.max(), dp.max(), len(lost_a), len(lost_b),
                      len(lost_a ^ lost_b), " ".join(flags)])
-        if first is None and len(active) and dpos.max() > threshold:
+        if first is None and len(active) and dpos.max() > limit:
             first = (name, worst, a, b)
-    d = out_dir(args, args.run)
+    d = out_dir(output, run)
     write_csv(os.path.join(d, "compare_sphysics.csv"),
               ["file", "itime", "itime_reference", "time_s", "time_reference_s", "max_dx_m", "rms_dx_m",
                "max_dx_all_m", "max_du_m_s", "max_drho", "max_dp_Pa", "inactive", "inactive_reference",
                "inactive_differing", "mismatch"], rows)
-    plots.compare_sphysics(rows, threshold, args.threshold, box, os.path.basename(os.path.normpath(ref)),
+    plots.compare_sphysics(rows, limit, threshold, box, os.path.basename(os.path.normpath(ref)),
                            os.path.join(d, "compare_sphysics.png"))
     for r in rows:
         mark = f"  MISMATCH: {r[14]}" if r[14] else ""
@@ -87,7 +88,7 @@ def compare_sphysics(args):
               f"inactive {r[11]}/{r[12]}{mark}")
     if first is not None:
         name, row, a, b = first
-        print(f"first divergence past {threshold:.3g} m: {name}, IPART row {row + 1} "
+        print(f"first divergence past {limit:.3g} m: {name}, IPART row {row + 1} "
               f"({np.hypot(gap_x(a[row, 0], b[row, 0]), a[row, 1] - b[row, 1]):.3e} m apart); "
               f"it and its neighbours within 2h = {2 * indat['h']:.4g} m in the original:")
         r2 = gap_x(b[:, 0], b[row, 0]) ** 2 + (b[:, 1] - b[row, 1]) ** 2
@@ -97,11 +98,11 @@ def compare_sphysics(args):
             print(f"  {j + 1:5d}  {'fluid' if j >= nb else 'wall ':5s}  {b[j, 0]:11.6f}  {b[j, 1]:11.6f}  "
                   f"{math.hypot(gap_x(a[j, 0], b[j, 0]), a[j, 1] - b[j, 1]):10.3e}  {math.hypot(a[j, 2] - b[j, 2], a[j, 3] - b[j, 3]):10.3e}  "
                   f"{b[j, 4]:9.3f}  {a[j, 4] - b[j, 4]:9.2e}  {b[j, 5]:10.2f}  {a[j, 5] - b[j, 5]:9.2e}")
-    if args.check:
+    if check:
         failures = []
         worst = max(r[5] for r in rows)
-        if worst > threshold:
-            failures.append(f"largest active-particle difference {worst:.3e} m exceeds {threshold:.3e} m")
+        if worst > limit:
+            failures.append(f"largest active-particle difference {worst:.3e} m exceeds {limit:.3e} m")
         steps = [(r[1], r[2]) for r in rows if r[0] == "EPART" and r[1] >= 0 and r[2] >= 0]
         for ours, theirs in steps:
             if abs(ours - theirs) > 0.01 * theirs:
@@ -110,47 +111,47 @@ def compare_sphysics(args):
         if lost:
             failures.append("deactivated particles differ in " + ", ".join(lost))
         if failures:
-            raise PostError(f"{args.run} against {ref}: " + "; ".join(failures))
-        print(f"agrees with {ref}: every stored snapshot within {threshold:.3g} m, same deactivated particles")
+            raise PostError(f"{run} against {ref}: " + "; ".join(failures))
+        print(f"agrees with {ref}: every stored snapshot within {limit:.3g} m, same deactivated particles")
 
 
-def laplace(args):
+def laplace(runs, sigma=None, radius=None, centre=None, phase=None, fraction=0.5, output=None):
     rows, profiles = [], []
-    for run in args.runs:
+    for run in runs:
         prm = read_params(run)
         h = float(prm.get("smoothing_length", "nan"))
         dx = float(prm.get("spacing", "nan"))
-        g = drop_geometry(run, args.phase)
-        # The command line overrides what the run says (a drop the case does not describe).
-        sigma = args.sigma if args.sigma is not None else g["sigma"]
-        radius = args.radius if args.radius is not None else g["radius"]
-        centre = g["centre"]
-        if args.centre is not None:
-            if len(args.centre) not in (g["dimension"], 3):
-                raise PostError(f"--centre: expected {g['dimension']} comma-separated numbers, got {len(args.centre)}")
-            centre = np.array(args.centre) if len(args.centre) == 3 else point3(args.centre, g["dimension"])
-        if sigma is None:
+        g = drop_geometry(run, phase)
+        # The arguments override what the run says (a drop the case does not describe).
+        sigma_run = sigma if sigma is not None else g["sigma"]
+        R = radius if radius is not None else g["radius"]
+        c = g["centre"]
+        if centre is not None:
+            if len(centre) not in (g["dimension"], 3):
+                raise PostError(f"--centre: expected {g['dimension']} comma-separated numbers, got {len(centre)}")
+            c = np.array(centre) if len(centre) == 3 else point3(centre, g["dimension"])
+        if sigma_run is None:
             raise PostError(f"{run}: no surface tension for phase '{g['phase']}' in params.yaml; give --sigma")
-        if radius is None or centre is None:
+        if R is None or c is None:
             raise PostError(f"{run}/case.yaml: no circle or sphere of phase '{g['phase']}'; give --radius and --centre")
-        print(f"{run}: drop '{g['phase']}', R = {radius:g} m at ({', '.join(f'{v:g}' for v in centre)}), "
-              f"sigma = {sigma:g} N/m" + (" (from the run)" if args.sigma is None and args.radius is None else ""))
-        m = pressure_jump(run, centre, radius, h, dx, args.fraction, g["domain_min"], g["domain_max"])
-        theory = (2.0 if m["dim3"] else 1.0) * sigma / radius
+        print(f"{run}: drop '{g['phase']}', R = {R:g} m at ({', '.join(f'{v:g}' for v in c)}), "
+              f"sigma = {sigma_run:g} N/m" + (" (from the run)" if sigma is None and radius is None else ""))
+        m = pressure_jump(run, c, R, h, dx, fraction, g["domain_min"], g["domain_max"])
+        theory = (2.0 if m["dim3"] else 1.0) * sigma_run / R
         # Thesis 6.2: L2 = sqrt(mean(((P_i - P_i,theory) / P_max)^2)) over the row through the
         # centre, P_theory the Young-Laplace step on the measured ambient level (the mean
         # exterior pressure, so a uniform drift of both phases is no error) and P_max its
         # maximum. The profile is time-averaged first: acoustic ringing is not the error of
         # the surface-tension model.
         x, prof = m["x"], m["pressure"]
-        ambient = prof[np.abs(x) > radius + 2 * h].mean() if np.any(np.abs(x) > radius + 2 * h) else 0.0
-        exact = np.where(np.abs(x) < radius, ambient + theory, ambient)
+        ambient = prof[np.abs(x) > R + 2 * h].mean() if np.any(np.abs(x) > R + 2 * h) else 0.0
+        exact = np.where(np.abs(x) < R, ambient + theory, ambient)
         p_max = np.abs(exact).max()
         l2 = math.sqrt(np.mean(((prof - exact) / p_max) ** 2))
-        rows.append([run, dx / radius, m["jump"], theory, (m["jump"] - theory) / theory, l2, m["speed"],
+        rows.append([run, dx / R, m["jump"], theory, (m["jump"] - theory) / theory, l2, m["speed"],
                      m["times"][0], m["times"][-1]])
-        profiles.append((dx / radius, x / radius, (prof - ambient), theory))
-        print(f"{run}: dx/R {dx / radius:.3g}  jump {m['jump']:.4g} Pa  theory {theory:.4g} Pa  "
+        profiles.append((dx / R, x / R, (prof - ambient), theory))
+        print(f"{run}: dx/R {dx / R:.3g}  jump {m['jump']:.4g} Pa  theory {theory:.4g} Pa  "
               f"error {100 * (m['jump'] - theory) / theory:+.1f} %  L2 {l2:.3g}  max|u| {m['speed']:.3g} m/s  "
               f"(averaged over t = {m['times'][0]:.4g}-{m['times'][-1]:.4g} s)")
     if len(rows) > 1:
@@ -158,7 +159,7 @@ def laplace(args):
         e = np.array([row[5] for row in rows])
         order = np.polyfit(np.log(r), np.log(e), 1)[0]
         print(f"L2 convergence order (least-squares slope over dx/R {r.min():g}-{r.max():g}): {order:.2f}")
-    d = out_dir(args, args.runs[0])
+    d = out_dir(output, runs[0])
     write_csv(os.path.join(d, "laplace.csv"),
               ["run", "dx_over_R", "jump_Pa", "young_laplace_Pa", "relative_error", "L2_norm", "max_speed_m_s",
                "average_from_s", "average_to_s"], rows)
@@ -167,90 +168,92 @@ def laplace(args):
         for ratio, xr, pr, _ in profiles:
             for a, b in zip(xr, pr):
                 f.write(f"{ratio:g},{a:.6g},{b:.6g}\n")
-    title = ", ".join(dict.fromkeys(case_name(run) for run in args.runs)) + ": Young-Laplace pressure jump"
+    title = ", ".join(dict.fromkeys(case_name(run) for run in runs)) + ": Young-Laplace pressure jump"
     plots.laplace(profiles, rows, title, os.path.join(d, "laplace.png"))
 
 
-def profile(args):
-    snaps = snapshots(args.run)
-    t, path = min(snaps, key=lambda s: abs(s[0] - args.time)) if args.time is not None else snaps[-1]
+def profile(run, at, line="z", field="pressure", time=None, width=0.5, hydrostatic=None, erfc=False, output=None):
+    snaps = snapshots(run)
+    t, path = min(snaps, key=lambda s: abs(s[0] - time)) if time is not None else snaps[-1]
     p = read_vtu(path)
-    axis = "xyz".index(args.line)
+    axis = "xyz".index(line)
     others = [a for a in range(3) if a != axis and (a != 1 or np.ptp(p["x"][:, 1]) > 0)]  # 2-D: x-z
-    prm = read_params(args.run)
+    prm = read_params(run)
     h = float(prm.get("smoothing_length", "0.01"))
     sel = p["kind"] == 0
-    at = [float(v) for v in args.at.split(",")]
-    for k, a in enumerate(others[: len(at)]):
-        sel &= np.abs(p["x"][:, a] - at[k]) < args.width * h
+    at_values = [float(v) for v in at.split(",")]
+    for k, a in enumerate(others[: len(at_values)]):
+        sel &= np.abs(p["x"][:, a] - at_values[k]) < width * h
     if not sel.any():
-        raise PostError(f"{path}: no fluid particles within {args.width} h of the line {args.line} at {args.at}")
+        raise PostError(f"{path}: no fluid particles within {width} h of the line {line} at {at}")
     s = p["x"][sel, axis]
     order = np.argsort(s)
-    if args.field not in p and args.field != "speed":
-        raise PostError(f"{path}: no point array '{args.field}' (a thermal run writes the temperature)")
-    values = p[args.field][sel][order] if args.field != "speed" else np.linalg.norm(p["velocity"][sel], axis=1)[order]
-    d = out_dir(args, args.run)
+    if field not in p and field != "speed":
+        raise PostError(f"{path}: no point array '{field}' (a thermal run writes the temperature)")
+    values = p[field][sel][order] if field != "speed" else np.linalg.norm(p["velocity"][sel], axis=1)[order]
+    d = out_dir(output, run)
     z = s[order]
-    hydrostatic = None
-    args.erfc = getattr(args, "erfc", False)  # the report builds its own arguments
-    header = [args.line + "_m", args.field + ("_C" if args.field == "temperature" else "")]
-    if args.erfc and args.field != "temperature":
+    reference = None  # the curve drawn beside the profile (erfc or hydrostatic)
+    header = [line + "_m", field + ("_C" if field == "temperature" else "")]
+    if erfc and field != "temperature":
         raise PostError("--erfc is the temperature's reference: use it with --field temperature")
-    if args.erfc and args.hydrostatic is not None:
+    if erfc and hydrostatic is not None:
         raise PostError("--erfc and --hydrostatic draw different references: give one")
-    if args.erfc:
+    if erfc:
         # The half-space from the held face: the reference and its L2 error in the jump.
-        c = conduction_setting(args.run, args.line)
+        c = conduction_setting(run, line)
         if t <= 0:
             raise PostError(f"{path}: the erfc reference needs t > 0 (this snapshot is at t = {t:g} s)")
         depth = c["direction"] * (z - c["face"])
-        hydrostatic = c["T0"] + (c["T_wall"] - c["T0"]) * np.array(
+        reference = c["T0"] + (c["T_wall"] - c["T0"]) * np.array(
             [math.erfc(d / (2.0 * math.sqrt(c["alpha"] * t))) for d in depth])
         header.append("erfc_C")
-        l2 = math.sqrt(np.mean((values - hydrostatic) ** 2)) / abs(c["T_wall"] - c["T0"])
-        print(f"{args.run}: erfc reference Tw {c['T_wall']:g} C, T0 {c['T0']:g} C, alpha {c['alpha']:.4g} m^2/s "
+        l2 = math.sqrt(np.mean((values - reference) ** 2)) / abs(c["T_wall"] - c["T0"])
+        print(f"{run}: erfc reference Tw {c['T_wall']:g} C, T0 {c['T0']:g} C, alpha {c['alpha']:.4g} m^2/s "
               f"({c['phase']}), from the face at {c['face']:g} m; L2 error {100 * l2:.3g} % of the jump")
-    if args.hydrostatic is not None:
+    if hydrostatic is not None and not erfc:
         # rho0 (the walls' phase) and |g| from the run; H from the command line, or the
         # case's hydrostatic_surface when --hydrostatic is given without a value.
-        setting = hydrostatic_setting(args.run, need_surface=args.hydrostatic == "case")
-        H = setting["surface"] if args.hydrostatic == "case" else args.hydrostatic
-        hydrostatic = setting["rho0"] * setting["g"] * np.clip(H - z, 0, None)
+        setting = hydrostatic_setting(run, need_surface=hydrostatic == "case")
+        H = setting["surface"] if hydrostatic == "case" else hydrostatic
+        reference = setting["rho0"] * setting["g"] * np.clip(H - z, 0, None)
         header.append("hydrostatic_Pa")
-        print(f"{args.run}: hydrostatic line rho0 {setting['rho0']:g} kg/m^3, |g| {setting['g']:g} m/s^2, H {H:g} m")
-    rows = [[a, b] + ([c] if hydrostatic is not None else []) for a, b, c in
-            zip(z, values, hydrostatic if hydrostatic is not None else z)]
-    write_csv(os.path.join(d, f"profile_{args.field}_{args.line}.csv"), header, rows)
-    plots.profile(z, values, t, hydrostatic, args.line, args.field,
-                  "T0 + (Tw - T0) erfc(s / 2 sqrt(alpha t))" if args.erfc else "rho0 g (H - z)",
-                  f"{case_name(args.run)}: {args.field} along {args.line} at {args.at}",
-                  os.path.join(d, f"profile_{args.field}_{args.line}.png"))
-    print(f"profile of {args.field} along {args.line} at {args.at}: {len(rows)} particles, t = {t:.4g} s")
+        print(f"{run}: hydrostatic line rho0 {setting['rho0']:g} kg/m^3, |g| {setting['g']:g} m/s^2, H {H:g} m")
+    rows = [[a, b] + ([c] if reference is not None else []) for a, b, c in
+            zip(z, values, reference if reference is not None else z)]
+    write_csv(os.path.join(d, f"profile_{field}_{line}.csv"), header, rows)
+    plots.profile(z, values, t, reference, line, field,
+                  "T0 + (Tw - T0) erfc(s / 2 sqrt(alpha t))" if erfc else "rho0 g (H - z)",
+                  f"{case_name(run)}: {field} along {line} at {at}",
+                  os.path.join(d, f"profile_{field}_{line}.png"))
+    print(f"profile of {field} along {line} at {at}: {len(rows)} particles, t = {t:.4g} s")
 
 
-def front(args):
+def front(run, data, output=None):
     times, fronts = [], []
-    for t, path in snapshots(args.run):
+    for t, path in snapshots(run):
         p = read_vtu(path)
         x = np.sort(p["x"][p["kind"] == 0, 0])
         times.append(t)
         fronts.append(x[-3:].mean())
-    data = np.loadtxt(args.data, delimiter=",", skiprows=1, ndmin=2)
-    d = out_dir(args, args.run)
-    ours = np.interp(data[:, 0], times, fronts)
-    write_csv(os.path.join(d, "front.csv"), ["time_s", "front_m", "experiment_m"], [[a, b, c] for a, b, c in zip(data[:, 0], ours, data[:, 1])])
-    plots.front(times, fronts, data, os.path.basename(args.data), f"{case_name(args.run)}: dam-break front",
+    measured = np.loadtxt(data, delimiter=",", skiprows=1, ndmin=2)
+    d = out_dir(output, run)
+    ours = np.interp(measured[:, 0], times, fronts)
+    write_csv(os.path.join(d, "front.csv"), ["time_s", "front_m", "experiment_m"],
+              [[a, b, c] for a, b, c in zip(measured[:, 0], ours, measured[:, 1])])
+    plots.front(times, fronts, measured, os.path.basename(data), f"{case_name(run)}: dam-break front",
                 os.path.join(d, "front.png"))
-    mask = data[:, 0] <= times[-1]
-    print(f"largest front difference {np.abs(ours[mask] - data[mask, 1]).max():.3f} m up to t = {times[-1]:.3g} s")
+    mask = measured[:, 0] <= times[-1]
+    worst = float(np.abs(ours[mask] - measured[mask, 1]).max())
+    print(f"largest front difference {worst:.3f} m up to t = {times[-1]:.3g} s")
+    return worst
 
 
-def film(args):
-    a_phase, b_phase = (int(v) for v in args.phases.split(","))
-    dx = float(read_params(args.run)["spacing"])
+def film(run, phases="1,2", output=None):
+    a_phase, b_phase = (int(v) for v in phases.split(","))
+    dx = float(read_params(run)["spacing"])
     rows = []
-    for t, path in snapshots(args.run):
+    for t, path in snapshots(run):
         p = read_vtu(path)
         fluid = p["kind"] == 0
         ph = p["phase"]
@@ -274,12 +277,12 @@ def film(args):
         sm, om = along(melt)
         in_film = (om < band) & (sm > edge_a) & (sm < edge_b)
         rows.append([t, 1e3 * (edge_b - edge_a), int(in_film.sum())])
-    d = out_dir(args, args.run)
+    d = out_dir(output, run)
     write_csv(os.path.join(d, "film.csv"), ["time_s", "gap_mm", "melt_particles_in_film"], rows)
     t = np.array([r[0] for r in rows])
     count = np.array([r[2] for r in rows])
     contact = next((r[0] for r in rows if r[2] == 0), None)
-    plots.film(t, [r[1] for r in rows], count, f"{case_name(args.run)}: melt film between the bubbles",
+    plots.film(t, [r[1] for r in rows], count, f"{case_name(run)}: melt film between the bubbles",
                os.path.join(d, "film.png"))
     if contact is None:
         print(f"the melt film holds: {count[-1]} particles on the line of centres at t = {t[-1]:.3g} s")
@@ -291,76 +294,74 @@ def film(args):
     return contact, merged
 
 
-def decay(args):
-    path = os.path.join(args.run, "diagnostics.csv")
+def decay(run, re=100.0, output=None):
+    path = os.path.join(run, "diagnostics.csv")
     if not os.path.exists(path):
-        raise PostError(f"{path}: no diagnostics.csv (is {args.run} a run directory that has run?)")
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    t = np.array([float(r["time"]) for r in rows])
-    ke = np.array([float(r["kinetic_energy"]) for r in rows])
+        raise PostError(f"{path}: no diagnostics.csv (is {run} a run directory that has run?)")
+    diag = Table(path)
+    t, ke = diag["time"], diag["kinetic_energy"]
     if len(t) < 3 or ke[0] <= 0:
         raise PostError(f"{path}: needs at least three rows and a moving initial state")
-    theory = 8.0 * math.pi ** 2 / args.re
+    theory = 8.0 * math.pi ** 2 / re
     rate = -np.polyfit(t, 0.5 * np.log(ke), 1)[0]
-    d = out_dir(args, args.run)
+    d = out_dir(output, run)
     write_csv(os.path.join(d, "decay.csv"), ["time_s", "ke_over_ke0", "theory"],
               [[a, b, math.exp(-2 * theory * a)] for a, b in zip(t, ke / ke[0])])
-    plots.decay(t, ke / ke[0], rate, theory, args.re, f"{case_name(args.run)}: kinetic-energy decay",
+    plots.decay(t, ke / ke[0], rate, theory, re, f"{case_name(run)}: kinetic-energy decay",
                 os.path.join(d, "decay.png"))
     print(f"velocity decay rate {rate:.4f} 1/s, theory 8 pi^2 / Re = {theory:.4f} ({100 * (rate / theory - 1):+.2f} %)")
     return rate, theory
 
 
-def slice_images(args):
-    axis_name, _, value = args.plane.partition("=")
+def slice_images(run, plane="y=0", times=None, field="phase", output=None):
+    axis_name, _, value = plane.partition("=")
     axis = "xyz".index(axis_name)
     value = float(value)
-    prm = read_params(args.run)
+    prm = read_params(run)
     h = float(prm.get("smoothing_length", "0.01"))
-    snaps = snapshots(args.run)
-    wanted = [float(t) for t in args.times.split(",")] if args.times else [s[0] for s in snaps[-1:]]
+    snaps = snapshots(run)
+    wanted = [float(t) for t in times.split(",")] if times else [s[0] for s in snaps[-1:]]
     chosen = [min(snaps, key=lambda s: abs(s[0] - t)) for t in wanted]
-    plane = [a for a in range(3) if a != axis]
-    d = out_dir(args, args.run)
-    names = phase_names(args.run)
+    in_plane = [a for a in range(3) if a != axis]
+    d = out_dir(output, run)
+    names = phase_names(run)
     frames = []
     for t, path in chosen:
         p = read_vtu(path)
         sel = np.abs(p["x"][:, axis] - value) < 0.5 * h if np.ptp(p["x"][:, axis]) > 0 else np.ones(len(p["kind"]), bool)
-        x, y = p["x"][sel, plane[0]], p["x"][sel, plane[1]]
-        if args.field == "phase":
+        x, y = p["x"][sel, in_plane[0]], p["x"][sel, in_plane[1]]
+        if field == "phase":
             wall = p["kind"][sel] > 0
             groups = [("walls", wall)]
             for phase in sorted(set(p["phase"][sel][~wall].tolist())):
                 groups.append((names.get(int(phase), f"phase {int(phase)}"), ~wall & (p["phase"][sel] == phase)))
             frames.append((t, x, y, groups))
         else:
-            frames.append((t, x, y, p[args.field][sel]))
-    plots.slices(frames, args.field, ("xyz"[plane[0]], "xyz"[plane[1]]),
-                 f"{case_name(args.run)}: {args.field}, plane {args.plane} m", os.path.join(d, "slice.png"))
-    print(f"slice {args.plane} at t = {', '.join(f'{t:.3g}' for t, _ in chosen)} s -> {os.path.join(d, 'slice.png')}")
+            frames.append((t, x, y, p[field][sel]))
+    plots.slices(frames, field, ("xyz"[in_plane[0]], "xyz"[in_plane[1]]),
+                 f"{case_name(run)}: {field}, plane {plane} m", os.path.join(d, "slice.png"))
+    print(f"slice {plane} at t = {', '.join(f'{t:.3g}' for t, _ in chosen)} s -> {os.path.join(d, 'slice.png')}")
 
 
-def orifice(args):
-    prm = read_params(args.run)
+def orifice(run, phase=None, plate=None, dp=None, orifice_radius=None, rho=None, sigma=None, output=None):
+    prm = read_params(run)
     dx = float(prm.get("spacing", "nan"))
-    setting = orifice_setting(args.run, args.phase)
+    setting = orifice_setting(run, phase)
     # The command line overrides what the run says.
-    for key in ("rho", "sigma", "orifice_radius"):
-        if getattr(args, key) is None:
-            setattr(args, key, setting[key])
-    if args.dp is not None and None in (args.rho, args.sigma, args.orifice_radius):
-        raise PostError(f"{args.run}: the Rayleigh-Plesset curve needs the liquid's rho0, sigma and the orifice radius; "
+    rho = setting["rho"] if rho is None else rho
+    sigma = setting["sigma"] if sigma is None else sigma
+    orifice_radius = setting["orifice_radius"] if orifice_radius is None else orifice_radius
+    if dp is not None and None in (rho, sigma, orifice_radius):
+        raise PostError(f"{run}: the Rayleigh-Plesset curve needs the liquid's rho0, sigma and the orifice radius; "
                         "the run does not hold them all: give --rho, --sigma, --orifice-radius")
     gas_id = setting["gas_id"]
-    print(f"{args.run}: gas '{setting['gas']}'" + (f" under '{setting['liquid']}' (rho0 {args.rho:g} kg/m^3, "
-          f"sigma {args.sigma:g} N/m)" if setting["liquid"] else "") +
-          (f", orifice radius {1e3 * args.orifice_radius:g} mm" if args.orifice_radius else ""))
-    snaps = snapshots(args.run)
+    print(f"{run}: gas '{setting['gas']}'" + (f" under '{setting['liquid']}' (rho0 {rho:g} kg/m^3, "
+          f"sigma {sigma:g} N/m)" if setting["liquid"] else "") +
+          (f", orifice radius {1e3 * orifice_radius:g} mm" if orifice_radius else ""))
+    snaps = snapshots(run)
     if not snaps:
-        raise PostError(f"{args.run}: no snapshots in output/")
-    top = plate_top(read_vtu(snaps[0][1]), dx) if args.plate is None else args.plate
+        raise PostError(f"{run}: no snapshots in output/")
+    top = plate_top(read_vtu(snaps[0][1]), dx) if plate is None else plate
     rows = []
     for t, path in snaps:
         p = read_vtu(path)
@@ -376,21 +377,21 @@ def orifice(args):
     # bubble starts flat in the orifice, so equal radius is the fair comparison, not equal time.
     for k in range(1, len(rows)):
         before, now = rows[k - 1], rows[k]
-        if args.dp is not None and before[6] > args.orifice_radius:
+        if dp is not None and before[6] > orifice_radius:
             now[8] = (now[6] - before[6]) / (now[0] - before[0])
-            now[9] = rayleigh_plesset_speed(args.orifice_radius, args.dp, args.rho, args.sigma, 0.5 * (now[6] + before[6]))
-    d = out_dir(args, args.run)
+            now[9] = rayleigh_plesset_speed(orifice_radius, dp, rho, sigma, 0.5 * (now[6] + before[6]))
+    d = out_dir(output, run)
     write_csv(os.path.join(d, "orifice.csv"),
               ["time_s", "gas_particles_above", "gas_volume_m3", "height_m", "centroid_height_m",
                "sphere_equivalent_radius_m", "hemisphere_equivalent_radius_m", "max_gas_speed_m_s",
                "growth_speed_m_s", "rayleigh_plesset_speed_m_s"], rows)
     a = np.array(rows)
     rayleigh = None
-    if args.dp is not None:
+    if dp is not None:
         fine = np.linspace(0, a[:, 0].max(), 200)
-        rayleigh = (fine, rayleigh_hemisphere(args.orifice_radius, args.dp, args.rho, args.sigma, fine),
-                    f"Rayleigh-Plesset hemisphere, dp = {args.dp / 1e3:.0f} kPa")
-    plots.orifice(a, rayleigh, f"{case_name(args.run)}: bubble at a submerged orifice, dx = {1e3 * dx:g} mm "
+        rayleigh = (fine, rayleigh_hemisphere(orifice_radius, dp, rho, sigma, fine),
+                    f"Rayleigh-Plesset hemisphere, dp = {dp / 1e3:.0f} kPa")
+    plots.orifice(a, rayleigh, f"{case_name(run)}: bubble at a submerged orifice, dx = {1e3 * dx:g} mm "
                   f"(plate top z = {1e3 * top:.1f} mm)", os.path.join(d, "orifice.png"))
     for r in rows:
         line = (f"t = {1e3 * r[0]:7.3f} ms  gas above {r[1]:6d}  V {1e6 * r[2]:8.3f} cm^3  height {1e3 * r[3]:6.2f} mm  "
@@ -400,56 +401,55 @@ def orifice(args):
         print(line)
 
 
-def radius(args):
-    path = os.path.join(args.run, "bubble.csv")
+def radius(run, analytic=None, output=None):
+    path = os.path.join(run, "bubble.csv")
     if not os.path.exists(path):
         raise PostError(f"{path}: not found (the case needs track_bubble)")
-    data = np.genfromtxt(path, delimiter=",", names=True)
-    t = np.atleast_1d(data["time"])
-    d = out_dir(args, args.run)
-    r_interface, r_volume = np.atleast_1d(data["radius_interface"]), np.atleast_1d(data["radius_volume"])
+    data = Table(path)
+    t = data["time"]
+    d = out_dir(output, run)
+    r_interface, r_volume = data["radius_interface"], data["radius_volume"]
     rows = [[a, b, c] for a, b, c in zip(t, r_interface, r_volume)]
     header = ["time_s", "radius_interface_m", "radius_volume_m"]
     ref = None
-    if args.analytic:
-        ref = analytic_array(args.analytic)
+    if analytic:
+        ref = analytic_array(analytic)
         theory = np.interp(t, ref[:, 0], ref[:, 1])
         rows = [r + [th] for r, th in zip(rows, theory)]
         header.append("radius_analytic_m")
-    plots.radius(t, r_interface, r_volume, ref, f"{case_name(args.run)}: bubble radius and growth rate",
+    plots.radius(t, r_interface, r_volume, ref, f"{case_name(run)}: bubble radius and growth rate",
                  os.path.join(d, "radius.png"))
     write_csv(os.path.join(d, "radius.csv"), header, rows)
-    diag = np.genfromtxt(os.path.join(args.run, "diagnostics.csv"), delimiter=",", names=True, dtype=None, encoding=None)
-    plots.time_step(diag["time"], diag["dt"], f"{case_name(args.run)}: time step", os.path.join(d, "time_step.png"))
+    diag = Table(os.path.join(run, "diagnostics.csv"))
+    plots.time_step(diag["time"], diag["dt"], f"{case_name(run)}: time step", os.path.join(d, "time_step.png"))
     print(f"bubble radius at t = {t[-1]:.4g} s: interface {1e3 * rows[-1][1]:.4f} mm, volume {1e3 * rows[-1][2]:.4f} mm")
 
 
-def analytic_plot(args):
+def analytic_plot(csv_path, columns=None, output=None):
     """Figures for intusph-analytic CSV: the thesis's Chapter 3-4 figure types by command."""
-    info = analytic_header(args.csv)
-    rows = analytic_rows(args.csv)
+    info = analytic_header(csv_path)
+    rows = analytic_rows(csv_path)
     if not rows:
-        raise PostError(f"{args.csv}: no data rows")
+        raise PostError(f"{csv_path}: no data rows")
     header = list(rows[0].keys())
-    d = args.output or os.path.dirname(os.path.abspath(args.csv))
+    d = output or os.path.dirname(os.path.abspath(csv_path))
     os.makedirs(d, exist_ok=True)
-    image = os.path.join(d, os.path.splitext(os.path.basename(args.csv))[0] + ".png")
-    columns = args.columns.split(",") if args.columns else None
+    image = os.path.join(d, os.path.splitext(os.path.basename(csv_path))[0] + ".png")
+    columns = columns.split(",") if columns else None
     try:
         analytic_figures.figure(info, rows, columns, image)
     except KeyError as e:
-        raise PostError(f"{args.csv}: no column '{e.args[0]}' (columns: {', '.join(header)})")
-    print(f"{args.csv} -> {image}")
+        raise PostError(f"{csv_path}: no column '{e.args[0]}' (columns: {', '.join(header)})")
+    print(f"{csv_path} -> {image}")
 
 
-def merge(args):
+def merge(run):
     """A distributed run's snapshots (.pvtu over output/pieces/) in the one-process layout:
     one PART_nnnn.vtu per snapshot, rows in id order, and particles.pvd listing them. The
     pieces stay; a run already in that layout is left as it is."""
     import xml.etree.ElementTree as ET
     import vtk
     from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-    run = args.run
     entries = snapshots(run)
     if not any(path.endswith(".pvtu") for _, path in entries):
         print(f"{run}: every snapshot is one .vtu already; nothing to merge")
@@ -502,23 +502,25 @@ def merge(args):
     print(f"{run}: {len(merged)} snapshots written as output/PART_nnnn.vtu; particles.pvd lists them")
 
 
-def expansion(args):
+def expansion(run, bin_dir=None, no_analytic=False, output=None):
     """A bubble-gas run's expansion (diagnostics.csv, bubbles.csv) against intusph-analytic's
     cells on the same inputs: the run's heating rate, nuclei, melt tables, density, molar mass
     and sigma, its dimension, both shell factors."""
     import subprocess
     import tempfile
     from .runs import load_yaml
-    diag_path = os.path.join(args.run, "diagnostics.csv")
+    if bin_dir is None:
+        from .cli import toolkit_layout
+        bin_dir = toolkit_layout()[0]
+    diag_path = os.path.join(run, "diagnostics.csv")
     if not os.path.exists(diag_path):
         raise PostError(f"{diag_path}: not found (not a run directory?)")
-    # (invalid_raise: a run still going may have half a row at the end)
-    diag = np.genfromtxt(diag_path, delimiter=",", names=True, dtype=None, encoding=None, invalid_raise=False)
-    if "expansion_ratio" not in diag.dtype.names:
+    diag = Table(diag_path)  # (a run still going may have half a row at the end: left out)
+    if "expansion_ratio" not in diag:
         raise PostError(f"{diag_path}: no expansion_ratio column (the case needs bubble_gas)")
-    t, E = np.atleast_1d(diag["time"]), np.atleast_1d(diag["expansion_ratio"])
-    prm = load_yaml(os.path.join(args.run, "params.yaml"))
-    case = load_yaml(os.path.join(args.run, "case.yaml"))
+    t, E = diag["time"], diag["expansion_ratio"]
+    prm = load_yaml(os.path.join(run, "params.yaml"))
+    case = load_yaml(os.path.join(run, "case.yaml"))
     dim = int(prm["dimension"])
     thermal = prm.get("thermal") or {}
     walls = thermal.get("walls") or []
@@ -526,7 +528,7 @@ def expansion(args):
     rate = float(wall.get("rate", 0)) if isinstance(wall, dict) and wall.get("type") == "rate" else 0.0
     T0 = float(thermal.get("initial_temperature", 20.0))
     coating = case.get("coating") or {}
-    events = np.genfromtxt(os.path.join(args.run, "bubble_events.csv"), delimiter=",", names=True,
+    events = np.genfromtxt(os.path.join(run, "bubble_events.csv"), delimiter=",", names=True,
                            dtype=None, encoding=None, invalid_raise=False)
     kinds = np.atleast_1d(events["event"])
     nuclei = int((kinds == "nucleated").sum())
@@ -538,7 +540,7 @@ def expansion(args):
     radius = float((coating.get("nucleation") or {}).get("radius", 0))
     rows_ref = {}
     note = ""
-    if rate > 0 and dft > 0 and nuclei > 0 and not args.no_analytic:
+    if rate > 0 and dft > 0 and nuclei > 0 and not no_analytic:
         density = nuclei / (width * dft)
         melt = prm["phases"][0]
         gas = prm["bubble_gas"]
@@ -552,15 +554,15 @@ def expansion(args):
             sigma_csv = os.path.join(tmp, "sigma.csv")
             with open(sigma_csv, "w") as f:
                 f.write(f"temperature_C,surface_tension_N_per_m\n20,{gas['sigma']}\n1000,{gas['sigma']}\n")
-            command = [os.path.join(args.bin, "intusph-analytic"), "expansion", "--heating-rate", str(rate),
+            command = [os.path.join(bin_dir, "intusph-analytic"), "expansion", "--heating-rate", str(rate),
                        "--T-end", f"{max(T_end, 21.0):.6g}", "--dimension", str(dim),
                        "--nucleation-density", f"{density:.9g}", "--R0", str(radius),
                        "--coating", coating_yaml, "--surface-tension", sigma_csv]
             visc = melt.get("viscosity", {}).get("eta_table")
             if visc:
-                command += ["--viscosity", os.path.join(args.run, visc)]
+                command += ["--viscosity", os.path.join(run, visc)]
             if gas.get("tga_table"):
-                command += ["--tga", os.path.join(args.run, gas["tga_table"])]
+                command += ["--tga", os.path.join(run, gas["tga_table"])]
             for shell in ("reciprocal", "printed"):
                 try:
                     out = subprocess.run(command + ["--shell-factor", shell], capture_output=True, text=True)
@@ -575,7 +577,7 @@ def expansion(args):
                 ta = data[:, 1] - (T0 - 20.0) * 60.0 / rate
                 rows_ref[shell] = (ta, data[:, 2] / np.interp(0.0, ta, data[:, 2]))
         note = f"{nuclei} nuclei, {density:.3g} per m^{dim}, R0 {radius:g} m, {rate:g} C/min from {T0:g} C"
-    d = out_dir(args, args.run)
+    d = out_dir(output, run)
     header = ["time_s", "temperature_C", "expansion_ratio"]
     rows = [[a, T0 + rate * a / 60.0, b] for a, b in zip(t, E)]
     for shell, (ta, Ea) in rows_ref.items():
@@ -583,15 +585,15 @@ def expansion(args):
         for r in rows:
             r.append(float(np.interp(r[0], ta, Ea)))
     write_csv(os.path.join(d, "expansion.csv"), header, rows)
-    b = np.genfromtxt(os.path.join(args.run, "bubbles.csv"), delimiter=",", names=True, skip_header=1,
+    b = np.genfromtxt(os.path.join(run, "bubbles.csv"), delimiter=",", names=True, skip_header=1,
                       dtype=None, encoding=None, invalid_raise=False)
     bt = np.atleast_1d(b["time_s"]) if b.size else np.array([])
     br = np.atleast_1d(b["equivalent_radius_m"]) if b.size else np.array([])
-    plots.coating_expansion(t, E, rows_ref, bt, br, f"{case_name(args.run)}: expansion ({note})" if note
-                            else f"{case_name(args.run)}: expansion", os.path.join(d, "expansion.png"))
+    plots.coating_expansion(t, E, rows_ref, bt, br, f"{case_name(run)}: expansion ({note})" if note
+                            else f"{case_name(run)}: expansion", os.path.join(d, "expansion.png"))
     # The layer at four times: the melt (coloured by its conversion to gas) and the voids.
     try:
-        snaps = snapshots(args.run)
+        snaps = snapshots(run)
     except PostError:
         snaps = []
     if snaps:
@@ -603,7 +605,7 @@ def expansion(args):
             p = read_vtu(path)
             field = "conversion" if "conversion" in p else ("temperature" if "temperature" in p else "pressure")
             frames.append((time, p["x"], p["kind"], p[field], field))
-        plots.coating_snapshots(frames, float(prm["spacing"]), f"{case_name(args.run)}: the layer",
+        plots.coating_snapshots(frames, float(prm["spacing"]), f"{case_name(run)}: the layer",
                                 os.path.join(d, "expansion_snapshots.png"))
     text = f"expansion ratio {E[-1]:.3g} at t = {t[-1]:.4g} s (largest {E.max():.3g})"
     for shell, (ta, Ea) in rows_ref.items():

@@ -1,5 +1,4 @@
 """intusph-post report: the coarse validation suite, its table (passes and misses) and images."""
-import argparse
 import csv
 import datetime
 import json
@@ -9,6 +8,7 @@ import platform
 import numpy as np
 
 from . import plots
+from .api import Table
 from .runs import PostError, analytic_array, analytic_rows, column
 from .metrics import chapter3_scores, chapter3_tables, hydrostatic_layer_error
 from .commands import compare_sphysics, decay, front, laplace, orifice, profile, radius, slice_images
@@ -37,7 +37,7 @@ def _expansion_at(run, bindir, out, time=None):
     expansion), at `time` (default: the run's end)."""
     from .commands import expansion
     post = os.path.join(out, "coating", os.path.basename(run))
-    expansion(argparse.Namespace(run=run, bin=bindir, no_analytic=False, output=post))
+    expansion(run, bin_dir=bindir, output=post)
     with open(os.path.join(post, "expansion.csv")) as f:
         rows = list(csv.DictReader(f))
     if time is not None:
@@ -51,12 +51,12 @@ def coating_rows(bindir, cases, runs, out, quick, solver):
     end = "0.05" if quick else "0.1"
     run = _variant_run(bindir, cases, runs, "bubble_cell_2d", "coating_cell",
                        ["spacing=4e-5", f"time.end={end}"], "--no-vtu", *solver)
-    bubbles = np.genfromtxt(os.path.join(run, "bubbles.csv"), delimiter=",", names=True, skip_header=1)
+    bubbles = Table(os.path.join(run, "bubbles.csv"))
     cell = os.path.join(out, "coating_cell_2d.csv")
     _tool(bindir, "intusph-analytic", "cell", "--dimension", "2", "--R0", "2e-4", "--S0", "5e-4", "--Pg0", "3",
           "--eta", "1000", "--sigma", "0", "--shell-factor", "reciprocal", "--end", end, "--every", "0.0005", "-o", cell)
     ref = analytic_array(cell)
-    t, R = np.atleast_1d(bubbles["time_s"]), np.atleast_1d(bubbles["equivalent_radius_m"])
+    t, R = bubbles["time"], bubbles["equivalent_radius"]
     worst = float(np.abs(R[1:] / np.interp(t[1:], ref[:, 0], ref[:, 1]) - 1).max())
     rows.append(("Coating: one 2-D cell, closed bubble at 3 atm in 1000 Pa s, dx = R0 / 5", "2.9-2.11 (2-D)",
                  "R(t) within 10 % of the 2-D Amon & Denson cylinder (intusph-analytic cell --dimension 2)",
@@ -132,15 +132,18 @@ def _provenance(bindir, runs, quick, precision):
             f"{'quick' if quick else 'full'} report; solver precision {precision}")
 
 
-def report(args):
-    bindir, cases, reference = args.bin, args.cases, args.reference
+def report(bin_dir, cases, reference, quick=False, precision="double", output=None):
+    """Runs the coarse validation suite with the executables in bin_dir, the shipped cases and
+    the reference data, and writes report.md, index.html and their images into output
+    (default ./report). Returns the rows: (case, thesis figure, target, measured, pass, image)."""
+    bindir = bin_dir
     # Every solver run of the report in the chosen precision (report --precision).
-    solver = ("--precision", args.precision)
-    out = args.output or "report"
+    solver = ("--precision", precision)
+    out = output or "report"
     runs = os.path.join(out, "runs")
     os.makedirs(runs, exist_ok=True)
     rows = _Rows()  # (case, thesis figure, target, measured, pass, image)
-    print(f"report: running the {'quick' if args.quick else 'full'} validation suite into {out}", flush=True)
+    print(f"report: running the {'quick' if quick else 'full'} validation suite into {out}", flush=True)
 
     # 1. Side by side with the original SPHysics 2-D.
     ref = os.path.join(reference, "sphysics2d", "case1_dambreak")
@@ -148,7 +151,7 @@ def report(args):
         run = os.path.join(runs, "sphysics_case1")
         _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(ref, "Case1.txt"), "-o", run, "--format", "sphysics")
         _tool(bindir, "intusph-sph", run, "--sphysics-output", "--no-vtu", "--quiet", *solver)
-        compare_sphysics(argparse.Namespace(run=run, reference=ref, box=None, threshold=1e-4, check=False, output=out))
+        compare_sphysics(run, ref, threshold=1e-4, output=out)
         with open(os.path.join(out, "compare_sphysics.csv")) as f:
             last = list(csv.DictReader(f))[-1]
         worst = float(last["max_dx_m"])
@@ -157,10 +160,10 @@ def report(args):
 
     # 2. Hydrostatic tank, 2-D (coarse).
     run = _variant_run(bindir, cases, runs, "hydrostatic_tank_2d", "hydrostatic_2d",
-                       ["spacing=0.02"] + (["time.end=1.0"] if args.quick else []), *solver)
-    end = 1.0 if args.quick else 2.0
+                       ["spacing=0.02"] + (["time.end=1.0"] if quick else []), *solver)
+    end = 1.0 if quick else 2.0
     err = hydrostatic_layer_error(run, end - 0.5)
-    profile(argparse.Namespace(run=run, line="z", at="0.25", field="pressure", time=None, width=0.5, hydrostatic="case", output=out))
+    profile(run, "0.25", line="z", field="pressure", hydrostatic="case", output=out)
     rows.append(("Hydrostatic tank 2-D, dx = 0.02 m", "-", "within 2 % of rho0 g (H - z)", f"{100 * err:.2f} %", err < 0.02,
                  "profile_pressure_z.png"))
 
@@ -168,13 +171,13 @@ def report(args):
     run = os.path.join(runs, "static_drop_2d")
     _tool(bindir, "intusph-gen", os.path.join(cases, "static_drop_water_water_2d_dxR025", "case.yaml"), "-o", run)
     _tool(bindir, "intusph-sph", run, "--quiet", *solver)
-    laplace(argparse.Namespace(runs=[run], sigma=None, radius=None, centre=None, phase=None, fraction=0.5, output=out))
+    laplace([run], fraction=0.5, output=out)
     with open(os.path.join(out, "laplace.csv")) as f:
         row = list(csv.DictReader(f))[0]
     rel = float(row["relative_error"])
     rows.append(("Static drop water-water 2-D, dx/R = 0.25 (Table 6.1)", "6.5", "jump sigma/R = 25 Pa within 12.5 %",
                  f"{float(row['jump_Pa']):.2f} Pa ({100 * rel:+.1f} %)", abs(rel) < 0.125, "laplace.png"))
-    slice_images(argparse.Namespace(run=run, plane="y=0", times=None, field="phase", output=out))
+    slice_images(run, plane="y=0", field="phase", output=out)
 
     # 4. Appendix B, single bubble.
     radii = {}
@@ -191,11 +194,11 @@ def report(args):
 
     # 5. Dam-break front (skipped in quick mode: a 0.7 s run).
     data = os.path.join(reference, "experimental", "dambreak_front_koshizuka_oka_1996.csv")
-    if not args.quick and os.path.exists(data):
+    if not quick and os.path.exists(data):
         run = os.path.join(runs, "dambreak")
         _tool(bindir, "intusph-gen", "--from-sphysics", os.path.join(cases, "dambreak_2d", "Case1.txt"), "-o", run)
         _tool(bindir, "intusph-sph", run, "--end", "0.7", "--quiet", *solver)
-        front(argparse.Namespace(run=run, data=data, output=out))
+        front(run, data, output=out)
         with open(os.path.join(out, "front.csv")) as f:
             worst = max(abs(float(r["front_m"]) - float(r["experiment_m"])) for r in csv.DictReader(f) if float(r["time_s"]) <= 0.7)
         rows.append(("Dam-break front vs Koshizuka & Oka (1996)", "-", "within 0.15 m (spread of SPH results)",
@@ -203,8 +206,8 @@ def report(args):
 
     # 6. Taylor-Green vortex, Re = 100 (0.5 s in quick mode).
     run = _variant_run(bindir, cases, runs, "taylor_green_2d", "taylor_green_2d",
-                       ["time.end=0.5"] if args.quick else [], "--no-vtu", *solver)
-    rate, theory = decay(argparse.Namespace(run=run, re=100.0, output=out))
+                       ["time.end=0.5"] if quick else [], "--no-vtu", *solver)
+    rate, theory = decay(run, re=100.0, output=out)
     rows.append(("Taylor-Green vortex 2-D, Re = 100, dx = 0.02", "-", f"velocity decay {theory:.4f} 1/s within 5 %",
                  f"{rate:.4f} 1/s ({100 * (rate / theory - 1):+.1f} %)", abs(rate / theory - 1) < 0.05, "decay.png"))
 
@@ -212,15 +215,14 @@ def report(args):
     run = os.path.join(runs, "bubble_growth_2d")
     _tool(bindir, "intusph-gen", os.path.join(cases, "bubble_growth_2d_dxR020", "case.yaml"), "-o", run)
     _tool(bindir, "intusph-sph", run, "--no-vtu", "--quiet", *solver)
-    bubble = np.genfromtxt(os.path.join(run, "bubble.csv"), delimiter=",", names=True)
-    with open(os.path.join(run, "diagnostics.csv")) as f:
-        inserted = float(list(csv.DictReader(f))[-1]["inserted_mass"])
+    bubble = Table(os.path.join(run, "bubble.csv"))
+    inserted = float(Table(os.path.join(run, "diagnostics.csv"))["inserted_mass"][-1])
     patel = os.path.join(out, "patel_growth_2d.csv")
     _tool(bindir, "intusph-analytic", "patel", "--gas", "mass_supply", "--gas-eos", "linear", "--gas-sound-speed", "30",
           "--gas-rho0", "1.9", "--Pa", "0", "--dimension", "2", "--R0", repr(float(bubble["radius_volume"][0])),
           "--gas-mass", repr(float(bubble["gas_mass"][0])), "--supply-mass", repr(inserted), "--supply-time", "0.05",
           "--eta", "10", "--sigma", "0.5", "--end", "0.05", "--every", "0.001", "-o", patel)
-    radius(argparse.Namespace(run=run, analytic=patel, output=out))
+    radius(run, analytic=patel, output=out)
     ref = analytic_array(patel)
     window = (bubble["time"] >= 0.01 - 1e-9) & (bubble["time"] <= 0.05 + 1e-6)
     theory = np.interp(bubble["time"][window], ref[:, 0], ref[:, 1])
@@ -258,13 +260,12 @@ def report(args):
                      f"{m['ours_measured']:.1f} % against measured", ok, "tables.png"))
 
     # 8. Orifice bubble (Section 6.3), the coarse case, to 0.75 ms (skipped in quick mode).
-    if not args.quick:
+    if not quick:
         run = os.path.join(runs, "orifice_coarse")
         _tool(bindir, "intusph-gen", os.path.join(cases, "orifice_bubble_3d_2mm_coarse", "case.yaml"), "-o", run)
         _tool(bindir, "intusph-sph", run, "--quiet", *solver)
         dp = 253312.5 - (101325 + 1000 * 9.81 * 0.030)  # reservoir over 1 atm + 30 mm of water
-        orifice(argparse.Namespace(run=run, phase=None, plate=None, dp=dp, orifice_radius=None, rho=None, sigma=None,
-                                   output=out))
+        orifice(run, dp=dp, output=out)
         with open(os.path.join(out, "orifice.csv")) as f:
             last = list(csv.DictReader(f))[-1]
         speed, theory = float(last["growth_speed_m_s"]), float(last["rayleigh_plesset_speed_m_s"])
@@ -276,10 +277,10 @@ def report(args):
     # 9. The coating (docs/coating-expansion.md): one 2-D cell against the analytic cylinder;
     # without --quick, the layer against the analytic cells, its heating-rate order and its
     # insensitivity to the nucleation density.
-    rows += coating_rows(bindir, cases, runs, out, args.quick, solver)
+    rows += coating_rows(bindir, cases, runs, out, quick, solver)
 
     # Markdown and HTML twins.
-    made = _provenance(bindir, runs, args.quick, args.precision)
+    made = _provenance(bindir, runs, quick, precision)
     misses = sum(1 for r in rows if not r[4])
     md = ["# intusph validation report", "", f"Made by {made}.", "",
           f"{len(rows) - misses} pass, {misses} miss.", "", "| case | thesis figure | target | ours | result |", "|---|---|---|---|---|"]
@@ -310,3 +311,4 @@ def report(args):
         print(f"{'pass' if r[4] else 'MISS'}  {r[0]}: {r[3]} (target {r[2]})")
     print(f"report: {len(rows) - misses} pass, {misses} miss; {made}")
     print(f"report: {os.path.join(out, 'index.html')} and report.md")
+    return rows

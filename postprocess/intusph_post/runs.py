@@ -45,8 +45,8 @@ def read_grid(path):
 
 
 def read_vtu(path):
-    """Points and point arrays of a snapshot, rows in id order (the pieces of a .pvtu
-    come in rank order, so they are put back in the one-file order)."""
+    """Points ('x', n x 3) and every point array of a snapshot, rows in id order (the pieces
+    of a .pvtu come in rank order, so they are put back in the one-file order)."""
     grid = read_grid(path)
     data = grid.GetPointData()
     out = {"x": vtk_to_numpy(grid.GetPoints().GetData())}
@@ -55,10 +55,10 @@ def read_vtu(path):
         if array is None:
             raise PostError(f"{path}: missing point array '{name}'")
         out[name] = vtk_to_numpy(array)
-    for name in ("temperature", "dynamic_viscosity", "conversion"):  # thermal, bubble-gas runs only
-        array = data.GetArray(name)
-        if array is not None:
-            out[name] = vtk_to_numpy(array)
+    for k in range(data.GetNumberOfArrays()):  # every other array: id, free_surface, temperature, ...
+        array = data.GetArray(k)
+        if array is not None and array.GetName() and array.GetName() not in out:
+            out[array.GetName()] = vtk_to_numpy(array)
     ids = data.GetArray("id")
     if ids is not None:
         ids = vtk_to_numpy(ids)
@@ -101,8 +101,9 @@ def phase_names(run):
     return names
 
 
-def out_dir(args, run):
-    path = args.output or os.path.join(run, "post")
+def out_dir(output, run):
+    """Where a command writes: `output`, or RUNDIR/post by default (made if missing)."""
+    path = output or os.path.join(run, "post")
     os.makedirs(path, exist_ok=True)
     return path
 

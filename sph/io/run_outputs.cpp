@@ -135,10 +135,11 @@ template <int Dim, class Real> std::size_t RunOutputs<Dim, Real>::open(bool rest
     if (selection_.sphysics) sphysics_log_.open(sphysics_dir() / "sph.out", std::ios::app);
     return removed;
   }
-  diagnostics_ << "step,time,dt,dt_limit,dt_force,dt_sound_viscous,total_mass,kinetic_energy,"
-                  "potential_energy,"
-                  "max_speed,rho_min,rho_max,p_min,p_max,fluid,boundary,inactive,inserted_"
-                  "particles,inserted_mass";
+  // Every column names its unit (SI; C for temperatures). A 2-D run is a slab 1 m deep, so
+  // its masses and energies are per metre of depth (kg/m, J/m) under the same names.
+  diagnostics_ << "step,time_s,dt_s,dt_limit,dt_force_s,dt_sound_viscous_s,total_mass_kg,"
+                  "kinetic_energy_J,potential_energy_J,max_speed_m_s,rho_min_kg_m3,rho_max_kg_m3,"
+                  "p_min_Pa,p_max_Pa,fluid,boundary,inactive,inserted_particles,inserted_mass_kg";
   // Thermal runs: fluid temperatures (C); implicit runs: the step's CG iterations.
   if (thermal_) diagnostics_ << ",T_min_C,T_max_C,T_mean_C";
   if (implicit_) diagnostics_ << ",cg_iterations_viscous,cg_iterations_thermal";
@@ -289,8 +290,8 @@ void RunOutputs<Dim, Real>::bubble_row(const BubbleMeasurement<Dim>& bubble, dou
   const bool fresh = !fs::exists(file);
   std::ofstream out(file, std::ios::app);
   if (fresh)
-    out << "time,centre_x,centre_y,centre_z,radius_interface,radius_volume,gas_mass,gas_"
-           "particles,interface_particles\n";
+    out << "time_s,centre_x_m,centre_y_m,centre_z_m,radius_interface_m,radius_volume_m,gas_mass_"
+           "kg,gas_particles,interface_particles\n";
   const auto ax = physical_axes<Dim>();
   double c3[3] = {0, 0, 0};
   for (int d = 0; d < Dim; ++d)
