@@ -14,3 +14,13 @@ configure_file(intusph-post-installed.in ${CMAKE_CURRENT_BINARY_DIR}/intusph-pos
 install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/intusph-post DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY intusph_post DESTINATION ${CMAKE_INSTALL_DATADIR}/intusph/python
         PATTERN "__pycache__" EXCLUDE)
+
+# The package on Debian's sys.path: a .pth file in PREFIX/lib/python3/dist-packages naming
+# PREFIX/share/intusph/python, written at install time so that it names the prefix the files
+# really go to (cmake --install --prefix, or /usr in the .deb).
+install(CODE "
+  set(pth_dir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/lib/python3/dist-packages\")
+  file(MAKE_DIRECTORY \"\${pth_dir}\")
+  file(WRITE \"\${pth_dir}/intusph_post.pth\" \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/intusph/python\\n\")
+  message(STATUS \"Installing: \${pth_dir}/intusph_post.pth\")
+")

@@ -25,6 +25,12 @@ if [ -x "$prefix/bin/intusph-sph-x86-64-v3" ] && grep -qw avx2 /proc/cpuinfo &&
    grep -qw fma /proc/cpuinfo && grep -qw bmi2 /proc/cpuinfo; then
   grep -q '"isa": "x86-64-v3"' run/summary.json
 fi
+# The Python API from the installed package: the .pth in PREFIX/lib/python3/dist-packages
+# (a site folder of Debian's python3 when PREFIX is /usr or /usr/local) names its folder.
+/usr/bin/python3 -c "import site, sys; site.addsitedir(sys.argv[1]); import intusph_post
+r = intusph_post.open_run('run'); assert r.summary['steps'] == 5 and r.diagnostics.unit('time') == 's', r
+assert intusph_post.__file__.startswith(sys.argv[2]), intusph_post.__file__" \
+  "$prefix/lib/python3/dist-packages" "$share/python/"
 intusph-analytic tables -o tables.csv 2> tables.log
 grep -q '^B08ISO,' tables.csv
 grep -q 'mean absolute percentage error' tables.log

@@ -23,7 +23,16 @@ def toolkit_layout():
         return (os.path.abspath(os.path.join(share, "..", "..", "bin")), os.path.join(share, "cases"),
                 os.path.join(share, "reference"))
     root = os.path.abspath(os.path.join(here, ".."))
-    return os.path.join(root, "build", "bin"), os.path.join(root, "cases"), os.path.join(root, "tests", "reference")
+    found = os.path.join(root, "build", "bin"), os.path.join(root, "cases"), os.path.join(root, "tests", "reference")
+    if not os.path.isdir(found[1]):
+        # A copy installed by pip: the toolkit whose intusph-sph is on PATH.
+        import shutil
+        solver = shutil.which("intusph-sph")
+        share = os.path.join(os.path.dirname(solver), "..", "share", "intusph") if solver else ""
+        if share and os.path.isdir(share):
+            share = os.path.abspath(share)
+            return os.path.dirname(solver), os.path.join(share, "cases"), os.path.join(share, "reference")
+    return found
 
 
 def surface_height(text):
