@@ -56,13 +56,14 @@ else()
   set(INTUSPH_YAML yaml-cpp)
 endif()
 
-# The commit this build comes from, for summary.json ("unknown" outside a git checkout).
-execute_process(COMMAND git describe --always --dirty --abbrev=12 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE INTUSPH_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE commit_status)
-if(NOT commit_status EQUAL 0 OR INTUSPH_COMMIT STREQUAL "")
-  set(INTUSPH_COMMIT "unknown")
-endif()
+# The commit this build comes from, for summary.json ("unknown" outside a git checkout):
+# asked of git at every build, not at configure time (cmake/build_commit.cmake).
+set(INTUSPH_COMMIT_SOURCE ${CMAKE_BINARY_DIR}/generated/build_commit.cpp)
+add_custom_target(intusph_build_commit
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${INTUSPH_COMMIT_SOURCE}
+                          -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake
+                  BYPRODUCTS ${INTUSPH_COMMIT_SOURCE}
+                  COMMENT "intusph: the build's commit")
 
 add_subdirectory(sph)
 add_subdirectory(materials)

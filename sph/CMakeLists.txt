@@ -10,14 +10,15 @@ add_library(intusph_core STATIC
   io/params.cpp
   io/install_layout.cpp
   io/input_record.cpp
-  io/interrupt_cleanup.cpp)
+  io/interrupt_cleanup.cpp
+  ${INTUSPH_COMMIT_SOURCE})
+add_dependencies(intusph_core intusph_build_commit)
 target_include_directories(intusph_core PUBLIC ${PROJECT_SOURCE_DIR})
 # The build tree's bin folder (to tell a build-tree executable from an installed one), the
-# version and the commit, for the installed-data lookup and summary.json.
+# version, for the installed-data lookup and summary.json (the commit: build_commit.cpp).
 target_compile_definitions(intusph_core PRIVATE
   INTUSPH_BUILD_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  INTUSPH_VERSION="${PROJECT_VERSION}"
-  INTUSPH_COMMIT="${INTUSPH_COMMIT}")
+  INTUSPH_VERSION="${PROJECT_VERSION}")
 # OpenSSL's libcrypto: the SHA-256 of every input file in the provenance lines (input_record).
 target_link_libraries(intusph_core PUBLIC ${INTUSPH_YAML} Threads::Threads OpenSSL::Crypto)
 

@@ -35,8 +35,5 @@ fs::path installed_share_dir() {
 const char* intusph_version() {
   return INTUSPH_VERSION;
 }
-const char* intusph_commit() {
-  return INTUSPH_COMMIT;
-}
 
 } // namespace intusph
