@@ -17,6 +17,7 @@ namespace {
 class AnswerFile {
 public:
   explicit AnswerFile(const std::string& file) : file_(file) {
+    check_input_file(file, "an SPHysicsGen answer file");
     std::ifstream in(file);
     if (!in) throw InputError(file + ": cannot open SPHysicsGen answer file");
     std::string line;

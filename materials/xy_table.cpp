@@ -12,6 +12,7 @@
 namespace intusph::materials {
 
 std::vector<CsvLine> read_csv_lines(const std::string& file, const std::string& what) {
+  check_input_file(file, "a " + what + " (a CSV table)");
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open " + what);
   record_input_file(file);

@@ -38,5 +38,12 @@ intusph-post report --quick -o report > report.log
 test -s report/index.html
 test -s report/report.md
 grep -q '| pass |' report/report.md
+# A toolkit whose share/intusph was moved away: one line and exit 2, not a Python traceback.
+mv "$share/python" "$share/python.moved"
+status=0
+intusph-post --help > moved.out 2> moved.err || status=$?
+mv "$share/python.moved" "$share/python"
+[ "$status" -eq 2 ] && [ "$(wc -l < moved.err)" -eq 1 ] && grep -q "intusph_post: not found" moved.err ||
+  { echo "install test: intusph-post without its share/ exited $status: $(cat moved.err)" >&2; exit 1; }
 echo "install test: $prefix works from $work"
 rm -rf "$work"

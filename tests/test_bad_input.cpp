@@ -257,6 +257,34 @@ TEST_CASE("A summary.json that cannot be replaced is exit 4 with one line, not e
   CHECK_THAT(threads.output, ContainsSubstring("--threads: 100000 is more than 4 per core"));
 }
 
+TEST_CASE("Every input is a regular file of bounded size: a device, a folder or a huge table "
+          "is refused with one line (issue 32)",
+          "[gen][analytic][bad-input][quick]") {
+  const std::string gen = INTUSPH_GEN_EXE, analytic = INTUSPH_ANALYTIC_EXE;
+  const fs::path dir = test_support::temp_dir("input-files");
+  // /dev/zero once made intusph-analytic read forever.
+  const auto zero =
+      test_support::run(analytic + " expansion --fire iso834 --steel-history /dev/zero");
+  INFO(zero.output);
+  CHECK(zero.status == 2);
+  CHECK_THAT(zero.output, ContainsSubstring("/dev/zero: not a regular file (a device, a pipe or a "
+                                            "socket, which could be read forever)"));
+  const auto folder =
+      test_support::run(gen + " '" + dir.string() + "' -o '" + (dir / "out").string() + "'");
+  CHECK(folder.status == 2);
+  CHECK_THAT(folder.output, ContainsSubstring(": a folder, not a file; expected a YAML file"));
+  CHECK(!fs::exists(dir / "out"));
+  // A sparse 65 MiB table: refused by its size before a byte is read.
+  const fs::path huge = dir / "viscosity.csv";
+  test_support::write_file(huge, "temperature_C,viscosity_Pa_s\n");
+  fs::resize_file(huge, 65ull << 20);
+  const auto big = test_support::run(analytic + " expansion --specimen B08ISO --viscosity '" +
+                                     huge.string() + "'");
+  CHECK(big.status == 2);
+  CHECK_THAT(big.output, ContainsSubstring("68157440 bytes, more than the 64 MiB that a "));
+  CHECK(big.output.find("error:") == big.output.rfind("error:"));
+}
+
 TEST_CASE("A 100 kB --set key or value is quoted cut to 80 characters, on one line (issue 32)",
           "[gen][bad-input][quick]") {
   const fs::path dir = test_support::temp_dir("long-set");

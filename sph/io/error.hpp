@@ -32,6 +32,17 @@ inline std::string echoed(const std::string& text) {
   return out;
 }
 
+// The bounds check_input_file applies: a table or case file is text a person writes, a
+// particle or checkpoint file can be large.
+inline constexpr unsigned long long kMaxTextInputBytes = 64ull << 20;      // 64 MiB
+inline constexpr unsigned long long kMaxParticleInputBytes = 256ull << 30; // 256 GiB
+
+// Every file a tool reads goes through this first: it must exist, be a regular file (not a
+// folder, a device such as /dev/zero, or a pipe, which would be read forever) and hold at
+// most `max_bytes`. Throws InputError naming the file, what it was read as and the bound.
+void check_input_file(const std::string& file, const std::string& what,
+                      unsigned long long max_bytes = kMaxTextInputBytes);
+
 // Levenshtein distance, used to suggest the nearest valid key for a misspelt one.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 

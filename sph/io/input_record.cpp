@@ -1,15 +1,40 @@
 #include "sph/io/input_record.hpp"
 
+#include "sph/io/error.hpp"
 #include "sph/io/install_layout.hpp"
 
 #include <openssl/evp.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <mutex>
 
 namespace intusph {
+
+void check_input_file(const std::string& file, const std::string& what,
+                      unsigned long long max_bytes) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);
+  if (ec || !fs::exists(status)) return; // the reader says it cannot open it, in its words
+  if (fs::is_directory(status))
+    throw InputError(echoed(file) + ": a folder, not a file; expected " + what);
+  if (!fs::is_regular_file(status))
+    throw InputError(echoed(file) +
+                     ": not a regular file (a device, a pipe or a socket, which could be read "
+                     "forever); expected " +
+                     what);
+  const auto size = fs::file_size(file, ec);
+  if (!ec && size > max_bytes) {
+    const bool mib = max_bytes < (1ull << 30);
+    const auto unit = mib ? (1ull << 20) : (1ull << 30);
+    throw InputError(echoed(file) + ": " + std::to_string(size) + " bytes, more than the " +
+                     std::to_string(max_bytes / unit) + (mib ? " MiB" : " GiB") + " that " + what +
+                     " may hold");
+  }
+}
 
 namespace {
 std::mutex& record_lock() {

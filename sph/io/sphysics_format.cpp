@@ -146,6 +146,7 @@ void write_indat(const Indat& data, const std::string& file) {
 }
 
 Indat read_indat(const std::string& file) {
+  check_input_file(file, "an SPHysics INDAT file");
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open INDAT");
   Indat data;
@@ -197,6 +198,7 @@ void write_part(const ParticleSet& particles, int dimension, const std::string& 
 
 ParticleSet read_part(const std::string& file, int dimension, std::size_t np, std::size_t nb,
                       std::size_t nbf) {
+  check_input_file(file, "an SPHysics particle file", kMaxParticleInputBytes);
   std::ifstream in(file);
   if (!in) throw InputError(file + ": cannot open particle file");
   const std::size_t columns = dimension == 2 ? 7 : 9;

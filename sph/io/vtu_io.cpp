@@ -303,6 +303,7 @@ void check_appended_headers(const std::string& file) {
 
 std::vector<double> read_vtu_scalar(const std::string& file, const std::string& name) {
   if (!std::filesystem::exists(file)) throw InputError(file + ": particle file not found");
+  check_input_file(file, "a VTU particle file", kMaxParticleInputBytes);
   check_appended_headers(file);
   silence_vtk_output_window();
   auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
@@ -326,6 +327,7 @@ std::vector<double> read_vtu_scalar(const std::string& file, const std::string& 
 
 ParticleSet read_particles_vtu(const std::string& file, int dimension) {
   if (!std::filesystem::exists(file)) throw InputError(file + ": particle file not found");
+  check_input_file(file, "a VTU particle file", kMaxParticleInputBytes);
   check_appended_headers(file);
   silence_vtk_output_window();
   auto reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();

@@ -274,6 +274,7 @@ void apply_override(YAML::Node root, const std::string& full_path, const std::st
 
 YamlValue load_yaml_file(const std::string& file,
                          const std::vector<std::pair<std::string, std::string>>& overrides) {
+  check_input_file(file, "a YAML file");
   try {
     // Every document, so that a second one (after a '---') is refused rather than ignored.
     const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(file);

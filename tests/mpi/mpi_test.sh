@@ -68,6 +68,20 @@ echo "bubble, restarted 2 -> 3 -> 1 ranks, against 1:"
 compare "$work/bubble" "$work/restart"
 cmp "$work/bubble/bubble.csv" "$work/restart/bubble.csv"
 
+# A piece copied under another snapshot's name: the merge refuses with one line, writes nothing.
+cp -r "$work/dambreak.3" "$work/swapped"
+last=$(ls "$work/swapped/output/pieces" | sort | tail -n 1)
+first=$(ls "$work/swapped/output/pieces" | sort | grep -v "^${last%_r*}_" | tail -n 1)
+cp "$work/swapped/output/pieces/$first" "$work/swapped/output/pieces/${last%_r*}_r${first##*_r}"
+set +e
+"$bin/intusph-post" merge "$work/swapped" 2> "$work/swapped.err"
+status=$?
+set -e
+[ "$status" -eq 2 ] && grep -q "a piece of another snapshot" "$work/swapped.err" &&
+  ! ls "$work/swapped/output"/PART_*.vtu >/dev/null 2>&1 ||
+  { echo "merge of a swapped piece: exit $status, $(cat "$work/swapped.err")"; exit 1; }
+echo "merge: a piece of another snapshot refused, nothing written"
+
 # The one-file layout: merge writes PART_nnnn.vtu with the same particles.
 "$bin/intusph-post" merge "$work/dambreak.3"
 ls "$work/dambreak.3/output"/PART_*.vtu >/dev/null
