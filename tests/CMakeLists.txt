@@ -87,3 +87,20 @@ add_test(NAME paraview_opens_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraview/paraview_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(paraview_opens_runs PROPERTIES LABELS "paraview" TIMEOUT 600
                      ENVIRONMENT "PYTHON=${INTUSPH_PYTHON}")
+
+# The documentation (docs/, Sphinx + MyST) builds with warnings as errors (a broken link, a
+# missing image, a page outside every toctree fail it), the README stays at most 200 lines,
+# and every shell block marked runnable in the README and docs/ runs as written
+# (tests/docs_commands.py).
+add_test(NAME docs_build_without_warnings
+         COMMAND bash -c "test $(wc -l < '${PROJECT_SOURCE_DIR}/README.md') -le 200 || { echo 'README.md: more than 200 lines'; exit 1; }; bash '${PROJECT_SOURCE_DIR}/docs/build' '${CMAKE_BINARY_DIR}/bin' '${CMAKE_BINARY_DIR}/docs/html'")
+set_tests_properties(docs_build_without_warnings PROPERTIES LABELS "docs")
+add_test(NAME docs_runnable_commands
+         COMMAND ${INTUSPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs_commands.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs_runnable_commands PROPERTIES LABELS "docs")
+
+# `pip install ./postprocess` offline into a venv over Debian's packages, then the Python API
+# on a dam-break run from another folder (tests/python_package_test.sh; about 10 s).
+add_test(NAME python_package_installs_offline
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_package_test.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(python_package_installs_offline PROPERTIES LABELS "python")

@@ -4,6 +4,7 @@ import csv
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -374,12 +375,12 @@ class PostTests(unittest.TestCase):
         for name in ("compare_sphysics.png", "profile_pressure_z.png", "laplace.png", "patel.png", "slice.png"):
             self.assertTrue(os.path.getsize(os.path.join(out, name)) > 10000, name)
             self.assertIn(name, html)
-        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 14)
+        self.assertEqual(md.count("| pass |") + md.count("| miss |"), 15)
         # It says what made it, counts its misses beside its passes, and printed each row as
         # it was measured.
         self.assertRegex(md, r"Made by intusph \S+ \(commit \S+\); \d{4}-\d\d-\d\d \d\d:\d\d UTC; machine .*; threads .*; quick report")
         self.assertIn(f"{md.count('| pass |')} pass, {md.count('| miss |')} miss.", md)
-        self.assertIn("[14] ", text)
+        self.assertIn("[15] ", text)
         # The growth rate with the thesis's shifting is a row of its own (a known miss).
         self.assertIn("| Bubble growth 2-D, growth rate with the thesis's shifting", md)
         # The coating's cell (the other coating rows need the full report).
@@ -393,6 +394,25 @@ class PostTests(unittest.TestCase):
         self.assertIn("Bubble growth 2-D by gas insertion", text)
         self.assertIn("Taylor-Green vortex 2-D", text)
         self.assertIn("Appendix B, closed bubble", text)
+        # The table image in the docs (docs/figures/report_index.png) was drawn from the rows in
+        # docs/figures/report-quick/report.md: they must be this report's (the same cases and
+        # verdicts, every number within 1 %), or the picture has fallen behind the code.
+        def table(text):
+            return [[c.strip() for c in line.strip("|").split("|")] for line in text.splitlines()
+                    if line.startswith("| ") and not line.startswith("| case |")]
+        numbers = lambda cell: [float(v) for v in re.findall(r"[-+]?\d+(?:\.\d+)?(?:e[-+]?\d+)?", cell)]
+        with open(os.path.join(SOURCE, "docs", "figures", "report-quick", "report.md")) as f:
+            shown = table(f.read())
+        fresh = table(md)
+        self.assertEqual([(r[0], r[4]) for r in shown], [(r[0], r[4]) for r in fresh],
+                         "docs/figures/report_index.png is out of date: docs/figures/regenerate report-quick")
+        for old, new in zip(shown, fresh):
+            a, b = numbers(old[3]), numbers(new[3])
+            self.assertEqual(len(a), len(b), (old[3], new[3]))
+            for x, y in zip(a, b):
+                self.assertLessEqual(abs(x - y), 0.01 * max(abs(x), abs(y)) + 1e-12,
+                                     f"{new[0]}: '{old[3]}' in the docs' image, '{new[3]}' now "
+                                     "(docs/figures/regenerate report-quick)")
 
     def test_radius_and_analytic(self):
         bubble = os.path.join(self.tmp, "bubble")
@@ -428,12 +448,12 @@ class PostTests(unittest.TestCase):
         self.assertAlmostEqual(float(rows[-1]["theory"]), np.exp(-16 * np.pi ** 2 / 100), places=12)
         self.assertTrue(os.path.getsize(os.path.join(out, "decay.png")) > 10000)
 
-    def test_readme_fire_engineer_walkthrough(self):
-        # The README's three commands, run as written (build/bin/ is this build's), and the
-        # statement the README quotes is the one the first prints.
-        with open(os.path.join(SOURCE, "README.md")) as f:
+    def test_getting_started_fire_engineer_walkthrough(self):
+        # Getting started's three commands, run as written (build/bin/ is this build's), and
+        # the statement the page quotes is the one the first prints.
+        with open(os.path.join(SOURCE, "docs", "getting-started.md")) as f:
             readme = f.read()
-        block = readme.split("<!-- walkthrough: fire-engineer")[1].split("<!-- end walkthrough -->")[0]
+        block = readme.split("<!-- runnable: fire-engineer -->")[1].split("<!-- end runnable -->")[0]
         commands = [line for line in block.split("```")[1].splitlines()[1:] if line.strip()]
         self.assertEqual(len(commands), 3)
         folder = os.path.join(self.tmp, "walkthrough")
@@ -544,6 +564,49 @@ class PostTests(unittest.TestCase):
                                 capture_output=True, text=True)
         self.assertEqual(result.returncode, 2)
         self.assertIn("intusph-post: error:", result.stderr)
+
+    def test_damaged_snapshot_and_unwritable_output(self):
+        import shutil
+        # A truncated VTU: one line naming the file, exit 2, and none of VTK's own log lines.
+        damaged = os.path.join(self.tmp, "damaged")
+        shutil.copytree(self.drop, damaged)
+        last = intusph_post.open_run(damaged).snapshots[-1].path
+        with open(last, "rb") as f:
+            head = f.read(3000)
+        with open(last, "wb") as f:
+            f.write(head)
+        result = subprocess.run([os.path.join(BIN, "intusph-post"), "profile", damaged, "--at", "0.05"],
+                                capture_output=True, text=True)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertEqual(result.stderr.strip().splitlines(),
+                         [f"intusph-post: error: {last}: not a readable particle file (truncated or damaged)"])
+        # An output that cannot be written is exit 4 (a read-only folder: a file in its place).
+        blocked = os.path.join(self.tmp, "blocked")
+        open(blocked, "w").close()
+        result = subprocess.run([os.path.join(BIN, "intusph-post"), "laplace", self.drop, "-o", os.path.join(blocked, "out")],
+                                capture_output=True, text=True)
+        self.assertEqual(result.returncode, 4, result.stderr)
+        self.assertIn("cannot make the output folder", result.stderr)
+        # A write that fails midway (a full disk) keeps the earlier output and leaves no .part file.
+        out = os.path.join(self.tmp, "full")
+        os.makedirs(out)
+        with open(os.path.join(out, "laplace.csv"), "w") as f:
+            f.write("earlier\n")
+        import errno
+        from unittest import mock
+        real_open = open
+
+        def full_disk(path, mode="r", *args, **kwargs):
+            f = real_open(path, mode, *args, **kwargs)
+            if "w" in mode:
+                f.write = mock.Mock(side_effect=OSError(errno.ENOSPC, "No space left on device"))
+            return f
+        with mock.patch("builtins.open", full_disk):
+            with self.assertRaisesRegex(intusph_post.runs.OutputError, "laplace.csv: cannot write .No space left"):
+                intusph_post.runs.write_text(os.path.join(out, "laplace.csv"), "new\n")
+        self.assertEqual(os.listdir(out), ["laplace.csv"])
+        with open(os.path.join(out, "laplace.csv")) as f:
+            self.assertEqual(f.read(), "earlier\n")
 
 
 if __name__ == "__main__":

@@ -1,10 +1,11 @@
 """The command line: one parser, one-line errors with exit status 2."""
 import argparse
+import errno
 import os
 import sys
 
 from . import __doc__ as package_doc
-from .runs import PostError
+from .runs import OutputError, PostError
 from .commands import analytic_plot, compare_sphysics, decay, expansion, film, front, laplace, merge, orifice, profile, radius, slice_images
 from .report import report
 
@@ -159,12 +160,16 @@ def main(argv=None):
     options = {k: v for k, v in vars(args).items() if k not in ("func", "command")}
     try:
         args.func(**options)
+    except OutputError as e:  # an output that could not be written (the earlier one kept)
+        print(f"intusph-post: error: {e}", file=sys.stderr)
+        return 4
     except PostError as e:
         print(f"intusph-post: error: {e}", file=sys.stderr)
         return 2
     except OSError as e:
-        print(f"intusph-post: error: {e}", file=sys.stderr)
-        return 2
+        where = f"{e.filename}: " if e.filename else ""
+        print(f"intusph-post: error: {where}{e.strerror or e}", file=sys.stderr)
+        return 4 if e.errno in (errno.ENOSPC, errno.EROFS, errno.EDQUOT) else 2
     except Exception as e:  # a run this tool cannot read: one line, never a traceback
         print(f"intusph-post: failed: {type(e).__name__}: {e}", file=sys.stderr)
         return 3

@@ -9,10 +9,17 @@ import numpy as np
 from . import analytic_figures, plots
 from .runs import PostError, _sphysics_file, periodic_period_x, read_grid, analytic_array, analytic_header, analytic_rows, case_name, conduction_setting, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
 from .api import Table
+from .runs import write_text
 from .metrics import inactive_rows, plate_top, pressure_jump, rayleigh_hemisphere, rayleigh_plesset_speed
 
 
 def compare_sphysics(run, reference, box=None, threshold=1e-4, check=False, output=None):
+    """Compares RUNDIR/sphysics (written with --sphysics-output) with an original SPHysics run
+    in `reference`, snapshot by snapshot: position, velocity, density and pressure differences,
+    step counts, times and deactivated particles. `threshold` is the tolerance as a fraction of
+    `box` (default the reference INDAT's larger side); with `check`, raises PostError unless
+    every snapshot agrees. Writes compare_sphysics.csv and .png; returns one dict per snapshot
+    (the CSV's columns)."""
     ours_dir = os.path.join(run, "sphysics")
     if not os.path.isdir(ours_dir):
         raise PostError(f"{ours_dir}: not found (run intusph-sph with --sphysics-output)")
@@ -75,10 +82,10 @@ def compare_sphysics(run, reference, box=None, threshold=1e-4, check=False, outp
         if first is None and len(active) and dpos.max() > limit:
             first = (name, worst, a, b)
     d = out_dir(output, run)
-    write_csv(os.path.join(d, "compare_sphysics.csv"),
-              ["file", "itime", "itime_reference", "time_s", "time_reference_s", "max_dx_m", "rms_dx_m",
-               "max_dx_all_m", "max_du_m_s", "max_drho", "max_dp_Pa", "inactive", "inactive_reference",
-               "inactive_differing", "mismatch"], rows)
+    header = ["file", "itime", "itime_reference", "time_s", "time_reference_s", "max_dx_m", "rms_dx_m",
+              "max_dx_all_m", "max_du_m_s", "max_drho", "max_dp_Pa", "inactive", "inactive_reference",
+              "inactive_differing", "mismatch"]
+    write_csv(os.path.join(d, "compare_sphysics.csv"), header, rows)
     plots.compare_sphysics(rows, limit, threshold, box, os.path.basename(os.path.normpath(ref)),
                            os.path.join(d, "compare_sphysics.png"))
     for r in rows:
@@ -113,9 +120,16 @@ def compare_sphysics(run, reference, box=None, threshold=1e-4, check=False, outp
         if failures:
             raise PostError(f"{run} against {ref}: " + "; ".join(failures))
         print(f"agrees with {ref}: every stored snapshot within {limit:.3g} m, same deactivated particles")
+    return [dict(zip(header, r)) for r in rows]
 
 
 def laplace(runs, sigma=None, radius=None, centre=None, phase=None, fraction=0.5, output=None):
+    """Pressure jump of static drops or bubbles against Young-Laplace, and the L2 norm of the
+    central row's profile (thesis 6.2), one row per run in `runs`. The drop's phase, sigma,
+    centre and radius come from each run unless given; the average is over the last
+    `fraction` of the snapshots. Writes laplace.csv, laplace_profiles.csv and laplace.png;
+    returns {"rows": one dict per run (the CSV's columns), "order": the least-squares order of
+    the L2 norm in dx/R, or None for one run}."""
     rows, profiles = [], []
     for run in runs:
         prm = read_params(run)
@@ -154,25 +168,29 @@ def laplace(runs, sigma=None, radius=None, centre=None, phase=None, fraction=0.5
         print(f"{run}: dx/R {dx / R:.3g}  jump {m['jump']:.4g} Pa  theory {theory:.4g} Pa  "
               f"error {100 * (m['jump'] - theory) / theory:+.1f} %  L2 {l2:.3g}  max|u| {m['speed']:.3g} m/s  "
               f"(averaged over t = {m['times'][0]:.4g}-{m['times'][-1]:.4g} s)")
+    order = None
     if len(rows) > 1:
         r = np.array([row[1] for row in rows])
         e = np.array([row[5] for row in rows])
         order = np.polyfit(np.log(r), np.log(e), 1)[0]
         print(f"L2 convergence order (least-squares slope over dx/R {r.min():g}-{r.max():g}): {order:.2f}")
     d = out_dir(output, runs[0])
-    write_csv(os.path.join(d, "laplace.csv"),
-              ["run", "dx_over_R", "jump_Pa", "young_laplace_Pa", "relative_error", "L2_norm", "max_speed_m_s",
-               "average_from_s", "average_to_s"], rows)
-    with open(os.path.join(d, "laplace_profiles.csv"), "w") as f:
-        f.write("dx_over_R,x_over_R,pressure_minus_ambient_Pa\n")
-        for ratio, xr, pr, _ in profiles:
-            for a, b in zip(xr, pr):
-                f.write(f"{ratio:g},{a:.6g},{b:.6g}\n")
+    header = ["run", "dx_over_R", "jump_Pa", "young_laplace_Pa", "relative_error", "L2_norm", "max_speed_m_s",
+              "average_from_s", "average_to_s"]
+    write_csv(os.path.join(d, "laplace.csv"), header, rows)
+    write_text(os.path.join(d, "laplace_profiles.csv"), "dx_over_R,x_over_R,pressure_minus_ambient_Pa\n" + "".join(
+        f"{ratio:g},{a:.6g},{b:.6g}\n" for ratio, xr, pr, _ in profiles for a, b in zip(xr, pr)))
     title = ", ".join(dict.fromkeys(case_name(run) for run in runs)) + ": Young-Laplace pressure jump"
     plots.laplace(profiles, rows, title, os.path.join(d, "laplace.png"))
+    return {"rows": [dict(zip(header, r)) for r in rows], "order": None if order is None else float(order)}
 
 
 def profile(run, at, line="z", field="pressure", time=None, width=0.5, hydrostatic=None, erfc=False, output=None):
+    """A field (pressure, density, speed, temperature) along a line through the domain at
+    `at` (the other coordinates, comma-separated), at `time` (default the last output), with the
+    hydrostatic line (`hydrostatic`: a surface height, or "case") or the half-space erfc
+    solution (`erfc`) beside it. Writes profile_FIELD_LINE.csv and .png; returns the rows
+    (coordinate, value[, reference])."""
     snaps = snapshots(run)
     t, path = min(snaps, key=lambda s: abs(s[0] - time)) if time is not None else snaps[-1]
     p = read_vtu(path)
@@ -227,9 +245,13 @@ def profile(run, at, line="z", field="pressure", time=None, width=0.5, hydrostat
                   f"{case_name(run)}: {field} along {line} at {at}",
                   os.path.join(d, f"profile_{field}_{line}.png"))
     print(f"profile of {field} along {line} at {at}: {len(rows)} particles, t = {t:.4g} s")
+    return rows
 
 
 def front(run, data, output=None):
+    """The dam-break front (the mean x of the three foremost fluid particles) against the
+    measured front in the CSV `data` (time_s, front_x_m). Writes front.csv and front.png;
+    returns the largest difference (m) up to the run's end."""
     times, fronts = [], []
     for t, path in snapshots(run):
         p = read_vtu(path)
@@ -250,6 +272,9 @@ def front(run, data, output=None):
 
 
 def film(run, phases="1,2", output=None):
+    """Two growing bubbles (phase ids `phases`, "A,B"): the melt film on their line of centres,
+    the time they touch and whether they merged. Writes film.csv and film.png; returns
+    (contact time or nan, merged)."""
     a_phase, b_phase = (int(v) for v in phases.split(","))
     dx = float(read_params(run)["spacing"])
     rows = []
@@ -295,6 +320,8 @@ def film(run, phases="1,2", output=None):
 
 
 def decay(run, re=100.0, output=None):
+    """Taylor-Green kinetic-energy decay (diagnostics.csv) against exp(-16 pi^2 t / Re): the
+    fitted velocity decay rate. Writes decay.csv and decay.png; returns (rate, 8 pi^2 / re)."""
     path = os.path.join(run, "diagnostics.csv")
     if not os.path.exists(path):
         raise PostError(f"{path}: no diagnostics.csv (is {run} a run directory that has run?)")
@@ -314,6 +341,9 @@ def decay(run, re=100.0, output=None):
 
 
 def slice_images(run, plane="y=0", times=None, field="phase", output=None):
+    """Particle images of the slice `plane` ("y=0.023") at `times` (comma-separated,
+    default the last output), coloured by phase (with the phase names) or a field. Writes
+    slice.png and returns its path."""
     axis_name, _, value = plane.partition("=")
     axis = "xyz".index(axis_name)
     value = float(value)
@@ -341,9 +371,15 @@ def slice_images(run, plane="y=0", times=None, field="phase", output=None):
     plots.slices(frames, field, ("xyz"[in_plane[0]], "xyz"[in_plane[1]]),
                  f"{case_name(run)}: {field}, plane {plane} m", os.path.join(d, "slice.png"))
     print(f"slice {plane} at t = {', '.join(f'{t:.3g}' for t, _ in chosen)} s -> {os.path.join(d, 'slice.png')}")
+    return os.path.join(d, "slice.png")
 
 
 def orifice(run, phase=None, plate=None, dp=None, orifice_radius=None, rho=None, sigma=None, output=None):
+    """A bubble at a submerged orifice: the gas volume above the plate, its height and
+    hemisphere radius over time, and with `dp` (the gas overpressure, Pa) the Rayleigh-Plesset
+    hemisphere and growth speed. The gas phase, liquid density, sigma and orifice radius come
+    from the run unless given. Writes orifice.csv and orifice.png; returns one dict per output
+    (the CSV's columns)."""
     prm = read_params(run)
     dx = float(prm.get("spacing", "nan"))
     setting = orifice_setting(run, phase)
@@ -381,10 +417,10 @@ def orifice(run, phase=None, plate=None, dp=None, orifice_radius=None, rho=None,
             now[8] = (now[6] - before[6]) / (now[0] - before[0])
             now[9] = rayleigh_plesset_speed(orifice_radius, dp, rho, sigma, 0.5 * (now[6] + before[6]))
     d = out_dir(output, run)
-    write_csv(os.path.join(d, "orifice.csv"),
-              ["time_s", "gas_particles_above", "gas_volume_m3", "height_m", "centroid_height_m",
-               "sphere_equivalent_radius_m", "hemisphere_equivalent_radius_m", "max_gas_speed_m_s",
-               "growth_speed_m_s", "rayleigh_plesset_speed_m_s"], rows)
+    header = ["time_s", "gas_particles_above", "gas_volume_m3", "height_m", "centroid_height_m",
+              "sphere_equivalent_radius_m", "hemisphere_equivalent_radius_m", "max_gas_speed_m_s",
+              "growth_speed_m_s", "rayleigh_plesset_speed_m_s"]
+    write_csv(os.path.join(d, "orifice.csv"), header, rows)
     a = np.array(rows)
     rayleigh = None
     if dp is not None:
@@ -399,9 +435,14 @@ def orifice(run, phase=None, plate=None, dp=None, orifice_radius=None, rho=None,
         if not math.isnan(r[8]):
             line += f"  dR/dt {r[8]:6.2f} m/s (Rayleigh-Plesset at equal radius: {r[9]:.2f}, {100 * (r[8] / r[9] - 1):+.0f} %)"
         print(line)
+    return [dict(zip(header, r)) for r in rows]
 
 
 def radius(run, analytic=None, output=None):
+    """The tracked bubble's interface and volume radii (bubble.csv) against an analytic CSV
+    (`analytic`, from intusph-analytic patel), and the time-step history. Writes radius.csv,
+    radius.png and time_step.png; returns the rows (time, interface radius, volume radius[,
+    analytic radius])."""
     path = os.path.join(run, "bubble.csv")
     if not os.path.exists(path):
         raise PostError(f"{path}: not found (the case needs track_bubble)")
@@ -423,9 +464,13 @@ def radius(run, analytic=None, output=None):
     diag = Table(os.path.join(run, "diagnostics.csv"))
     plots.time_step(diag["time"], diag["dt"], f"{case_name(run)}: time step", os.path.join(d, "time_step.png"))
     print(f"bubble radius at t = {t[-1]:.4g} s: interface {1e3 * rows[-1][1]:.4f} mm, volume {1e3 * rows[-1][2]:.4f} mm")
+    return rows
 
 
 def analytic_plot(csv_path, columns=None, output=None):
+    """The figure of a CSV written by intusph-analytic, chosen by the command that wrote it
+    (its provenance line), optionally of `columns` only. Writes FILE.png beside the CSV (or into
+    `output`) and returns its path."""
     """Figures for intusph-analytic CSV: the thesis's Chapter 3-4 figure types by command."""
     info = analytic_header(csv_path)
     rows = analytic_rows(csv_path)
@@ -441,9 +486,13 @@ def analytic_plot(csv_path, columns=None, output=None):
     except KeyError as e:
         raise PostError(f"{csv_path}: no column '{e.args[0]}' (columns: {', '.join(header)})")
     print(f"{csv_path} -> {image}")
+    return image
 
 
 def merge(run):
+    """A distributed run's snapshots (.pvtu over output/pieces/) rewritten in the one-process
+    layout: one PART_nnnn.vtu per snapshot, rows in id order, and particles.pvd listing them.
+    Returns the number of snapshots listed."""
     """A distributed run's snapshots (.pvtu over output/pieces/) in the one-process layout:
     one PART_nnnn.vtu per snapshot, rows in id order, and particles.pvd listing them. The
     pieces stay; a run already in that layout is left as it is."""
@@ -453,7 +502,31 @@ def merge(run):
     entries = snapshots(run)
     if not any(path.endswith(".pvtu") for _, path in entries):
         print(f"{run}: every snapshot is one .vtu already; nothing to merge")
-        return
+        return len(entries)
+    # Every piece is checked before anything is written: a piece copied under another
+    # snapshot's name (its TimeValue is that snapshot's) or a particle in two pieces stops the
+    # merge with one line, and the run is left as it was.
+    for time, path in entries:
+        if not path.endswith(".pvtu"):
+            continue
+        try:
+            sources = [p.get("Source") for p in ET.parse(path).getroot().iter("Piece")]
+        except ET.ParseError as e:
+            raise PostError(f"{path}: not a readable PVTU file ({e})")
+        seen = 0
+        for source in sources:
+            piece = os.path.join(os.path.dirname(path), source or "")
+            values = read_grid(piece).GetFieldData().GetArray("TimeValue")
+            if values is not None and abs(values.GetValue(0) - time) > 1e-12 * max(1.0, abs(time)):
+                raise PostError(f"{piece}: a piece of the snapshot at t = {time!r} s holds t = {values.GetValue(0)!r} s "
+                                "(a piece of another snapshot?); nothing merged")
+            seen += 1
+        ids = read_grid(path).GetPointData().GetArray("id")
+        if ids is not None:
+            ids = vtk_to_numpy(ids)
+            if len(np.unique(ids)) != len(ids):
+                raise PostError(f"{path}: {len(ids) - len(np.unique(ids))} particle ids appear in more than one of its "
+                                f"{seen} pieces; nothing merged")
     merged = []
     for time, path in entries:
         if not path.endswith(".pvtu"):
@@ -500,9 +573,16 @@ def merge(run):
     ET.ElementTree(root).write(pvd + ".part", xml_declaration=True)
     os.replace(pvd + ".part", pvd)
     print(f"{run}: {len(merged)} snapshots written as output/PART_nnnn.vtu; particles.pvd lists them")
+    return len(merged)
 
 
 def expansion(run, bin_dir=None, no_analytic=False, output=None):
+    """A coating run's expansion ratio E(t) (diagnostics.csv) against intusph-analytic's
+    cells on the run's own inputs (heating rate, nuclei, melt tables, density, molar mass,
+    sigma, dimension; both shell factors, unless `no_analytic`), with the bubble count and
+    sizes over time and the layer at four times. `bin_dir` holds intusph-analytic (default:
+    this toolkit's). Writes expansion.csv, expansion.png and expansion_snapshots.png; returns
+    the rows as dicts (the CSV's columns)."""
     """A bubble-gas run's expansion (diagnostics.csv, bubbles.csv) against intusph-analytic's
     cells on the same inputs: the run's heating rate, nuclei, melt tables, density, molar mass
     and sigma, its dimension, both shell factors."""
@@ -611,3 +691,4 @@ def expansion(run, bin_dir=None, no_analytic=False, output=None):
     for shell, (ta, Ea) in rows_ref.items():
         text += f"; analytic {shell} {float(np.interp(t[-1], ta, Ea)):.3g}"
     print(text)
+    return [dict(zip(header, r)) for r in rows]

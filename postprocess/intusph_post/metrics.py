@@ -98,7 +98,7 @@ def rayleigh_plesset_speed(r0, dp, rho, sigma, R):
 
 def hydrostatic_layer_error(run, t_from):
     """Worst time-averaged layer error against rho0 g (H - z), away from floor and surface by
-    2h, as a fraction of rho0 g H. rho0 (the walls' phase), |g|, h, the floor (the domain's
+    2h, as a fraction of rho0 g H. rho0 (the walls' phase), the magnitude of g, h, the floor (the domain's
     lower z) and the surface H (the fluid region's hydrostatic_surface in the run's case.yaml)
     are read from the run."""
     setting = hydrostatic_setting(run)
@@ -133,3 +133,30 @@ def chapter3_scores(rows):
         return 100.0 * float(np.mean([abs(float(r[predicted]) / float(r[reference]) - 1) for r in rows]))
     return dict(ours_measured=mape("ours_E", "measured_E"), thesis_measured=mape("thesis_E", "measured_E"),
                 ours_thesis=mape("ours_E", "thesis_E"))
+
+
+def drop_deformation(p, phase=1):
+    """The quadrupole (I_xx - I_zz) / (I_xx + I_zz) of one phase's particles about their
+    centroid, in the x-z plane: (a^2 - b^2) / (a^2 + b^2) for an ellipse of semi-axes a, b."""
+    sel = (p["phase"] == phase) & (p["kind"] == 0)
+    x, z = p["x"][sel, 0], p["x"][sel, 2]
+    ixx, izz = np.mean((x - x.mean()) ** 2), np.mean((z - z.mean()) ** 2)
+    return float((ixx - izz) / (ixx + izz))
+
+
+def deformation_decay_rate(times, deformations):
+    """The decay rate (1/s) of a deformation, fitted as exp(-rate t) by least squares on its log."""
+    return float(-np.polyfit(np.asarray(times, float), np.log(np.asarray(deformations, float)), 1)[0])
+
+
+def dft_trends(rows):
+    """Per heating table of an intusph-analytic tables CSV: the least-squares slope of the
+    expansion ratio against the DFT, ours and the thesis's column ({heating: (ours, thesis)})."""
+    out = {}
+    for heating in dict.fromkeys(r["heating"] for r in rows):
+        sel = [r for r in rows if r["heating"] == heating]
+        dft = np.array([float(r["dft_mm"]) for r in sel])
+        if len(sel) < 2 or np.ptp(dft) == 0:
+            continue
+        out[heating] = tuple(float(np.polyfit(dft, [float(r[k]) for r in sel], 1)[0]) for k in ("ours_E", "thesis_E"))
+    return out

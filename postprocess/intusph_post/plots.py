@@ -14,10 +14,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def save(fig, path):
+    from .runs import OutputError
     fig.tight_layout()
-    fig.savefig(path + ".part.png", dpi=120)
-    plt.close(fig)
-    os.replace(path + ".part.png", path)
+    try:
+        fig.savefig(path + ".part.png", dpi=120)
+        os.replace(path + ".part.png", path)
+    except OSError as e:
+        if os.path.exists(path + ".part.png"):
+            os.remove(path + ".part.png")
+        raise OutputError(f"{path}: cannot write ({e.strerror})")
+    finally:
+        plt.close(fig)
 
 
 def compare_sphysics(rows, threshold, threshold_fraction, box, reference_name, path):

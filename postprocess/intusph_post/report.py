@@ -9,8 +9,10 @@ import numpy as np
 
 from . import plots
 from .api import Table
+from .runs import read_vtu, snapshots, write_text
 from .runs import PostError, analytic_array, analytic_rows, column
-from .metrics import chapter3_scores, chapter3_tables, hydrostatic_layer_error
+from .metrics import (chapter3_scores, chapter3_tables, deformation_decay_rate, dft_trends, drop_deformation,
+                      hydrostatic_layer_error)
 from .commands import compare_sphysics, decay, front, laplace, orifice, profile, radius, slice_images
 
 
@@ -20,6 +22,13 @@ def _tool(bindir, name, *args):
     if result.returncode != 0:
         raise PostError(f"{name} {' '.join(args)} failed: {result.stderr.strip() or result.stdout.strip()}")
     return result.stdout + result.stderr
+
+
+def _tool_status(bindir, name, *args):
+    """Runs a tool that may fail the way a run can (a breakdown): its exit status and output."""
+    import subprocess
+    result = subprocess.run([os.path.join(bindir, name)] + list(args), capture_output=True, text=True)
+    return result.returncode, result.stdout + result.stderr
 
 
 def _variant_run(bindir, cases, runs, case_name, run_name, overrides, *solver_args):
@@ -99,6 +108,34 @@ def coating_rows(bindir, cases, runs, out, quick, solver):
     rows.append(("Coating: 1x, 2x, 4x the nucleation density, E at 235 C", "3.8-3.9",
                  "within 10 % of each other", measured + ("; broke down: " + "; ".join(failed) if failed else ""),
                  not failed and spread < 0.10, "-"))
+    # Full expansion: the shipped layer heated on to 600 C (2,700 s at 10 C/min from 150 C),
+    # capped at 4,000 steps (the layer takes 1,460 to 235 C; past 242 C its step collapses).
+    run = os.path.join(runs, "coating_layer_600C")
+    _tool(bindir, "intusph-gen", os.path.join(cases, "coating_expansion_2d", "case.yaml"), "--set", "time.end=2700",
+          "-o", run)
+    status, _ = _tool_status(bindir, "intusph-sph", run, "--quiet", "--no-vtu", "--steps", "4000", *solver)
+    diag = Table(os.path.join(run, "diagnostics.csv"))
+    reached, T_reached = float(diag["time"][-1]), float(diag["T_max"][-1])
+    how = {0: "stopped by the report's 4,000-step cap", 3: "broke down"}.get(status, f"exit {status}")
+    ok = status == 0 and T_reached >= 600.0
+    rows.append(("Coating: the layer at 10 C/min heated to full expansion (600 C)", "3.8, 4.1",
+                 "reaches 600 C, E beside the analytic model's",
+                 f"reached 600 C, E {float(diag['expansion_ratio'][-1]):.2f}" if ok else
+                 f"{how} at {T_reached:.0f} C (t = {reached:.0f} s, E {float(diag['expansion_ratio'][-1]):.2f}), "
+                 f"the step fallen to {float(diag['dt'][-1]):.1e} s ({diag['dt_limit'][-1]} limit)", ok, "-"))
+    # The gas resolved by particles against the bubble-pressure model, at 10 ms.
+    resolved = _variant_run(bindir, cases, runs, "bubble_cell_resolved_2d", "coating_cell_resolved", [], "--no-vtu",
+                            *solver)
+    tracked = Table(os.path.join(resolved, "bubble.csv"))
+    model_run = _variant_run(bindir, cases, runs, "bubble_cell_2d", "coating_cell_model", ["time.end=0.01"],
+                             "--no-vtu", *solver)  # the same spacing as the resolved cell
+    model = Table(os.path.join(model_run, "bubbles.csv"))
+    r_resolved = float(np.interp(0.01, tracked["time"], tracked["radius_volume"]))
+    r_model = float(np.interp(0.01, model["time"], model["equivalent_radius"]))
+    gap = r_resolved / r_model - 1
+    rows.append(("Coating: the cell with its gas resolved by particles (cases/bubble_cell_resolved_2d), 10 ms", "-",
+                 "volume radius within 5 % of the bubble-pressure model's",
+                 f"{1e3 * r_resolved:.3f} mm against {1e3 * r_model:.3f} mm ({100 * gap:+.1f} %)", abs(gap) < 0.05, "-"))
     return rows
 
 
@@ -179,6 +216,22 @@ def report(bin_dir, cases, reference, quick=False, precision="double", output=No
                  f"{float(row['jump_Pa']):.2f} Pa ({100 * rel:+.1f} %)", abs(rel) < 0.125, "laplace.png"))
     slice_images(run, plane="y=0", field="phase", output=out)
 
+    # 3b. The 3-D static drop's L2 norm against resolution (skipped in quick mode: about 4 min).
+    if not quick:
+        drops = []
+        for tag in ("025", "020"):
+            drop = os.path.join(runs, f"static_drop_3d_dxR{tag}")
+            _tool(bindir, "intusph-gen", os.path.join(cases, f"static_drop_water_water_3d_dxR{tag}", "case.yaml"),
+                  "-o", drop)
+            _tool(bindir, "intusph-sph", drop, "--quiet", *solver)
+            drops.append(drop)
+        result = laplace(drops, fraction=0.5, output=os.path.join(out, "drop_3d"))
+        l2 = " / ".join(f"{float(r['L2_norm']):.2f}" for r in result["rows"])
+        rows.append(("Static drop water-water 3-D, the L2 norm's order, dx/R = 0.25 and 0.2 (Table 6.1)", "6.9",
+                     "order of the L2 norm (6.2) in dx/R between 1 and 2",
+                     f"{result['order']:.2f} (L2 {l2}; with dx/R = 0.1, a 34-minute run not in the report, 0.1)",
+                     1 <= result["order"] <= 2, "drop_3d/laplace.png"))
+
     # 4. Appendix B, single bubble.
     radii = {}
     for gas in ("closed", "constant_pressure"):
@@ -210,6 +263,17 @@ def report(bin_dir, cases, reference, quick=False, precision="double", output=No
     rate, theory = decay(run, re=100.0, output=out)
     rows.append(("Taylor-Green vortex 2-D, Re = 100, dx = 0.02", "-", f"velocity decay {theory:.4f} 1/s within 5 %",
                  f"{rate:.4f} 1/s ({100 * (rate / theory - 1):+.1f} %)", abs(rate / theory - 1) < 0.05, "decay.png"))
+
+    # 6b. A viscous drop relaxing under surface tension in the creeping limit (skipped in quick
+    # mode: about a minute): the n = 2 mode's decay rate against sigma / (2 R mu).
+    if not quick:
+        run = _variant_run(bindir, cases, runs, "viscous_drop_relaxation_2d", "viscous_drop", ["time.end=300"], *solver)
+        snaps = [(t, path) for t, path in snapshots(run) if t <= 300 + 1e-9]
+        rate = deformation_decay_rate([t for t, _ in snaps], [drop_deformation(read_vtu(path)) for _, path in snaps])
+        theory = 0.025 / (2 * 1e-3 * 1e4)  # the case's sigma, R and mu (cases/viscous_drop_relaxation_2d)
+        rows.append(("Viscous drop relaxation 2-D, 1e4 Pa s, n = 2 mode (creeping limit)", "-",
+                     f"decay rate sigma / (2 R mu) = {theory:.4g} 1/s within 10 %",
+                     f"{rate:.4g} 1/s ({rate / theory:.2f} of it)", abs(rate / theory - 1) < 0.10, "-"))
 
     # 7. Bubble growth by gas insertion, 2-D, dx/R = 0.2 (Figures 6.19-6.21 analogues).
     run = os.path.join(runs, "bubble_growth_2d")
@@ -259,6 +323,14 @@ def report(bin_dir, cases, reference, quick=False, precision="double", output=No
                      target, f"{m['ours_thesis']:.1f} % against the thesis's column, "
                      f"{m['ours_measured']:.1f} % against measured", ok, "tables.png"))
 
+    # The thesis's trend within each fire: the expansion ratio falls as the DFT rises.
+    trends = dft_trends(specimens)
+    wrong = [h for h, (ours, thesis) in trends.items() if (ours > 0) != (thesis > 0)]
+    rows.append(("Tables 3.1-3.5: the expansion ratio against the DFT within each fire (default data)", "3.x",
+                 "the slope of E in DFT of the thesis's sign in every table",
+                 ", ".join(f"{h} {ours:+.1f} (thesis {thesis:+.1f}) per mm" for h, (ours, thesis) in trends.items()),
+                 not wrong, "tables.png"))
+
     # 8. Orifice bubble (Section 6.3), the coarse case, to 0.75 ms (skipped in quick mode).
     if not quick:
         run = os.path.join(runs, "orifice_coarse")
@@ -305,8 +377,8 @@ def report(bin_dir, cases, reference, quick=False, precision="double", output=No
     md.insert(7, "")
     html.insert(2, "<img src='index.png' alt='the report at a glance'>")
     plots.report_table(rows, os.path.join(out, "index.png"))
-    open(os.path.join(out, "report.md"), "w").write("\n".join(md) + "\n")
-    open(os.path.join(out, "index.html"), "w").write("\n".join(html) + "\n")
+    write_text(os.path.join(out, "report.md"), "\n".join(md) + "\n")
+    write_text(os.path.join(out, "index.html"), "\n".join(html) + "\n")
     for r in rows:
         print(f"{'pass' if r[4] else 'MISS'}  {r[0]}: {r[3]} (target {r[2]})")
     print(f"report: {len(rows) - misses} pass, {misses} miss; {made}")

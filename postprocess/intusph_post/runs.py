@@ -15,7 +15,39 @@ from vtk.util.numpy_support import vtk_to_numpy
 
 
 class PostError(Exception):
-    pass
+    """Bad input: a run, file or option this tool cannot use (exit status 2)."""
+
+
+class OutputError(PostError):
+    """An output that could not be written: an unwritable folder, a full disk (exit status 4)."""
+
+
+# VTK reports a damaged file on stderr through its own coloured log line; the readers below
+# catch the message instead and raise it as one PostError line.
+vtk.vtkObject.GlobalWarningDisplayOff()
+if hasattr(vtk, "vtkLogger"):
+    vtk.vtkLogger.SetStderrVerbosity(vtk.vtkLogger.VERBOSITY_OFF)
+
+
+class _VtkErrors:
+    """Collects the error messages a VTK object raises (ErrorEvent) while it runs."""
+
+    def __init__(self, obj):
+        self.messages = []
+        obj.AddObserver("ErrorEvent", self)
+        obj.AddObserver("WarningEvent", self)
+
+    def __call__(self, caller, event, data=None):
+        self.messages.append(str(data or event))
+
+    __call__.CallDataType = "string0"  # VTK passes the message text to the observer
+
+    def first_line(self):
+        text = next((m for m in self.messages if m.strip()), "")
+        # VTK's text reads "ERROR: In ..., line N\nvtkXMLReader (0x...): the message": keep the message.
+        lines = [line.strip() for line in text.splitlines() if line.strip()]
+        message = lines[-1] if lines else text
+        return message.split("): ", 1)[-1][:160]
 
 
 def snapshots(run):
@@ -35,12 +67,16 @@ def snapshots(run):
 
 def read_grid(path):
     """The particles of a snapshot: a .vtu, or a distributed run's .pvtu over its pieces."""
+    if not os.path.isfile(path):
+        raise PostError(f"{path}: not found")
     reader = vtk.vtkXMLPUnstructuredGridReader() if path.endswith(".pvtu") else vtk.vtkXMLUnstructuredGridReader()
+    errors = _VtkErrors(reader)
     reader.SetFileName(path)
     reader.Update()
     grid = reader.GetOutput()
-    if grid is None or grid.GetPoints() is None:
-        raise PostError(f"{path}: not a readable particle file")
+    if errors.messages or grid is None or grid.GetPoints() is None:
+        cause = errors.first_line() or "truncated or damaged"
+        raise PostError(f"{path}: not a readable particle file ({cause})")
     return grid
 
 
@@ -104,17 +140,38 @@ def phase_names(run):
 def out_dir(output, run):
     """Where a command writes: `output`, or RUNDIR/post by default (made if missing)."""
     path = output or os.path.join(run, "post")
-    os.makedirs(path, exist_ok=True)
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as e:
+        raise OutputError(f"{path}: cannot make the output folder ({e.strerror})")
+    if not os.access(path, os.W_OK):
+        raise OutputError(f"{path}: the output folder is not writable")
     return path
 
 
-def write_csv(path, header, rows):
+def write_text(path, text):
+    """Writes a file through a temporary name, renamed into place when complete: a failed
+    write (a full disk) leaves the earlier file and raises OutputError."""
     tmp = path + ".part"
-    with open(tmp, "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(header)
-        w.writerows(rows)
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "w", newline="") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except OSError as e:
+        try:
+            os.remove(tmp)
+        except OSError:
+            pass
+        raise OutputError(f"{path}: cannot write ({e.strerror})")
+
+
+def write_csv(path, header, rows):
+    import io
+    buffer = io.StringIO()
+    w = csv.writer(buffer)
+    w.writerow(header)
+    w.writerows(rows)
+    write_text(path, buffer.getvalue())
 
 
 def analytic_header(path):
@@ -363,7 +420,7 @@ def conduction_setting(run, line):
 
 
 def hydrostatic_setting(run, need_surface=True):
-    """What a hydrostatic comparison needs, from the run: rho0 of the walls' phase, |g|, h, the
+    """What a hydrostatic comparison needs, from the run: rho0 of the walls' phase, the magnitude of g, h, the
     floor (the domain's lower z) and the surface H (the one hydrostatic_surface among the
     fluid regions of the run's case.yaml; None when not needed and absent)."""
     prm = load_yaml(os.path.join(run, "params.yaml"))
