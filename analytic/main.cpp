@@ -12,6 +12,9 @@
 #include "sph/io/interrupt_cleanup.hpp"
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -91,11 +94,34 @@ void check_output(const std::string& file) {
   const std::filesystem::path parent = path.parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent, ec))
     throw InputError(file + ": folder " + parent.string() + " does not exist");
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    return; // a device or pipe: written through, never replaced
+  // The folder must take a file before the computation runs: a result printed and then lost
+  // to an unwritable folder looked like success.
+  const std::filesystem::path probe =
+      (parent.empty() ? std::filesystem::path(".") : parent) /
+      ("." + path.filename().string() + ".probe-" + std::to_string(::getpid()));
+  std::FILE* f = std::fopen(probe.c_str(), "w");
+  if (!f)
+    throw OutputError(file + ": cannot write into " +
+                      (parent.empty() ? std::string("the current folder") : parent.string()) +
+                      " (" + std::strerror(errno) + ")");
+  std::fclose(f);
+  std::filesystem::remove(probe, ec);
 }
 
 } // namespace
 
+namespace {
+int run_main(int argc, char** argv);
+}
+
 int main(int argc, char** argv) {
+  return intusph::checked_stdout("intusph-analytic", run_main(argc, argv));
+}
+
+namespace {
+int run_main(int argc, char** argv) {
   clean_up_on_interrupt("intusph-analytic");
   CLI::App app{
       "intusph-analytic: analytic models of intumescent coating expansion and protected steel\n"
@@ -143,3 +169,4 @@ int main(int argc, char** argv) {
     return 3;
   }
 }
+} // namespace

@@ -16,6 +16,36 @@ const std::vector<double>& default_rates() {
   return rates;
 }
 
+namespace {
+// A record named in a specimen table, confined to the table's own folder or the data folder:
+// a relative path without "..", which does not leave them through a symbolic link either
+// (the column once followed ../../etc/passwd and quoted a line of it in its error).
+std::string confined_path(const std::filesystem::path& folder, const std::string& cell,
+                          const std::string& where, const std::string& column) {
+  namespace fs = std::filesystem;
+  const fs::path relative(cell);
+  const bool climbs = std::any_of(relative.begin(), relative.end(),
+                                  [](const fs::path& part) { return part == ".."; });
+  const std::string expected = "; expected a file inside the table's folder " +
+                               echoed(folder.empty() ? "." : folder.string()) +
+                               " or the data folder (a relative path without '..')";
+  if (relative.is_absolute() || climbs)
+    throw InputError(where + column + ": '" + echoed(cell) + "' leaves the table's folder" +
+                     expected);
+  const auto inside = [](const fs::path& base, const fs::path& path) {
+    std::error_code ec;
+    const fs::path b = fs::weakly_canonical(base.empty() ? fs::path(".") : base, ec);
+    const fs::path p = fs::weakly_canonical(path, ec);
+    return !ec && std::mismatch(b.begin(), b.end(), p.begin(), p.end()).first == b.end();
+  };
+  const fs::path path = folder / relative;
+  if (!inside(folder, path) && !inside(default_data_dir(), path))
+    throw InputError(where + column + ": '" + echoed(cell) +
+                     "' leaves the table's folder through a symbolic link" + expected);
+  return path.string();
+}
+} // namespace
+
 std::vector<Specimen> read_specimens(const std::string& given) {
   const std::string file = given.empty() ? default_data_dir() + "/specimens.csv" : given;
   const std::filesystem::path folder = std::filesystem::path(file).parent_path();
@@ -64,7 +94,7 @@ std::vector<Specimen> read_specimens(const std::string& given) {
                        "cone50 or cone65, got '" + sp.heating + "'");
     for (std::size_t k = required.size(); k < cells.size(); ++k) {
       if (cells[k].empty()) continue;
-      const std::string path = (folder / cells[k]).string();
+      const std::string path = confined_path(folder, cells[k], where, columns[k]);
       if (columns[k] == "steel_history") {
         sp.steel_record = read_steel_record(path);
       } else {

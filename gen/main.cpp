@@ -13,6 +13,7 @@
 #include "sph/io/vtu_io.hpp"
 
 #include <CLI/CLI.hpp>
+#include <new>
 
 #include <yaml-cpp/yaml.h>
 
@@ -118,7 +119,16 @@ void copy_tables(Params& prm, const StagedDirectory& out) {
 
 } // namespace
 
+namespace {
+int run_main(int argc, char** argv);
+}
+
 int main(int argc, char** argv) {
+  return intusph::checked_stdout("intusph-gen", run_main(argc, argv));
+}
+
+namespace {
+int run_main(int argc, char** argv) {
   clean_up_on_interrupt("intusph-gen");
   CLI::App app{
       "intusph-gen: generate an SPH run directory from a case file (the SPHysicsGen analogue).\n"
@@ -167,6 +177,7 @@ int main(int argc, char** argv) {
   if (const auto stop = parse_command_line(app, argc, argv, "intusph-gen")) return *stop;
 
   try {
+    if (run_dir.empty()) throw InputError("-o: expected the run directory to write, got ''");
     if (case_file.empty() == answers_file.empty())
       throw InputError("give exactly one of CASE.yaml or --from-sphysics ANSWERS (see --help)");
     const auto start = std::chrono::steady_clock::now();
@@ -221,14 +232,24 @@ int main(int argc, char** argv) {
     print_summary(prm, spec, seconds);
     std::printf("  wrote %s\n", run_dir.c_str());
     return 0;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "intusph-gen: error: the case needs more memory than this machine can "
+                         "give (lower --max-particles, or use a coarser spacing)\n");
+    return 2;
   } catch (const OutputError& e) {
     std::fprintf(stderr, "intusph-gen: error: %s\n", e.what());
     return 4;
   } catch (const InputError& e) {
     std::fprintf(stderr, "intusph-gen: error: %s\n", e.what());
     return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The path and the system's reason, not the library's own text.
+    std::fprintf(stderr, "intusph-gen: error: %s: %s\n", e.path1().string().c_str(),
+                 e.code().message().c_str());
+    return 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "intusph-gen: error: %s\n", e.what());
     return 2;
   }
 }
+} // namespace

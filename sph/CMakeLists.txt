@@ -11,6 +11,7 @@ add_library(intusph_core STATIC
   io/install_layout.cpp
   io/input_record.cpp
   io/interrupt_cleanup.cpp
+  io/run_lock.cpp
   ${INTUSPH_COMMIT_SOURCE})
 add_dependencies(intusph_core intusph_build_commit)
 target_include_directories(intusph_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 // Bad input to intusph-gen: a one-line error naming file, line and key, exit status 2, and
 // the run directory left untouched.
 #include "sph/io/error.hpp"
+#include "sph/io/vtu_io.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch_test_macros.hpp>
@@ -285,6 +286,212 @@ TEST_CASE("Every input is a regular file of bounded size: a device, a folder or 
   CHECK(big.output.find("error:") == big.output.rfind("error:"));
 }
 
+TEST_CASE("A run directory has one writer: a second intusph-sph or an intusph-gen replacing it "
+          "while a run writes is refused with the holder's pid (issue 32)",
+          "[gen][sph][bad-input]") {
+  const std::string gen = INTUSPH_GEN_EXE, sph = INTUSPH_SPH_EXE;
+  const fs::path dir = test_support::temp_dir("run-lock");
+  const fs::path run = dir / "run";
+  test_support::write_file(dir / "case.yaml", kGoodCase);
+  const std::string make =
+      gen + " '" + (dir / "case.yaml").string() + "' -o '" + run.string() + "'";
+  REQUIRE(test_support::run(make).status == 0);
+  // The first run holds the lock while the others try (it waits for the lock file to name
+  // it, then is killed: a killed holder leaves the lock free).
+  // (SPH, RUN, LOCK and MAKE stand for the paths, replaced below.)
+  std::string script = R"SH(SPH RUN --quiet --end 1e5 --steps 100000000 > /dev/null 2>&1 & first=$!
+for i in $(seq 200); do grep -q intusph-sph LOCK 2>/dev/null && break; sleep 0.05; done
+SPH RUN --quiet --restart; echo "second: $?"
+MAKE; echo "gen: $?"
+kill $first; wait $first 2>/dev/null
+SPH RUN --quiet --steps 2 > /dev/null; echo "after: $?"
+)SH";
+  const auto replace = [&](const std::string& key, const std::string& value) {
+    for (auto at = script.find(key); at != std::string::npos;
+         at = script.find(key, at + value.size()))
+      script.replace(at, key.size(), value);
+  };
+  replace("SPH", "'" + sph + "'");
+  replace("RUN", "'" + run.string() + "'");
+  replace("LOCK", "'" + (run / ".intusph-lock").string() + "'");
+  replace("MAKE", make);
+  test_support::write_file(dir / "race.sh", script);
+  const auto r = test_support::run("bash '" + (dir / "race.sh").string() + "'");
+  INFO(r.output);
+  CHECK_THAT(r.output, ContainsSubstring("second: 2") && ContainsSubstring("gen: 2") &&
+                           ContainsSubstring("after: 0"));
+  CHECK_THAT(r.output, ContainsSubstring(run.string() + ": in use by intusph-sph (pid "));
+  CHECK(fs::exists(run / "params.yaml")); // intusph-gen replaced nothing
+}
+
+TEST_CASE("intusph-gen -o replaces a folder with a params.yaml only if it holds nothing but a "
+          "run's files "
+          "(issue 32)",
+          "[gen][bad-input][quick]") {
+  const fs::path dir = test_support::temp_dir("weak-mark");
+  const fs::path target = dir / "mine";
+  fs::create_directories(target);
+  test_support::write_file(target / "params.yaml", "format: intusph-params-1\n");
+  test_support::write_file(target / "thesis.tex", "a user's own file\n");
+  test_support::write_file(dir / "case.yaml", kGoodCase);
+  const std::string make = std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
+                           "' -o '" + target.string() + "'";
+  const auto refused = test_support::run(make);
+  CHECK(refused.status == 2);
+  CHECK_THAT(refused.output, ContainsSubstring("exists and is not an intusph run directory"));
+  CHECK(fs::exists(target / "thesis.tex"));
+  fs::remove(target / "thesis.tex"); // a run from before the marker: replaced
+  CHECK(test_support::run(make).status == 0);
+  CHECK(fs::exists(target / ".intusph-run"));
+}
+
+TEST_CASE("A damaged AVX2 build beside intusph-sph is not exec'd: one warning, the portable "
+          "build runs (issue 32)",
+          "[sph][bad-input][quick]") {
+  const fs::path bin = fs::path(INTUSPH_SPH_EXE).parent_path();
+  const fs::path sibling = bin / "intusph-sph-x86-64-v3";
+  if (!fs::exists(sibling)) return; // built without the level builds: nothing to check
+  const fs::path dir = test_support::temp_dir("damaged-isa");
+  fs::copy_file(INTUSPH_SPH_EXE, dir / "intusph-sph");
+  fs::permissions(dir / "intusph-sph", fs::perms::owner_all);
+  // The first 64 kB of the real one: an ELF header whose segments run past the end.
+  const std::string whole = test_support::read_file(sibling);
+  test_support::write_file(dir / "intusph-sph-x86-64-v3", whole.substr(0, 65536));
+  fs::permissions(dir / "intusph-sph-x86-64-v3", fs::perms::owner_all);
+  test_support::write_file(dir / "case.yaml", kGoodCase);
+  REQUIRE(test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
+                            "' -o '" + (dir / "run").string() + "'")
+              .status == 0);
+  const auto r = test_support::run("'" + (dir / "intusph-sph").string() + "' '" +
+                                   (dir / "run").string() + "' --steps 2");
+  INFO(r.output);
+  // Where the CPU lacks AVX2 the sibling is never tried; where it has it (the real build
+  // beside the real sibling says so), the probe must fail and say so.
+  const auto real = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + (dir / "run").string() +
+                                      "' --steps 1");
+  if (real.output.find("x86-64-v3 build") != std::string::npos) {
+    CHECK_THAT(r.output, ContainsSubstring("intusph-sph-x86-64-v3 does not run ("));
+    CHECK_THAT(r.output, ContainsSubstring("Running the portable build"));
+    const auto insisted =
+        test_support::run("INTUSPH_ISA=x86-64-v3 '" + (dir / "intusph-sph").string() + "' '" +
+                          (dir / "run").string() + "' --steps 2");
+    CHECK(insisted.status == 2);
+    CHECK_THAT(insisted.output, ContainsSubstring("does not run"));
+  }
+  CHECK(r.status == 0);
+  CHECK_THAT(r.output, ContainsSubstring("x86-64 build") && !ContainsSubstring("x86-64-v3 build"));
+}
+
+TEST_CASE("A record named in a specimen table stays inside the table's folder or the data folder "
+          "(issue 32)",
+          "[analytic][bad-input][quick]") {
+  const fs::path dir = test_support::temp_dir("confined") / "tables";
+  fs::create_directories(dir);
+  fs::create_directories(dir.parent_path() / "elsewhere");
+  test_support::write_file(dir.parent_path() / "elsewhere" / "secret.csv", "root:x:0:0\n");
+  fs::create_symlink(dir.parent_path() / "elsewhere", dir / "link");
+  const std::string header =
+      "id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E,steel_history\n";
+  for (const std::string cell : {"../elsewhere/secret.csv", "/etc/passwd", "link/secret.csv"}) {
+    test_support::write_file(dir / "specimens.csv",
+                             header + "B08ISO,iso834,10,0.8670,23.0,25.7,28.47," + cell + "\n");
+    const auto r = test_support::run(std::string(INTUSPH_ANALYTIC_EXE) +
+                                     " expansion --specimen B08ISO --specimens '" +
+                                     (dir / "specimens.csv").string() + "'");
+    INFO(r.output);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.output, ContainsSubstring("specimens.csv:2: steel_history: '" + cell +
+                                           "' leaves the table's folder"));
+    CHECK_THAT(r.output, !ContainsSubstring("root:"));
+  }
+}
+
+TEST_CASE("A particle thrown far out (velocity 1e200) is a breakdown with last_good.vtu and "
+          "summary.json, not a crash or a bare 'cell grid too large' (issue 32)",
+          "[sph][bad-input][quick]") {
+  const fs::path dir = test_support::temp_dir("thrown-out");
+  // The SPHysics dam break (its clock deactivates the particle, as the original does, and its
+  // log line once crashed on the infinite position) and a case of intusph's own.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"sphysics", "--from-sphysics '" +
+                       (fs::path(INTUSPH_SOURCE_DIR) / "cases/dambreak_2d/Case1.txt").string() +
+                       "'"},
+      {"yaml", "'" +
+                   (fs::path(INTUSPH_SOURCE_DIR) / "cases/hydrostatic_tank_2d/case.yaml").string() +
+                   "'"}};
+  for (const auto& [name, input] : cases) {
+    const fs::path run = dir / name;
+    REQUIRE(
+        test_support::run(std::string(INTUSPH_GEN_EXE) + " " + input + " -o '" + run.string() + "'")
+            .status == 0);
+    // The last fluid particle given a horizontal velocity of 1e200 m/s.
+    intusph::ParticleSet p = intusph::read_particles_vtu((run / "particles.vtu").string(), 2);
+    std::size_t k = p.size() - 1;
+    while (p.kind[k] != static_cast<std::uint8_t>(intusph::ParticleKind::Fluid))
+      --k;
+    p.u[k] = 1e200;
+    intusph::write_particles_vtu(p, (run / "particles.vtu").string());
+    const auto r = test_support::run(std::string(INTUSPH_SPH_EXE) + " '" + run.string() +
+                                     "' --steps 5 --quiet");
+    INFO(name << ": " << r.output);
+    CHECK(r.status == 3);
+    CHECK_THAT(r.output, ContainsSubstring("run stopped: "));
+    CHECK(fs::exists(run / "output" / "last_good.vtu"));
+    CHECK_THAT(test_support::read_file(run / "summary.json"),
+               ContainsSubstring("\"exit_reason\": \"broke down\""));
+  }
+}
+
+TEST_CASE("Two Ctrl-C 10 ms apart still end the run with its checkpoint and summary (issue 32)",
+          "[sph][bad-input]") {
+  const fs::path dir = test_support::temp_dir("double-interrupt");
+  const fs::path run = dir / "run";
+  test_support::write_file(dir / "case.yaml", kGoodCase);
+  REQUIRE(test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
+                            "' -o '" + run.string() + "'")
+              .status == 0);
+  // Started, holding its lock and past its first steps (diagnostics rows), then two signals.
+  std::string script = R"SH(SPH RUN --quiet --end 1e5 --steps 100000000 > /dev/null 2> ERR & pid=$!
+for i in $(seq 400); do [ "$(wc -l < DIAG 2>/dev/null || echo 0)" -gt 3 ] && break; sleep 0.05; done
+kill -INT $pid; sleep 0.01; kill -INT $pid; wait $pid; echo "status: $?"
+)SH";
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"SPH", "'" + std::string(INTUSPH_SPH_EXE) + "'"},
+        {"RUN", "'" + run.string() + "'"},
+        {"ERR", "'" + (dir / "err").string() + "'"},
+        {"DIAG", "'" + (run / "diagnostics.csv").string() + "'"}})
+    script.replace(script.find(key), key.size(), value);
+  test_support::write_file(dir / "twice.sh", script);
+  const auto r = test_support::run("bash '" + (dir / "twice.sh").string() + "'");
+  INFO(r.output << test_support::read_file(dir / "err"));
+  CHECK_THAT(r.output, ContainsSubstring("status: 130"));
+  CHECK(fs::exists(run / "checkpoint" / "state.bin"));
+  CHECK_THAT(test_support::read_file(run / "summary.json"), ContainsSubstring("interrupted"));
+}
+
+TEST_CASE("intusph-analytic -o into a folder it cannot write fails before it computes (issue 32)",
+          "[analytic][bad-input][quick]") {
+  // /sys refuses new files even to root.
+  const auto r = test_support::run(std::string(INTUSPH_ANALYTIC_EXE) +
+                                   " steel --fire iso834 --section-factor 200 -o /sys/steel.csv");
+  INFO(r.output);
+  CHECK(r.status == 4);
+  CHECK_THAT(r.output, ContainsSubstring(
+                           "intusph-analytic: error: /sys/steel.csv: cannot write into /sys ("));
+  CHECK_THAT(r.output, !ContainsSubstring("steel reaches")); // no result printed, then lost
+}
+
+TEST_CASE("A failed write to standard output is exit 4 with one line, not exit 0 (issue 32)",
+          "[gen][analytic][bad-input][quick]") {
+  for (const std::string& command : {std::string("'") + INTUSPH_ANALYTIC_EXE + "' fire iso834",
+                                     std::string("'") + INTUSPH_GEN_EXE + "' --list-keys"}) {
+    const auto r = test_support::run("sh -c \"" + command + " > /dev/full\"");
+    INFO(command << "\n" << r.output);
+    CHECK(r.status == 4);
+    CHECK_THAT(r.output, ContainsSubstring("error: standard output: write failed"));
+  }
+}
+
 TEST_CASE("A 100 kB --set key or value is quoted cut to 80 characters, on one line (issue 32)",
           "[gen][bad-input][quick]") {
   const fs::path dir = test_support::temp_dir("long-set");
@@ -359,6 +566,7 @@ TEST_CASE("Command-line errors of every tool are one line and exit status 2; --h
       {analytic + " parametric --dfts 1ft", "--dfts: expected thicknesses in mm (or with a unit"},
       {analytic + " parametric --section-factors 5000", "--section-factors: 5000 1/m is outside"},
       {analytic + " expansion --fire iso834 --end 1y", "--end: "},
+      {gen + " case.yaml -o ''", "intusph-gen: error: -o: expected the run directory to write"},
   };
   for (const auto& [command, message] : errors) {
     const auto r = test_support::run(command);

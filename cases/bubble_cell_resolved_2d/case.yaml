@@ -6,10 +6,9 @@ description: >
   A real gas's sound speed (about 340 m/s) would step at 2e-8 s; the gas is made heavy
   (rho0 30000 kg/m^3, c0 3.18 m/s) instead: its inertia, rho0 v^2 of 20 Pa at the wall's
   0.024 m/s, is 1e-4 of its pressure, and its Mach number 0.008. Target: the bubble's radius
-  within 5 % of the bubble-pressure model's on the same cell (docs/coating-expansion.md). Not
-  reached: the resolved bubble breaks down at 17 ms (run to 10 ms here), and at 10 ms its
-  volume radius is 6 % below the model's (a miss). No density filter: Shepard's across a 30x
-  density jump blows it up at step 11.
+  within 5 % of the bubble-pressure model's on the same cell (docs/coating-expansion.md). Met:
+  at 10 ms its volume radius is 2.7 % above the model's at the same spacing (the validation
+  report's row). No density filter: Shepard's across a 30x density jump blows it up.
 dimension: 2
 spacing: 2.0e-5
 lattice: sc

@@ -492,10 +492,42 @@ def analytic_plot(csv_path, columns=None, output=None):
 def merge(run):
     """A distributed run's snapshots (.pvtu over output/pieces/) rewritten in the one-process
     layout: one PART_nnnn.vtu per snapshot, rows in id order, and particles.pvd listing them.
-    Returns the number of snapshots listed."""
-    """A distributed run's snapshots (.pvtu over output/pieces/) in the one-process layout:
-    one PART_nnnn.vtu per snapshot, rows in id order, and particles.pvd listing them. The
-    pieces stay; a run already in that layout is left as it is."""
+    The pieces stay; a run already in that layout is left as it is. Holds the run's lock."""
+    with run_lock(run, "intusph-post merge"):
+        return _merge(run)
+
+
+def run_lock(run, tool):
+    """The run directory's lock (RUNDIR/.intusph-lock, flock), as intusph-sph and intusph-gen
+    take it: a context manager; a second writer gets PostError naming the holder."""
+    import contextlib
+    import fcntl
+
+    @contextlib.contextmanager
+    def held():
+        try:
+            f = open(os.path.join(run, ".intusph-lock"), "a+")
+        except OSError:  # not a folder, or read-only: the write itself will say so
+            yield
+            return
+        try:
+            try:
+                fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except BlockingIOError:
+                f.seek(0)
+                who = f.read().strip()[:80] or "another process"
+                raise PostError(f"{run}: in use by {who}, which is writing into it; wait until it ends")
+            f.seek(0)
+            f.truncate()
+            f.write(f"{tool} (pid {os.getpid()})\n")
+            f.flush()
+            yield
+        finally:
+            f.close()
+    return held()
+
+
+def _merge(run):
     import xml.etree.ElementTree as ET
     import vtk
     from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy

@@ -5,6 +5,9 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
+#include <iostream>
 
 #include <cmath>
 #include <cstdio>
@@ -86,6 +89,18 @@ inline std::optional<int> parse_command_line(CLI::App& app, int argc, char** arg
     std::fprintf(stderr, "%s: error: %s (see %s --help)\n", tool, e.what(), tool);
     return 2;
   }
+}
+
+// Standard output flushed and checked as a tool ends: a write that failed (stdout on a full
+// disk, /dev/full) is exit 4 with one line, where it was exit 0 with the output lost.
+inline int checked_stdout(const char* tool, int status) {
+  errno = 0;
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!failed || status != 0) return status;
+  std::fprintf(stderr, "%s: error: standard output: write failed (%s)\n", tool,
+               errno ? std::strerror(errno) : "the disk is full or the output closed");
+  return 4;
 }
 
 } // namespace intusph

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <csignal>
 #include <fstream>
+#include <set>
 #include <system_error>
 #include <unistd.h>
 
@@ -56,9 +57,20 @@ bool is_intusph_run_directory(const fs::path& dir) {
   if (fs::exists(dir / kRunMarker, ec)) return true;
   std::ifstream params(dir / "params.yaml");
   std::string line;
+  bool intusph_params = false;
   for (int k = 0; k < 5 && std::getline(params, line); ++k)
-    if (line.rfind("format: intusph-params-", 0) == 0) return true;
-  return false;
+    intusph_params = intusph_params || line.rfind("format: intusph-params-", 0) == 0;
+  if (!intusph_params) return false;
+  // A run from before the marker: only if everything in it is what the tools write.
+  static const std::set<std::string> ours = {
+      "params.yaml",       "particles.vtu",   "case.yaml",  "output",
+      "checkpoint",        "sphysics",        "post",       "tables",
+      "summary.json",      "diagnostics.csv", "bubble.csv", "bubbles.csv",
+      "bubble_events.csv", "INDAT",           "IPART",      "matlabin",
+      "answers.txt",       kRunLockFile};
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (!ours.count(entry.path().filename().string())) return false;
+  return !ec;
 }
 
 StagedDirectory::StagedDirectory(const fs::path& target, bool replace_anything)
@@ -69,6 +81,7 @@ StagedDirectory::StagedDirectory(const fs::path& target, bool replace_anything)
   if (fs::exists(target_, ec) && !replace_anything && !is_intusph_run_directory(target_))
     throw InputError(target.string() + ": exists and is not an intusph run directory (no " +
                      kRunMarker + "); choose a new run directory, or pass --force to replace it");
+  target_lock_ = std::make_unique<RunLock>(target_, "intusph-gen");
   fs::create_directories(parent, ec);
   if (ec) throw OutputError(parent.string() + ": cannot create directory (" + ec.message() + ")");
   remove_abandoned_staging(parent);

@@ -4,12 +4,15 @@
 // SIGTERM in a tool that called clean_up_on_interrupt().
 //
 // Only an earlier intusph run directory is ever replaced: one holding the marker file
-// (kRunMarker) or, for runs made before the marker, a params.yaml of the intusph format.
+// (kRunMarker) or, for runs made before the marker, a params.yaml of the intusph format
+// beside nothing but what the tools write (a params.yaml alone is too weak a mark: a user's
+// folder that holds one and their own files is not replaced).
 // Any other existing path (a file, a folder of other runs, the case's own folder) is refused
 // before anything is written, unless replace_anything is set (intusph-gen --force).
 #pragma once
 
 #include "sph/io/interrupt_cleanup.hpp"
+#include "sph/io/run_lock.hpp"
 
 #include <filesystem>
 #include <memory>
@@ -38,6 +41,7 @@ private:
   std::filesystem::path staging_;
   bool committed_ = false;
   std::unique_ptr<RemovedOnInterrupt> removed_on_interrupt_; // the staging folder
+  std::unique_ptr<RunLock> target_lock_; // no tool writes into the run being replaced
 };
 
 } // namespace intusph

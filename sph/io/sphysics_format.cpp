@@ -23,7 +23,12 @@ std::string list_real4(float value) {
   // when the rounded value lies in [0.1, 1e9), followed by four blanks where the exponent
   // would stand; scientific E notation otherwise. One leading blank separates records.
   char field[64];
-  if (value == 0.0f) {
+  if (!std::isfinite(value)) { // a blown-up particle's field; gfortran writes the word
+    std::snprintf(field, sizeof field, "%s",
+                  std::isnan(value) ? "NaN"
+                  : value > 0       ? "Infinity"
+                                    : "-Infinity");
+  } else if (value == 0.0f) {
     std::snprintf(field, sizeof field, "%.8f    ", 0.0);
   } else {
     char sci[64];
@@ -45,6 +50,11 @@ void decimal_digits(double value, int digits, std::string& mantissa, int& expone
   char sci[64];
   std::snprintf(sci, sizeof sci, "%.*e", digits - 1, std::fabs(value));
   mantissa.clear();
+  if (!std::strchr(sci, 'e')) { // inf or nan: no digits to give
+    mantissa = std::string(static_cast<std::size_t>(digits), '0');
+    exponent = 0;
+    return;
+  }
   for (const char* c = sci; *c && *c != 'e'; ++c)
     if (*c >= '0' && *c <= '9') mantissa += *c;
   exponent = std::atoi(std::strchr(sci, 'e') + 1);
@@ -60,7 +70,14 @@ std::string exponent_text(int exponent) {
 }
 } // namespace
 
+// gfortran's E and ES edit of a non-finite value: the word, right-justified in the field.
+static std::string fortran_non_finite(double value, std::size_t width) {
+  const std::string word = std::isnan(value) ? "NaN" : value > 0 ? "Infinity" : "-Infinity";
+  return word.size() < width ? std::string(width - word.size(), ' ') + word : word;
+}
+
 std::string es13_7(double value) {
+  if (!std::isfinite(value)) return fortran_non_finite(value, 13);
   std::string mantissa;
   int exponent = 0;
   if (value == 0.0) {
@@ -78,6 +95,7 @@ std::string es13_7(double value) {
 }
 
 std::string e16_8(double value) {
+  if (!std::isfinite(value)) return fortran_non_finite(value, 16);
   std::string mantissa;
   int exponent = 0;
   if (value == 0.0) {

@@ -26,6 +26,12 @@
 
 namespace intusph {
 
+// Particles thrown so far out of the domain (a blown-up run) that their cell grid would not
+// fit in memory: the solver reports it as a breakdown (last_good.vtu and summary.json).
+struct CellGridError : std::runtime_error {
+  CellGridError() : std::runtime_error("cell grid too large (particles far outside the domain)") {}
+};
+
 template <int Dim> class CellList {
 public:
   struct NeighbourRange {
@@ -92,17 +98,14 @@ public:
         // Checked before the cast and the product: particles thrown far out (a blown-up
         // run) would overflow them.
         const double cells = (hi[d] - origin_[d]) / cell_ + 1.0;
-        if (!(cells < 4.0e8))
-          throw std::runtime_error("cell grid too large (particles far outside the domain)");
+        if (!(cells < 4.0e8)) throw CellGridError();
         count_[d] = static_cast<long>(cells);
       }
-      if (total_cells_ > 400'000'000L / count_[d])
-        throw std::runtime_error("cell grid too large (particles far outside the domain)");
+      if (total_cells_ > 400'000'000L / count_[d]) throw CellGridError();
       stride_[d] = total_cells_;
       total_cells_ *= count_[d];
     }
-    if (total_cells_ > 400'000'000L)
-      throw std::runtime_error("cell grid too large (particles far outside the domain)");
+    if (total_cells_ > 400'000'000L) throw CellGridError();
   }
 
   // The cell coordinate of position x along axis d, in the current frame.

@@ -2,11 +2,19 @@
 
 #include "sph/io/error.hpp"
 
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <spawn.h>
 #include <string>
+#include <sys/wait.h>
 #include <system_error>
 #include <unistd.h>
+#include <vector>
+
+extern char** environ;
 
 namespace intusph {
 
@@ -20,8 +28,39 @@ const char* build_isa() {
 }
 #endif
 
+namespace {
+// A level build started with this variable set exits at once with kProbeStatus: the
+// portable build's check that the sibling it is about to exec really runs (a truncated or
+// damaged file would otherwise take the run down with SIGSEGV and no message).
+constexpr const char* kProbeVariable = "INTUSPH_ISA_PROBE";
+constexpr int kProbeStatus = 73;
+} // namespace
+
 #ifndef INTUSPH_ISA
 namespace {
+// How the sibling answered the probe: "" when it runs, else what went wrong.
+std::string probe(const std::filesystem::path& sibling) {
+  std::vector<std::string> variables;
+  for (char** e = environ; *e; ++e)
+    variables.emplace_back(*e);
+  variables.push_back(std::string(kProbeVariable) + "=1");
+  std::vector<char*> envp;
+  for (auto& v : variables)
+    envp.push_back(v.data());
+  envp.push_back(nullptr);
+  std::string path = sibling.string();
+  char* args[] = {path.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = ::posix_spawn(&pid, path.c_str(), nullptr, nullptr, args, envp.data());
+  if (spawned != 0) return std::string("cannot start: ") + std::strerror(spawned);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return "cannot wait for it";
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kProbeStatus) return "";
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  return "exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+}
+
 // What the CPU runs, by the features each level's -march adds that matter to the solver.
 bool cpu_has(const std::string& level) {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -41,6 +80,7 @@ bool cpu_has(const std::string& level) {
 void exec_best_isa(char** argv) {
 #ifdef INTUSPH_ISA
   (void)argv; // a level build: it is the one chosen
+  if (std::getenv(kProbeVariable)) std::_Exit(kProbeStatus);
 #else
   const char* asked = std::getenv("INTUSPH_ISA");
   const std::string wanted = asked ? asked : "";
@@ -61,6 +101,17 @@ void exec_best_isa(char** argv) {
       if (!wanted.empty())
         throw InputError("INTUSPH_ISA=" + wanted + ": " + sibling.string() + " was not built");
       continue;
+    }
+    const std::string broken = probe(sibling);
+    if (!broken.empty()) {
+      if (!wanted.empty())
+        throw InputError("INTUSPH_ISA=" + wanted + ": " + sibling.string() + " does not run (" +
+                         broken + ")");
+      std::fprintf(stderr,
+                   "intusph-sph: warning: %s does not run (%s), truncated or damaged? Running "
+                   "the portable build; rebuild or reinstall to get the faster one back\n",
+                   sibling.c_str(), broken.c_str());
+      return;
     }
     ::execv(sibling.c_str(), argv);
     // execv returns only on failure: go on with the portable build.

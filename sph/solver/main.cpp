@@ -1,6 +1,7 @@
 // intusph-sph: weakly compressible (multiphase) SPH, the SPHysics main program.
 #include "sph/io/command_line.hpp"
 #include "sph/io/error.hpp"
+#include "sph/io/run_lock.hpp"
 #include "sph/parallel/mpi_world.hpp"
 #include "sph/solver/benchmark.hpp"
 #include "sph/solver/isa_dispatch.hpp"
@@ -8,6 +9,7 @@
 #include "sph/solver/solver.hpp"
 
 #include <CLI/CLI.hpp>
+#include <optional>
 
 #include <algorithm>
 #include <cstdio>
@@ -33,7 +35,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   MpiWorld::initialise(argc, argv);
-  const int status = run_main(argc, argv);
+  const int status = checked_stdout("intusph-sph", run_main(argc, argv));
   MpiWorld::finalise();
   return status;
 }
@@ -53,8 +55,9 @@ int run_main(int argc, char** argv) {
       "--sphysics-output, RUNDIR/sphysics/PART_nnnn, EPART, DT, ENERGY in the original formats.\n"
       "Exit status: 0 done, 2 bad input, 3 the run broke down (message names particle, step,\n"
       "field; the last good state is written), 4 an output could not be written (disk full,\n"
-      "unwritable folder), 130 stopped by Ctrl-C (checkpoint written; a second Ctrl-C stops\n"
-      "at once).\n"
+      "unwritable folder), 130 stopped by Ctrl-C (checkpoint written; a second Ctrl-C more\n"
+      "than a second after the first stops at once, without one; one within a second is\n"
+      "ignored).\n"
       "Distributed: mpirun -np N intusph-sph RUNDIR (or srun) runs N ranks x --threads each,\n"
       "the domain cut into N slabs along its longest axis; snapshots are PART_nnnn.pvtu over\n"
       "output/pieces/ (intusph-post merge RUNDIR writes the one-file layout); a checkpoint is\n"
@@ -131,6 +134,18 @@ int run_main(int argc, char** argv) {
       throw InputError("--benchmark runs in one process; for ranks use cases/benchmark-mpi");
     if (benchmark) return run_benchmark(quick);
     if (options.run_dir.empty()) throw InputError("no run directory given (see --help)");
+    // One writer per run directory: rank 0 holds the lock, every rank hears a refusal.
+    std::optional<RunLock> lock;
+    std::string refused;
+    if (world.root()) {
+      try {
+        lock.emplace(options.run_dir, "intusph-sph");
+      } catch (const InputError& e) {
+        refused = e.what();
+      }
+    }
+    refused = world.distributed() ? world.first_line(refused) : refused;
+    if (!refused.empty()) throw InputError(refused);
     RunInput input = load_run(options.run_dir);
     if (!precision.empty())
       input.params.precision = precision == "float" ? Precision::Float : Precision::Double;

@@ -60,6 +60,44 @@ void check_weak_compressibility(const Params& prm, const std::string& source) {
   }
 }
 
+namespace {
+// What params.yaml says of the particles, checked before the run (exit 2) rather than met in
+// its first step (a fluid particle outside the domain was a breakdown, exit 3): each phase's
+// fluid particle count, and every fluid particle inside the domain (along the axes that are
+// not periodic, within half a spacing).
+void check_against_params(const Params& prm, const ParticleSet& p, const std::string& params_file,
+                          const std::string& particle_file) {
+  std::vector<std::size_t> fluid(prm.phases.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != static_cast<std::uint8_t>(ParticleKind::Fluid)) continue;
+    const int ph = p.phase[i];
+    if (ph >= 0 && static_cast<std::size_t>(ph) < fluid.size())
+      ++fluid[static_cast<std::size_t>(ph)];
+    const double x[3] = {p.x[i], p.y[i], p.z[i]};
+    for (int a = 0; a < 3; ++a) {
+      if (prm.dimension == 2 && a == 1) continue;
+      const auto k = static_cast<std::size_t>(a);
+      if (prm.periodic[k]) continue;
+      const double tolerance = 0.5 * prm.spacing;
+      if (x[a] < prm.domain_min[k] - tolerance || x[a] > prm.domain_max[k] + tolerance) {
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      ": fluid particle %zu (phase %s) lies at %c = %.9g m, outside the domain "
+                      "(%.9g to %.9g m along %c in params.yaml)",
+                      i, prm.phases[static_cast<std::size_t>(ph)].name.c_str(), "xyz"[a], x[a],
+                      prm.domain_min[k], prm.domain_max[k], "xyz"[a]);
+        throw InputError(particle_file + text);
+      }
+    }
+  }
+  for (std::size_t k = 0; k < fluid.size(); ++k)
+    if (fluid[k] != prm.phases[k].fluid_particles)
+      throw InputError(params_file + ": phase '" + prm.phases[k].name + "' has fluid_particles: " +
+                       std::to_string(prm.phases[k].fluid_particles) + ", but " + particle_file +
+                       " holds " + std::to_string(fluid[k]) + " fluid particles of it");
+}
+} // namespace
+
 RunInput load_run(const std::string& run_dir) {
   RunInput in;
   const fs::path dir(run_dir);
@@ -74,6 +112,7 @@ RunInput load_run(const std::string& run_dir) {
       throw InputError(
           particle_file + ": holds " + std::to_string(in.particles.size()) +
           " particles, params.yaml says total = " + std::to_string(in.params.total_particles));
+    check_against_params(in.params, in.particles, in.source, particle_file);
   } else if (fs::exists(dir / "INDAT")) {
     in.source = (dir / "INDAT").string();
     const sphysics::Indat indat = sphysics::read_indat(in.source);

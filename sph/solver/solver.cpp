@@ -449,6 +449,7 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
     dt_used_ = dt_, used_limit_ = DtLimit::Initial;
     diagnostics_row();
   }
+  announce_stops() = world_.root();
   catch_stop_signals();
   const auto start = wall_start_ = Clock::now();
   auto last_progress = start;
@@ -462,7 +463,15 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
     schedule_.begin_step(time_);
     dt_used_ = dt_;
     used_limit_ = step_ == 0 && !opt_.restart ? DtLimit::Initial : next_limit_;
-    step();
+    try {
+      step();
+    } catch (const CellGridError& e) {
+      // A blow-up that threw particles far out: a breakdown like the others, with its
+      // last_good.vtu and summary.json (one process; on ranks only the one that met it
+      // knows, and the job ends through MPI_Abort as any rank's own failure does).
+      if (world_.distributed()) throw;
+      fail(std::string(e.what()) + " in step " + std::to_string(step_ + 1));
+    }
     ++step_;
     // The first breakdown any rank finds (the lowest rank's), on every rank.
     const std::string broken =
