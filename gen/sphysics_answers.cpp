@@ -77,7 +77,8 @@ public:
 
   [[noreturn]] void unsupported(const std::string& what) const {
     throw InputError(file_ + ":" + std::to_string(line_) + ": " + what +
-                     " is not supported by intusph-gen --from-sphysics (see README)");
+                     " is not supported by intusph-gen --from-sphysics (docs/sph-guide.md lists "
+                     "every answer-file option)");
   }
 
 private:

@@ -32,7 +32,8 @@ int indat_dimension(const Indat& data) {
 Params params_from_indat(const Indat& d, int dimension, const std::string& source) {
   auto unsupported = [&](int entry, const std::string& what) {
     throw InputError(source + ":" + std::to_string(d.line_of(entry)) + ": " + what +
-                     " is not supported by intusph (see README, SPHysics input)");
+                     " is not supported by intusph (docs/sph-guide.md lists every INDAT and "
+                     "answer-file option)");
   };
   Params prm;
   prm.case_name = "sphysics";
