@@ -527,6 +527,7 @@ TEST_CASE("A finite blow-up is caught by the density and speed checks, naming ph
                            ContainsSubstring("(phase water) moves at"));
   CHECK_THAT(r.output, ContainsSubstring("breakdown_checks"));
   CHECK(summary_field(dir / "run", "exit_reason") == "broke down");
+  CHECK(fs::exists(dir / "run" / "output" / "last_good.vtu")); // even with --no-vtu
   // The bounds are the case's to set, within their meaning.
   const fs::path bad =
       variant("taylor_green_2d",

@@ -439,7 +439,8 @@ template <int Dim, class Real>
 std::string RunOutputs<Dim, Real>::last_good(const ParticleState<Dim, Real>& s,
                                              double time) noexcept {
   try {
-    if (!selection_.vtu || !root()) return ""; // rank 0 holds the gathered state
+    // Written with --no-vtu too: a breakdown is what the file is for.
+    if (!root()) return ""; // rank 0 holds the gathered state
     fs::create_directories(output_dir());
     const std::string file = (output_dir() / "last_good.vtu").string();
     std::vector<ExtraField> extra;

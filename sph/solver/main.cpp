@@ -96,7 +96,8 @@ int run_main(int argc, char** argv) {
                  "positions, time and sums stay double; a restart keeps its precision)")
       ->check(CLI::IsMember({"double", "float"}));
   app.add_flag(
-      "--no-vtu", [&](std::int64_t) { options.write_vtu = false; }, "do not write VTU output");
+      "--no-vtu", [&](std::int64_t) { options.write_vtu = false; },
+      "do not write VTU snapshots (a breakdown still writes output/last_good.vtu)");
   app.add_flag(
       "--quiet", [&](std::int64_t) { options.progress = false; }, "no progress line");
   app.add_flag("--benchmark", benchmark,
