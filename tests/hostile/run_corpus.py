@@ -404,6 +404,81 @@ def run_output(c, case_file, job):
     shutil.rmtree(d, ignore_errors=True)
 
 
+def input_jobs(c):
+    """Every kind of file a tool should refuse to read, in every slot that names a file
+    (issue 32): a device that never ends, a FIFO nobody writes (an open() that blocks), a
+    folder, a 65 MiB table, and for the specimen table's steel records a path out of its
+    folder; and standard output on a full disk."""
+    slots = [("intusph-gen CASE", ["intusph-gen", "X", "-o", "OUT"]),
+             ("intusph-gen --from-sphysics", ["intusph-gen", "--from-sphysics", "X", "-o", "OUT"]),
+             ("intusph-analytic --steel-history", ["intusph-analytic", "expansion", "--fire", "iso834",
+                                                   "--steel-history", "X"]),
+             ("intusph-analytic --fire FILE", ["intusph-analytic", "steel", "--fire", "X"]),
+             ("intusph-analytic --viscosity", ["intusph-analytic", "expansion", "--specimen", "B08ISO",
+                                               "--viscosity", "X"]),
+             ("intusph-sph particles.vtu", ["intusph-sph", "RUN", "--steps", "2", "--quiet"])]
+    kinds = ["/dev/zero", "a FIFO", "a folder", "65 MiB"]
+    jobs = [(slot, args, kind) for slot, args in slots for kind in kinds]
+    jobs += [("specimens.csv steel_history", None, kind) for kind in ("../", "/etc/passwd", "a symlink out")]
+    jobs += [("standard output", ["intusph-analytic", "fire", "iso834"], "/dev/full"),
+             ("standard output", ["intusph-gen", "--list-keys"], "/dev/full")]
+    return jobs
+
+
+def run_input(c, run_dir, job):
+    slot, args, kind = job
+    d = tempfile.mkdtemp(dir=c.work)
+    if slot == "standard output":
+        with open("/dev/full", "w") as full:
+            p = subprocess.run([c.tool(args[0]), *args[1:]], stdout=full, stderr=subprocess.PIPE, text=True,
+                               timeout=TIME_LIMIT)
+        lines = [line for line in p.stderr.splitlines() if line.strip()]
+        ok = p.returncode == 4 and len(lines) == 1 and "standard output: write failed" in lines[0]
+        c.record("input files", f"{' '.join(args)} > /dev/full", None if ok else
+                 f"exit {p.returncode} with {p.stderr.strip()[:200]!r}", args, p.stderr)
+    elif slot == "specimens.csv steel_history":
+        tables = os.path.join(d, "tables")
+        os.makedirs(tables)
+        os.makedirs(os.path.join(d, "outside"))
+        with open(os.path.join(d, "outside", "record.csv"), "w") as f:
+            f.write("root:x:0:0\n")
+        os.symlink(os.path.join(d, "outside"), os.path.join(tables, "link"))
+        cell = {"../": "../outside/record.csv", "/etc/passwd": "/etc/passwd", "a symlink out": "link/record.csv"}[kind]
+        with open(os.path.join(tables, "specimens.csv"), "w") as f:
+            f.write("id,heating,steel_mm,dft_mm,measured_E,zhang_E,thesis_E,steel_history\n"
+                    f"B08ISO,iso834,10,0.8670,23.0,25.7,28.47,{cell}\n")
+        args = [c.tool("intusph-analytic"), "expansion", "--specimen", "B08ISO", "--specimens",
+                os.path.join(tables, "specimens.csv")]
+        status = c.check("input files", f"{slot}: {kind}", args, accept_zero=False)
+        if status == 2 and "root:" in c.run(args)[2]:
+            c.record("input files", f"{slot}: {kind} (quoted the file)", "quoted a line of the file outside")
+    else:
+        target = os.path.join(d, "input")
+        if kind == "/dev/zero":
+            target = "/dev/zero"
+        elif kind == "a FIFO":
+            os.mkfifo(target)
+        elif kind == "a folder":
+            os.makedirs(target)
+        else:
+            with open(target, "w") as f:
+                f.write("temperature_C,viscosity_Pa_s\n")
+            os.truncate(target, 65 << 20)
+        run = os.path.join(d, "run")
+        if args[1] == "RUN":
+            shutil.copytree(run_dir, run)
+            particles = os.path.join(run, "particles.vtu")
+            os.remove(particles)
+            if kind == "/dev/zero":
+                os.symlink("/dev/zero", particles)
+            else:
+                os.rename(target, particles)
+        words = [c.tool(args[0])] + [target if a == "X" else os.path.join(d, "out") if a == "OUT" else
+                                     run if a == "RUN" else a for a in args[1:]]
+        c.check("input files", f"{slot}: {kind}", words, accept_zero=False)
+    shutil.rmtree(d, ignore_errors=True)
+
+
 def post_jobs(c):
     return [["compare-sphysics"], ["laplace", "NOWHERE", "--sigma", "1"],
             ["laplace", "RUN", "--sigma", "1", "--plane", "q"],
@@ -436,6 +511,7 @@ def main():
     tasks += [(run_answer, (c, j)) for j in answer_jobs(c, rng)]
     tasks += [(run_output, (c, base_case, j)) for j in output_jobs(c, base_case)]
     tasks += [(run_post, (c, run_dir, j)) for j in post_jobs(c)]
+    tasks += [(run_input, (c, run_dir, j)) for j in input_jobs(c)]
     workers = int(os.environ.get("HOSTILE_JOBS", os.cpu_count() or 2))
     with concurrent.futures.ThreadPoolExecutor(workers) as pool:
         for future in [pool.submit(f, *a) for f, a in tasks]:
