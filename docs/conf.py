@@ -11,15 +11,17 @@ sys.path.insert(0, os.path.join(here, "..", "postprocess"))  # the Python API's 
 project = "intusph"
 author = "the intusph developers"
 release = "0.1.0"
-extensions = ["myst_parser", "sphinx.ext.autodoc", "sphinx.ext.napoleon"]
+# MyST for the Markdown pages; autodoc for the Python API page, from the package's docstrings
+# (plain prose: no Google or NumPy docstring extension needed). The build runs under
+# /usr/bin/python3, which has Debian's vtk, so the package imports as it does for a user.
+extensions = ["myst_parser", "sphinx.ext.autodoc"]
 source_suffix = {".md": "markdown"}
 master_doc = "index"
 exclude_patterns = ["_build", "figures/**"]
 myst_heading_anchors = 3
 html_theme = "alabaster"
-html_theme_options = {"nosidebar": False, "page_width": "1100px"}
-autodoc_member_order = "bysource"
-autodoc_mock_imports = ["vtk"]
+html_theme_options = {"page_width": "1100px"}  # the wide tables of results need it
+autodoc_member_order = "bysource"  # a class's members in the order the source explains them
 
 
 def case_keys_page():

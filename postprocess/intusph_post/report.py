@@ -16,19 +16,19 @@ from .metrics import (chapter3_scores, chapter3_tables, deformation_decay_rate, 
 from .commands import compare_sphysics, decay, front, laplace, orifice, profile, radius, slice_images
 
 
-def _tool(bindir, name, *args):
-    import subprocess
-    result = subprocess.run([os.path.join(bindir, name)] + list(args), capture_output=True, text=True)
-    if result.returncode != 0:
-        raise PostError(f"{name} {' '.join(args)} failed: {result.stderr.strip() or result.stdout.strip()}")
-    return result.stdout + result.stderr
-
-
 def _tool_status(bindir, name, *args):
     """Runs a tool that may fail the way a run can (a breakdown): its exit status and output."""
     import subprocess
     result = subprocess.run([os.path.join(bindir, name)] + list(args), capture_output=True, text=True)
     return result.returncode, result.stdout + result.stderr
+
+
+def _tool(bindir, name, *args):
+    """Runs a tool that must succeed: its output, or PostError with what it said."""
+    status, output = _tool_status(bindir, name, *args)
+    if status != 0:
+        raise PostError(f"{name} {' '.join(args)} failed: {output.strip()}")
+    return output
 
 
 def _variant_run(bindir, cases, runs, case_name, run_name, overrides, *solver_args):
