@@ -455,13 +455,15 @@ TEST_CASE("Pair-once rates match the gather sweep and conserve momentum", "[rate
   check_pair_once_against_gather<ViscosityModel::Laminar, ContinuityForm::Multiphase>(true);
 }
 
-TEST_CASE("Cell colours cover every cell once and keep forward neighbourhoods apart",
+TEST_CASE("The pair-once schedule covers every cell once and orders tiles that share particles",
           "[rates][quick]") {
-  // One particle per cell, so a forward range of particles is a range of cells.
+  // One particle per cell, so a forward range of particles is a range of cells. Periodic,
+  // the tile counts are 3 (odd, with left-over layers), 1 and 2; walled, 4, 2 and 2 or more,
+  // with partial last tiles.
+  constexpr long W = CellList<3>::kTileCells;
   for (const bool periodic : {false, true}) {
     const double cell = 0.1;
-    // 13 x 7 x 8 cells: the periodic counts leave remainders (13 % 5, 7 % 5, 8 % 3).
-    const std::array<long, 3> count{13, 7, 8};
+    const std::array<long, 3> count{3 * W + 3, W + 3, 2 * W};
     ParticleState<3> s;
     s.resize(static_cast<std::size_t>(count[0] * count[1] * count[2]));
     std::size_t k = 0;
@@ -471,26 +473,50 @@ TEST_CASE("Cell colours cover every cell once and keep forward neighbourhoods ap
           s.x[0][k] = (a + 0.5) * cell, s.x[1][k] = (b + 0.5) * cell, s.x[2][k] = (c + 0.5) * cell;
           s.kind[k] = kFluid, s.id[k] = static_cast<std::int64_t>(k);
         }
+    // One empty cell, whose tile still runs.
+    s.kind[17] = kInactive;
     CellList<3> cells;
     const std::array<double, 3> hi{count[0] * cell, count[1] * cell, count[2] * cell};
     cells.configure(2 * cell, {periodic, periodic, periodic}, {0, 0, 0}, hi);
     cells.rebuild(s);
     if (!periodic) REQUIRE(cells.total_cells() >= count[0] * count[1] * count[2]);
+    const auto& plan = cells.pair_once_schedule();
+    const std::size_t tiles = plan.tiles();
+    if (periodic)
+      CHECK(tiles == 3u * 1u * 2u);
+    else
+      CHECK(tiles >= 4u * 2u * 2u); // (the walled grid may add a layer of cells)
     std::vector<int> seen(static_cast<std::size_t>(cells.total_cells()), 0);
-    std::vector<long> members;
-    for (long colour = 0; colour < cells.colour_count(); ++colour) {
-      std::vector<int> reached(s.size(), 0);
-      for (long c : cells.cells_of_colour(colour, members)) {
+    // reached_by[p]: the tiles whose cells' forward ranges reach particle p.
+    std::vector<std::vector<std::size_t>> reached_by(s.size());
+    for (std::size_t t = 0; t < tiles; ++t) {
+      for (std::uint32_t m = plan.pred_begin[t]; m < plan.pred_begin[t + 1]; ++m)
+        CHECK(plan.predecessors[m] < t);
+      for (std::uint32_t m = plan.tile_begin[t]; m < plan.tile_begin[t + 1]; ++m) {
+        const long c = plan.cells[m];
         seen[static_cast<std::size_t>(c)]++;
-        if (cells.cell_begin(c) == cells.cell_end(c)) continue;
+        CHECK(cells.cell_begin(c) != cells.cell_end(c));
         CellList<3>::NeighbourRange ranges[CellList<3>::kMaxRanges];
         const int nranges = cells.forward_neighbours(c, ranges);
         for (int r = 0; r < nranges; ++r)
           for (std::uint32_t p = ranges[r].begin; p < ranges[r].end; ++p)
-            reached[p]++;
+            if (reached_by[p].empty() || reached_by[p].back() != t) reached_by[p].push_back(t);
       }
-      CHECK(*std::max_element(reached.begin(), reached.end()) <= 1);
     }
-    CHECK(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+    for (long c = 0; c < cells.total_cells(); ++c)
+      CHECK(seen[static_cast<std::size_t>(c)] ==
+            (cells.cell_begin(c) != cells.cell_end(c) ? 1 : 0));
+    // Two tiles that reach one particle never run at once: the later waits for the earlier.
+    const auto waits_for = [&](std::size_t later, std::size_t earlier) {
+      for (std::uint32_t m = plan.pred_begin[later]; m < plan.pred_begin[later + 1]; ++m)
+        if (plan.predecessors[m] == earlier) return true;
+      return false;
+    };
+    std::size_t shared = 0;
+    for (const auto& by : reached_by)
+      for (std::size_t a = 0; a < by.size(); ++a)
+        for (std::size_t b = a + 1; b < by.size(); ++b, ++shared)
+          CHECK(waits_for(std::max(by[a], by[b]), std::min(by[a], by[b])));
+    CHECK(shared > 0);
   }
 }

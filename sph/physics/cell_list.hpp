@@ -8,7 +8,7 @@
 // deterministic.
 //
 // For passes that meet each pair once, forward_neighbours gives the half of the stencil a
-// cell owns and cells_of_colour the cells that may run in parallel.
+// cell owns and pair_once_schedule the tiles of cells that may run in parallel.
 //
 // Periodic axes wrap: the domain length is split into whole cells (at least 5) and
 // neighbour cells across the seam carry a shift of one period.
@@ -18,8 +18,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,6 +54,7 @@ public:
     support_ = support;
     cell_ = support / kCellsPerSupport;
     periodic_ = periodic;
+    tile_of_cell_.clear(); // (the tiling follows the periodic axes too)
     period_min_ = period_min;
     period_max_ = period_max;
   }
@@ -81,6 +84,7 @@ public:
 
   // The grid over particles within [lo, hi] (the bounds of the active particles).
   void set_frame(const std::array<double, Dim>& lo, const std::array<double, Dim>& hi) {
+    schedule_built_ = false;
     total_cells_ = 1;
     for (int d = 0; d < Dim; ++d) {
       if (periodic_[d]) {
@@ -179,6 +183,7 @@ public:
       }
     state.for_each_array([&](auto& a) { permute(a); });
     active_ = cell_start_[static_cast<std::size_t>(total_cells_)];
+    schedule_built_ = false;
     // Which phases each cell holds (bit p for phase p; phases beyond 63 share bit 63), so a
     // pass that only matters where phases meet can skip whole cells.
     cell_phases_.assign(static_cast<std::size_t>(total_cells_), 0);
@@ -218,57 +223,188 @@ public:
   // starts at c's first particle: a particle i of c takes its pairs in c from i + 1 on.
   int forward_neighbours(long c, NeighbourRange* out) const { return ranges_from(c, kCentre, out); }
 
-  // Colours for the pair-once passes: two cells of one colour have disjoint forward
-  // neighbourhoods (they are at least 5 cells apart along an axis where the forward
-  // half reaches +-2, or 3 along the most significant one, where it reaches 0..2), so the
-  // cells of one colour can run in parallel with no two writing the same particle, and
-  // each particle receives its colours' contributions in colour order: the sums are the
-  // same for any thread count and any rank count (the colour follows the global cell
-  // coordinates). A periodic axis whose cell count is no multiple of the period gives its
-  // last, left-over layers a colour each, so that colours stay apart across the seam.
-  static constexpr int colour_period(int d) { return d == Dim - 1 ? kReach + 1 : kSpan; }
-  long colour_classes(int d) const {
-    const long period = colour_period(d);
-    if (!periodic_[d] || count_[d] % period == 0) return std::min(period, count_[d]);
-    return period + count_[d] % period;
-  }
-  long colour_count() const {
-    long n = 1;
-    for (int d = 0; d < Dim; ++d)
-      n *= colour_classes(d);
-    return n;
-  }
-  // The cells of colour `colour` (0 <= colour < colour_count()), in index order (x fastest).
-  std::vector<long>& cells_of_colour(long colour, std::vector<long>& out) const {
-    out.clear();
-    std::array<long, Dim> first{}, step{}, last{};
-    for (int d = 0; d < Dim; ++d) {
-      const long classes = colour_classes(d), a = colour % classes;
-      colour /= classes;
-      const long period = colour_period(d);
-      const long base = periodic_[d] ? count_[d] - count_[d] % period : count_[d];
-      if (a < period)
-        first[d] = a, step[d] = period, last[d] = base;
-      else
-        first[d] = base + (a - period), step[d] = 1, last[d] = first[d] + 1;
+  // The schedule of the pair-once passes (for_each_particle_forward). The cells are grouped
+  // in tiles of kTileCells^Dim cells, each run start to end by one thread, and a tile's
+  // writes reach its own cells and up to kReach cells beyond; kTileCells >= 2 kReach, so
+  // only tiles next to each other (including diagonally, and across a periodic seam) can
+  // write the same particle. Such neighbours run in the schedule's order: a tile waits for
+  // its neighbours that come earlier (its predecessors), and nothing else waits. The order is
+  // by checkerboard colour (2^Dim colours, the parity of the tile's coordinates), then by
+  // tile index, so a tile's predecessors are never its own colour (except across a periodic
+  // seam with an odd tile count) and the tiles of one colour run in parallel. Each particle
+  // then receives its terms in the schedule's order, which follows the global cell
+  // coordinates: the same sums for any thread count and any rank count (a rank's tiles are
+  // the global ones cut to its cells, in the same order), and across a restart.
+  // The size: a tile's writes beyond its own cells move cache lines to the core that runs
+  // the neighbour, so large tiles pay (2-D dam break, 2 threads: the pass 1.5x faster at 16
+  // cells than at 4); the tiles must still outnumber the threads. 16^2 cells in 2-D, 8^3 in
+  // 3-D: a few hundred tiles on the matched dam breaks.
+  static constexpr int kTileCells = Dim == 2 ? 16 : 8;
+  static_assert(kTileCells >= 2 * kReach);
+  struct PairOnceSchedule {
+    // The occupied cells, tile by tile in schedule order: tile t holds cells
+    // cells[tile_begin[t] .. tile_begin[t + 1]), in index order.
+    std::vector<long> cells;
+    std::vector<std::uint32_t> tile_begin;
+    // Tile t waits for the tiles predecessors[pred_begin[t] .. pred_begin[t + 1]), given by
+    // their schedule positions (all below t).
+    std::vector<std::uint32_t> pred_begin, predecessors;
+    std::size_t tiles() const { return tile_begin.empty() ? 0 : tile_begin.size() - 1; }
+    // Which tiles the running pass has finished: tile t is done when done(t) equals the
+    // pass's number, so no flag is cleared between passes.
+    struct Progress {
+      std::unique_ptr<std::atomic<std::uint32_t>[]> flags;
+      std::size_t size = 0;
+      std::uint32_t pass = 0;
+      Progress() = default;
+      Progress(const Progress&) {} // a copy starts afresh
+      Progress& operator=(const Progress&) { return *this; }
+      // Starts a pass over `tiles` tiles and returns its number.
+      std::uint32_t begin_pass(std::size_t tiles) {
+        if (tiles > size || ++pass == 0) {
+          size = std::max(tiles, size);
+          flags = std::make_unique<std::atomic<std::uint32_t>[]>(size);
+          for (std::size_t t = 0; t < size; ++t)
+            flags[t].store(0, std::memory_order_relaxed);
+          pass = 1;
+        }
+        return pass;
+      }
+    } progress;
+    bool ready(std::size_t t, std::uint32_t pass) const {
+      for (std::uint32_t k = pred_begin[t]; k < pred_begin[t + 1]; ++k)
+        if (progress.flags[predecessors[k]].load(std::memory_order_acquire) != pass) return false;
+      return true;
     }
-    for (int d = 0; d < Dim; ++d)
-      if (first[d] >= last[d]) return out;
-    // An odometer over the colour's coordinates, the first axis turning fastest.
-    for (std::array<long, Dim> k = first;;) {
-      long index = 0;
-      for (int d = 0; d < Dim; ++d)
-        index += k[d] * stride_[d];
-      out.push_back(index);
-      int d = 0;
-      for (; d < Dim && (k[d] += step[d]) >= last[d]; ++d)
-        k[d] = first[d];
-      if (d == Dim) return out;
+    void finish(std::size_t t, std::uint32_t pass) const {
+      progress.flags[t].store(pass, std::memory_order_release);
     }
+  };
+
+  // The tile coordinate of cell layer k along axis d: whole tiles from the origin; a
+  // periodic axis gives its left-over layers to its last tile, so that tiles across the seam
+  // are whole too.
+  long tiles_along(int d) const {
+    const long n = count_[d] / kTileCells;
+    if (periodic_[d]) return std::max(n, 1L);
+    return n + (count_[d] % kTileCells != 0 ? 1 : 0);
+  }
+  long tile_of_layer(long k, int d) const { return std::min(k / kTileCells, tiles_along(d) - 1); }
+
+  // The schedule for the current grid, built on first use after a rebuild (from serial code:
+  // the pair-once sweep asks for it before its threads start).
+  PairOnceSchedule& pair_once_schedule() const {
+    if (!schedule_built_) build_schedule();
+    return schedule_;
   }
 
 private:
   static constexpr int kCentre = Dim == 2 ? kSpan * kSpan / 2 : kSpan * kSpan * kSpan / 2;
+
+  // The tiling of the current frame, kept while the frame's cell counts stay the same (most
+  // rebuilds): each cell's tile, every tile in schedule order (by colour, then by index), and
+  // each tile's neighbours (3^Dim - 1 offsets, wrapping on a periodic axis, each once).
+  void build_tiling() const {
+    if (tiling_count_ == count_ && !tile_of_cell_.empty()) return;
+    tiling_count_ = count_;
+    std::array<long, Dim> tiles{}, tile_stride{};
+    long total_tiles = 1;
+    for (int d = 0; d < Dim; ++d) {
+      tiles[d] = tiles_along(d);
+      tile_stride[d] = total_tiles;
+      total_tiles *= tiles[d];
+    }
+    tile_of_cell_.resize(static_cast<std::size_t>(total_cells_));
+    for (long c = 0; c < total_cells_; ++c) {
+      long tile = 0, rest = c;
+      for (int d = Dim - 1; d >= 0; --d) {
+        const long k = rest / stride_[d];
+        rest -= k * stride_[d];
+        tile += tile_of_layer(k, d) * tile_stride[d];
+      }
+      tile_of_cell_[static_cast<std::size_t>(c)] = static_cast<std::uint32_t>(tile);
+    }
+    const auto colour_of = [&](long tile) {
+      long colour = 0;
+      for (int d = Dim - 1; d >= 0; --d)
+        colour = 2 * colour + ((tile / tile_stride[d]) % tiles[d]) % 2;
+      return colour;
+    };
+    tile_order_.clear();
+    for (long colour = 0; colour < (1L << Dim); ++colour)
+      for (long t = 0; t < total_tiles; ++t)
+        if (colour_of(t) == colour) tile_order_.push_back(static_cast<std::uint32_t>(t));
+    tile_neighbour_begin_.assign(static_cast<std::size_t>(total_tiles) + 1, 0);
+    tile_neighbours_.clear();
+    constexpr int offsets = Dim == 2 ? 9 : 27;
+    for (long t = 0; t < total_tiles; ++t) {
+      const std::size_t first = tile_neighbours_.size();
+      for (int m = 0; m < offsets; ++m) {
+        const int offset[3] = {m % 3 - 1, (m / 3) % 3 - 1, m / 9 - 1};
+        long neighbour = 0;
+        bool valid = true;
+        for (int d = 0; d < Dim && valid; ++d) {
+          long kk = (t / tile_stride[d]) % tiles[d] + offset[d];
+          if (kk < 0 || kk >= tiles[d]) {
+            if (periodic_[d])
+              kk = (kk + tiles[d]) % tiles[d];
+            else
+              valid = false;
+          }
+          neighbour += kk * tile_stride[d];
+        }
+        const auto q = static_cast<std::uint32_t>(neighbour);
+        // (a periodic axis of one or two tiles reaches the same neighbour twice, or itself)
+        if (valid && neighbour != t &&
+            std::find(tile_neighbours_.begin() + static_cast<std::ptrdiff_t>(first),
+                      tile_neighbours_.end(), q) == tile_neighbours_.end())
+          tile_neighbours_.push_back(q);
+      }
+      tile_neighbour_begin_[static_cast<std::size_t>(t) + 1] =
+          static_cast<std::uint32_t>(tile_neighbours_.size());
+    }
+  }
+
+  // The schedule over the occupied cells: the occupied tiles in the tiling's order, their
+  // cells, and as predecessors their occupied neighbours that come earlier.
+  void build_schedule() const {
+    build_tiling();
+    const std::size_t total_tiles = tile_neighbour_begin_.size() - 1;
+    tile_cell_count_.assign(total_tiles, 0);
+    for (long c = 0; c < total_cells_; ++c)
+      if (cell_begin(c) != cell_end(c))
+        tile_cell_count_[tile_of_cell_[static_cast<std::size_t>(c)]]++;
+    tile_position_.assign(total_tiles, kNoTile);
+    schedule_tile_.clear();
+    for (const std::uint32_t t : tile_order_)
+      if (tile_cell_count_[t] > 0) {
+        tile_position_[t] = static_cast<std::uint32_t>(schedule_tile_.size());
+        schedule_tile_.push_back(t);
+      }
+    const std::size_t occupied = schedule_tile_.size();
+    auto& plan = schedule_;
+    plan.tile_begin.assign(occupied + 1, 0);
+    for (std::size_t p = 0; p < occupied; ++p)
+      plan.tile_begin[p + 1] = plan.tile_begin[p] + tile_cell_count_[schedule_tile_[p]];
+    plan.cells.resize(plan.tile_begin[occupied]);
+    std::vector<std::uint32_t>& cursor = tile_cell_count_; // reused as each tile's next slot
+    for (std::size_t p = 0; p < occupied; ++p)
+      cursor[schedule_tile_[p]] = plan.tile_begin[p];
+    for (long c = 0; c < total_cells_; ++c)
+      if (cell_begin(c) != cell_end(c))
+        plan.cells[cursor[tile_of_cell_[static_cast<std::size_t>(c)]]++] = c;
+    plan.pred_begin.assign(occupied + 1, 0);
+    plan.predecessors.clear();
+    for (std::size_t p = 0; p < occupied; ++p) {
+      const std::uint32_t t = schedule_tile_[p];
+      for (std::uint32_t m = tile_neighbour_begin_[t]; m < tile_neighbour_begin_[t + 1]; ++m) {
+        const std::uint32_t q = tile_position_[tile_neighbours_[m]];
+        if (q < p) plan.predecessors.push_back(q); // (kNoTile, an empty tile, is never below)
+      }
+      plan.pred_begin[p + 1] = static_cast<std::uint32_t>(plan.predecessors.size());
+    }
+    schedule_built_ = true;
+  }
 
   // The occupied neighbour cells of c from stencil offset `first_offset` on, as ranges: cells
   // next to each other along x are next to each other in memory, so a row of them is one
@@ -352,6 +488,14 @@ private:
   std::size_t active_ = 0;
   std::vector<std::uint32_t> cell_of_, cell_start_, order_;
   std::vector<std::uint64_t> cell_phases_;
+  // The pair-once schedule and its scratch, rebuilt on first use after each rebuild.
+  static constexpr std::uint32_t kNoTile = 0xffffffffu;
+  mutable bool schedule_built_ = false;
+  mutable PairOnceSchedule schedule_;
+  mutable std::vector<std::uint32_t> tile_cell_count_, tile_position_, schedule_tile_;
+  mutable std::array<long, Dim> tiling_count_{};
+  mutable std::vector<std::uint32_t> tile_of_cell_, tile_order_, tile_neighbour_begin_,
+      tile_neighbours_;
 };
 
 } // namespace intusph

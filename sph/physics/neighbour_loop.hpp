@@ -10,16 +10,22 @@
 // same order), for a pass that vectorises its physics over them (interactions.hpp).
 // Neighbours are visited in a fixed order, so every per-particle sum is the same for any
 // number of threads. for_each_particle_forward is the pair-once sweep (SPHysics celij/self):
-// each particle's neighbours are only the pairs its cell owns, and the cells run by colour.
+// each particle's neighbours are only the pairs its cell owns, and the cells run in tiles.
 #pragma once
 
 #include "sph/physics/cell_list.hpp"
 #include "sph/physics/particle_state.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
+#include <thread>
 #include <type_traits>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace intusph {
 
@@ -218,37 +224,80 @@ void for_each_particle_where(const CellList<Dim>& cells, const ParticleState<Dim
   }
 }
 
+// Waiting in the pair-once sweep: a short spin, then the core is handed to whoever needs it
+// (on a busy machine the tile waited for may belong to a thread that is not running).
+inline void pair_once_back_off(int attempt) {
+  if (attempt < 64) {
+#if defined(__SSE2__)
+    _mm_pause();
+#endif
+  } else {
+    std::this_thread::yield();
+  }
+}
+
 // The pair-once sweep: body(i, neighbours) for every particle, where neighbours holds only the
 // pairs (i, j) that i's cell owns (j in i's cell after i, or in its forward cells;
 // CellList::forward_neighbours), so every pair is met once and body updates both particles.
-// The cells run colour by colour, in parallel within a colour (CellList::cells_of_colour): no
-// two cells of a colour reach the same particle, so no writes contend and each particle's
-// updates arrive in the same order for any thread count. Every occupied cell runs, the
-// halo's too (a distributed rank then completes its own particles' sums with the pairs that
-// halo cells own; the halo's own sums are left incomplete, and unused).
+// The cells run tile by tile (CellList::pair_once_schedule): each thread takes the next tile
+// in the schedule's order and runs it once the earlier tiles next to it are done; a tile that
+// is not ready yet waits in the thread's short list while the thread takes later ones. No
+// two tiles running at once reach the same particle, so no writes contend, and each
+// particle's updates arrive in the schedule's order for any thread count. The pass has one
+// synchronisation point, its end, however many threads run it; a thread that falls behind (a
+// busy core) holds back only the tiles next to its own. Every occupied cell runs, the halo's
+// too (a distributed rank then completes its own particles' sums with the pairs that halo
+// cells own; the halo's own sums are left incomplete, and unused).
 template <int Dim, class Real, class Body>
 void for_each_particle_forward(const CellList<Dim>& cells, const ParticleState<Dim, Real>& s,
                                double support2, Body&& body) {
-  const long colours = cells.colour_count();
-  std::vector<long> cells_in_colour; // one colour's cells, listed once, shared by the threads
+  auto& plan = cells.pair_once_schedule();
+  const std::size_t tiles = plan.tiles();
+  const std::uint32_t pass = plan.progress.begin_pass(tiles);
+  const auto run_tile = [&](std::size_t t) {
+    for (std::uint32_t k = plan.tile_begin[t]; k < plan.tile_begin[t + 1]; ++k) {
+      const long c = plan.cells[k];
+      typename CellList<Dim>::NeighbourRange ranges[CellList<Dim>::kMaxRanges];
+      const int nranges = cells.forward_neighbours(c, ranges);
+      for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
+        ranges[0].begin = i + 1; // the pairs within the cell: those after i
+        body(i, Neighbours<Dim, Real>(s, ranges, nranges, i, support2));
+      }
+    }
+    plan.finish(t, pass);
+  };
+  std::atomic<std::size_t> next_tile{0};
 #pragma omp parallel
   {
-    for (long colour = 0; colour < colours; ++colour) {
-#pragma omp single
-      cells.cells_of_colour(colour, cells_in_colour);
-      const long n_cells = static_cast<long>(cells_in_colour.size());
-#pragma omp for schedule(dynamic, 64)
-      for (long k = 0; k < n_cells; ++k) {
-        const long c = cells_in_colour[static_cast<std::size_t>(k)];
-        const std::uint32_t begin = cells.cell_begin(c), end = cells.cell_end(c);
-        if (begin == end) continue;
-        typename CellList<Dim>::NeighbourRange ranges[CellList<Dim>::kMaxRanges];
-        const int nranges = cells.forward_neighbours(c, ranges);
-        for (std::uint32_t i = begin; i < end; ++i) {
-          ranges[0].begin = i + 1; // the pairs within the cell: those after i
-          body(i, Neighbours<Dim, Real>(s, ranges, nranges, i, support2));
+    constexpr int kMaxWaiting = 16;
+    std::size_t waiting[kMaxWaiting]; // taken, not ready yet, oldest first
+    int n_waiting = 0, idle = 0;
+    bool all_taken = false;
+    while (!all_taken || n_waiting > 0) {
+      bool progressed = false;
+      for (int k = 0; k < n_waiting;) {
+        if (plan.ready(waiting[k], pass)) {
+          run_tile(waiting[k]);
+          std::copy(waiting + k + 1, waiting + n_waiting, waiting + k);
+          --n_waiting, progressed = true;
+        } else {
+          ++k;
         }
       }
+      if (!all_taken && n_waiting < kMaxWaiting) {
+        const std::size_t t = next_tile.fetch_add(1, std::memory_order_relaxed);
+        if (t >= tiles)
+          all_taken = true;
+        else if (plan.ready(t, pass))
+          run_tile(t);
+        else
+          waiting[n_waiting++] = t;
+        progressed = true;
+      }
+      if (progressed)
+        idle = 0;
+      else
+        pair_once_back_off(idle++);
     }
   }
 }
