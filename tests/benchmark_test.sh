@@ -6,7 +6,7 @@
 # about its timings is asserted.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-out=$(bash "$root/cases/benchmark" --quick --threads 1 --bin "$1")
+out=$(bash "$root/cases/benchmark" --quick --threads 1 --repeats 2 --bin "$1")
 echo "$out"
 rows=$(echo "$out" | grep -cE '^\| [A-Za-z0-9_]+ \| [0-9]+ \| (double|float) \|')
 [ "$rows" -eq 8 ] || { echo "expected 8 rows, got $rows" >&2; exit 1; }
@@ -14,6 +14,20 @@ for precision in double float; do
   echo "$out" | grep -qE "^\| dambreak_3d_dualsphysics \| 221017 \| $precision \| .* \| [0-9]+ \| 1 \|" ||
     { echo "no bytes per particle for the matched 3-D case in $precision" >&2; exit 1; }
 done
+
+# cases/benchmark --contended: the two dam breaks in both precisions, 1 thread against 2, beside
+# a busy loop that is gone afterwards.
+out=$(bash "$root/cases/benchmark" --quick --contended --threads 2 --repeats 1 --bin "$1")
+echo "$out"
+rows=$(echo "$out" | grep -cE '^\| dambreak_[23]d_dualsphysics \| [0-9]+ \| (double|float) \| [0-9.e+]+, [0-9.e+]+ \| [0-9.e+]+, [0-9.e+]+ \| [0-9.e+]+, [0-9.e+]+ \| [0-9.]+ \|')
+[ "$rows" -eq 4 ] || { echo "expected 4 contended rows, got $rows" >&2; exit 1; }
+busy=$(echo "$out" | sed -n 's/.*(pid \([0-9]*\)).*/\1/p')
+sleep 0.2
+if [ -n "$busy" ] && kill -0 "$busy" 2> /dev/null; then
+  echo "the busy loop (pid $busy) outlived cases/benchmark --contended" >&2
+  kill "$busy"
+  exit 1
+fi
 
 # cases/benchmark-mpi --quick: the two layouts, each with a speed, and the halo of the ranks.
 out=$(bash "$root/cases/benchmark-mpi" --quick --steps 2 --repeats 1 --bin "$1")

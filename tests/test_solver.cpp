@@ -9,11 +9,13 @@
 #include "sph/physics/kernels.hpp"
 #include "sph/solver/run_input.hpp"
 #include "sph/solver/solver.hpp"
+#include "sph/solver/thread_tuner.hpp"
 #include "test_support.hpp"
 
 #include <catch2/catch_approx.hpp>
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/generators/catch_generators.hpp>
+#include <catch2/matchers/catch_matchers_floating_point.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
 #include <algorithm>
@@ -26,6 +28,7 @@
 namespace fs = std::filesystem;
 using namespace intusph;
 using Catch::Matchers::ContainsSubstring;
+using Catch::Matchers::WithinRel;
 
 namespace {
 
@@ -345,6 +348,21 @@ TEST_CASE("A restarted run is bit-for-bit the uninterrupted run", "[sph][restart
   CHECK(summary_field(dir / "b", "steps") == summary_field(dir / "a", "steps"));
   CHECK(std::stod(summary_field(dir / "b", "physical_time_s")) >= 0.03);
   CHECK(std::stod(summary_field(dir / "b", "particle_steps_per_s")) > 0);
+  // The loop's time apart from the final output, and the first step apart from the loop.
+  const double wall = std::stod(summary_field(dir / "b", "wall_time_s"));
+  const double loop = std::stod(summary_field(dir / "b", "loop_wall_time_s"));
+  const double first = std::stod(summary_field(dir / "b", "first_step_wall_time_s"));
+  const double output = std::stod(summary_field(dir / "b", "final_output_wall_time_s"));
+  CHECK(loop <= wall);
+  CHECK(first > 0);
+  CHECK(first <= loop);
+  CHECK_THAT(loop + output, WithinRel(wall, 1e-3));
+  const double pairs = std::stod(summary_field(dir / "b", "pair_interactions"));
+  CHECK(pairs > 0);
+  CHECK_THAT(std::stod(summary_field(dir / "b", "pair_interactions_per_s")),
+             WithinRel(pairs / loop, 1e-4));
+  CHECK(std::stod(summary_field(dir / "b", "steady_pair_interactions_per_s")) > 0);
+  CHECK(std::stod(summary_field(dir / "b", "steady_particle_steps_per_s")) > 0);
   CHECK(summary_field(dir / "b", "version") != "<missing>");
   CHECK(summary_field(dir / "b", "commit") != "<missing>");
   CHECK(read_text(dir / "a" / "checkpoint" / "state.bin") ==
@@ -773,4 +791,45 @@ TEST_CASE("A run from scratch removes the snapshots an earlier run left, so its 
   REQUIRE(r.status == 0);
   CHECK_THAT(r.output, !ContainsSubstring("removed"));
   CHECK(count(run / "output", "PART_") >= before);
+}
+
+TEST_CASE("The thread tuner keeps every thread on an idle machine and drops to fewer on a busy one",
+          "[sph][threads][quick]") {
+  // Synthetic step times: seconds per step on n threads.
+  const auto run = [](ThreadTuner& tuner, auto seconds_on, long steps) {
+    long on_max = 0;
+    for (long k = 0; k < steps; ++k) {
+      const int n = tuner.threads();
+      on_max += n == tuner.max_threads();
+      tuner.after_step(seconds_on(n));
+    }
+    return on_max;
+  };
+  SECTION("idle: 2 threads 1.6x faster than 1; the tries grow rarer") {
+    ThreadTuner tuner(2, true);
+    const long on_max = run(
+        tuner, [](int n) { return n == 2 ? 1.0 : 1.6; }, 2000);
+    CHECK(tuner.steps_below_max() == 2000 - on_max);
+    // Tries of 4 steps after 25, 50, 100, 200, 400, 800, 800 steps: 6 tries in 2,000 steps.
+    CHECK(tuner.steps_below_max() <= 6 * 4);
+    CHECK(tuner.steps_below_max() >= 4);
+  }
+  SECTION("busy: 2 threads slower than 1; the tuner stays on 1 thread but for its tries") {
+    ThreadTuner tuner(2, true);
+    const long on_max = run(
+        tuner, [](int n) { return n == 2 ? 1.3 : 1.0; }, 2000);
+    CHECK(on_max <= 25 + 6 * 4);
+  }
+  SECTION("a ladder of halvings: 8 threads beside a busy core settle on 4") {
+    ThreadTuner tuner(8, true);
+    const auto seconds = [](int n) { return n == 8 ? 2.0 : n == 4 ? 1.0 : n == 2 ? 1.5 : 2.5; };
+    run(tuner, seconds, 3000);
+    CHECK(tuner.threads() == 4);
+  }
+  SECTION("off: always the most") {
+    ThreadTuner tuner(4, false);
+    CHECK(run(
+              tuner, [](int n) { return n == 4 ? 2.0 : 1.0; }, 500) == 500);
+    CHECK(tuner.steps_below_max() == 0);
+  }
 }

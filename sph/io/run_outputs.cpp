@@ -481,6 +481,25 @@ void RunOutputs<Dim, Real>::summary(const ParticleState<Dim, Real>& s, const Run
   if (!root()) return;
   char ranks[96];
   std::snprintf(ranks, sizeof ranks, "  \"mpi_ranks\": %d,\n", world.size());
+  // The loop's rates, and the steady ones: the first step left out where there are more.
+  const double loop = std::max(end.loop_wall_seconds, 1e-9);
+  const bool steady = end.steps_this_run > 1 && end.loop_wall_seconds > end.first_step_wall_seconds;
+  const double steady_wall = steady ? end.loop_wall_seconds - end.first_step_wall_seconds : loop;
+  const double steady_steps = double(steady ? end.steps_this_run - 1 : end.steps_this_run);
+  const double steady_pairs = double(steady ? end.pairs - end.first_step_pairs : end.pairs);
+  char timing[640];
+  std::snprintf(timing, sizeof timing,
+                "  \"loop_wall_time_s\": %.6g,\n  \"first_step_wall_time_s\": %.6g,\n"
+                "  \"final_output_wall_time_s\": %.6g,\n  \"pair_interactions\": %llu,\n"
+                "  \"pair_interactions_per_s\": %.6g,\n"
+                "  \"steady_pair_interactions_per_s\": %.6g,\n"
+                "  \"steady_particle_steps_per_s\": %.6g,\n"
+                "  \"steps_on_fewer_threads\": %ld,\n",
+                end.loop_wall_seconds, end.first_step_wall_seconds,
+                std::max(end.wall_seconds - end.loop_wall_seconds, 0.0),
+                static_cast<unsigned long long>(end.pairs), double(end.pairs) / loop,
+                steady_pairs / steady_wall, steady_steps * double(total) / steady_wall,
+                end.steps_below_max);
   char numbers[768];
   std::snprintf(numbers, sizeof numbers,
                 "  \"dimension\": %d,\n"
@@ -492,9 +511,8 @@ void RunOutputs<Dim, Real>::summary(const ParticleState<Dim, Real>& s, const Run
                 "  \"threads\": %d,\n  \"precision\": \"%s\",\n  \"isa\": \"%s\",\n"
                 "  \"peak_resident_bytes\": %.0f,\n  \"last_good_time_s\": %.12g,\n",
                 Dim, total, fluid, boundary, inactive, end.steps, end.steps_this_run, end.time,
-                end.end_time, end.wall_seconds,
-                double(end.steps_this_run) * double(total) / std::max(end.wall_seconds, 1e-9),
-                omp_get_max_threads(), sizeof(Real) == 4 ? "float" : "double", build_isa(), peak,
+                end.end_time, end.wall_seconds, double(end.steps_this_run) * double(total) / loop,
+                end.threads, sizeof(Real) == 4 ? "float" : "double", build_isa(), peak,
                 end.last_good_time);
   const fs::path file = run_path() / "summary.json", part = run_path() / "summary.json.part";
   {
@@ -503,7 +521,8 @@ void RunOutputs<Dim, Real>::summary(const ParticleState<Dim, Real>& s, const Run
         << ",\n  \"commit\": " << json_string(intusph_commit())
         << ",\n  \"case\": " << json_string(case_name_)
         << ",\n  \"run_directory\": " << json_string(selection_.run_dir) << ",\n"
-        << numbers << ranks << end.extra_json << "  \"exit_reason\": " << json_string(end.reason)
+        << numbers << timing << ranks << end.extra_json
+        << "  \"exit_reason\": " << json_string(end.reason)
         << ",\n  \"message\": " << json_string(end.message) << "\n}\n";
     out.flush();
     if (!out) {

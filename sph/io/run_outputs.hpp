@@ -60,6 +60,12 @@ struct RunEnd {
   long steps = 0, steps_this_run = 0;
   double time = 0, end_time = 0, last_good_time = 0, wall_seconds = 0;
   std::string extra_json; // members of the run's own ("  \"coating\": {...},\n"), or ""
+  // The time-stepping loop alone (wall_seconds adds the final checkpoint and output), its
+  // first step (which pays for first touches and warm-up), and the pairs computed, all ranks'.
+  double loop_wall_seconds = 0, first_step_wall_seconds = 0;
+  std::uint64_t pairs = 0, first_step_pairs = 0;
+  int threads = 1;          // --threads (or all cores)
+  long steps_below_max = 0; // steps the thread tuner ran on fewer
 };
 
 // Physical axis of each solver axis: 2-D runs in the x-z plane, as SPHysics 2-D does.

@@ -56,6 +56,7 @@ BenchResult bench_case(const std::string& yaml, long steps, const std::string& t
   options.diagnostics_every = 0;
   options.checkpoint_every = 0;
   options.end_time = 1e9;
+  options.adaptive_threads = false; // rates quoted at the thread count printed
   BenchResult result{input.particles.size(), run_simulation(std::move(input), options)};
   fs::remove_all(dir);
   return result;

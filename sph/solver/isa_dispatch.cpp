@@ -120,4 +120,18 @@ void exec_best_isa(char** argv) {
 #endif
 }
 
+bool prefer_passive_waiting() {
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return false;
+  if (std::getenv(kProbeVariable)) return false; // (a probe exits before any thread starts)
+  return ::setenv("OMP_WAIT_POLICY", "passive", 1) == 0;
+}
+
+void restart_with_settings(char** argv) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return; // no /proc: go on with the runtime's own policy
+  ::execv(self.c_str(), argv);
+  // execv returns only on failure: go on as we are.
+}
+
 } // namespace intusph

@@ -22,4 +22,15 @@ const char* build_isa();
 // INTUSPH_ISA=baseline). Throws InputError for an unknown INTUSPH_ISA or one the CPU lacks.
 void exec_best_isa(char** argv);
 
+// The OpenMP wait policy. Threads that spin while they wait take the core a thread with work
+// needs on a busy machine (2-D dam break, 2 threads beside a busy process: 4.5 s spinning,
+// 3.3 s sleeping, against 1.6 s on an idle machine either way), so intusph-sph waits
+// passively unless the user chose (OMP_WAIT_POLICY or GOMP_SPINCOUNT set). The runtime reads
+// its settings as the program loads, so the setting takes a fresh start:
+// prefer_passive_waiting sets the variable and says whether it did; exec_best_isa then
+// passes it to the sibling it execs, and restart_with_settings, called where no sibling took
+// over, execs this same program again (once: the variable is set then).
+bool prefer_passive_waiting();
+void restart_with_settings(char** argv);
+
 } // namespace intusph

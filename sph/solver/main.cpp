@@ -29,7 +29,9 @@ int run_main(int argc, char** argv);
 // with one message from rank 0.
 int main(int argc, char** argv) {
   try {
+    const bool restart = prefer_passive_waiting(); // (isa_dispatch.hpp says why)
     exec_best_isa(argv); // the widest build the CPU runs, before MPI or OpenMP start
+    if (restart) restart_with_settings(argv);
   } catch (const InputError& e) {
     std::fprintf(stderr, "intusph-sph: error: %s\n", e.what());
     return 2;
@@ -64,14 +66,22 @@ int run_main(int argc, char** argv) {
       "one piece per rank and restarts on any rank count.\n"
       "Builds: on x86-64 it runs intusph-sph-x86-64-v3 (AVX2) where the CPU has AVX2 and FMA;\n"
       "INTUSPH_ISA=baseline keeps this portable build (bit-identical runs across machines),\n"
-      "INTUSPH_ISA=x86-64-v3 insists on the AVX2 one."};
+      "INTUSPH_ISA=x86-64-v3 insists on the AVX2 one.\n"
+      "Threads wait passively (OMP_WAIT_POLICY=passive) unless OMP_WAIT_POLICY or\n"
+      "GOMP_SPINCOUNT is set: spinning threads take the cores of a busy machine."};
   RunOptions options;
   std::string clock = "auto";
   int threads = 0;
   bool benchmark = false, quick = false;
   app.add_option("rundir", options.run_dir, "run directory");
-  app.add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+  bool fixed_threads = false;
+  app.add_option("--threads", threads,
+                 "most OpenMP threads (default: OMP_NUM_THREADS or all cores); a step runs on "
+                 "fewer while fewer are faster (a busy machine), with the same results for any "
+                 "count")
       ->check(at_least(1));
+  app.add_flag("--fixed-threads", fixed_threads,
+               "always run --threads threads (benchmarks that quote a thread count)");
   app.add_flag("--restart", options.restart,
                "continue from RUNDIR/checkpoint/state.bin (bit-for-bit)");
   app.add_flag("--sphysics-output", options.sphysics_output,
@@ -129,6 +139,7 @@ int run_main(int argc, char** argv) {
   }
   if (threads > 0) omp_set_num_threads(threads);
   options.clock = clock == "auto" ? -1 : clock == "sphysics" ? 1 : 0;
+  options.adaptive_threads = !fixed_threads;
 
   try {
     if (benchmark && world.distributed())

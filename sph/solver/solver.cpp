@@ -22,10 +22,12 @@
 #include "sph/solver/run_state.hpp"
 #include "sph/solver/schedule.hpp"
 #include "sph/solver/stop_request.hpp"
+#include "sph/solver/thread_tuner.hpp"
 
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <omp.h>
 #include <unistd.h>
 
 namespace intusph {
@@ -312,8 +314,17 @@ private:
   void summary(const std::string& reason, const std::string& message) {
     std::string error;
     try {
-      outputs_.summary(s_, {reason, message, step_, step_ - first_step_, time_, prm_.time.end,
-                            time_, seconds_since(wall_start_), coating_json()});
+      RunEnd end{reason,        message,       step_, step_ - first_step_,
+                 time_,         prm_.time.end, time_, seconds_since(wall_start_),
+                 coating_json()};
+      // (a breakdown ends the loop where it stands)
+      end.loop_wall_seconds = loop_wall_ >= 0 ? loop_wall_ : end.wall_seconds;
+      end.first_step_wall_seconds = first_step_wall_;
+      end.pairs = world_.sum(std::uint64_t{pairs_total_});
+      end.first_step_pairs = world_.sum(std::uint64_t{first_step_pairs_});
+      end.threads = tuner_.max_threads();
+      end.steps_below_max = tuner_.steps_below_max();
+      outputs_.summary(s_, end);
     } catch (const OutputError& e) {
       error = e.what();
     }
@@ -409,7 +420,9 @@ private:
   long step_ = 0, first_step_ = 0, evaluations_ = 0;
   std::vector<double> scratch_;
   std::vector<std::uint8_t> flags_;
-  std::size_t pairs_total_ = 0;
+  std::size_t pairs_total_ = 0, first_step_pairs_ = 0;
+  double loop_wall_ = -1, first_step_wall_ = 0; // (loop_wall_ < 0: the loop still runs)
+  ThreadTuner tuner_;
   Clock::time_point wall_start_ = Clock::now();
 };
 
@@ -457,14 +470,21 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
   const double start_time = time_, end = prm_.time.end;
   RunSummary result;
   result.particles = global_particles_;
+  tuner_ = ThreadTuner(omp_get_max_threads(), opt_.adaptive_threads && !world_.distributed());
+  struct FullTeamAfterwards { // however the loop ends (a breakdown throws)
+    int threads;
+    ~FullTeamAfterwards() { omp_set_num_threads(threads); }
+  } full_team{tuner_.max_threads()};
 
   while (schedule_.before_end(time_, end) &&
          !(opt_.max_steps >= 0 && step_ - start_step >= opt_.max_steps)) {
     schedule_.begin_step(time_);
     dt_used_ = dt_;
     used_limit_ = step_ == 0 && !opt_.restart ? DtLimit::Initial : next_limit_;
+    const auto step_start = Clock::now();
     try {
       step();
+      omp_set_num_threads(tuner_.after_step(seconds_since(step_start)));
     } catch (const CellGridError& e) {
       // A blow-up that threw particles far out: a breakdown like the others, with its
       // last_good.vtu and summary.json (one process; on ranks only the one that met it
@@ -473,6 +493,8 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
       fail(std::string(e.what()) + " in step " + std::to_string(step_ + 1));
     }
     ++step_;
+    if (step_ - start_step == 1)
+      first_step_wall_ = seconds_since(start), first_step_pairs_ = pairs_total_;
     // The first breakdown any rank finds (the lowest rank's), on every rank.
     const std::string broken =
         world_.first_line(checks_.find_breakdown(s_, step_, next_dt_, next_limit_));
@@ -506,7 +528,7 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
   }
   if (tty) std::fprintf(stderr, "\n");
 
-  const double wall = seconds_since(start);
+  const double wall = loop_wall_ = seconds_since(start);
   // The checkpoint comes first, so that a continuation is the same as an uninterrupted run.
   write_checkpoint();
   const bool finished = !schedule_.before_end(time_, end);

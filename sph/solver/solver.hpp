@@ -23,7 +23,8 @@ struct RunOptions {
   long max_steps = -1;          // stop after this many steps (benchmarks, tests)
   int clock = -1;               // -1 from the run, 0 physical, 1 SPHysics
   bool write_vtu = true;
-  bool progress = true; // progress line when stderr is a terminal
+  bool progress = true;         // progress line when stderr is a terminal
+  bool adaptive_threads = true; // fewer threads while fewer are faster (thread_tuner.hpp)
 };
 
 struct RunSummary {
