@@ -422,8 +422,9 @@ TEST_CASE("One and two threads give the same run, bit for bit, in both precision
   const auto dir = test_support::temp_dir("threads-" + precision);
   for (const char* threads : {"1", "2"}) {
     generate(source("cases/bubble_growth_2d_dxR020/case.yaml"), dir / threads);
-    const auto r = solve(dir / threads, std::string("--end 0.004 --threads ") + threads +
-                                            " --precision " + precision);
+    // (held: the thread tuner could otherwise run some of the steps on one thread)
+    const auto r = solve(dir / threads, std::string("--end 0.004 --fixed-threads --threads ") +
+                                            threads + " --precision " + precision);
     INFO(r.output);
     REQUIRE(r.status == 0);
   }

@@ -55,7 +55,7 @@ RestartBits restart_bits(const fs::path& dir, const std::string& name, const std
   solve(dir / "whole", "--steps " + std::to_string(steps) + " --threads 1");
   solve(dir / "split", "--steps " + std::to_string(first) + " --threads 1");
   solve(dir / "split", "--steps " + std::to_string(steps - first) + " --threads 1 --restart");
-  solve(dir / "two", "--steps " + std::to_string(steps) + " --threads 2");
+  solve(dir / "two", "--steps " + std::to_string(steps) + " --threads 2 --fixed-threads");
   const auto bits = [&](const char* run) {
     return test_support::read_file(dir / run / "checkpoint" / "state.bin");
   };
