@@ -297,7 +297,7 @@ void for_each_particle_forward(const CellList<Dim>& cells, const ParticleState<D
       if (progressed)
         idle = 0;
       else
-        pair_once_back_off(idle++);
+        pair_once_back_off(idle < 64 ? idle++ : idle);
     }
   }
 }
