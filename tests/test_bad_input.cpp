@@ -82,6 +82,14 @@ void expect_error(const GenRun& run, const std::string& fragment) {
   CHECK(std::count(run.result.output.begin(), run.result.output.end(), '\n') == 1);
   CHECK(run.untouched);
 }
+
+// DIR/case.yaml holds the good case, generated into `run`: a run directory to misuse.
+void generate_good_run(const fs::path& dir, const fs::path& run) {
+  test_support::write_file(dir / "case.yaml", kGoodCase);
+  REQUIRE(test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
+                            "' -o '" + run.string() + "'")
+              .status == 0);
+}
 } // namespace
 
 TEST_CASE("The good case replaces an earlier run directory", "[gen][bad-input][quick]") {
@@ -238,10 +246,7 @@ TEST_CASE("A summary.json that cannot be replaced is exit 4 with one line, not e
           "[sph][bad-input][quick]") {
   const fs::path dir = test_support::temp_dir("summary-blocked");
   const fs::path run = dir / "run";
-  test_support::write_file(dir / "case.yaml", kGoodCase);
-  REQUIRE(test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
-                            "' -o '" + run.string() + "'")
-              .status == 0);
+  generate_good_run(dir, run);
   // (As root a read-only folder is still writable; a folder in the summary's place is not.)
   fs::create_directories(run / "summary.json" / "keep");
   const auto r =
@@ -358,10 +363,7 @@ TEST_CASE("A damaged AVX2 build beside intusph-sph is not exec'd: one warning, t
   const std::string whole = test_support::read_file(sibling);
   test_support::write_file(dir / "intusph-sph-x86-64-v3", whole.substr(0, 65536));
   fs::permissions(dir / "intusph-sph-x86-64-v3", fs::perms::owner_all);
-  test_support::write_file(dir / "case.yaml", kGoodCase);
-  REQUIRE(test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
-                            "' -o '" + (dir / "run").string() + "'")
-              .status == 0);
+  generate_good_run(dir, dir / "run");
   const auto r = test_support::run("'" + (dir / "intusph-sph").string() + "' '" +
                                    (dir / "run").string() + "' --steps 2");
   INFO(r.output);
@@ -446,10 +448,7 @@ TEST_CASE("Two Ctrl-C 10 ms apart still end the run with its checkpoint and summ
           "[sph][bad-input]") {
   const fs::path dir = test_support::temp_dir("double-interrupt");
   const fs::path run = dir / "run";
-  test_support::write_file(dir / "case.yaml", kGoodCase);
-  REQUIRE(test_support::run(std::string(INTUSPH_GEN_EXE) + " '" + (dir / "case.yaml").string() +
-                            "' -o '" + run.string() + "'")
-              .status == 0);
+  generate_good_run(dir, run);
   // Started, holding its lock and past its first steps (diagnostics rows), then two signals.
   std::string script = R"SH(SPH RUN --quiet --end 1e5 --steps 100000000 > /dev/null 2> ERR & pid=$!
 for i in $(seq 400); do [ "$(wc -l < DIAG 2>/dev/null || echo 0)" -gt 3 ] && break; sleep 0.05; done
