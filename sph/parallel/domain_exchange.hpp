@@ -212,7 +212,11 @@ private:
     for (int d = 0; d < Dim; ++d)
       lo[d] = world_.min(lo[d]), hi[d] = world_.max(hi[d]);
     cells.fix_bounds(lo, hi);
-    cells.set_frame(lo, hi);
+    try {
+      cells.set_frame(lo, hi);
+    } catch (const CellGridError&) {
+      throw CellGridError(/*met_on_every_rank=*/true); // the same bounds on every rank
+    }
   }
 
   // The smallest run of layers (first, length) that holds this rank's active particles,

@@ -30,8 +30,13 @@ namespace intusph {
 
 // Particles thrown so far out of the domain (a blown-up run) that their cell grid would not
 // fit in memory: the solver reports it as a breakdown (last_good.vtu and summary.json).
+// every_rank: the grid was framed on bounds combined over the ranks, so every rank of a
+// distributed run meets the same error at the same call and all can end the run together.
 struct CellGridError : std::runtime_error {
-  CellGridError() : std::runtime_error("cell grid too large (particles far outside the domain)") {}
+  explicit CellGridError(bool met_on_every_rank = false)
+      : std::runtime_error("cell grid too large (particles far outside the domain)"),
+        every_rank(met_on_every_rank) {}
+  bool every_rank;
 };
 
 template <int Dim> class CellList {

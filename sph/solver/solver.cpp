@@ -487,9 +487,10 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
       omp_set_num_threads(tuner_.after_step(seconds_since(step_start)));
     } catch (const CellGridError& e) {
       // A blow-up that threw particles far out: a breakdown like the others, with its
-      // last_good.vtu and summary.json (one process; on ranks only the one that met it
-      // knows, and the job ends through MPI_Abort as any rank's own failure does).
-      if (world_.distributed()) throw;
+      // last_good.vtu and summary.json. On ranks the pass frames its grid on the bounds of
+      // all ranks, so every rank meets it in the same call and all end together; a grid
+      // only one rank built ends the job through MPI_Abort, as any rank's own failure does.
+      if (world_.distributed() && !e.every_rank) throw;
       fail(std::string(e.what()) + " in step " + std::to_string(step_ + 1));
     }
     ++step_;

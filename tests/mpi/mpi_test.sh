@@ -5,7 +5,8 @@
 # bit-for-bit the one-process run; so must a
 # run checkpointed on 2 ranks and restarted on 3, and one checkpointed on 3 and restarted
 # in one process; and the SPHysics files of a 2-rank run. Then the merge to the one-file layout, and the bad-input cases: more
-# ranks than cell layers, and a checkpoint with a piece missing (one line, exit 2, no hang).
+# ranks than cell layers, and a checkpoint with a piece missing (one line, exit 2, no hang);
+# a breakdown in the middle of a step (exit 3, last_good.vtu and summary.json on ranks too).
 # Usage: mpi_test.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh" "$@"
@@ -107,6 +108,29 @@ set -e
 cat "$work/out"
 [ "$status" -eq 2 ] || { echo "missing piece: exit $status, expected 2"; exit 1; }
 grep -q "state.r0002.bin: missing" "$work/out"
+# A breakdown in the middle of a step on ranks (a particle thrown out at 1e200 m/s: the next
+# pass's grid would not fit): exit 3 on every rank with one line, last_good.vtu and
+# summary.json written, as in one process; no MPI_Abort.
+case_run thrown "$src/cases/hydrostatic_tank_2d/case.yaml"
+"$py" - "$work/thrown/particles.vtu" <<'PY'
+import sys, vtk
+from vtk.util import numpy_support as ns
+r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(sys.argv[1]); r.Update()
+g = r.GetOutput(); kind = ns.vtk_to_numpy(g.GetPointData().GetArray("kind"))
+k = max(i for i in range(len(kind)) if kind[i] == 0)  # the last fluid particle
+g.GetPointData().GetArray("velocity").SetTuple3(k, 1e200, 0, 0)
+w = vtk.vtkXMLUnstructuredGridWriter(); w.SetFileName(sys.argv[1]); w.SetInputData(g)
+w.SetCompressorTypeToNone(); w.SetDataModeToAppended(); w.EncodeAppendedDataOff(); w.Write()
+PY
+set +e
+timeout 120 "${mpi[@]}" -np 2 "$bin/intusph-sph" "$work/thrown" --steps 5 --quiet >"$work/out" 2>&1
+status=$?
+set -e
+[ "$status" -eq 3 ] && [ "$(grep -c "run stopped: cell grid too large" "$work/out")" -eq 1 ] &&
+  ! grep -q "MPI_ABORT" "$work/out" && [ -f "$work/thrown/output/last_good.vtu" ] &&
+  grep -q '"exit_reason": "broke down"' "$work/thrown/summary.json" ||
+  { cat "$work/out"; echo "thrown-out particle on 2 ranks: exit $status"; exit 1; }
+echo "breakdown mid-step on 2 ranks: exit 3, one line, last_good.vtu and summary.json"
 set +e
 timeout 120 "${mpi[@]}" -np 3 "$bin/intusph-sph" --no-such-option >"$work/out" 2>&1
 status=$?
