@@ -155,6 +155,20 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
   // A damaged piece on which VTK 9.1 leaks an array (suppressed in tests/fuzz/lsan.supp).
   CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_vtk_leak_damaged_piece.vtu").string(), 2),
                   InputError);
+  // Found by the PVTU/merge fuzzer (tests/fuzz/merge_fuzz.py) in pieces of a distributed run,
+  // which carry field data: each crashed or hung intusph-sph's reader too.
+  // A field-data array of -2^31 tuples (SIGSEGV in VTK).
+  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_negative_tuple_count.vtu").string(), 2),
+                    ContainsSubstring("NumberOfTuples is negative"));
+  // An array at offset "-inf" (SIGSEGV in VTK).
+  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_offset_minus_inf.vtu").string(), 2),
+                    ContainsSubstring("an array's offset is not a number"));
+  // A field-data array of type "Float0" (SIGSEGV in VTK).
+  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_field_data_unknown_type.vtu").string(), 2),
+                    ContainsSubstring("an array of unknown type 'Float0'"));
+  // An array of 2^31 - 1 components (VTK hung allocating them).
+  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_components_beyond_file.vtu").string(), 2),
+                    ContainsSubstring("2147483647 components is more than the file can hold"));
 }
 
 TEST_CASE("The checkpoint fuzzer's seed is a valid checkpoint, and one flipped byte is refused",

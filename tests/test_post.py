@@ -579,7 +579,8 @@ class PostTests(unittest.TestCase):
                                 capture_output=True, text=True)
         self.assertEqual(result.returncode, 2, result.stderr)
         self.assertEqual(result.stderr.strip().splitlines(),
-                         [f"intusph-post: error: {last}: not a readable particle file (truncated or damaged)"])
+                         [f"intusph-post: error: {last}: not a readable particle file "
+                          "(truncated: an array's data lies past the end of the file)"])
         # An output that cannot be written is exit 4 (a read-only folder: a file in its place).
         blocked = os.path.join(self.tmp, "blocked")
         open(blocked, "w").close()
@@ -607,6 +608,46 @@ class PostTests(unittest.TestCase):
         self.assertEqual(os.listdir(out), ["laplace.csv"])
         with open(os.path.join(out, "laplace.csv")) as f:
             self.assertEqual(f.read(), "earlier\n")
+
+    def test_every_fuzzed_vtu_is_one_line_here_too(self):
+        """The damaged VTUs the fuzzers found (tests/fuzz/regressions, each once a crash, a
+        hang or a runaway allocation in VTK) are refused by intusph-post with one line and
+        exit 2, as a snapshot and as a piece of a distributed run's snapshot in a merge, and
+        the merge writes nothing. Each runs in its own process, so a crash is a failure."""
+        import glob
+        import shutil
+        regressions = sorted(glob.glob(os.path.join(SOURCE, "tests", "fuzz", "regressions", "vtu_*")))
+        self.assertGreaterEqual(len(regressions), 12)
+        for path in regressions:
+            name = os.path.basename(path)
+            with self.subTest(name):
+                snapshot = os.path.join(self.tmp, "fuzzed-" + name)
+                shutil.copytree(self.drop, snapshot)
+                last = intusph_post.open_run(snapshot).snapshots[-1].path
+                shutil.copyfile(path, last)
+                result = subprocess.run([os.path.join(BIN, "intusph-post"), "profile", snapshot, "--at", "0.05"],
+                                        capture_output=True, text=True, timeout=60)
+                self.assertEqual(result.returncode, 2, result.stderr)
+                self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+                self.assertTrue(result.stderr.startswith(f"intusph-post: error: {last}: "), result.stderr)
+                # The same file as the one piece of a distributed run's snapshot.
+                run_dir = os.path.join(self.tmp, "pieces-" + name)
+                os.makedirs(os.path.join(run_dir, "output", "pieces"))
+                shutil.copyfile(path, os.path.join(run_dir, "output", "pieces", "PART_0000_r0000.vtu"))
+                with open(os.path.join(run_dir, "output", "PART_0000.pvtu"), "w") as f:
+                    f.write('<?xml version="1.0"?>\n<VTKFile type="PUnstructuredGrid" version="1.0">\n'
+                            '<PUnstructuredGrid GhostLevel="0"><Piece Source="pieces/PART_0000_r0000.vtu"/>'
+                            "</PUnstructuredGrid></VTKFile>\n")
+                with open(os.path.join(run_dir, "output", "particles.pvd"), "w") as f:
+                    f.write('<?xml version="1.0"?>\n<VTKFile type="Collection"><Collection>'
+                            '<DataSet timestep="0" file="PART_0000.pvtu"/></Collection></VTKFile>\n')
+                before = sorted(os.listdir(os.path.join(run_dir, "output")))
+                result = subprocess.run([os.path.join(BIN, "intusph-post"), "merge", run_dir],
+                                        capture_output=True, text=True, timeout=60)
+                self.assertEqual(result.returncode, 2, result.stderr)
+                self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+                self.assertIn("pieces/PART_0000_r0000.vtu: not a readable particle file", result.stderr)
+                self.assertEqual(sorted(os.listdir(os.path.join(run_dir, "output"))), before)
 
 
 if __name__ == "__main__":

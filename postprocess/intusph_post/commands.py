@@ -1,13 +1,14 @@
 """The subcommands: each reads the run (runs), computes (metrics), writes its CSV, draws its
 figure (plots) and prints its numbers. No figure code lives here."""
 import csv
+import glob
 import math
 import os
 
 import numpy as np
 
 from . import analytic_figures, plots
-from .runs import PostError, _sphysics_file, periodic_period_x, read_grid, analytic_array, analytic_header, analytic_rows, case_name, conduction_setting, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
+from .runs import PostError, _check_particle_file, _sphysics_file, periodic_period_x, read_grid, analytic_array, analytic_header, analytic_rows, case_name, conduction_setting, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
 from .api import Table
 from .runs import write_text
 from .metrics import inactive_rows, plate_top, pressure_jump, rayleigh_hemisphere, rayleigh_plesset_speed
@@ -538,17 +539,29 @@ def _merge(run):
     # Every piece is checked before anything is written: a piece copied under another
     # snapshot's name (its TimeValue is that snapshot's) or a particle in two pieces stops the
     # merge with one line, and the run is left as it was.
+    output = os.path.realpath(os.path.join(run, "output"))
     for time, path in entries:
+        inside = os.path.commonpath([output, os.path.realpath(path)]) == output
+        if not path.endswith((".vtu", ".pvtu")) or not inside or not os.path.isfile(path):
+            shown = os.path.relpath(path, output)[:80]
+            raise PostError(f"{output}/particles.pvd: lists '{shown}', which is not a snapshot file in output/; "
+                            "nothing merged")
         if not path.endswith(".pvtu"):
             continue
-        try:
-            sources = [p.get("Source") for p in ET.parse(path).getroot().iter("Piece")]
-        except ET.ParseError as e:
-            raise PostError(f"{path}: not a readable PVTU file ({e})")
+        pieces = _check_particle_file(path)  # each inside the snapshot's folder, headers sound
+        # Every piece of this snapshot on disk is listed: a piece left out of the .pvtu
+        # would be particles silently lost from the merged snapshot.
+        stem = os.path.basename(path)[: -len(".pvtu")]
+        on_disk = {os.path.realpath(f) for f in glob.glob(os.path.join(os.path.dirname(path), "pieces", glob.escape(stem) + "_r*.vtu"))}
+        if on_disk - set(pieces):
+            left = sorted(os.path.basename(f) for f in on_disk - set(pieces))
+            raise PostError(f"{path}: lists {len(set(pieces) & on_disk)} of the {len(on_disk)} pieces of this snapshot "
+                            f"in pieces/ ({left[0][:80]} is not listed); nothing merged")
         seen = 0
-        for source in sources:
-            piece = os.path.join(os.path.dirname(path), source or "")
+        for piece in pieces:
             values = read_grid(piece).GetFieldData().GetArray("TimeValue")
+            if values is not None and values.GetNumberOfTuples() != 1:
+                raise PostError(f"{piece}: its TimeValue holds {values.GetNumberOfTuples()} values, not one; nothing merged")
             if values is not None and abs(values.GetValue(0) - time) > 1e-12 * max(1.0, abs(time)):
                 raise PostError(f"{piece}: a piece of the snapshot at t = {time!r} s holds t = {values.GetValue(0)!r} s "
                                 "(a piece of another snapshot?); nothing merged")
@@ -562,7 +575,7 @@ def _merge(run):
     merged = []
     for time, path in entries:
         if not path.endswith(".pvtu"):
-            merged.append((time, os.path.basename(path)))
+            merged.append((time, os.path.relpath(path, output)))
             continue
         grid = read_grid(path)
         n = grid.GetNumberOfPoints()

@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 
 class PostError(Exception):
@@ -65,11 +65,215 @@ def snapshots(run):
     return found
 
 
+_INF = float("inf")
+
+
+def _find(data, sub, start=0):
+    """bytes.find with C++'s npos for 'not found' (an index past every other)."""
+    at = data.find(sub, start)
+    return at if at >= 0 else len(data) + (1 << 62)
+
+
+_LEADING_NUMBER = re.compile(rb"\s*([+-]?(?:inf(?:inity)?|nan|(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?))", re.I)
+_LEADING_INTEGER = re.compile(rb"\s*([+-]?)(\d+)")
+
+
+_VTK_TYPES = {b"Int8", b"UInt8", b"Int16", b"UInt16", b"Int32", b"UInt32", b"Int64", b"UInt64", b"Float32",
+              b"Float64", b"String", b"Char", b"Bit", b"IdType"}
+
+
+def _tag_attribute(tag, name):
+    """An attribute of an XML tag as VTK's parser reads it: name="value" after white space
+    ("versionheader_type" is not "header_type"); b"" when absent."""
+    key = name + b'="'
+    at = tag.find(key)
+    while at >= 0:
+        if at > 0 and tag[at - 1:at].isspace():
+            begin = at + len(key)
+            end = tag.find(b'"', begin)
+            return tag[begin:end if end >= 0 else len(tag)]
+        at = tag.find(key, at + 1)
+    return b""
+
+
+def check_vtu_headers(path, text=None):
+    """Refuses, before VTK reads it, a VTU whose headers would make VTK allocate what the file
+    cannot hold or divide by zero (VTK trusts them: a damaged file is an abort, a SIGSEGV or a
+    SIGFPE, not an error). The same checks as intusph-sph's reader (check_appended_headers in
+    sph/io/vtu_io.cpp; test_post checks that both refuse the same files): negative counts or
+    counts the file cannot hold, offsets that are not positions in the file; compressed data
+    appended raw (intusph's layout) must start with '_', and every
+    block header must lie inside the file with a non-zero block size and no block beyond
+    zlib's largest expansion (1032:1); every array of a type VTK reads, with no more
+    components than the file can hold."""
+    if text is None:
+        with open(path, "rb") as f:
+            text = f.read()
+    marker = _find(text, b'<AppendedData encoding="raw">')
+    head_end = min(marker, len(text))
+    tag_begin = min(_find(text, b"<VTKFile"), head_end)
+    file_tag = text[tag_begin:min(_find(text, b">", tag_begin), head_end)]
+
+    def attribute(name):
+        return _tag_attribute(file_tag, name)
+
+    def refuse(cause):
+        raise PostError(f"{path}: not a readable particle file ({cause})")
+
+    largest_count = 1.0
+    for name in (b"NumberOfPoints", b"NumberOfCells", b"NumberOfTuples"):
+        key = name + b'="'
+        at = text.find(key)
+        while 0 <= at < head_end:
+            m = _LEADING_NUMBER.match(text, at + len(key))
+            count = float(m.group(1)) if m else 0.0
+            if not count >= 0:  # a negative count is a SIGSEGV in VTK
+                refuse(f"{name.decode()} is negative")
+            if count > 43.0 * len(text) + 1000.0:
+                refuse(f"{name.decode()} is more than the file can hold")
+            largest_count = max(largest_count, count)
+            at = text.find(key, at + 1)
+    for element in (b"<DataArray", b"<Array"):
+        at = text.find(element)
+        while 0 <= at < head_end:
+            tag = text[at:min(_find(text, b">", at), head_end)]
+            kind = _tag_attribute(tag, b"type")
+            if kind not in _VTK_TYPES:
+                refuse(f"an array of unknown type '{kind[:20].decode('latin-1')}'")
+            components = _tag_attribute(tag, b"NumberOfComponents")
+            m = _LEADING_NUMBER.match(components) if components else None
+            if m and float(m.group(1)) * largest_count > 1032.0 * len(text) + 1000.0:
+                refuse(f"an array of {components[:20].decode('latin-1')} components is more than the file can hold")
+            at = text.find(element, at + 1)
+    at = text.find(b'offset="')
+    while 0 <= at < head_end:  # every offset a position in the file, in digits ("-inf" crashed VTK)
+        m = re.match(rb'[ \t\n\r]*(\d{1,19})"', text[at + 8:min(at + 48, head_end)])
+        if not m:
+            refuse("an array's offset is not a number")
+        if int(m.group(1)) > len(text):
+            refuse("truncated: an array's data lies past the end of the file")
+        at = text.find(b'offset="', at + 1)
+    if not attribute(b"compressor"):
+        return largest_count  # not compressed: VTK reads it as it is
+    if marker >= len(text) or _find(text, b'format="binary"') < head_end:
+        # Compressed and base64-encoded (VTK's and ParaView's default): its block headers
+        # cannot be checked before VTK decodes them. intusph-sph refuses such a file as
+        # input; here, where the file is one a user saved, it is read as VTK reads it.
+        return largest_count
+    data = marker + len(b'<AppendedData encoding="raw">')
+    while data < len(text) and text[data:data + 1] in (b" ", b"\t", b"\n", b"\r"):
+        data += 1
+    if data >= len(text) or text[data:data + 1] != b"_":
+        refuse("its appended data does not start with '_'")
+    base, size = data + 1, len(text)
+    w = 8 if attribute(b"header_type") == b"UInt64" else 4  # VTK's default: UInt32
+
+    def word(at):
+        if at > size or size - at < w:
+            refuse("truncated appended data")
+        return int.from_bytes(text[at:at + w], "little")
+
+    at = text.find(b'offset="')
+    while 0 <= at < marker:
+        m = _LEADING_INTEGER.match(text, at + 8)
+        offset = min(int(m.group(2)), (1 << 64) - 1) if m else 0
+        if m and m.group(1) == b"-" and offset:
+            offset = (1 << 64) - offset  # as strtoull reads a minus sign
+        if offset > size - base:
+            refuse("a data block's size is corrupt")
+        header = base + offset
+        blocks, block_size, last_size = word(header), word(header + w), word(header + 2 * w)
+        if blocks > (size - header) // w or block_size == 0 or block_size > (1 << 30) or last_size > block_size:
+            refuse("a data block's size is corrupt")
+        if blocks == 0:
+            if last_size != 0:  # VTK would read block 0 from a null buffer
+                refuse("a data block's size is corrupt")
+        else:
+            sizes = [word(header + 3 * w + w * b) for b in range(blocks)]
+            largest = max(sizes)
+            expanded = 1032 * largest + 64
+            if (largest > size or sum(sizes) > size or (blocks > 1 and block_size > expanded)
+                    or (last_size if last_size > 0 else block_size) > expanded):
+                refuse("a data block's size is corrupt")
+        at = text.find(b'offset="', at + 1)
+    return largest_count
+
+
+def _check_particle_file(path):
+    """A .vtu's headers; a .pvtu's pieces: each a regular file inside the .pvtu's own folder
+    (a Source that leaves it, names a device or is missing is refused, as VTK would read
+    whatever it names) whose headers pass. Returns the pieces' paths (none for a .vtu)."""
+    if not path.endswith(".pvtu"):
+        check_vtu_headers(path)
+        return []
+    try:
+        sources = [p.get("Source") for p in ET.parse(path).getroot().iter("Piece")]
+    except ET.ParseError as e:
+        raise PostError(f"{path}: not a readable PVTU file ({e})")
+    folder = os.path.realpath(os.path.dirname(os.path.abspath(path)))
+    pieces = []
+    for source in sources:
+        shown = (source or "")[:80]
+        if not source:
+            raise PostError(f"{path}: a Piece without a Source file")
+        piece = os.path.realpath(os.path.join(folder, source))
+        if os.path.isabs(source) or os.path.commonpath([folder, piece]) != folder:
+            raise PostError(f"{path}: piece '{shown}' leaves the snapshot's folder")
+        if not os.path.isfile(piece):
+            raise PostError(f"{path}: piece '{shown}' is not a file (missing, or a folder or device)")
+        check_vtu_headers(piece)
+        pieces.append(piece)
+    if not pieces:
+        raise PostError(f"{path}: lists no pieces")
+    return pieces
+
+
 def read_grid(path):
-    """The particles of a snapshot: a .vtu, or a distributed run's .pvtu over its pieces."""
+    """The particles of a snapshot: a .vtu, or a distributed run's .pvtu over its pieces (in
+    the order it lists them). A .pvtu's pieces are read one by one and joined here, not by
+    VTK's parallel reader, which trusts the .pvtu's own headers (a damaged one crashed it)."""
     if not os.path.isfile(path):
         raise PostError(f"{path}: not found")
-    reader = vtk.vtkXMLPUnstructuredGridReader() if path.endswith(".pvtu") else vtk.vtkXMLUnstructuredGridReader()
+    pieces = _check_particle_file(path)
+    if not path.endswith(".pvtu"):
+        return _read_vtu_file(path)
+    grids = [_read_vtu_file(p) for p in pieces]
+    layout = [_array_layout(g, p) for g, p in zip(grids, pieces)]
+    for p, l in zip(pieces[1:], layout[1:]):
+        if l != layout[0]:
+            raise PostError(f"{p}: its point arrays differ from those of {os.path.basename(pieces[0])}")
+    out = vtk.vtkUnstructuredGrid()
+    points = vtk.vtkPoints()
+    points.SetData(numpy_to_vtk(np.concatenate([vtk_to_numpy(g.GetPoints().GetData()) for g in grids]), deep=1))
+    out.SetPoints(points)
+    n = points.GetNumberOfPoints()
+    cells = vtk.vtkCellArray()
+    cells.SetData(numpy_to_vtk(np.arange(n + 1, dtype=np.int64), deep=1, array_type=vtk.VTK_TYPE_INT64),
+                  numpy_to_vtk(np.arange(n, dtype=np.int64), deep=1, array_type=vtk.VTK_TYPE_INT64))
+    out.SetCells(vtk.VTK_VERTEX, cells)
+    for name, kind, _ in layout[0]:
+        joined = numpy_to_vtk(np.concatenate([vtk_to_numpy(g.GetPointData().GetArray(name)) for g in grids]),
+                              deep=1, array_type=kind)
+        joined.SetName(name)
+        out.GetPointData().AddArray(joined)
+    out.GetFieldData().ShallowCopy(grids[0].GetFieldData())
+    return out
+
+
+def _array_layout(grid, path):
+    """(name, VTK type, components) of every point array of a piece; only numeric arrays."""
+    data = grid.GetPointData()
+    layout = []
+    for k in range(data.GetNumberOfArrays()):
+        array = data.GetArray(k)
+        if array is None or not array.GetName():
+            raise PostError(f"{path}: a point array that is not numeric, or has no name")
+        layout.append((array.GetName(), array.GetDataType(), array.GetNumberOfComponents()))
+    return layout
+
+
+def _read_vtu_file(path):
+    reader = vtk.vtkXMLUnstructuredGridReader()
     errors = _VtkErrors(reader)
     reader.SetFileName(path)
     reader.Update()

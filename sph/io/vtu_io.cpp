@@ -24,6 +24,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
@@ -88,6 +89,19 @@ std::string first_line(std::string text) {
   const auto end = text.find_first_of("\r\n");
   if (end != std::string::npos) text.resize(end);
   return text;
+}
+
+// The cause in a VTK error message, which reads "ERROR: In FILE, line N\nvtkClass (0x...):
+// the cause": its last line, without the class and address.
+std::string vtk_cause(const std::string& text) {
+  std::string line;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find_first_of("\r\n", at), text.size());
+    if (text.find_first_not_of(" \t", at) < end) line = text.substr(at, end - at);
+    at = end + 1;
+  }
+  if (const auto cut = line.find("): "); cut != std::string::npos) line.erase(0, cut + 3);
+  return line.substr(0, 160);
 }
 
 } // namespace
@@ -210,36 +224,78 @@ void write_particles_vtu(const ParticleSet& particles, const std::string& file,
 // and no block may claim more than zlib's largest expansion (1032:1) of its compressed size.
 // Compressed data in another encoding (base64, inline binary) is refused: it cannot be
 // checked before VTK reads it. Uncompressed files go to VTK as they are.
-void check_appended_headers(const std::string& file) {
+// An attribute of an XML tag, as VTK's parser reads it (name="value" after white space:
+// "versionheader_type" is not "header_type"). Empty when absent.
+static std::string tag_attribute(const std::string& tag, const std::string& name) {
+  for (auto at = tag.find(name + "=\""); at != std::string::npos;
+       at = tag.find(name + "=\"", at + 1)) {
+    if (at == 0 || !std::isspace(static_cast<unsigned char>(tag[at - 1]))) continue;
+    const auto begin = at + name.size() + 2, end = tag.find('"', begin);
+    return tag.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+  }
+  return {};
+}
+
+static void check_appended_headers(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const auto marker = text.find("<AppendedData encoding=\"raw\">");
   const std::size_t head_end = marker == std::string::npos ? text.size() : marker;
-  // An attribute of the <VTKFile> tag, as VTK's parser reads it (name="value" after white
-  // space: "versionheader_type" is not "header_type"). Empty when absent.
+  // The <VTKFile> tag, whose attributes say how the data is laid out.
   const std::size_t tag_begin = std::min(text.find("<VTKFile"), head_end);
   const std::string file_tag =
       text.substr(tag_begin, std::min(text.find('>', tag_begin), head_end) - tag_begin);
-  const auto attribute = [&](const std::string& name) -> std::string {
-    for (auto at = file_tag.find(name + "=\""); at != std::string::npos;
-         at = file_tag.find(name + "=\"", at + 1)) {
-      if (at == 0 || !std::isspace(static_cast<unsigned char>(file_tag[at - 1]))) continue;
-      const auto begin = at + name.size() + 2, end = file_tag.find('"', begin);
-      return file_tag.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-    }
-    return {};
-  };
-  // VTK allocates NumberOfPoints / NumberOfCells entries before it reads them: a count the
-  // file cannot hold (24 bytes of coordinates a point, at most 1032:1 compressed) is refused.
-  for (const char* name : {"NumberOfPoints=\"", "NumberOfCells=\""})
+  const auto attribute = [&](const std::string& name) { return tag_attribute(file_tag, name); };
+  // VTK allocates NumberOfPoints / NumberOfCells / NumberOfTuples entries before it reads
+  // them: a count the file cannot hold (24 bytes of coordinates a point, at most 1032:1
+  // compressed) is refused.
+  double largest_count = 1;
+  for (const char* name : {"NumberOfPoints=\"", "NumberOfCells=\"", "NumberOfTuples=\""})
     for (auto at = text.find(name); at != std::string::npos && at < head_end;
          at = text.find(name, at + 1)) {
       const double count = std::strtod(text.c_str() + at + std::strlen(name), nullptr);
+      if (!(count >= 0)) // a negative count is a SIGSEGV in VTK
+        throw InputError(file + ": not a readable VTU particle file (" +
+                         std::string(name, std::strlen(name) - 2) + " is negative)");
       if (count > 43.0 * double(text.size()) + 1000.0)
         throw InputError(file + ": not a readable VTU particle file (" +
                          std::string(name, std::strlen(name) - 2) +
                          " is more than the file can hold)");
+      largest_count = std::max(largest_count, count);
     }
+  // Each array's type must be one VTK reads (an unknown one in a field-data array is a
+  // SIGSEGV in VTK 9.1's reader), and its components times the largest count must fit the
+  // file at one byte an entry, 1032:1 compressed (VTK allocates them first: 2^31 components
+  // hung it).
+  for (const char* element : {"<DataArray", "<Array"})
+    for (auto at = text.find(element); at < head_end; at = text.find(element, at + 1)) {
+      const std::size_t end = std::min(text.find('>', at), head_end);
+      const std::string tag = text.substr(at, end - at);
+      static const std::array<std::string, 14> kTypes = {
+          "Int8",   "UInt8",   "Int16",   "UInt16", "Int32", "UInt32", "Int64",
+          "UInt64", "Float32", "Float64", "String", "Char",  "Bit",    "IdType"};
+      if (std::find(kTypes.begin(), kTypes.end(), tag_attribute(tag, "type")) == kTypes.end())
+        throw InputError(file + ": not a readable VTU particle file (an array of unknown type '" +
+                         tag_attribute(tag, "type").substr(0, 20) + "')");
+      const std::string components = tag_attribute(tag, "NumberOfComponents");
+      if (!components.empty() && std::strtod(components.c_str(), nullptr) * largest_count >
+                                     1032.0 * double(text.size()) + 1000.0)
+        throw InputError(file + ": not a readable VTU particle file (an array of " +
+                         components.substr(0, 20) + " components is more than the file can hold)");
+    }
+  // Every offset is a number, in digits (VTK reads "-inf" as one and crashes), within the file.
+  for (auto at = text.find("offset=\""); at < head_end; at = text.find("offset=\"", at + 1)) {
+    std::size_t digit = at + 8;
+    while (digit < head_end && std::strchr(" \t\n\r", text[digit]) != nullptr)
+      ++digit;
+    const std::size_t end = text.find_first_not_of("0123456789", digit);
+    if (end == digit || end >= head_end || text[end] != '"' || end - digit > 19)
+      throw InputError(file +
+                       ": not a readable VTU particle file (an array's offset is not a number)");
+    if (std::strtoull(text.c_str() + digit, nullptr, 10) > text.size())
+      throw InputError(file + ": not a readable VTU particle file (truncated: an array's data "
+                              "lies past the end of the file)");
+  }
   if (attribute("compressor").empty()) return; // not compressed: VTK reads it as it is
   if (marker == std::string::npos || text.find("format=\"binary\"") < head_end)
     throw InputError(file +
@@ -314,7 +370,7 @@ std::vector<double> read_vtu_scalar(const std::string& file, const std::string& 
   reader->Update();
   vtkUnstructuredGrid* grid = reader->GetOutput();
   if (!errors->message.empty() || !grid)
-    throw InputError(file + ": not a readable VTU particle file (" + first_line(errors->message) +
+    throw InputError(file + ": not a readable VTU particle file (" + vtk_cause(errors->message) +
                      ")");
   vtkDataArray* array = grid->GetPointData()->GetArray(name.c_str());
   if (!array || array->GetNumberOfComponents() != 1)
@@ -344,7 +400,7 @@ ParticleSet read_particles_vtu(const std::string& file, int dimension) {
   vtkUnstructuredGrid* grid = reader->GetOutput();
   if (!errors->message.empty() || !grid || !grid->GetPoints())
     throw InputError(file + ": not a readable VTU particle file (" +
-                     first_line(errors->message.empty() ? "no points" : errors->message) + ")");
+                     vtk_cause(errors->message.empty() ? "no points" : errors->message) + ")");
   const vtkIdType n = grid->GetNumberOfPoints();
   vtkPointData* data = grid->GetPointData();
   auto need = [&](const char* name, int components) {

@@ -6,6 +6,7 @@
 # run checkpointed on 2 ranks and restarted on 3, and one checkpointed on 3 and restarted
 # in one process; and the SPHysics files of a 2-rank run. Then the merge to the one-file layout, and the bad-input cases: more
 # ranks than cell layers, and a checkpoint with a piece missing (one line, exit 2, no hang);
+# 300 damaged copies of a 2-rank run merged (the PVTU/merge fuzzer, fixed seed);
 # a breakdown in the middle of a step (exit 3, last_good.vtu and summary.json on ranks too).
 # Usage: mpi_test.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
@@ -89,6 +90,11 @@ ls "$work/dambreak.3/output"/PART_*.vtu >/dev/null
 grep -q 'PART_0000.vtu' "$work/dambreak.3/output/particles.pvd"
 compare "$work/dambreak" "$work/dambreak.3" >/dev/null
 echo "merge: one-file layout matches"
+
+# The PVTU/merge fuzzer, a short fixed-seed run on the 2-rank dam break's snapshots (damaged
+# pieces, .pvtu and .pvd files): every outcome within the error policy (tests/fuzz/merge_fuzz.py).
+"$py" "$src/tests/fuzz/merge_fuzz.py" "$work/dambreak.2" 60 --seed 1 --max-runs 300 \
+  --findings "$work/merge-findings" --work "$work/merge-work"
 
 # Bad input: more ranks than cell layers along the cut; a piece missing.
 case_run tiny "$src/cases/bubble_growth_2d_dxR020/case.yaml" spacing=0.01 time.end=0.001
