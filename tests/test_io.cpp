@@ -1,4 +1,5 @@
 // Round trips of the files gen and sph exchange, and clear errors on damaged files.
+#include "gen/case_spec.hpp"
 #include "gen/sphysics_answers.hpp"
 #include "sph/io/checkpoint.hpp"
 #include "sph/io/error.hpp"
@@ -131,6 +132,12 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
   CHECK_THROWS_AS(
       gen::read_sphysics_answers((dir / "answer_periodic_flag_beyond_int.txt").string()),
       InputError);
+  // A ',' at the top of a case file: yaml-cpp 0.7's LoadAll never returned (found by the
+  // case_yaml fuzzer in a 10-minute run).
+  CHECK_THROWS_WITH(gen::read_case((dir / "case_yaml_stray_comma.yaml").string()),
+                    ContainsSubstring("case_yaml_stray_comma.yaml:1: YAML syntax error"));
+  // The same in a params.yaml (found by the params_yaml fuzzer).
+  CHECK_THROWS_AS(read_params((dir / "params_yaml_stray_comma.yaml").string()), InputError);
   // A VTU whose compression header declares a block of petabytes (was std::bad_alloc).
   CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_corrupt_block_size.vtu").string(), 2), InputError);
   // And one declaring 6.6 TB, refused from its header before VTK allocates anything.

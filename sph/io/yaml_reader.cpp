@@ -1,8 +1,13 @@
 #include "sph/io/yaml_reader.hpp"
 #include "sph/io/input_record.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/mark.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -270,18 +275,55 @@ void apply_override(YAML::Node root, const std::string& full_path, const std::st
     }
   }
 }
+// Counts the documents of a YAML file. yaml-cpp 0.7's LoadAll never returns on some
+// malformed streams (a ',' outside any [] or {}: its parser hands out an empty document
+// without reading past the token, for ever; yaml-cpp issue 1040). Here a document that
+// starts where the one before it started is that token, and a syntax error.
+long count_documents(const std::string& file) {
+  struct Counter : YAML::EventHandler {
+    YAML::Mark start;
+    void OnDocumentStart(const YAML::Mark& mark) override { start = mark; }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  } counter;
+  std::ifstream in(file);
+  if (!in) throw YAML::BadFile(file);
+  YAML::Parser parser(in);
+  long documents = 0;
+  int previous = -1;
+  while (parser.HandleNextDocument(counter)) {
+    if (counter.start.pos == previous)
+      throw InputError(file + ":" + std::to_string(counter.start.line + 1) +
+                       ": YAML syntax error: unexpected character the parser cannot read past "
+                       "(a ',' outside [] or {}?)");
+    previous = counter.start.pos;
+    ++documents;
+  }
+  return documents;
+}
+
 } // namespace
 
 YamlValue load_yaml_file(const std::string& file,
                          const std::vector<std::pair<std::string, std::string>>& overrides) {
   check_input_file(file, "a YAML file");
   try {
-    // Every document, so that a second one (after a '---') is refused rather than ignored.
-    const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(file);
-    if (documents.size() > 1)
-      throw InputError(file + ": holds " + std::to_string(documents.size()) +
+    // Every document is counted, so that a second one (after a '---') is refused rather
+    // than ignored.
+    const long documents = count_documents(file);
+    if (documents > 1)
+      throw InputError(file + ": holds " + std::to_string(documents) +
                        " YAML documents (separated by '---'); expected one");
-    YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+    YAML::Node root = documents == 0 ? YAML::Node() : YAML::LoadFile(file);
     record_input_file(file);
     for (const auto& [path, text] : overrides)
       apply_override(root, path, text);

@@ -1,0 +1,1 @@
+,ame: static_dron-3
