@@ -7,6 +7,7 @@
 #include "sph/io/sphysics_format.hpp"
 #include "sph/io/vtu_io.hpp"
 #include "sph/physics/kernels.hpp"
+#include "sph/solver/breakdown_checks.hpp"
 #include "sph/solver/run_input.hpp"
 #include "sph/solver/solver.hpp"
 #include "sph/solver/thread_tuner.hpp"
@@ -525,6 +526,42 @@ TEST_CASE("A run that blows up names particle, step and field and keeps the last
   CHECK_THAT(summary_field(dir / "run", "message"), ContainsSubstring("particle "));
   CHECK(summary_field(dir / "run", "last_good_time_s") ==
         summary_field(dir / "run", "physical_time_s")); // the state restored and written
+}
+
+TEST_CASE("A particle that left the domain and a time step below its floor are breakdowns",
+          "[sph][bad-input][quick]") {
+  // The last two of the breakdown checks that end a run through the same path as the
+  // blow-ups above (last_good.vtu and summary.json, tested there end to end): here the
+  // checks alone, on the tank's own parameters. A particle leaves only a run that has
+  // already blown up, which the speed and density checks catch first, and no stable case
+  // reaches the floor, so neither is reachable end to end from a sane start.
+  const auto dir = test_support::temp_dir("sph-breakdown-checks");
+  generate(source("cases/hydrostatic_tank_2d/case.yaml"), dir / "run");
+  const Params prm = read_params((dir / "run" / "params.yaml").string());
+  const PhaseTable phases(prm.phases);
+  ParticleState<2> s;
+  s.resize(3);
+  const std::array<int, 2> axes = {0, 2};
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (int d = 0; d < 2; ++d) {
+      const auto a = static_cast<std::size_t>(axes[static_cast<std::size_t>(d)]);
+      const double fraction = i == 0 ? 0.5 : i == 1 ? 0.0 : 1.0; // fluid in the middle, walls
+      s.x[d][i] = prm.domain_min[a] + fraction * (prm.domain_max[a] - prm.domain_min[a]);
+      s.v[d][i] = 0.0;
+    }
+    s.rho[i] = prm.phases[0].rho0, s.p[i] = 0.0, s.mass[i] = prm.phases[0].particle_mass;
+    s.kind[i] = i == 0 ? kFluid : kFixedBoundary;
+    s.phase[i] = 0, s.id[i] = static_cast<std::int64_t>(i);
+  }
+  const BreakdownChecks<2> checks(prm, phases, s, axes, false);
+  const double floor = dt_floor(prm);
+  CHECK(checks.find_breakdown(s, 7, 2.0 * floor, DtLimit::Force).empty());
+  CHECK_THAT(checks.find_breakdown(s, 7, 0.5 * floor, DtLimit::Force),
+             ContainsSubstring("step 7: time step") && ContainsSubstring("fell below the floor") &&
+                 ContainsSubstring("limited by"));
+  s.x[1][0] = prm.domain_max[2] + 10.0 * (prm.domain_max[2] - prm.domain_min[2]);
+  CHECK_THAT(checks.find_breakdown(s, 7, 2.0 * floor, DtLimit::Force),
+             ContainsSubstring("step 7: particle 0 left the domain (position z = "));
 }
 
 TEST_CASE("A finite blow-up is caught by the density and speed checks, naming phase and field",
