@@ -197,6 +197,9 @@ public:
         cell_phases_[static_cast<std::size_t>(c)] |= phase_bit(state.phase[i]);
   }
 
+  // The phases of cell c's own particles (bit p for phase p).
+  std::uint64_t phases_in(long c) const { return cell_phases_[static_cast<std::size_t>(c)]; }
+
   static std::uint64_t phase_bit(int phase) { return std::uint64_t{1} << std::clamp(phase, 0, 63); }
 
   // The phases present in cell c and its neighbour cells: every phase a particle of c can
@@ -209,10 +212,48 @@ public:
     return mask;
   }
 
-  long total_cells() const { return total_cells_; }
-  std::size_t active_count() const { return active_; }
-  std::uint32_t cell_begin(long c) const { return cell_start_[static_cast<std::size_t>(c)]; }
-  std::uint32_t cell_end(long c) const { return cell_start_[static_cast<std::size_t>(c) + 1]; }
+  // values[c] replaced, for every cell c, by the OR of values over c's neighbour cells (the
+  // cells visit_neighbour_cells visits: kReach either side along each axis, wrapping across
+  // a periodic axis). Separable: kSpan cells along one axis at a time, so a pass pays
+  // Dim * kSpan per cell where visiting the neighbourhood of each cell pays kSpan^Dim.
+  template <class T> void dilate_over_neighbours(std::vector<T>& values) const {
+    // (The calling thread's buffer, named by a reference: inside the parallel loop below a
+    // thread_local name would be each thread's own, empty one.)
+    static thread_local std::vector<T> buffer;
+    std::vector<T>& along = buffer;
+    along.resize(values.size());
+    for (int d = 0; d < Dim; ++d) {
+      const long count = count_[d], stride = stride_[d];
+#pragma omp parallel for schedule(static)
+      for (long c = 0; c < total_cells_; ++c) {
+        const long k = (c / stride) % count;
+        T v = 0;
+        for (long o = -kReach; o <= kReach; ++o) {
+          long kk = k + o;
+          if (kk < 0 || kk >= count) {
+            if (!periodic_[d]) continue;
+            kk = kk < 0 ? kk + count : kk - count;
+          }
+          v |= values[static_cast<std::size_t>(c + (kk - k) * stride)];
+        }
+        along[static_cast<std::size_t>(c)] = v;
+      }
+      values.swap(along);
+    }
+  }
+
+  long total_cells() const {
+    return total_cells_;
+  }
+  std::size_t active_count() const {
+    return active_;
+  }
+  std::uint32_t cell_begin(long c) const {
+    return cell_start_[static_cast<std::size_t>(c)];
+  }
+  std::uint32_t cell_end(long c) const {
+    return cell_start_[static_cast<std::size_t>(c) + 1];
+  }
 
   // The neighbour ranges of cell c (at most kMaxRanges), in a fixed order. Cells next to
   // each other along x are next to each other in memory, so a row of them is one range.
@@ -220,13 +261,17 @@ public:
   // the ranges then depend on the neighbour cells alone, so a distributed run's rank, which
   // holds no particles beyond its halo, sees the same ranges as one process (the force
   // loop's lanes follow the ranges).
-  int neighbours(long c, NeighbourRange* out) const { return ranges_from(c, 0, out); }
+  int neighbours(long c, NeighbourRange* out) const {
+    return ranges_from(c, 0, out);
+  }
 
   // The forward half of c's neighbourhood, for passes that visit each pair once: the
   // neighbour cells after c in the stencil's order (z, then y, then x most significant;
   // offset o is in it exactly when -o is not), c itself first. For an occupied c, range 0
   // starts at c's first particle: a particle i of c takes its pairs in c from i + 1 on.
-  int forward_neighbours(long c, NeighbourRange* out) const { return ranges_from(c, kCentre, out); }
+  int forward_neighbours(long c, NeighbourRange* out) const {
+    return ranges_from(c, kCentre, out);
+  }
 
   // The schedule of the pair-once passes (for_each_particle_forward). The cells are grouped
   // in tiles of kTileCells^Dim cells, each run start to end by one thread, and a tile's
@@ -294,7 +339,9 @@ public:
     if (periodic_[d]) return std::max(n, 1L);
     return n + (count_[d] % kTileCells != 0 ? 1 : 0);
   }
-  long tile_of_layer(long k, int d) const { return std::min(k / kTileCells, tiles_along(d) - 1); }
+  long tile_of_layer(long k, int d) const {
+    return std::min(k / kTileCells, tiles_along(d) - 1);
+  }
 
   // The schedule for the current grid, built on first use after a rebuild (from serial code:
   // the pair-once sweep asks for it before its threads start).

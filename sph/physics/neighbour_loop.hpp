@@ -248,15 +248,18 @@ inline void pair_once_back_off(int attempt) {
 // busy core) holds back only the tiles next to its own. Every occupied cell runs, the halo's
 // too (a distributed rank then completes its own particles' sums with the pairs that halo
 // cells own; the halo's own sums are left incomplete, and unused).
-template <int Dim, class Real, class Body>
-void for_each_particle_forward(const CellList<Dim>& cells, const ParticleState<Dim, Real>& s,
-                               double support2, Body&& body) {
+// for_each_particle_forward_where: the same over the cells where cell_wanted(c) holds (the
+// pairs the other cells own are not met; a pass that adds to existing sums skips them).
+template <int Dim, class Real, class CellWanted, class Body>
+void for_each_particle_forward_where(const CellList<Dim>& cells, const ParticleState<Dim, Real>& s,
+                                     double support2, CellWanted&& cell_wanted, Body&& body) {
   auto& plan = cells.pair_once_schedule();
   const std::size_t tiles = plan.tiles();
   const std::uint32_t pass = plan.progress.begin_pass(tiles);
   const auto run_tile = [&](std::size_t t) {
     for (std::uint32_t k = plan.tile_begin[t]; k < plan.tile_begin[t + 1]; ++k) {
       const long c = plan.cells[k];
+      if (!cell_wanted(c)) continue;
       typename CellList<Dim>::NeighbourRange ranges[CellList<Dim>::kMaxRanges];
       const int nranges = cells.forward_neighbours(c, ranges);
       for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
@@ -300,6 +303,13 @@ void for_each_particle_forward(const CellList<Dim>& cells, const ParticleState<D
         pair_once_back_off(idle < 64 ? idle++ : idle);
     }
   }
+}
+
+template <int Dim, class Real, class Body>
+void for_each_particle_forward(const CellList<Dim>& cells, const ParticleState<Dim, Real>& s,
+                               double support2, Body&& body) {
+  for_each_particle_forward_where<Dim, Real>(
+      cells, s, support2, [](long) { return true; }, body);
 }
 
 template <int Dim, class Real, class Body>

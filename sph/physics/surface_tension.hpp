@@ -33,10 +33,141 @@ struct SurfaceTensionTerm {
   const materials::TemperatureProperty* sigma_of_temperature = nullptr;
 };
 
+// Phi_i from i's colour gradient for each term (grad[t], where the term applies to i: bit t
+// of `terms`): 5.62-5.63 summed over the terms, and whether any gradient is large enough to
+// be an interface.
+template <int Dim, class Real>
+void set_surface_stress(ParticleState<Dim, Real>& s, std::uint32_t i,
+                        const std::vector<SurfaceTensionTerm>& pairs, unsigned terms,
+                        const double (*grad)[Dim], double tiny, double d_inv) {
+  double phi[Dim * Dim] = {};
+  bool stressed = false;
+  for (std::size_t t = 0; t < pairs.size(); ++t) {
+    if (!(terms >> t & 1u)) continue;
+    double norm2 = 0.0;
+    for (int d = 0; d < Dim; ++d)
+      norm2 += grad[t][d] * grad[t][d];
+    const double norm = std::sqrt(norm2);
+    if (norm < tiny) continue;
+    stressed = true;
+    const auto& pair = pairs[t];
+    const double sigma = pair.sigma_of_temperature
+                             ? pair.sigma_of_temperature->at(double(s.temperature[i]))
+                             : pair.sigma;
+    for (int a = 0; a < Dim; ++a)
+      for (int b = 0; b < Dim; ++b)
+        phi[a * Dim + b] +=
+            sigma / norm * ((a == b ? norm2 * d_inv : 0.0) - grad[t][a] * grad[t][b]);
+  }
+  for (int k = 0; k < Dim * Dim; ++k)
+    s.surface_stress[k][i] = phi[k];
+  s.on_interface[i] = stressed ? 1 : 0;
+}
+
+// The pair-once form: the interparticle colour c_ij and V_i^2 + V_j^2 are symmetric in
+// (i, j) and grad_j W_ji = -grad_i W_ij, so each pair is met once and adds to both sides'
+// gradients, for each term that applies to that side. A term applies to i where i has one
+// of its phases and the other is in i's cell neighbourhood (the gather form's "a candidate
+// of the other colour": the same set). Up to 8 terms.
+template <int Dim, class Kernel, class Real>
+void compute_surface_stress_pair_once(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
+                                      const Kernel& kernel,
+                                      const std::vector<SurfaceTensionTerm>& pairs, bool wu_form) {
+  const double support2 = 4.0 * kernel.h * kernel.h;
+  const double tiny = 1e-6 / kernel.h;
+  const double d_inv = wu_form ? 1.0 : 1.0 / Dim;
+  const std::size_t n = s.size(), n_terms = pairs.size();
+  const long total_cells = cells.total_cells();
+  // The calling thread's buffers, named by references: the parallel loops and the sweep's
+  // threads must all see these, and a thread_local name would be each thread's own.
+  static thread_local std::vector<std::uint8_t> terms_buffer, owns_buffer;
+  static thread_local std::vector<std::uint64_t> phases_buffer;
+  static thread_local std::vector<double> gradients_buffer;
+  std::vector<std::uint8_t>& terms_of = terms_buffer;
+  std::vector<std::uint8_t>& owns = owns_buffer;
+  std::vector<std::uint64_t>& phases = phases_buffer;
+  std::vector<double>& gradients = gradients_buffer; // n_terms x Dim per particle
+  terms_of.assign(n, 0);
+  owns.resize(static_cast<std::size_t>(total_cells));
+  phases.resize(static_cast<std::size_t>(total_cells));
+  gradients.assign(n * n_terms * Dim, 0.0);
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < total_cells; ++c)
+    phases[static_cast<std::size_t>(c)] = cells.phases_in(c);
+  cells.dilate_over_neighbours(phases); // each cell's neighbourhood
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < total_cells; ++c) {
+    const std::uint64_t seen = phases[static_cast<std::size_t>(c)];
+    bool any = false;
+    for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
+      unsigned terms = 0;
+      for (std::size_t t = 0; t < n_terms; ++t) {
+        const int pi = s.phase[i];
+        if (pi != pairs[t].phase_a && pi != pairs[t].phase_b) continue;
+        const int other = pi == pairs[t].phase_a ? pairs[t].phase_b : pairs[t].phase_a;
+        if (seen & CellList<Dim>::phase_bit(other)) terms |= 1u << t;
+      }
+      terms_of[i] = static_cast<std::uint8_t>(terms);
+      any = any || terms != 0;
+    }
+    owns[static_cast<std::size_t>(c)] = any;
+  }
+  cells.dilate_over_neighbours(owns); // a cell owns pairs with the particles next to it
+  const auto in_term = [&](std::size_t t, int phase) {
+    return phase == pairs[t].phase_a || phase == pairs[t].phase_b;
+  };
+  for_each_particle_forward_where<Dim>(
+      cells, s, support2, [&](long c) { return owns[static_cast<std::size_t>(c)] != 0; },
+      [&](std::uint32_t i, const auto& neighbours) {
+        const unsigned terms_i = terms_of[i];
+        const int pi = s.phase[i];
+        const double rho_i = s.rho[i], V_i = s.mass[i] / rho_i;
+        double grad_i[8][Dim] = {};
+        neighbours.for_each_if([&](std::uint32_t j) { return (terms_i | terms_of[j]) != 0; },
+                               [&](std::uint32_t j, const Real* dx, Real r2) {
+                                 const unsigned terms_j = terms_of[j];
+                                 const int pj = s.phase[j];
+                                 const double rho_j = s.rho[j], V_j = s.mass[j] / rho_j;
+                                 const double F = kernel.grad_factor(std::sqrt(r2));
+                                 for (std::size_t t = 0; t < n_terms; ++t) {
+                                   const bool to_i = terms_i >> t & 1u, to_j = terms_j >> t & 1u;
+                                   if (!(to_i || to_j) || !in_term(t, pi) || !in_term(t, pj))
+                                     continue;
+                                   const double colour_i = pi == pairs[t].phase_b ? 1.0 : 0.0;
+                                   const double colour_j = pj == pairs[t].phase_b ? 1.0 : 0.0;
+                                   const double c_ij =
+                                       (rho_j * colour_i + rho_i * colour_j) / (rho_i + rho_j);
+                                   const double w = (V_i * V_i + V_j * V_j) * c_ij * F;
+                                   double* g_j =
+                                       gradients.data() + (std::size_t{j} * n_terms + t) * Dim;
+                                   for (int d = 0; d < Dim; ++d) {
+                                     if (to_i) grad_i[t][d] += w / V_i * dx[d];
+                                     if (to_j)
+                                       g_j[d] -= w / V_j * dx[d]; // (no other thread reaches j)
+                                   }
+                                 }
+                               });
+        double* g_i = gradients.data() + std::size_t{i} * n_terms * Dim;
+        for (std::size_t t = 0; t < n_terms; ++t)
+          for (int d = 0; d < Dim; ++d)
+            g_i[t * Dim + d] += grad_i[t][d];
+      });
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double grad[8][Dim];
+    for (std::size_t t = 0; t < n_terms; ++t)
+      for (int d = 0; d < Dim; ++d)
+        grad[t][d] = gradients[(i * n_terms + t) * Dim + d];
+    set_surface_stress(s, static_cast<std::uint32_t>(i), pairs, terms_of[i], grad, tiny, d_inv);
+  }
+}
+
 template <int Dim, class Kernel, class Real>
 void compute_surface_stress(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
                             const Kernel& kernel, const std::vector<SurfaceTensionTerm>& pairs,
                             bool wu_form) {
+  if (pairs.size() <= 8)
+    return compute_surface_stress_pair_once<Dim>(s, cells, kernel, pairs, wu_form);
   const double support2 = 4.0 * kernel.h * kernel.h;
   const double tiny = 1e-6 / kernel.h; // |grad C| below this is no interface
   const double d_inv = wu_form ? 1.0 : 1.0 / Dim;
