@@ -173,6 +173,13 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
   // A field-data array of type "Float0" (SIGSEGV in VTK).
   CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_field_data_unknown_type.vtu").string(), 2),
                     ContainsSubstring("an array of unknown type 'Float0'"));
+  // An array of -1 components (VTK aborted; found by the merge fuzzer's 10-minute run).
+  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_negative_components.vtu").string(), 2),
+                    ContainsSubstring("an array of -1 components"));
+  // The string array's offset moved onto the array before it (VTK read a string array
+  // from a double's bytes: SIGSEGV; found by the same run).
+  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_overlapping_arrays.vtu").string(), 2),
+                    ContainsSubstring("two arrays' data overlap"));
   // An array of 2^31 - 1 components (VTK hung allocating them).
   CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_components_beyond_file.vtu").string(), 2),
                     ContainsSubstring("2147483647 components is more than the file can hold"));

@@ -617,7 +617,7 @@ class PostTests(unittest.TestCase):
         import glob
         import shutil
         regressions = sorted(glob.glob(os.path.join(SOURCE, "tests", "fuzz", "regressions", "vtu_*")))
-        self.assertGreaterEqual(len(regressions), 12)
+        self.assertGreaterEqual(len(regressions), 14)
         for path in regressions:
             name = os.path.basename(path)
             with self.subTest(name):

@@ -8,7 +8,7 @@ import os
 import numpy as np
 
 from . import analytic_figures, plots
-from .runs import PostError, _check_particle_file, _sphysics_file, periodic_period_x, read_grid, analytic_array, analytic_header, analytic_rows, case_name, conduction_setting, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
+from .runs import PostError, _check_particle_file, _echoed, _sphysics_file, periodic_period_x, read_grid, analytic_array, analytic_header, analytic_rows, case_name, conduction_setting, drop_geometry, hydrostatic_setting, orifice_setting, out_dir, phase_names, point3, read_indat, read_params, read_part, read_sphysics_log, read_vtu, snapshots, write_csv
 from .api import Table
 from .runs import write_text
 from .metrics import inactive_rows, plate_top, pressure_jump, rayleigh_hemisphere, rayleigh_plesset_speed
@@ -543,7 +543,7 @@ def _merge(run):
     for time, path in entries:
         inside = os.path.commonpath([output, os.path.realpath(path)]) == output
         if not path.endswith((".vtu", ".pvtu")) or not inside or not os.path.isfile(path):
-            shown = os.path.relpath(path, output)[:80]
+            shown = _echoed(os.path.relpath(path, output))
             raise PostError(f"{output}/particles.pvd: lists '{shown}', which is not a snapshot file in output/; "
                             "nothing merged")
         if not path.endswith(".pvtu"):
@@ -556,7 +556,7 @@ def _merge(run):
         if on_disk - set(pieces):
             left = sorted(os.path.basename(f) for f in on_disk - set(pieces))
             raise PostError(f"{path}: lists {len(set(pieces) & on_disk)} of the {len(on_disk)} pieces of this snapshot "
-                            f"in pieces/ ({left[0][:80]} is not listed); nothing merged")
+                            f"in pieces/ ({_echoed(left[0])} is not listed); nothing merged")
         seen = 0
         for piece in pieces:
             values = read_grid(piece).GetFieldData().GetArray("TimeValue")

@@ -75,7 +75,6 @@ def _find(data, sub, start=0):
 
 
 _LEADING_NUMBER = re.compile(rb"\s*([+-]?(?:inf(?:inity)?|nan|(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?))", re.I)
-_LEADING_INTEGER = re.compile(rb"\s*([+-]?)(\d+)")
 
 
 _VTK_TYPES = {b"Int8", b"UInt8", b"Int16", b"UInt16", b"Int32", b"UInt32", b"Int64", b"UInt64", b"Float32",
@@ -94,6 +93,14 @@ def _tag_attribute(tag, name):
             return tag[begin:end if end >= 0 else len(tag)]
         at = tag.find(key, at + 1)
     return b""
+
+
+def _echoed(raw):
+    """Bytes of a file quoted in a message: control characters and non-ASCII bytes as '?'
+    (as the C++ tools' echoed()), so the message stays one readable line."""
+    if isinstance(raw, str):
+        raw = raw.encode("utf-8", "replace")
+    return "".join(chr(b) if 0x20 <= b < 0x7f else "?" for b in raw[:80])
 
 
 def check_vtu_headers(path, text=None):
@@ -139,19 +146,28 @@ def check_vtu_headers(path, text=None):
             tag = text[at:min(_find(text, b">", at), head_end)]
             kind = _tag_attribute(tag, b"type")
             if kind not in _VTK_TYPES:
-                refuse(f"an array of unknown type '{kind[:20].decode('latin-1')}'")
+                refuse(f"an array of unknown type '{_echoed(kind[:20])}'")
             components = _tag_attribute(tag, b"NumberOfComponents")
             m = _LEADING_NUMBER.match(components) if components else None
-            if m and float(m.group(1)) * largest_count > 1032.0 * len(text) + 1000.0:
-                refuse(f"an array of {components[:20].decode('latin-1')} components is more than the file can hold")
+            count = float(m.group(1)) if m else (0.0 if components else 1.0)
+            if not count >= 1:  # a negative count aborted VTK
+                refuse(f"an array of {_echoed(components[:20])} components")
+            if count * largest_count > 1032.0 * len(text) + 1000.0:
+                refuse(f"an array of {_echoed(components[:20])} components is more than the file can hold")
             at = text.find(element, at + 1)
+    # Every offset a number in digits ("-inf" crashed VTK), within the file, and larger than
+    # the one before (arrays whose data overlap crashed it too).
+    offsets = []
     at = text.find(b'offset="')
-    while 0 <= at < head_end:  # every offset a position in the file, in digits ("-inf" crashed VTK)
+    while 0 <= at < head_end:
         m = re.match(rb'[ \t\n\r]*(\d{1,19})"', text[at + 8:min(at + 48, head_end)])
         if not m:
             refuse("an array's offset is not a number")
-        if int(m.group(1)) > len(text):
+        offsets.append(int(m.group(1)))
+        if offsets[-1] > len(text):
             refuse("truncated: an array's data lies past the end of the file")
+        if len(offsets) > 1 and offsets[-1] <= offsets[-2]:
+            refuse("two arrays' data overlap: their offsets do not increase")
         at = text.find(b'offset="', at + 1)
     if not attribute(b"compressor"):
         return largest_count  # not compressed: VTK reads it as it is
@@ -173,12 +189,8 @@ def check_vtu_headers(path, text=None):
             refuse("truncated appended data")
         return int.from_bytes(text[at:at + w], "little")
 
-    at = text.find(b'offset="')
-    while 0 <= at < marker:
-        m = _LEADING_INTEGER.match(text, at + 8)
-        offset = min(int(m.group(2)), (1 << 64) - 1) if m else 0
-        if m and m.group(1) == b"-" and offset:
-            offset = (1 << 64) - offset  # as strtoull reads a minus sign
+    for k, offset in enumerate(offsets):
+        data_end = base + offsets[k + 1] if k + 1 < len(offsets) else size
         if offset > size - base:
             refuse("a data block's size is corrupt")
         header = base + offset
@@ -193,9 +205,9 @@ def check_vtu_headers(path, text=None):
             largest = max(sizes)
             expanded = 1032 * largest + 64
             if (largest > size or sum(sizes) > size or (blocks > 1 and block_size > expanded)
-                    or (last_size if last_size > 0 else block_size) > expanded):
+                    or (last_size if last_size > 0 else block_size) > expanded
+                    or header + 3 * w + w * blocks + sum(sizes) > data_end):
                 refuse("a data block's size is corrupt")
-        at = text.find(b'offset="', at + 1)
     return largest_count
 
 
@@ -213,7 +225,7 @@ def _check_particle_file(path):
     folder = os.path.realpath(os.path.dirname(os.path.abspath(path)))
     pieces = []
     for source in sources:
-        shown = (source or "")[:80]
+        shown = _echoed(source or "")
         if not source:
             raise PostError(f"{path}: a Piece without a Source file")
         piece = os.path.realpath(os.path.join(folder, source))

@@ -276,14 +276,21 @@ static void check_appended_headers(const std::string& file) {
           "UInt64", "Float32", "Float64", "String", "Char",  "Bit",    "IdType"};
       if (std::find(kTypes.begin(), kTypes.end(), tag_attribute(tag, "type")) == kTypes.end())
         throw InputError(file + ": not a readable VTU particle file (an array of unknown type '" +
-                         tag_attribute(tag, "type").substr(0, 20) + "')");
+                         echoed(tag_attribute(tag, "type").substr(0, 20)) + "')");
       const std::string components = tag_attribute(tag, "NumberOfComponents");
-      if (!components.empty() && std::strtod(components.c_str(), nullptr) * largest_count >
-                                     1032.0 * double(text.size()) + 1000.0)
+      const double count = components.empty() ? 1.0 : std::strtod(components.c_str(), nullptr);
+      if (!(count >= 1)) // a negative count aborted VTK
         throw InputError(file + ": not a readable VTU particle file (an array of " +
-                         components.substr(0, 20) + " components is more than the file can hold)");
+                         echoed(components.substr(0, 20)) + " components)");
+      if (count * largest_count > 1032.0 * double(text.size()) + 1000.0)
+        throw InputError(file + ": not a readable VTU particle file (an array of " +
+                         echoed(components.substr(0, 20)) +
+                         " components is more than the file can hold)");
     }
-  // Every offset is a number, in digits (VTK reads "-inf" as one and crashes), within the file.
+  // Every offset is a number, in digits (VTK reads "-inf" as one and crashes), within the
+  // file, and larger than the one before: arrays whose data overlap crashed VTK (a string
+  // array read from another array's bytes).
+  std::vector<std::uint64_t> offsets;
   for (auto at = text.find("offset=\""); at < head_end; at = text.find("offset=\"", at + 1)) {
     std::size_t digit = at + 8;
     while (digit < head_end && std::strchr(" \t\n\r", text[digit]) != nullptr)
@@ -292,9 +299,13 @@ static void check_appended_headers(const std::string& file) {
     if (end == digit || end >= head_end || text[end] != '"' || end - digit > 19)
       throw InputError(file +
                        ": not a readable VTU particle file (an array's offset is not a number)");
-    if (std::strtoull(text.c_str() + digit, nullptr, 10) > text.size())
+    offsets.push_back(std::strtoull(text.c_str() + digit, nullptr, 10));
+    if (offsets.back() > text.size())
       throw InputError(file + ": not a readable VTU particle file (truncated: an array's data "
                               "lies past the end of the file)");
+    if (offsets.size() > 1 && offsets.back() <= offsets[offsets.size() - 2])
+      throw InputError(file + ": not a readable VTU particle file (two arrays' data overlap: "
+                              "their offsets do not increase)");
   }
   if (attribute("compressor").empty()) return; // not compressed: VTK reads it as it is
   if (marker == std::string::npos || text.find("format=\"binary\"") < head_end)
@@ -325,10 +336,11 @@ static void check_appended_headers(const std::string& file) {
   const auto corrupt = [&] {
     throw InputError(file + ": not a readable VTU particle file (a data block's size is corrupt)");
   };
-  for (std::size_t at = text.find("offset=\""); at != std::string::npos && at < marker;
-       at = text.find("offset=\"", at + 1)) {
-    const std::uint64_t offset = std::strtoull(text.c_str() + at + 8, nullptr, 10);
+  for (std::size_t k = 0; k < offsets.size(); ++k) {
+    const std::uint64_t offset = offsets[k];
     if (offset > size - base) corrupt();
+    // Where this array's data must end: the next array's start, or the file's end.
+    const std::uint64_t data_end = k + 1 < offsets.size() ? base + offsets[k + 1] : size;
     const std::size_t header = base + static_cast<std::size_t>(offset);
     const std::uint64_t blocks = word(header), block_size = word(header + w),
                         last_size = word(header + 2 * w);
@@ -352,7 +364,8 @@ static void check_appended_headers(const std::string& file) {
     // holds everything; last_size is the last block's (0: full).
     const std::uint64_t expanded = 1032 * largest + 64;
     if (compressed_total > size || (blocks > 1 && block_size > expanded) ||
-        (last_size > 0 ? last_size : block_size) > expanded)
+        (last_size > 0 ? last_size : block_size) > expanded ||
+        header + 3 * w + w * blocks + compressed_total > data_end)
       corrupt();
   }
 }
