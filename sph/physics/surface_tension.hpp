@@ -33,20 +33,20 @@ struct SurfaceTensionTerm {
   const materials::TemperatureProperty* sigma_of_temperature = nullptr;
 };
 
-// Phi_i from i's colour gradient for each term (grad[t], where the term applies to i: bit t
-// of `terms`): 5.62-5.63 summed over the terms, and whether any gradient is large enough to
+// Phi_i from i's colour gradient for each term (grad[t Dim + d], where the term applies to i:
+// applies(t)): 5.62-5.63 summed over the terms, and whether any gradient is large enough to
 // be an interface.
-template <int Dim, class Real>
+template <int Dim, class Real, class Applies>
 void set_surface_stress(ParticleState<Dim, Real>& s, std::uint32_t i,
-                        const std::vector<SurfaceTensionTerm>& pairs, unsigned terms,
-                        const double (*grad)[Dim], double tiny, double d_inv) {
+                        const std::vector<SurfaceTensionTerm>& pairs, Applies&& applies,
+                        const double* grad, double tiny, double d_inv) {
   double phi[Dim * Dim] = {};
   bool stressed = false;
   for (std::size_t t = 0; t < pairs.size(); ++t) {
-    if (!(terms >> t & 1u)) continue;
+    if (!applies(t)) continue;
     double norm2 = 0.0;
     for (int d = 0; d < Dim; ++d)
-      norm2 += grad[t][d] * grad[t][d];
+      norm2 += grad[t * Dim + d] * grad[t * Dim + d];
     const double norm = std::sqrt(norm2);
     if (norm < tiny) continue;
     stressed = true;
@@ -57,7 +57,7 @@ void set_surface_stress(ParticleState<Dim, Real>& s, std::uint32_t i,
     for (int a = 0; a < Dim; ++a)
       for (int b = 0; b < Dim; ++b)
         phi[a * Dim + b] +=
-            sigma / norm * ((a == b ? norm2 * d_inv : 0.0) - grad[t][a] * grad[t][b]);
+            sigma / norm * ((a == b ? norm2 * d_inv : 0.0) - grad[t * Dim + a] * grad[t * Dim + b]);
   }
   for (int k = 0; k < Dim * Dim; ++k)
     s.surface_stress[k][i] = phi[k];
@@ -158,7 +158,10 @@ void compute_surface_stress_pair_once(ParticleState<Dim, Real>& s, const CellLis
     for (std::size_t t = 0; t < n_terms; ++t)
       for (int d = 0; d < Dim; ++d)
         grad[t][d] = gradients[(i * n_terms + t) * Dim + d];
-    set_surface_stress(s, static_cast<std::uint32_t>(i), pairs, terms_of[i], grad, tiny, d_inv);
+    const unsigned terms = terms_of[i];
+    set_surface_stress(
+        s, static_cast<std::uint32_t>(i), pairs, [&](std::size_t t) { return terms >> t & 1u; },
+        &grad[0][0], tiny, d_inv);
   }
 }
 
@@ -191,9 +194,13 @@ void compute_surface_stress(ParticleState<Dim, Real>& s, const CellList<Dim>& ce
   for_each_particle_where<Dim>(
       cells, s, support2, meets,
       [&](std::uint32_t i, const auto& neighbours) {
-        double phi[Dim * Dim] = {};
-        bool stressed = false;
-        for (const auto& pair : pairs) {
+        // (Each thread's own scratch: this body runs on every thread of the loop.)
+        thread_local std::vector<double> grads;
+        thread_local std::vector<std::uint8_t> applies;
+        grads.assign(pairs.size() * Dim, 0.0);
+        applies.assign(pairs.size(), 0);
+        for (std::size_t t = 0; t < pairs.size(); ++t) {
+          const auto& pair = pairs[t];
           const int pi = s.phase[i];
           if (pi != pair.phase_a && pi != pair.phase_b) continue;
           const int other = pi == pair.phase_a ? pair.phase_b : pair.phase_a;
@@ -202,9 +209,10 @@ void compute_surface_stress(ParticleState<Dim, Real>& s, const CellList<Dim>& ce
           // inside a phase into stress (sum (V_i^2 + V_j^2) grad W is not exactly zero).
           if (!neighbours.any_candidate([&](std::uint32_t j) { return s.phase[j] == other; }))
             continue;
+          applies[t] = 1;
           const double colour_i = pi == pair.phase_b ? 1.0 : 0.0;
           const double rho_i = s.rho[i], V_i = s.mass[i] / rho_i;
-          double grad[Dim] = {};
+          double* grad = grads.data() + t * Dim;
           neighbours.for_each([&](std::uint32_t j, const Real* dx, Real r2) {
             const int pj = s.phase[j];
             if (pj != pair.phase_a && pj != pair.phase_b) return;
@@ -216,23 +224,9 @@ void compute_surface_stress(ParticleState<Dim, Real>& s, const CellList<Dim>& ce
             for (int d = 0; d < Dim; ++d)
               grad[d] += f * dx[d];
           });
-          double norm2 = 0.0;
-          for (int d = 0; d < Dim; ++d)
-            norm2 += grad[d] * grad[d];
-          const double norm = std::sqrt(norm2);
-          if (norm < tiny) continue;
-          stressed = true;
-          const double sigma = pair.sigma_of_temperature
-                                   ? pair.sigma_of_temperature->at(double(s.temperature[i]))
-                                   : pair.sigma;
-          for (int a = 0; a < Dim; ++a)
-            for (int b = 0; b < Dim; ++b)
-              phi[a * Dim + b] +=
-                  sigma / norm * ((a == b ? norm2 * d_inv : 0.0) - grad[a] * grad[b]);
         }
-        for (int k = 0; k < Dim * Dim; ++k)
-          s.surface_stress[k][i] = phi[k];
-        s.on_interface[i] = stressed ? 1 : 0;
+        set_surface_stress(
+            s, i, pairs, [&](std::size_t t) { return applies[t] != 0; }, grads.data(), tiny, d_inv);
       },
       unstressed);
 }
