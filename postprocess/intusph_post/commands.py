@@ -628,9 +628,6 @@ def expansion(run, bin_dir=None, no_analytic=False, output=None):
     sizes over time and the layer at four times. `bin_dir` holds intusph-analytic (default:
     this toolkit's). Writes expansion.csv, expansion.png and expansion_snapshots.png; returns
     the rows as dicts (the CSV's columns)."""
-    """A bubble-gas run's expansion (diagnostics.csv, bubbles.csv) against intusph-analytic's
-    cells on the same inputs: the run's heating rate, nuclei, melt tables, density, molar mass
-    and sigma, its dimension, both shell factors."""
     import subprocess
     import tempfile
     from .runs import load_yaml
