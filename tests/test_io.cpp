@@ -12,8 +12,10 @@
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 using namespace intusph;
 namespace fs = std::filesystem;
@@ -138,51 +140,54 @@ TEST_CASE("Inputs the fuzzers found are refused with one line (tests/fuzz/regres
                     ContainsSubstring("case_yaml_stray_comma.yaml:1: YAML syntax error"));
   // The same in a params.yaml (found by the params_yaml fuzzer).
   CHECK_THROWS_AS(read_params((dir / "params_yaml_stray_comma.yaml").string()), InputError);
-  // A VTU whose compression header declares a block of petabytes (was std::bad_alloc).
-  CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_corrupt_block_size.vtu").string(), 2), InputError);
-  // And one declaring 6.6 TB, refused from its header before VTK allocates anything.
-  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_out_of_memory_block.vtu").string(), 2),
-                    ContainsSubstring("a data block's size is corrupt"));
-  // One whose header the pre-check does not parse as ours: VTK's bad_alloc becomes one line.
-  CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_huge_compressed_block.vtu").string(), 2),
-                  InputError);
-  // A compression header whose block size is 0 (VTK divides by it: SIGFPE, before the check).
-  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_zero_block_size.vtu").string(), 2),
-                    ContainsSubstring("a data block's size is corrupt"));
-  // An array header declaring no blocks but a block size of exabytes (VTK allocates it).
-  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_empty_array_huge_block.vtu").string(), 2),
-                    ContainsSubstring("a data block's size is corrupt"));
-  // An array header declaring no blocks but a last block of 156 bytes (VTK reads block 0
-  // from a null buffer: SIGSEGV; found by the vtu fuzzer).
-  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_no_blocks_but_data.vtu").string(), 2),
-                    ContainsSubstring("a data block's size is corrupt"));
-  // A byte before the appended data's '_' (VTK then reads every header one byte off).
-  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_appended_data_misaligned.vtu").string(), 2),
-                    ContainsSubstring("does not start with '_'"));
-  // A damaged piece on which VTK 9.1 leaks an array (suppressed in tests/fuzz/lsan.supp).
-  CHECK_THROWS_AS(read_particles_vtu((dir / "vtu_vtk_leak_damaged_piece.vtu").string(), 2),
-                  InputError);
-  // Found by the PVTU/merge fuzzer (tests/fuzz/merge_fuzz.py) in pieces of a distributed run,
-  // which carry field data: each crashed or hung intusph-sph's reader too.
-  // A field-data array of -2^31 tuples (SIGSEGV in VTK).
-  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_negative_tuple_count.vtu").string(), 2),
-                    ContainsSubstring("NumberOfTuples is negative"));
-  // An array at offset "-inf" (SIGSEGV in VTK).
-  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_offset_minus_inf.vtu").string(), 2),
-                    ContainsSubstring("an array's offset is not a number"));
-  // A field-data array of type "Float0" (SIGSEGV in VTK).
-  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_field_data_unknown_type.vtu").string(), 2),
-                    ContainsSubstring("an array of unknown type 'Float0'"));
-  // An array of -1 components (VTK aborted; found by the merge fuzzer's 10-minute run).
-  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_negative_components.vtu").string(), 2),
-                    ContainsSubstring("an array of -1 components"));
-  // The string array's offset moved onto the array before it (VTK read a string array
-  // from a double's bytes: SIGSEGV; found by the same run).
-  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_overlapping_arrays.vtu").string(), 2),
-                    ContainsSubstring("two arrays' data overlap"));
-  // An array of 2^31 - 1 components (VTK hung allocating them).
-  CHECK_THROWS_WITH(read_particles_vtu((dir / "vtu_components_beyond_file.vtu").string(), 2),
-                    ContainsSubstring("2147483647 components is more than the file can hold"));
+  // Every damaged VTU the fuzzers found (each once a crash, hang or runaway allocation in
+  // VTK), with the cause its one line names ("" where VTK's own message is the cause). Every
+  // vtu_* file of the folder must be listed.
+  struct Damaged {
+    const char* file;
+    const char* cause;
+  };
+  const Damaged damaged[] = {
+      // A compression header declaring a block of petabytes (was std::bad_alloc).
+      {"vtu_corrupt_block_size.vtu", ""},
+      // One declaring 6.6 TB, refused from its header before VTK allocates anything.
+      {"vtu_out_of_memory_block.vtu", "a data block's size is corrupt"},
+      // One whose header the pre-check does not parse as ours: VTK's bad_alloc, one line.
+      {"vtu_huge_compressed_block.vtu", ""},
+      // A block size of 0 (VTK divides by it: SIGFPE).
+      {"vtu_zero_block_size.vtu", "a data block's size is corrupt"},
+      // No blocks but a block size of exabytes (VTK allocates it).
+      {"vtu_empty_array_huge_block.vtu", "a data block's size is corrupt"},
+      // No blocks but a last block of 156 bytes (VTK reads block 0 from a null buffer).
+      {"vtu_no_blocks_but_data.vtu", "a data block's size is corrupt"},
+      // A byte before the appended data's '_' (VTK reads every header one byte off).
+      {"vtu_appended_data_misaligned.vtu", "does not start with '_'"},
+      // A damaged piece on which VTK 9.1 leaks an array (suppressed in tests/fuzz/lsan.supp).
+      {"vtu_vtk_leak_damaged_piece.vtu", ""},
+      // Found by the PVTU/merge fuzzer (tests/fuzz/merge_fuzz.py) in pieces of a distributed
+      // run, which carry field data; each crashed or hung intusph-sph's reader too:
+      {"vtu_negative_tuple_count.vtu", "NumberOfTuples is negative"},           // SIGSEGV
+      {"vtu_offset_minus_inf.vtu", "an array's offset is not a number"},        // SIGSEGV
+      {"vtu_field_data_unknown_type.vtu", "an array of unknown type 'Float0'"}, // SIGSEGV
+      {"vtu_negative_components.vtu", "an array of -1 components"},             // SIGABRT
+      // A string array read from a double's bytes (SIGSEGV).
+      {"vtu_overlapping_arrays.vtu", "two arrays' data overlap"},
+      // VTK hung allocating 2^31 - 1 components.
+      {"vtu_components_beyond_file.vtu", "2147483647 components is more than the file can hold"},
+  };
+  for (const auto& [file, cause] : damaged) {
+    INFO(file);
+    CHECK_THROWS_WITH(read_particles_vtu((dir / file).string(), 2),
+                      ContainsSubstring(std::string(file) + ": not a readable VTU particle file") &&
+                          ContainsSubstring(cause));
+  }
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("vtu_", 0) != 0) continue;
+    INFO(name << " is not in the list above");
+    CHECK(std::any_of(std::begin(damaged), std::end(damaged),
+                      [&](const Damaged& d) { return name == d.file; }));
+  }
 }
 
 TEST_CASE("The checkpoint fuzzer's seed is a valid checkpoint, and one flipped byte is refused",

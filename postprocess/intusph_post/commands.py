@@ -1,6 +1,5 @@
 """The subcommands: each reads the run (runs), computes (metrics), writes its CSV, draws its
 figure (plots) and prints its numbers. No figure code lives here."""
-import csv
 import glob
 import math
 import os

@@ -65,9 +65,6 @@ def snapshots(run):
     return found
 
 
-_INF = float("inf")
-
-
 def _find(data, sub, start=0):
     """bytes.find with C++'s npos for 'not found' (an index past every other)."""
     at = data.find(sub, start)

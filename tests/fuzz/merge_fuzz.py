@@ -191,7 +191,7 @@ def run_child(run, work):
     return "exit", os.WEXITSTATUS(status), text
 
 
-def check_success(run, before):
+def check_success(run):
     """A successful merge: every snapshot holds its pieces' particles, in id order."""
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
@@ -262,7 +262,7 @@ def main():
         elif status == 0:
             if lines:
                 problems.append("exit 0 with text on stderr")
-            problems += check_success(run, before)
+            problems += check_success(run)
         else:
             if len(lines) != 1 or not lines[0].startswith("intusph-post: error: "):
                 problems.append(f"{len(lines)} stderr lines, not one of the tool's own")
