@@ -164,6 +164,44 @@ TEST_CASE("Bubble gas: the census's volume of a void at rest is its lattice area
   }
 }
 
+TEST_CASE("Bubble gas: a film thinner than bubble_gas.film_rupture joins the voids either side",
+          "[coating][quick]") {
+  // The coarse coating (dx 50 um, nuclei 80 um on a 333 um lattice, rows at z = 0.17, 0.50
+  // and 0.83 mm): the melt above the top row is 2 particle rows thick (0.90 to 1 mm), the films
+  // between neighbours 3 rows. The census measures a film to within about one node step
+  // (dx / 2), so each threshold sits half a spacing from the films it must or must not break.
+  const auto dir = test_support::temp_dir("coating_rupture");
+  struct Expect {
+    const char* rupture;
+    std::size_t bubbles;
+  };
+  for (const Expect& e : {Expect{"0", 18}, Expect{"1.5", 18}, Expect{"2.5", 12}, Expect{"5", 0}}) {
+    const fs::path run = dir / e.rupture;
+    const auto r = generate_and_run(case_file("coating_expansion_2d"), run,
+                                    "--set spacing=5e-5 --set coating.nucleation.radius=8e-5 "
+                                    "--set bubble_gas.film_rupture=" +
+                                        std::string(e.rupture),
+                                    "--steps 1 --no-vtu");
+    INFO("film_rupture " << e.rupture << "\n" << r.output);
+    REQUIRE(r.status == 0);
+    const auto b = read_columns(run / "bubbles.csv");
+    std::size_t at_start = 0;
+    double highest = 0;
+    if (b.count("time_s"))
+      for (std::size_t k = 0; k < b.at("time_s").size(); ++k)
+        if (std::stod(b.at("time_s")[k]) == 0) {
+          ++at_start;
+          highest = std::max(highest, std::stod(b.at("centroid_z_m")[k]));
+        }
+    CHECK(at_start == e.bubbles);
+    // At 2.5 dx the top row has opened to the atmosphere: the bubbles left are the lower two.
+    if (e.bubbles == 12) CHECK(highest < 6e-4);
+    const auto d = read_columns(run / "diagnostics.csv");
+    for (const auto& error : d.at("gas_balance_error"))
+      CHECK(std::fabs(std::stod(error)) < 1e-12);
+  }
+}
+
 TEST_CASE("Coating bad input: one line, exit 2, nothing written", "[coating][bad-input][quick]") {
   const auto dir = test_support::temp_dir("coating_bad");
   const fs::path tga = dir / "falling.csv";

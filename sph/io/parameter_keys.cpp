@@ -451,6 +451,9 @@ std::vector<SchemaKey> build_schema() {
   s.push_back(real("bubble_gas.background_factor", B, 0, "-", closed(0, 10), 0.0,
       "> 0: the melt's EoS background pressure follows this times the largest bubble gauge pressure (never lowered), so that the melt's tension round the bubbles stays within it; 0: fixed",
       [](Params& p) -> double& { return p.bubble_gas.background_factor; }));
+  s.push_back(real("bubble_gas.film_rupture", B, 0, "dx", closed(0, 10), 0.0,
+      "> 0: a melt film thinner than this many spacings has ruptured: the voids either side are one bubble (coalescence), or the bubble under it joins the atmosphere (burst, its gas vented); 0: films never rupture",
+      [](Params& p) -> double& { return p.bubble_gas.film_rupture; }));
   s.push_back(structured("coating", C, 0, "-", "a melt layer with nucleation sites on the z- wall: {dft, phase, nucleation: {density, radius, placement, seed}}"));
   s.push_back(structured("coating.dft", C, 0, "m", "dry film thickness: the layer's height above the substrate (at least 4 spacings)"));
   s.push_back(structured("coating.phase", C, 0, "-", "the melt's phase"));

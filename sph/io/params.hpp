@@ -248,6 +248,7 @@ struct Params {
     double volume_step = 0.05;          // largest relative bubble-volume change per step
     bool partial_ghosts = true;         // ghosts of density 1 - C (else whole void nodes)
     double background_factor = 0.0;     // > 0: the melt's background pressure follows f P_max
+    double film_rupture = 0.0;          // dx: films thinner than this join their voids; 0: never
   } bubble_gas;
 
   // Derived, written for the reader's convenience and checked on load.

@@ -14,6 +14,8 @@
 //      particles, dx/2 beyond the last centres), labelled into connected components through
 //      their faces (periodic axes wrap). Components reaching the grid's top row are the
 //      atmosphere; those smaller than bubble_gas.min_volume dx^D are taken as melt;
+//   2b. with bubble_gas.film_rupture w > 0, a melt film thinner than w dx has ruptured: the voids
+//      on either side are one component (a bubble under such a film to the atmosphere bursts);
 //   3. each component is matched to the previous census's bubbles through the nodes they share:
 //      one bubble, the same bubble; several, a coalescence (masses summed); a bubble whose nodes
 //      are now the atmosphere's has burst (its gas vented); a component matching none is a void
@@ -486,33 +488,150 @@ private:
         }
       }
     }
+    // Each raw component's centroid in its own unwrapped frame.
+    std::vector<std::array<double, Dim>> own_centroid(static_cast<std::size_t>(components));
+    for (std::int32_t id = 0; id < components; ++id) {
+      auto& c = own_centroid[static_cast<std::size_t>(id)];
+      c.fill(0.0);
+      const auto& m = members[static_cast<std::size_t>(id)];
+      for (std::size_t node : m)
+        for (int d = 0; d < Dim; ++d)
+          c[d] += unwrapped[node][d] / double(m.size());
+    }
+    // Step 2b: ruptured films. Voids on either side of a film thinner than
+    // bubble_gas.film_rupture dx are one component (root: the smallest raw id).
+    std::vector<std::int32_t> root(static_cast<std::size_t>(components));
+    for (std::int32_t id = 0; id < components; ++id)
+      root[static_cast<std::size_t>(id)] = id;
+    if (opt_.film_rupture > 0) join_across_thin_films(raw, root);
     const double min_nodes = opt_.min_volume * std::pow(dx_, Dim) / node_volume_;
     std::int32_t next_label = 1;
     for (std::int32_t id = 0; id < components; ++id) {
-      const auto& m = members[static_cast<std::size_t>(id)];
+      if (root[static_cast<std::size_t>(id)] != id) continue;
+      std::size_t count = 0;
+      bool top = false;
+      std::array<double, Dim> sum{};
+      const auto& reference = own_centroid[static_cast<std::size_t>(id)];
+      for (std::int32_t part = id; part < components; ++part) {
+        if (root[static_cast<std::size_t>(part)] != id) continue;
+        const auto& m = members[static_cast<std::size_t>(part)];
+        count += m.size();
+        top = top || reaches_top[static_cast<std::size_t>(part)];
+        for (int d = 0; d < Dim; ++d) {
+          // A part's frame may be a period away from the root's: the nearest image.
+          double c = own_centroid[static_cast<std::size_t>(part)][d];
+          if (periodic_[d] && d < Dim - 1) {
+            const double length = step_[d] * double(n_[d]);
+            c -= length * std::round((c - reference[d]) / length);
+          }
+          sum[d] += c * double(m.size());
+        }
+      }
       std::int32_t l = -1;
-      if (reaches_top[static_cast<std::size_t>(id)]) {
+      if (top) {
         l = 0;
-      } else if (double(m.size()) >= min_nodes) {
+      } else if (double(count) >= min_nodes) {
         l = next_label++;
         std::array<double, 3> centroid{0, 0, 0};
-        for (std::size_t node : m)
-          for (int d = 0; d < Dim; ++d)
-            centroid[static_cast<std::size_t>(d)] += unwrapped[node][d];
         for (int d = 0; d < Dim; ++d) {
           double& c = centroid[static_cast<std::size_t>(d)];
-          c /= double(m.size());
+          c = sum[d] / double(count);
           if (periodic_[d] && d < Dim - 1) {
             const double length = step_[d] * double(n_[d]);
             c = origin_[d] + std::fmod(std::fmod(c - origin_[d], length) + length, length);
           }
         }
-        component_nodes_.push_back(m.size());
+        component_nodes_.push_back(count);
         component_centroid_.push_back(centroid);
       }
-      for (std::size_t node : m)
-        label_[node] = l;
+      for (std::int32_t part = id; part < components; ++part)
+        if (root[static_cast<std::size_t>(part)] == id)
+          for (std::size_t node : members[static_cast<std::size_t>(part)])
+            label_[node] = l;
     }
+  }
+
+  // The displacement (m) from a node to its k-th face neighbour, as neighbours_of lists them.
+  std::array<double, Dim> step_to(std::size_t node, std::size_t next, int axis, int sign) const {
+    const auto c = coords_of(node), e = coords_of(next);
+    std::array<double, Dim> v{};
+    for (int d = 0; d < Dim; ++d)
+      v[d] = (double(e[d]) - double(c[d])) * step_[d];
+    if (axis >= 0) v[axis] = sign * step_[axis]; // across a periodic seam: one step
+    return v;
+  }
+
+  // Step 2b. A film's thickness, measured across it: the distance between the nearest void
+  // nodes on its two sides, less one node step (each interface, the colour's 1/2 level, lies
+  // about half a step from its last void node). Found by a breadth-first sweep from every void
+  // node that carries the displacement to its source node, so the distance is Euclidean, not
+  // counted in steps; where two sweeps of different components meet, the film between them is
+  // measured. Thinner than bubble_gas.film_rupture dx: the two components are joined. The
+  // sweep visits nodes in index order and joins roots to the smaller id: deterministic.
+  void join_across_thin_films(const std::vector<std::int32_t>& raw,
+                              std::vector<std::int32_t>& root) const {
+    const double film = opt_.film_rupture * dx_;
+    double smallest_step = step_[0];
+    for (int d = 1; d < Dim; ++d)
+      smallest_step = std::min(smallest_step, step_[d]);
+    // Far enough in face steps to reach half of any film that can rupture, in any direction.
+    const long depth =
+        static_cast<long>(std::ceil(std::sqrt(double(Dim)) * (0.5 * film / smallest_step + 1.0))) +
+        1;
+    const std::size_t nodes = raw.size();
+    std::vector<std::int32_t> source(nodes, -1);
+    std::vector<long> distance(nodes, -1);
+    std::vector<std::array<double, Dim>> from(nodes); // displacement from the source void node
+    std::vector<std::size_t> queue;
+    for (std::size_t k = 0; k < nodes; ++k)
+      if (raw[k] >= 0) {
+        source[k] = raw[k], distance[k] = 0, from[k].fill(0.0);
+        queue.push_back(k);
+      }
+    std::array<std::size_t, 2 * Dim> next{};
+    std::array<int, 2 * Dim> axis{}, sign{};
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::size_t node = queue[head];
+      if (distance[node] >= depth) continue;
+      const int count = neighbours_of(node, next, &axis, &sign);
+      for (int k = 0; k < count; ++k) {
+        const std::size_t e = next[static_cast<std::size_t>(k)];
+        if (distance[e] >= 0) continue;
+        const auto v =
+            step_to(node, e, axis[static_cast<std::size_t>(k)], sign[static_cast<std::size_t>(k)]);
+        distance[e] = distance[node] + 1;
+        source[e] = source[node];
+        for (int d = 0; d < Dim; ++d)
+          from[e][d] = from[node][d] + v[d];
+        queue.push_back(e);
+      }
+    }
+    auto find = [&](std::int32_t a) {
+      while (root[static_cast<std::size_t>(a)] != a)
+        a = root[static_cast<std::size_t>(a)];
+      return a;
+    };
+    const double mean_step = std::pow(node_volume_, 1.0 / Dim);
+    for (std::size_t node = 0; node < nodes; ++node) {
+      if (source[node] < 0) continue;
+      const int count = neighbours_of(node, next, &axis, &sign);
+      for (int k = 0; k < count; ++k) {
+        const std::size_t e = next[static_cast<std::size_t>(k)];
+        if (source[e] < 0 || source[e] == source[node]) continue;
+        const auto v =
+            step_to(node, e, axis[static_cast<std::size_t>(k)], sign[static_cast<std::size_t>(k)]);
+        double across = 0; // from node's source void node to e's
+        for (int d = 0; d < Dim; ++d) {
+          const double c = from[node][d] + v[d] - from[e][d];
+          across += c * c;
+        }
+        if (std::sqrt(across) - mean_step >= film) continue;
+        const std::int32_t a = find(source[node]), b = find(source[e]);
+        if (a != b) root[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+      }
+    }
+    for (std::size_t id = 0; id < root.size(); ++id)
+      root[id] = find(static_cast<std::int32_t>(id));
   }
 
   // Step 3: the components against the previous census's bubbles (owner_: bubble ids by node).
