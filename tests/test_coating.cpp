@@ -202,6 +202,36 @@ TEST_CASE("Bubble gas: a film thinner than bubble_gas.film_rupture joins the voi
   }
 }
 
+TEST_CASE("Bubble gas: a ruptured film does not heal", "[coating][physics]") {
+  // The coarse coating held at 300 C for 100 s, with the shipped film_rupture (2 dx): the top
+  // row bursts through its thinning cap (about 50 s), then neighbours coalesce (84 s on). A
+  // film left near the threshold must not close again: no bubble splits, no void reopens, and
+  // the gas vented and pooled balances to round-off.
+  const auto dir = test_support::temp_dir("coating_heal");
+  const fs::path run = dir / "hot";
+  const auto r =
+      generate_and_run(case_file("coating_expansion_2d"), run,
+                       "--set spacing=5e-5 --set coating.nucleation.radius=8e-5 --set time.end=100 "
+                       "--set time.output_interval=50 --set thermal.initial_temperature=300 "
+                       "--set thermal.walls.start=300 --set thermal.quasi_steady.top.start=300",
+                       "--no-vtu");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  std::map<std::string, int> count;
+  const auto events = read_columns(run / "bubble_events.csv");
+  for (const auto& e : events.at("event"))
+    ++count[e];
+  CHECK(count["nucleated"] == 18);
+  CHECK(count["burst"] >= 1);
+  CHECK(count["coalescence"] >= 1);
+  CHECK(count["split"] == 0);
+  CHECK(count["opened"] == 0);
+  const auto d = read_columns(run / "diagnostics.csv");
+  CHECK(last_number(d.at("gas_vented_kg")) > 0);
+  for (const auto& e : d.at("gas_balance_error"))
+    CHECK(std::fabs(std::stod(e)) < 1e-12);
+}
+
 TEST_CASE("Coating bad input: one line, exit 2, nothing written", "[coating][bad-input][quick]") {
   const auto dir = test_support::temp_dir("coating_bad");
   const fs::path tga = dir / "falling.csv";

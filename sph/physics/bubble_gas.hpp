@@ -503,7 +503,10 @@ private:
     std::vector<std::int32_t> root(static_cast<std::size_t>(components));
     for (std::int32_t id = 0; id < components; ++id)
       root[static_cast<std::size_t>(id)] = id;
-    if (opt_.film_rupture > 0) join_across_thin_films(raw, root);
+    if (opt_.film_rupture > 0) {
+      join_across_thin_films(raw, root);
+      keep_ruptured(raw, root, members, reaches_top);
+    }
     const double min_nodes = opt_.min_volume * std::pow(dx_, Dim) / node_volume_;
     std::int32_t next_label = 1;
     for (std::int32_t id = 0; id < components; ++id) {
@@ -561,6 +564,47 @@ private:
     return v;
   }
 
+  // Union-find over components: a set's root is its smallest id, so joins in a fixed order give
+  // the same sets and roots on any run.
+  static std::int32_t root_of(const std::vector<std::int32_t>& root, std::int32_t a) {
+    while (root[static_cast<std::size_t>(a)] != a)
+      a = root[static_cast<std::size_t>(a)];
+    return a;
+  }
+  static void join(std::vector<std::int32_t>& root, std::int32_t a, std::int32_t b) {
+    a = root_of(root, a), b = root_of(root, b);
+    if (a != b) root[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+  }
+  static void flatten(std::vector<std::int32_t>& root) {
+    for (std::size_t id = 0; id < root.size(); ++id)
+      root[id] = root_of(root, static_cast<std::int32_t>(id));
+  }
+
+  // Step 2b, continued. A ruptured film does not heal: without it, a film near the threshold
+  // ruptures and closes census after census, and each time its bubbles' gas is pooled and
+  // shared out again (in a viscous melt a torn film barely retracts, so its remnant stays near
+  // the threshold). Voids that share a bubble of the previous census stay one bubble, so with
+  // film rupture on a bubble never splits; a void most of whose nodes were the atmosphere's
+  // stays open to it.
+  void keep_ruptured(const std::vector<std::int32_t>& raw, std::vector<std::int32_t>& root,
+                     const std::vector<std::vector<std::size_t>>& members,
+                     std::vector<bool>& reaches_top) const {
+    std::map<std::int64_t, std::int32_t> first_part; // previous bubble -> a void it overlaps
+    for (std::size_t k = 0; k < raw.size() && k < owner_.size(); ++k) {
+      if (raw[k] < 0 || owner_[k] <= 0) continue;
+      const auto [it, inserted] = first_part.emplace(owner_[k], raw[k]);
+      if (inserted) continue;
+      join(root, it->second, raw[k]);
+    }
+    flatten(root);
+    for (std::size_t id = 0; id < members.size(); ++id) {
+      std::size_t was_atmosphere = 0;
+      for (std::size_t node : members[id])
+        was_atmosphere += node < owner_.size() && owner_[node] == 0;
+      if (2 * was_atmosphere > members[id].size()) reaches_top[id] = true;
+    }
+  }
+
   // Step 2b. A film's thickness, measured across it: the distance between the nearest void
   // nodes on its two sides, less one node step (each interface, the colour's 1/2 level, lies
   // about half a step from its last void node). Found by a breadth-first sweep from every void
@@ -606,11 +650,6 @@ private:
         queue.push_back(e);
       }
     }
-    auto find = [&](std::int32_t a) {
-      while (root[static_cast<std::size_t>(a)] != a)
-        a = root[static_cast<std::size_t>(a)];
-      return a;
-    };
     const double mean_step = std::pow(node_volume_, 1.0 / Dim);
     for (std::size_t node = 0; node < nodes; ++node) {
       if (source[node] < 0) continue;
@@ -626,12 +665,10 @@ private:
           across += c * c;
         }
         if (std::sqrt(across) - mean_step >= film) continue;
-        const std::int32_t a = find(source[node]), b = find(source[e]);
-        if (a != b) root[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+        join(root, source[node], source[e]);
       }
     }
-    for (std::size_t id = 0; id < root.size(); ++id)
-      root[id] = find(static_cast<std::int32_t>(id));
+    flatten(root);
   }
 
   // Step 3: the components against the previous census's bubbles (owner_: bubble ids by node).
