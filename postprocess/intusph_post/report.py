@@ -72,16 +72,31 @@ def coating_rows(bindir, cases, runs, out, quick, solver):
                  f"{100 * worst:.1f} %", worst < 0.10, "-"))
     if quick:
         return rows
-    # 6b: the shipped layer against the cells on its own inputs.
-    layer = _variant_run(bindir, cases, runs, "coating_expansion_2d", "coating_layer", [], *solver)
-    series, post = _expansion_at(layer, bindir, out)
+    # 6b and full expansion, from one run: the shipped layer heated on towards 600 C (2,700 s
+    # at 10 C/min from 150 C), until it breaks down (breakdown_checks.speed: the melt torn) or
+    # reaches the report's cap of 20,000 steps (the layer takes about 10,400 to 260 C).
+    run = os.path.join(runs, "coating_layer_600C")
+    _tool(bindir, "intusph-gen", os.path.join(cases, "coating_expansion_2d", "case.yaml"), "--set", "time.end=2700",
+          "-o", run)
+    status, _ = _tool_status(bindir, "intusph-sph", run, "--quiet", "--steps", "20000", *solver)
+    diag = Table(os.path.join(run, "diagnostics.csv"))
+    reached, T_reached = float(diag["time"][-1]), float(diag["T_max"][-1])
+    series, post = _expansion_at(run, bindir, out)
     worst = max(abs(float(r["expansion_ratio"]) / float(r["analytic_printed"]) - 1) for r in series)
-    last = series[-1]
-    rows.append(("Coating: the layer at 10 C/min, 150-235 C (cases/coating_expansion_2d)", "3.8, 4.1",
+    last = min(series, key=lambda r: abs(float(r["time_s"]) - 510.0))  # 235 C, for 6d
+    rows.append(("Coating: the layer at 10 C/min from 150 C (cases/coating_expansion_2d, heated on)", "3.8, 4.1",
                  "E(t) within 25 % of the analytic cells on the same inputs (printed, the default)",
-                 f"{100 * worst:.1f} % (E {float(last['expansion_ratio']):.2f} against {float(last['analytic_printed']):.2f}"
-                 f" printed, {float(last['analytic_reciprocal']):.2f} reciprocal, at 235 C)", worst < 0.25,
+                 f"{100 * worst:.1f} % at worst to {T_reached:.0f} C (E {float(series[-1]['expansion_ratio']):.2f} "
+                 f"against {float(series[-1]['analytic_printed']):.2f} printed, "
+                 f"{float(series[-1]['analytic_reciprocal']):.2f} reciprocal)", worst < 0.25,
                  os.path.relpath(os.path.join(post, "expansion.png"), out)))
+    how = {0: "stopped by the report's 20,000-step cap", 3: "broke down"}.get(status, f"exit {status}")
+    ok = status == 0 and T_reached >= 600.0
+    rows.append(("Coating: the layer at 10 C/min heated to full expansion (600 C)", "3.8, 4.1",
+                 "reaches 600 C, E beside the analytic model's",
+                 f"reached 600 C, E {float(diag['expansion_ratio'][-1]):.2f}" if ok else
+                 f"{how} at {T_reached:.1f} C (t = {reached:.1f} s, E {float(diag['expansion_ratio'][-1]):.2f}), "
+                 f"the step fallen to {float(diag['dt'][-1]):.1e} s ({diag['dt_limit'][-1]} limit)", ok, "-"))
     # 6d: 100 C/min against 10 C/min, at the same temperature (235 C).
     fast = _variant_run(bindir, cases, runs, "coating_expansion_2d", "coating_layer_fast",
                         ["thermal.walls.rate=100", "thermal.quasi_steady.top.rate=100", "time.end=51",
@@ -98,7 +113,8 @@ def coating_rows(bindir, cases, runs, out, quick, solver):
     for factor in (1, 2, 4):
         try:
             dense = _variant_run(bindir, cases, runs, "coating_expansion_2d", f"coating_layer_N{factor}",
-                                 [f"coating.nucleation.density={factor}e7", "coating.nucleation.radius=5e-5"],
+                                 [f"coating.nucleation.density={factor}e7", "coating.nucleation.radius=5e-5",
+                                  "time.end=510"],
                                  *solver)
             ratios.append(float(_expansion_at(dense, bindir, out)[0][-1]["expansion_ratio"]))
         except PostError as e:  # a run that breaks down is a miss, shown with its reason
@@ -108,21 +124,7 @@ def coating_rows(bindir, cases, runs, out, quick, solver):
     rows.append(("Coating: 1x, 2x, 4x the nucleation density, E at 235 C", "3.8-3.9",
                  "within 10 % of each other", measured + ("; broke down: " + "; ".join(failed) if failed else ""),
                  not failed and spread < 0.10, "-"))
-    # Full expansion: the shipped layer heated on to 600 C (2,700 s at 10 C/min from 150 C),
-    # capped at 4,000 steps (the layer takes 1,460 to 235 C; past 242 C its step collapses).
-    run = os.path.join(runs, "coating_layer_600C")
-    _tool(bindir, "intusph-gen", os.path.join(cases, "coating_expansion_2d", "case.yaml"), "--set", "time.end=2700",
-          "-o", run)
-    status, _ = _tool_status(bindir, "intusph-sph", run, "--quiet", "--no-vtu", "--steps", "4000", *solver)
-    diag = Table(os.path.join(run, "diagnostics.csv"))
-    reached, T_reached = float(diag["time"][-1]), float(diag["T_max"][-1])
-    how = {0: "stopped by the report's 4,000-step cap", 3: "broke down"}.get(status, f"exit {status}")
-    ok = status == 0 and T_reached >= 600.0
-    rows.append(("Coating: the layer at 10 C/min heated to full expansion (600 C)", "3.8, 4.1",
-                 "reaches 600 C, E beside the analytic model's",
-                 f"reached 600 C, E {float(diag['expansion_ratio'][-1]):.2f}" if ok else
-                 f"{how} at {T_reached:.0f} C (t = {reached:.0f} s, E {float(diag['expansion_ratio'][-1]):.2f}), "
-                 f"the step fallen to {float(diag['dt'][-1]):.1e} s ({diag['dt_limit'][-1]} limit)", ok, "-"))
+    rows.append(_specimen_row(bindir, cases, runs, out, solver, "A04SLOW"))
     # The gas resolved by particles against the bubble-pressure model, at 10 ms.
     resolved = _variant_run(bindir, cases, runs, "bubble_cell_resolved_2d", "coating_cell_resolved", [], "--no-vtu",
                             *solver)
@@ -137,6 +139,46 @@ def coating_rows(bindir, cases, runs, out, quick, solver):
                  "volume radius within 5 % of the bubble-pressure model's",
                  f"{1e3 * r_resolved:.3f} mm against {1e3 * r_model:.3f} mm ({100 * gap:+.1f} %)", abs(gap) < 0.05, "-"))
     return rows
+
+
+def _specimen_row(bindir, cases, runs, out, solver, specimen):
+    """6e: a specimen of Tables 3.1-3.5 with the default data. The shipped layer, given the
+    specimen's DFT, has its bottom at the analytic model's steel and its top at the model's
+    coating surface (both from `intusph-analytic expansion --specimen`, on the specimen's furnace
+    curve and EN 1993 steel), from 20 C to the specimen's end, capped at 4,000 steps. Its E is
+    printed beside the measured, the thesis's and the analytic model's."""
+    folder = os.path.join(runs, f"coating_{specimen}")
+    os.makedirs(folder, exist_ok=True)
+    history = os.path.join(folder, "analytic.csv")
+    _tool(bindir, "intusph-analytic", "expansion", "--specimen", specimen, "-o", history)
+    model = analytic_rows(history)
+    t_model, E_model = column(model, "time_s"), column(model, "expansion_ratio")
+    curves = {}
+    for name, source in (("steel", "steel_C"), ("surface", "surface_C")):
+        curves[name] = os.path.join(folder, f"{name}.csv")
+        write_text(curves[name], "time_s,temperature_C\n" +
+                   "".join(f"{r['time_s']},{r[source]}\n" for r in model))
+    tables = os.path.join(folder, "tables.csv")
+    _tool(bindir, "intusph-analytic", "tables", "-o", tables)
+    entry = next(r for r in analytic_rows(tables) if r["id"] == specimen)
+    run = os.path.join(folder, "run")
+    _tool(bindir, "intusph-gen", os.path.join(cases, "coating_expansion_2d", "case.yaml"),
+          "--set", f"coating.dft={float(entry['dft_mm']) * 1e-3:.9g}", "--set", "thermal.initial_temperature=20",
+          "--set", f"thermal.walls={{type: fire, curve: {curves['steel']}}}",
+          "--set", f"thermal.quasi_steady.top={{type: fire, curve: {curves['surface']}}}",
+          "--set", f"time.end={t_model[-1]:.9g}", "-o", run)
+    status, _ = _tool_status(bindir, "intusph-sph", run, "--quiet", "--no-vtu", "--steps", "4000", *solver)
+    diag = Table(os.path.join(run, "diagnostics.csv"))
+    reached, E = float(diag["time"][-1]), float(diag["expansion_ratio"][-1])
+    measured = float(entry["measured_E"])
+    how = {0: "stopped by the report's 4,000-step cap", 3: "broke down"}.get(status, f"exit {status}")
+    ok = status == 0 and reached >= t_model[-1] - 1e-6 and abs(E / measured - 1) < 0.25
+    return (f"Coating: specimen {specimen} ({entry['heating']} furnace, DFT {entry['dft_mm']} mm, model steel), "
+            "the layer's final E", "Table 3.1",
+            "reaches the specimen's end, E within 25 % of measured",
+            f"SPH E {E:.2f} at {reached:.0f} s ({how}; the layer at {float(diag['T_min'][-1]):.0f}-{float(diag['T_max'][-1]):.0f} C), the analytic "
+            f"model's {float(np.interp(reached, t_model, E_model)):.2f} there; final E: measured {measured:.1f}, "
+            f"analytic {float(entry['ours_E']):.2f}, thesis {float(entry['thesis_E']):.1f}", ok, "-")
 
 
 class _Rows(list):
