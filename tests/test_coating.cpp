@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -51,6 +52,19 @@ std::map<std::string, std::vector<std::string>> read_columns(const fs::path& fil
 double last_number(const std::vector<std::string>& column) {
   return std::stod(column.back());
 }
+
+// How many rows of a run's bubble_events.csv are of this kind.
+std::size_t count_events(const fs::path& run, const std::string& kind) {
+  const auto events = read_columns(run / "bubble_events.csv");
+  std::size_t count = 0;
+  for (const auto& e : events.at("event"))
+    count += e == kind;
+  return count;
+}
+
+// The coating cases started at 220 C (the TGA converting from the first step).
+const std::string kFrom220C = " --set thermal.initial_temperature=220 --set thermal.walls.start=220"
+                              " --set thermal.quasi_steady.top.start=220";
 
 // The relative differences R_sph / R_cell - 1 at each output after t = 0, for a run of
 // bubble_cell_2d or bubble_cell_3d: a closed 3-atm bubble (R0 0.2 mm) in a 1000 Pa s cell of
@@ -119,15 +133,11 @@ TEST_CASE("Bubble gas: the census sees the nuclei, the melt's gas is conserved t
   const auto r =
       generate_and_run(case_file("coating_expansion_2d"), run,
                        "--set spacing=5e-5 --set coating.nucleation.radius=8e-5 --set time.end=30 "
-                       "--set time.output_interval=10 --set thermal.initial_temperature=220 "
-                       "--set thermal.walls.start=220 --set thermal.quasi_steady.top.start=220");
+                       "--set time.output_interval=10" +
+                           kFrom220C);
   INFO(r.output);
   REQUIRE(r.status == 0);
-  const auto events = read_columns(run / "bubble_events.csv");
-  std::size_t nucleated = 0;
-  for (const auto& e : events.at("event"))
-    nucleated += e == "nucleated";
-  CHECK(nucleated == 18);
+  CHECK(count_events(run, "nucleated") == 18);
   const auto d = read_columns(run / "diagnostics.csv");
   const double converted = last_number(d.at("gas_converted_kg"));
   const double in_bubbles = last_number(d.at("gas_in_bubbles_kg"));
@@ -145,6 +155,58 @@ TEST_CASE("Bubble gas: the census sees the nuclei, the melt's gas is conserved t
   CHECK_THAT(summary, ContainsSubstring("\"ghost_scale\""));
   CHECK_THAT(summary, ContainsSubstring("\"background_pressure_Pa\""));
   CHECK_THAT(summary, ContainsSubstring("\"balance_error\""));
+}
+
+TEST_CASE("Bubble gas: the 3-D coating's census sees its 27 nuclei and balances its gas",
+          "[coating][quick]") {
+  // cases/coating_expansion_3d as shipped (dx = R0 / 2: its top nuclei's caps are 2.45 dx,
+  // above its film_rupture of 2; at a coarser dx they would vent at once), short (from 220 C
+  // for 5 s): the nuclei of a 3-D lattice found by the census, gas converted into them, the
+  // ledger balanced to round-off.
+  const auto dir = test_support::temp_dir("coating_3d");
+  const fs::path run = dir / "layer";
+  const auto r = generate_and_run(case_file("coating_expansion_3d"), run,
+                                  "--set time.end=5 --set time.output_interval=2.5" + kFrom220C);
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  CHECK(count_events(run, "nucleated") == 27);
+  const auto d = read_columns(run / "diagnostics.csv");
+  CHECK(last_number(d.at("gas_converted_kg")) > 0);
+  CHECK(last_number(d.at("bubbles")) == 27);
+  // Round-off of the ledger: each step sums one contribution per melt particle, so its bound
+  // is N eps relative (14,580 melt particles: 3.2e-12; measured 1.2e-12; the 2-D layer of
+  // 2,688 stays below 1e-12).
+  const double round_off = 14580 * std::numeric_limits<double>::epsilon();
+  for (const auto& e : d.at("gas_balance_error"))
+    CHECK(std::fabs(std::stod(e)) < round_off);
+  CHECK(last_number(d.at("expansion_ratio")) >= 1.0);
+  const auto b = read_columns(run / "bubbles.csv");
+  CHECK(b.at("bubble").size() == 27 * 3); // at t = 0, 2.5 and 5 s
+}
+
+TEST_CASE("Bubble gas: a coating run is bit-identical on 1 and 2 threads",
+          "[coating][threads][quick]") {
+  // The census's colour and touch gathers run on threads, each node's and each bubble's sums
+  // in a fixed order: the coarse layer from 220 C for 20 s gives the same files either way.
+  const auto dir = test_support::temp_dir("coating_threads");
+  std::map<int, std::vector<std::string>> files;
+  for (const int threads : {1, 2}) {
+    const fs::path run = dir / std::to_string(threads);
+    const auto r = generate_and_run(
+        case_file("coating_expansion_2d"), run,
+        "--set spacing=5e-5 --set coating.nucleation.radius=8e-5 --set time.end=20 "
+        "--set time.output_interval=10" +
+            kFrom220C,
+        "--threads " + std::to_string(threads) + " --fixed-threads");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    for (const char* name : {"diagnostics.csv", "bubbles.csv", "bubble_events.csv"})
+      files[threads].push_back(test_support::read_file(run / name));
+  }
+  REQUIRE(files[1].size() == 3);
+  CHECK(files[1][0].size() > 1000);
+  for (std::size_t k = 0; k < 3; ++k)
+    CHECK(files[1][k] == files[2][k]);
 }
 
 TEST_CASE("Bubble gas: the census's volume of a void at rest is its lattice area",

@@ -11,10 +11,10 @@ description: >
   largest bubble's gauge pressure, keeping the melt out of the tensile instability as it
   stretches round the bubbles. Shifting (the sum form, nothing across a void's interface)
   keeps the stretched films resolved, and a film thinner than 2 spacings ruptures
-  (film_rupture): its bubbles coalesce, or burst through a thin cap. E at 255 C is 2.70,
+  (film_rupture): its bubbles coalesce, or burst through a thin cap. E at 255 C is 2.75,
   within 21 % of the analytic cells (printed) throughout. A creeping melt moves at 1e-6 to
   5e-3 m/s, so a speed of 0.3 m/s (breakdown_checks.speed, 0.001 c) means it has torn: heated
-  on (time.end=2700) that happens at 658 s (260 C, E 3.04), short of full expansion
+  on (time.end=2700) that happens at 648 s (258 C, E 3.25), short of full expansion
   (docs/coating-expansion.md). Compare with intusph-analytic's cells on the same inputs:
   intusph-post expansion RUNDIR.
 dimension: 2

@@ -51,6 +51,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <type_traits>
@@ -306,6 +307,7 @@ public:
 
 private:
   static constexpr int kMaxTouch = 8;
+  static constexpr long kSlabLayers = 4; // build_colour's slabs of node layers, one per thread
   struct Touch {
     int count = 0;
     std::int32_t label[kMaxTouch];
@@ -357,14 +359,18 @@ private:
     return origin_[d] + (double(c) + 0.5) * step_[d];
   }
 
-  // Calls f(node index, r_vector from node to particle) for the nodes within 2h of x.
-  template <class F> void for_nodes_near(const double* x, F&& f) const {
+  // Calls f(node index, r_vector from node to particle) for the nodes within 2h of x, of the
+  // up-axis layers first_layer..last_layer only (default: all).
+  template <class F>
+  void for_nodes_near(const double* x, F&& f, long first_layer = 0,
+                      long last_layer = std::numeric_limits<long>::max()) const {
     std::array<long, Dim> lo{}, hi{};
     for (int d = 0; d < Dim; ++d) {
       lo[d] = static_cast<long>(std::ceil((x[d] - 2.0 * h_ - origin_[d]) / step_[d] - 0.5));
       hi[d] = static_cast<long>(std::floor((x[d] + 2.0 * h_ - origin_[d]) / step_[d] - 0.5));
       if (!periodic_[d] || d == Dim - 1)
         lo[d] = std::max(lo[d], 0L), hi[d] = std::min(hi[d], n_[d] - 1);
+      if (d == Dim - 1) lo[d] = std::max(lo[d], first_layer), hi[d] = std::min(hi[d], last_layer);
       if (hi[d] < lo[d]) return;
     }
     for_each_index(lo, hi, [&](const std::array<long, Dim>& c) {
@@ -402,20 +408,39 @@ private:
     n_[Dim - 1] =
         static_cast<long>(std::ceil((top + 2.0 * h_ - origin_[Dim - 1]) / step_[Dim - 1])) + 2;
     colour_.assign(lateral_ * static_cast<std::size_t>(n_[Dim - 1]), 0.0);
-    for (std::size_t j = 0; j < s.size(); ++j) {
-      if (s.kind[j] == kInactive) continue;
-      double x[Dim];
-      for (int d = 0; d < Dim; ++d)
-        x[d] = s.x[d][j];
-      const double V = double(s.mass[j]) / double(s.rho[j]);
-      for_nodes_near(x, [&](std::size_t node, const double* r) {
-        double r2 = 0;
+    // Threads own slabs of kSlabLayers layers of nodes, and each adds every particle's share
+    // to its own slab's nodes, in particle order: a node's sum is the serial one, bit for bit,
+    // for any thread count, with no two threads writing one node. (Each slab scans every
+    // particle, a few flops for one that misses it, against some 10^3 nodes for one that
+    // touches it in 3-D.)
+    const long slabs = (n_[Dim - 1] + kSlabLayers - 1) / kSlabLayers;
+    const long n = static_cast<long>(s.size());
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long slab = 0; slab < slabs; ++slab) {
+      const long first = slab * kSlabLayers, last = first + kSlabLayers - 1;
+      for (long jj = 0; jj < n; ++jj) {
+        const auto j = static_cast<std::size_t>(jj);
+        if (s.kind[j] == kInactive) continue;
+        const double z = s.x[Dim - 1][j];
+        if (z + 2.0 * h_ < origin_[Dim - 1] + double(first) * step_[Dim - 1] ||
+            z - 2.0 * h_ > origin_[Dim - 1] + double(last + 1) * step_[Dim - 1])
+          continue;
+        double x[Dim];
         for (int d = 0; d < Dim; ++d)
-          r2 += r[d] * r[d];
-        using R = std::decay_t<decltype(kernel.h)>;
-        if (r2 < 4.0 * h_ * h_)
-          colour_[node] += V * double(kernel.w(static_cast<R>(std::sqrt(r2))));
-      });
+          x[d] = s.x[d][j];
+        const double V = double(s.mass[j]) / double(s.rho[j]);
+        for_nodes_near(
+            x,
+            [&](std::size_t node, const double* r) {
+              double r2 = 0;
+              for (int d = 0; d < Dim; ++d)
+                r2 += r[d] * r[d];
+              using R = std::decay_t<decltype(kernel.h)>;
+              if (r2 < 4.0 * h_ * h_)
+                colour_[node] += V * double(kernel.w(static_cast<R>(std::sqrt(r2))));
+            },
+            first, last);
+      }
     }
   }
 
@@ -880,9 +905,18 @@ private:
       if (s.kind[i] == kFluid && near_void(s, i, reach)) order.push_back(i);
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return s.id[a] < s.id[b]; });
-    for (std::size_t i : order) {
-      Touch touch{};
-      gather_touch(s, i, kernel, touch, false);
+    // Each particle's touch gathered in parallel, then summed in id order (deterministic).
+    touches_.resize(std::max(touches_.size(), order.size()));
+    const long touching = static_cast<long>(order.size());
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < touching; ++k) {
+      touches_[static_cast<std::size_t>(k)] = Touch{};
+      gather_touch(s, order[static_cast<std::size_t>(k)], kernel,
+                   touches_[static_cast<std::size_t>(k)], false);
+    }
+    for (std::size_t o = 0; o < order.size(); ++o) {
+      const Touch& touch = touches_[o];
+      const std::size_t i = order[o];
       for (int k = 0; k < touch.count; ++k) {
         const auto b = static_cast<std::size_t>(touch.label[k] - 1);
         weight[b] += touch.weight[k];
@@ -946,6 +980,7 @@ private:
   std::vector<bool> opened_;
   bool first_census_ = true;
   std::vector<BubbleRecord> bubbles_;
+  std::vector<Touch> touches_; // measure_bubbles' per-particle gathers (kept: no reallocation)
   std::vector<BubbleEvent> events_;
   GasLedger ledger_;
   std::int64_t next_id_ = 1;
