@@ -83,7 +83,7 @@ def coating_rows(bindir, cases, runs, out, quick, solver):
     reached, T_reached = float(diag["time"][-1]), float(diag["T_max"][-1])
     series, post = _expansion_at(run, bindir, out)
     worst = max(abs(float(r["expansion_ratio"]) / float(r["analytic_printed"]) - 1) for r in series)
-    last = min(series, key=lambda r: abs(float(r["time_s"]) - 510.0))  # 235 C, for 6d
+    last = min(series, key=lambda r: abs(float(r["temperature_C"]) - 235.0))  # for 6d
     rows.append(("Coating: the layer at 10 C/min from 150 C (cases/coating_expansion_2d, heated on)", "3.8, 4.1",
                  "E(t) within 25 % of the analytic cells on the same inputs (printed, the default)",
                  f"{100 * worst:.1f} % at worst to {T_reached:.0f} C (E {float(series[-1]['expansion_ratio']):.2f} "
@@ -158,8 +158,9 @@ def _specimen_row(bindir, cases, runs, out, solver, specimen):
         curves[name] = os.path.join(folder, f"{name}.csv")
         write_text(curves[name], "time_s,temperature_C\n" +
                    "".join(f"{r['time_s']},{r[source]}\n" for r in model))
-    tables = os.path.join(folder, "tables.csv")
-    _tool(bindir, "intusph-analytic", "tables", "-o", tables)
+    tables = os.path.join(out, "tables.csv")  # the report's Chapter 3 rows wrote it (section 8)
+    if not os.path.exists(tables):
+        _tool(bindir, "intusph-analytic", "tables", "-o", tables)
     entry = next(r for r in analytic_rows(tables) if r["id"] == specimen)
     run = os.path.join(folder, "run")
     _tool(bindir, "intusph-gen", os.path.join(cases, "coating_expansion_2d", "case.yaml"),

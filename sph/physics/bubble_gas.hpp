@@ -307,7 +307,7 @@ public:
 
 private:
   static constexpr int kMaxTouch = 8;
-  static constexpr long kSlabLayers = 4; // build_colour's slabs of node layers, one per thread
+  static constexpr long kSlabLayers = 4; // build_colour's slabs of node layers (a thread's task)
   struct Touch {
     int count = 0;
     std::int32_t label[kMaxTouch];
@@ -408,11 +408,10 @@ private:
     n_[Dim - 1] =
         static_cast<long>(std::ceil((top + 2.0 * h_ - origin_[Dim - 1]) / step_[Dim - 1])) + 2;
     colour_.assign(lateral_ * static_cast<std::size_t>(n_[Dim - 1]), 0.0);
-    // Threads own slabs of kSlabLayers layers of nodes, and each adds every particle's share
-    // to its own slab's nodes, in particle order: a node's sum is the serial one, bit for bit,
-    // for any thread count, with no two threads writing one node. (Each slab scans every
-    // particle, a few flops for one that misses it, against some 10^3 nodes for one that
-    // touches it in 3-D.)
+    // Threads take slabs of kSlabLayers layers of nodes, and each adds every particle's share
+    // to its slab's nodes, in particle order: a node's sum is the serial one, bit for bit, for
+    // any thread count, with no two threads writing one node. (Each slab scans every particle;
+    // for_nodes_near returns at once for one whose support misses the slab.)
     const long slabs = (n_[Dim - 1] + kSlabLayers - 1) / kSlabLayers;
     const long n = static_cast<long>(s.size());
 #pragma omp parallel for schedule(dynamic, 1)
@@ -421,10 +420,6 @@ private:
       for (long jj = 0; jj < n; ++jj) {
         const auto j = static_cast<std::size_t>(jj);
         if (s.kind[j] == kInactive) continue;
-        const double z = s.x[Dim - 1][j];
-        if (z + 2.0 * h_ < origin_[Dim - 1] + double(first) * step_[Dim - 1] ||
-            z - 2.0 * h_ > origin_[Dim - 1] + double(last + 1) * step_[Dim - 1])
-          continue;
         double x[Dim];
         for (int d = 0; d < Dim; ++d)
           x[d] = s.x[d][j];
