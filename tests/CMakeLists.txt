@@ -33,6 +33,17 @@ catch_discover_tests(intusph_tests TEST_SPEC "[quick]" WORKING_DIRECTORY ${CMAKE
                      PROPERTIES LABELS quick)
 catch_discover_tests(intusph_tests TEST_SPEC "~[quick]" WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# The float candidate scan against the double one (tests/float_scan_check.cpp), built for the
+# ISA level whose solver runs it; skipped (exit 77) on a CPU without AVX2 and FMA.
+if(TARGET intusph_solver_x86-64-v3)
+  add_executable(float_scan_check float_scan_check.cpp)
+  target_compile_options(float_scan_check PRIVATE -march=x86-64-v3)
+  target_link_libraries(float_scan_check PRIVATE intusph_physics)
+  add_test(NAME float_scan_lists_the_double_scans_pairs COMMAND float_scan_check)
+  set_tests_properties(float_scan_lists_the_double_scans_pairs PROPERTIES SKIP_RETURN_CODE 77
+                       LABELS quick)
+endif()
+
 # intusph-post (Python) on small runs; needs the interpreter with numpy, matplotlib and vtk.
 add_test(NAME intusph_post_subcommands
          COMMAND ${INTUSPH_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_post.py ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})

@@ -142,8 +142,16 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
   // The sums start at zero (pair-once: earlier cells add to a particle before its own does).
   const std::size_t n = s.size();
   if (conduction) conduction->packed.resize(n);
-#pragma omp parallel for schedule(static)
+  // The candidate scan's float positions (neighbour_loop.hpp, scan_bounds), written here
+  // with the sums' zeroing, so they are current for this pass and cost no extra loop.
+  // (Only where the scan can run in float, an AVX2 build, and in 3-D: a 2-D range holds about
+  // 10 candidates, too few for vectors of 8 to gain; measured level with the double scan.)
+  constexpr bool float_scan = kFloatScan && Dim == 3;
+  double largest_offset = 0.0;
+  if constexpr (float_scan) begin_scan_positions(s, cells);
+#pragma omp parallel for schedule(static) reduction(max : largest_offset)
   for (std::size_t i = 0; i < n; ++i) {
+    if constexpr (float_scan) largest_offset = std::max(largest_offset, write_scan_position(s, i));
     s.drho[i] = Real(0.0), s.visc_rate[i] = Real(0.0), s.neighbour_count[i] = 0;
     for (int d = 0; d < Dim; ++d)
       s.acc[d][i] = Real(0.0);
@@ -158,6 +166,8 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
       conduction->packed[i] = {s.temperature[i], s.conduction_scale[i], s.thermal_class[i]};
     }
   }
+  if constexpr (float_scan) finish_scan_positions(s, cells, 2.0 * kernel.h, largest_offset);
+  auto& scan = s.scan;
 
   const auto particle_rates = [&](std::uint32_t i, const auto& neighbours) {
     const bool fluid_i = s.kind[i] == kFluid;
@@ -181,7 +191,7 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
     // combined in a fixed order, so the result is the same for any number of threads.
     thread_local PairList<Dim, Real> pairs;
     thread_local NeighbourValues<Dim, Real> nv;
-    neighbours.gather(pairs, [&](std::uint32_t j) { return fluid_i || s.kind[j] == kFluid; });
+    neighbours.gather(pairs, !fluid_i, float_scan ? &scan : nullptr);
     const std::uint32_t* pair_j = pairs.j.data();
     const Real* pair_r2 = pairs.r2.data();
     const Real* pair_dx[Dim];

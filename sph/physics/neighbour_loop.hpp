@@ -6,8 +6,9 @@
 // (periodic images included) and r2 = |dx|^2; for_each_if(wanted, f) filters j first.
 // dx and r2 are taken in double from the double positions, then given to f in the state's
 // precision Real (float on the fast path: the difference of two nearby positions is exact).
-// neighbours.gather(list, wanted) lists the interacting neighbours instead (compacted, in the
-// same order), for a pass that vectorises its physics over them (interactions.hpp).
+// neighbours.gather(list, fluid_only) lists the interacting neighbours instead (compacted, in the
+// same order), for a pass that vectorises its physics over them (interactions.hpp); given the
+// state's float scan positions it tests its candidates in float first (scan_bounds).
 // Neighbours are visited in a fixed order, so every per-particle sum is the same for any
 // number of threads. for_each_particle_forward is the pair-once sweep (SPHysics celij/self):
 // each particle's neighbours are only the pairs its cell owns, and the cells run in tiles.
@@ -18,6 +19,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
+#include <cmath>
 #include <cstdint>
 #include <thread>
 #include <type_traits>
@@ -48,6 +51,177 @@ template <int Dim, class Real> struct PairList {
       dx[d].resize(grown);
   }
 };
+
+// The candidate scan in float, twice the lanes of double (DualSPHysics scans in float too,
+// on positions relative to its cells). Positions relative to the cell grid's origin, rounded
+// to float, are each within u X of exact (u = 2^-24, X the largest |x - origin|), a candidate
+// shifted by a periodic image within u (X + P) (P the largest shift), and their difference
+// within u |dx| more, so per axis the float separation of a pair near the support is within
+// e = u (2 X + P + 2 support) of the exact one; `reach` is 2 X + P. A float distance below
+// the support less 2 sqrt(Dim) e is inside it for certain, one above the support plus that is
+// outside for certain (each squared with room for the rounding of the float sum), and so for
+// the coincidence bound (1e-9); a candidate between is undecided, and the double test decides
+// it alone. So the pairs, their order and their separations are those of the
+// double scan, bit for bit. scan_bounds gives no bounds (scan in double) where the domain spans
+// so many supports that float cannot tell them apart (e would reach a hundredth of the
+// support).
+template <int Dim> ScanBounds scan_bounds(double support, double reach) {
+  const double u = std::ldexp(1.0, -24), room = std::ldexp(1.0, -20);
+  const double widening = 2.0 * std::sqrt(double(Dim)) * u * (reach + 2.0 * support);
+  if (!(widening < 0.01 * support)) return {};
+  const auto up = [&](double r) {
+    return std::nextafter(static_cast<float>(r * r * (1.0 + room)), INFINITY);
+  };
+  const auto down = [&](double r) {
+    return r <= 0.0 ? 0.0f : std::nextafter(static_cast<float>(r * r * (1.0 - room)), 0.0f);
+  };
+  constexpr double kCoincident = 1e-9; // sqrt of the exact test's 1e-18
+  return {up(support + widening), down(support - widening), up(kCoincident + widening),
+          down(kCoincident - widening)};
+}
+
+// Entries past the end that the float scan may read (the scan arrays) and write (a pair list).
+inline constexpr std::size_t kListSlack = 8;
+
+// The float scan positions of a state, written by a pass over its particles (the rates pass,
+// in its zeroing loop): begin_scan_positions before it, write_scan_position(s, i) for every
+// particle (it returns i's largest |x - origin|, 0 for an inactive particle), then
+// finish_scan_positions with the largest of those, which sets the bounds.
+template <int Dim, class Real>
+void begin_scan_positions(ParticleState<Dim, Real>& s, const CellList<Dim>& cells) {
+  auto& scan = s.scan;
+  scan.fluid.resize(s.size() + kListSlack);
+  for (int d = 0; d < Dim; ++d) {
+    scan.x[d].resize(s.size() + kListSlack);
+    scan.origin[d] = cells.layer_start(0, d);
+  }
+}
+template <int Dim, class Real>
+double write_scan_position(ParticleState<Dim, Real>& s, std::size_t i) {
+  auto& scan = s.scan;
+  double largest = 0.0;
+  for (int d = 0; d < Dim; ++d) {
+    const double offset = s.x[d][i] - scan.origin[d];
+    scan.x[d][i] = static_cast<float>(offset);
+    largest = std::max(largest, std::fabs(offset));
+  }
+  scan.fluid[i] = s.kind[i] == kFluid;
+  return s.kind[i] == kInactive ? 0.0 : largest;
+}
+template <int Dim, class Real>
+void finish_scan_positions(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, double support,
+                           double largest_offset) {
+  // (a periodic image's shift is at most the grid's extent along its axis)
+  double grid_extent = 0.0;
+  for (int d = 0; d < Dim; ++d)
+    grid_extent =
+        std::max(grid_extent, cells.layer_start(cells.cells_along(d), d) - s.scan.origin[d]);
+  s.scan.bounds = scan_bounds<Dim>(support, 2.0 * largest_offset + grid_extent);
+}
+
+// Listing the kept candidates of a range: js[n++] = begin + c for every c with keep[c] != 0, in
+// order; returns the new n. With AVX2, eight candidates at a time (their flags a bit mask, the
+// kept indices moved to the front by a permutation looked up by that mask; the stores may
+// write up to 8 entries past the end, which PairList reserves); elsewhere one at a time,
+// without a branch.
+#if defined(__AVX2__)
+struct LeftPackTable {
+  alignas(32) std::uint32_t lanes[256][8];
+  constexpr LeftPackTable() : lanes{} {
+    for (int mask = 0; mask < 256; ++mask) {
+      int k = 0;
+      for (int lane = 0; lane < 8; ++lane)
+        if (mask & (1 << lane)) lanes[mask][k++] = static_cast<std::uint32_t>(lane);
+    }
+  }
+};
+inline constexpr LeftPackTable kLeftPack{};
+#endif
+inline std::size_t list_kept(const std::uint32_t* keep, std::size_t length, std::uint32_t begin,
+                             std::uint32_t* js, std::size_t n) {
+  std::size_t c = 0;
+#if defined(__AVX2__)
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (; c + 8 <= length; c += 8) {
+    const __m256i flags = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(keep + c));
+    const int mask = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_slli_epi32(flags, 31)));
+    const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(begin + c)), lane);
+    const __m256i order =
+        _mm256_load_si256(reinterpret_cast<const __m256i*>(kLeftPack.lanes[mask]));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(js + n),
+                        _mm256_permutevar8x32_epi32(index, order));
+    n += static_cast<std::size_t>(std::popcount(static_cast<unsigned>(mask)));
+  }
+#endif
+  for (; c < length; ++c) {
+    js[n] = begin + static_cast<std::uint32_t>(c);
+    n += keep[c];
+  }
+  return n;
+}
+
+// One range's candidates tested in float, 8 at a time (the scan arrays hold 8 entries past
+// their particles, so the last block reads past the range, its extra lanes masked off), the
+// kept ones listed at js + n as they are found (list_kept's permutation). A candidate float
+// cannot decide (scan_bounds: within a few millionths of the support or of coincidence) is
+// decided by exact(c), the double test. self: i's place in the range (length where it is not
+// in it). AVX2 only: elsewhere kFloatScan is false and every range runs in double.
+#if defined(__AVX2__)
+inline constexpr bool kFloatScan = true;
+// (inlined: it runs once per range, a dozen times or more per particle; compilers that do not
+// know the attribute ignore it)
+template <int Dim, class Exact>
+[[gnu::always_inline]] inline void
+scan_range_in_float(const float* const* candidate_x, const float* shifted,
+                    const std::uint8_t* fluid, std::uint32_t length, std::uint32_t self,
+                    bool fluid_partners_only, const ScanBounds& bounds, Exact&& exact,
+                    std::uint32_t begin, std::uint32_t* js, std::size_t& n) {
+  const __m256 outer2 = _mm256_set1_ps(bounds.outer2), inner2 = _mm256_set1_ps(bounds.inner2),
+               apart2 = _mm256_set1_ps(bounds.apart2), together2 = _mm256_set1_ps(bounds.together2);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), none = _mm256_setzero_si256();
+  const __m256i all = _mm256_set1_epi32(-1);
+  const __m256i any_partner = fluid_partners_only ? none : all;
+  const __m256i range_length = _mm256_set1_epi32(static_cast<int>(length));
+  const __m256i self_place = _mm256_set1_epi32(static_cast<int>(self));
+  for (std::uint32_t block = 0; block < length; block += 8) {
+    __m256 r2 = _mm256_setzero_ps();
+    for (int d = 0; d < Dim; ++d) {
+      const __m256 dx =
+          _mm256_sub_ps(_mm256_set1_ps(shifted[d]), _mm256_loadu_ps(candidate_x[d] + block));
+      r2 = _mm256_fmadd_ps(dx, dx, r2);
+    }
+    const __m256i place = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(block)), lane);
+    const __m128i fluid_bytes = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(fluid + block));
+    const __m256i partner =
+        _mm256_or_si256(_mm256_cmpgt_epi32(_mm256_cvtepu8_epi32(fluid_bytes), none), any_partner);
+    const __m256i in_range = _mm256_andnot_si256(_mm256_cmpeq_epi32(place, self_place),
+                                                 _mm256_cmpgt_epi32(range_length, place));
+    const __m256 counted = _mm256_castsi256_ps(_mm256_and_si256(in_range, partner));
+    // (maybe: not outside the support, nor coincident, for certain; surely: inside and apart)
+    const __m256 maybe = _mm256_and_ps(_mm256_cmp_ps(r2, outer2, _CMP_LT_OQ),
+                                       _mm256_cmp_ps(r2, together2, _CMP_GE_OQ));
+    const __m256 surely =
+        _mm256_and_ps(_mm256_cmp_ps(r2, inner2, _CMP_LT_OQ), _mm256_cmp_ps(r2, apart2, _CMP_GE_OQ));
+    auto mask = static_cast<unsigned>(_mm256_movemask_ps(_mm256_and_ps(maybe, counted)));
+    auto undecided = static_cast<unsigned>(
+        _mm256_movemask_ps(_mm256_and_ps(_mm256_xor_ps(maybe, surely), counted)));
+    while (undecided != 0) { // (rare: pairs at the support's distance, to a few millionths)
+      const unsigned bit = undecided & (0u - undecided);
+      undecided ^= bit;
+      const auto c = block + static_cast<std::uint32_t>(std::countr_zero(bit));
+      mask = exact(c) ? mask | bit : mask & ~bit;
+    }
+    const __m256i index = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(begin)), place);
+    const __m256i order =
+        _mm256_load_si256(reinterpret_cast<const __m256i*>(kLeftPack.lanes[mask]));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(js + n),
+                        _mm256_permutevar8x32_epi32(index, order));
+    n += static_cast<std::size_t>(std::popcount(mask));
+  }
+}
+#else
+inline constexpr bool kFloatScan = false;
+#endif
 
 template <int Dim, class Real = double> class Neighbours {
 public:
@@ -88,19 +262,27 @@ public:
     }
   }
 
-  // Fills `out` with the neighbours within the support for which wanted(j) holds, in the
+  // Fills `out` with the neighbours within the support (only the fluid ones where
+  // fluid_partners_only: boundary particles skip their boundary neighbours so), in the
   // order for_each visits them, so a pass can vectorise its physics over interacting pairs
   // only (about a sixth of the candidates in 3-D) rather than mask it over every candidate.
   // Three steps: the distance test vectorised over each range's contiguous candidates, the
-  // kept indices listed without a branch, then the separations of the kept pairs.
-  template <class P> void gather(PairList<Dim, Real>& out, P&& wanted) const {
+  // kept indices listed without a branch, then the separations of the kept pairs. With `scan`
+  // (the state's float positions, current: the rates pass writes them) the first test runs in
+  // float, and in double only where float cannot decide (scan_bounds).
+  void gather(PairList<Dim, Real>& out, bool fluid_partners_only,
+              const typename ParticleState<Dim, Real>::ScanPositions* scan = nullptr) const {
+    const bool float_scan = kFloatScan && scan != nullptr && scan->bounds.usable();
     double xi[Dim];
     for (int d = 0; d < Dim; ++d)
       xi[d] = s_.x[d][i_];
     std::size_t candidates = 0;
     for (int r = 0; r < count_; ++r)
       candidates += ranges_[r].end - ranges_[r].begin;
-    out.reserve(candidates);
+    out.reserve(candidates + kListSlack);
+    // (a whole number, so that the distance loops below stay free of branches)
+    const std::uint32_t any_partner = fluid_partners_only ? 0u : 1u;
+    const std::uint8_t* kind = s_.kind.data();
     std::size_t n = 0;
     std::uint32_t* js = out.j.data();
     Real* r2s = out.r2.data();
@@ -116,17 +298,15 @@ public:
     for (int r = 0; r < count_; ++r)
       for (int d = 0; d < Dim; ++d)
         periodic_image = periodic_image || ranges_[r].shift[d] != 0.0;
-    for (int r = 0; r < count_; ++r) {
-      const auto& range = ranges_[r];
-      const std::uint32_t begin = range.begin;
-      const std::size_t length = range.end - range.begin;
-      // (i's place in the range; where i is not in it, a value c never takes)
-      const std::size_t self = i_ >= begin ? std::size_t{i_ - begin} : length;
+    const bool in_float = float_scan && !periodic_image; // (a periodic image: in double)
+    // The exact test of a range, in double (the partner's kind is tested as the range is
+    // listed: in the loop, widened to 64-bit lanes, it cost more than it saved).
+    const auto exact_test = [&](const auto& range, std::uint32_t begin, std::size_t length,
+                                std::size_t self, std::uint32_t* flags) {
       double shifted[Dim];
-      const double* candidate_x[Dim]; // offset pointers: the compiler sees contiguous loads
+      const double* candidate_x[Dim];
       for (int d = 0; d < Dim; ++d)
         shifted[d] = xi[d] - range.shift[d], candidate_x[d] = x[d] + begin;
-        // The distance test, vectorised over the range (contiguous candidates)...
 #pragma omp simd
       for (std::size_t c = 0; c < length; ++c) {
         double r2 = 0.0;
@@ -134,23 +314,62 @@ public:
           const double dx = shifted[d] - candidate_x[d][c];
           r2 += dx * dx;
         }
-        keep[c] = (r2 < support2_) & (r2 >= 1e-18) & (c != self);
+        flags[c] = (r2 < support2_) & (r2 >= 1e-18) & (c != self);
       }
-      // ...then the kept ones that are wanted listed one after another (branch-free; the
-      // range only where a periodic image shifts it)...
+    };
+    for (int r = 0; r < count_; ++r) {
+      const auto& range = ranges_[r];
+      const std::uint32_t begin = range.begin;
+      const std::size_t length = range.end - range.begin;
+      // (i's place in the range; where i is not in it, a value c never takes)
+      const std::size_t self = i_ >= begin ? std::size_t{i_ - begin} : length;
+      // The distance test and the partner's kind, vectorised over the range (contiguous
+      // candidates), in float listing the kept ones as it goes (AVX2)...
+      if constexpr (kFloatScan) {
+        if (in_float) {
+          float shifted[Dim];
+          const float* candidate_x[Dim];
+          double exact_shifted[Dim];
+          const double* exact_x[Dim];
+          for (int d = 0; d < Dim; ++d) {
+            shifted[d] = static_cast<float>(xi[d] - range.shift[d] - scan->origin[d]);
+            candidate_x[d] = scan->x[d].data() + begin;
+            exact_shifted[d] = xi[d] - range.shift[d], exact_x[d] = x[d] + begin;
+          }
+          // (the double test as exact_test makes it, for one candidate)
+          const auto exact = [&](std::uint32_t c) {
+            double r2 = 0.0;
+            for (int d = 0; d < Dim; ++d) {
+              const double dx = exact_shifted[d] - exact_x[d][c];
+              r2 += dx * dx;
+            }
+            return r2 < support2_ && r2 >= 1e-18;
+          };
+          scan_range_in_float<Dim>(candidate_x, shifted, scan->fluid.data() + begin,
+                                   static_cast<std::uint32_t>(length),
+                                   static_cast<std::uint32_t>(std::min(self, length)),
+                                   fluid_partners_only, scan->bounds, exact, begin, js, n);
+          continue;
+        }
+      }
+      // ...or in double...
+      exact_test(range, begin, length, self, keep);
+      // ...then the kept ones listed one after another (the range only where a periodic
+      // image shifts it)...
+      const std::uint8_t* kind_c = kind + begin;
       if (periodic_image)
         for (std::size_t c = 0; c < length; ++c) {
-          const std::uint32_t j = begin + static_cast<std::uint32_t>(c);
-          js[n] = j;
+          js[n] = begin + static_cast<std::uint32_t>(c);
           range_of[n] = static_cast<std::uint32_t>(r);
-          n += keep[c] & static_cast<std::uint32_t>(bool(wanted(j)));
+          n += keep[c] & (any_partner | (kind_c[c] == kFluid));
+        }
+      else if (fluid_partners_only)
+        for (std::size_t c = 0; c < length; ++c) {
+          js[n] = begin + static_cast<std::uint32_t>(c);
+          n += keep[c] & static_cast<std::uint32_t>(kind_c[c] == kFluid);
         }
       else
-        for (std::size_t c = 0; c < length; ++c) {
-          const std::uint32_t j = begin + static_cast<std::uint32_t>(c);
-          js[n] = j;
-          n += keep[c] & static_cast<std::uint32_t>(bool(wanted(j)));
-        }
+        n = list_kept(keep, length, begin, js, n);
     }
     // ...and their separations.
     if (periodic_image) {

@@ -67,7 +67,7 @@ void build_pair_weights(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
   for_each_particle<Dim>(cells, s, 4.0 * h * h, [&](std::uint32_t i, const auto& neighbours) {
     if (s.kind[i] != kFluid) return;
     thread_local PairList<Dim, Real> list;
-    neighbours.gather(list, [](std::uint32_t) { return true; });
+    neighbours.gather(list, false);
     const std::size_t first = out.row[i];
     if (list.n != out.row[i + 1] - first) { // (no throw inside the parallel loop)
       changed = true;

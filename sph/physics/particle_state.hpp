@@ -19,6 +19,16 @@ namespace intusph {
 
 enum : std::uint8_t { kFluid = 0, kFixedBoundary = 1, kMovingBoundary = 2, kInactive = 3 };
 
+// The float candidate scan's squared distances (neighbour_loop.hpp, scan_bounds).
+struct ScanBounds {
+  float outer2 = 0.0f;    // below it a pair may be inside the support
+  float inner2 = 0.0f;    // below it a pair is inside the support for certain
+  float apart2 = 0.0f;    // at or above it a pair is not coincident (the exact test's 1e-18)
+                          // for certain
+  float together2 = 0.0f; // below it a pair is coincident for certain
+  bool usable() const { return outer2 > 0.0f; }
+};
+
 template <int Dim, class Real = double> struct ParticleState {
   using Scalar = Real;
   using Positions = std::array<std::vector<double>, Dim>;
@@ -63,6 +73,19 @@ template <int Dim, class Real = double> struct ParticleState {
   // The bubble-pressure model (bubble_gas.hpp): the fraction of the melt converted to gas, the
   // largest TGA(T) the particle's history has reached.
   std::vector<Real> conversion;
+
+  // Scratch, not a particle field (not in for_each_array: never reordered, never saved): the
+  // positions in float for the rates pass's candidate scan, written at that pass's start and
+  // read only inside it (neighbour_loop.hpp, ScanPositions).
+  struct ScanPositions {
+    // x - origin, rounded to float, and 1 for a fluid particle (0 otherwise); each with 8
+    // entries more than particles (the scan reads whole vectors past a range's end, and
+    // never counts those lanes)
+    std::array<std::vector<float>, Dim> x;
+    std::vector<std::uint8_t> fluid;
+    std::array<double, Dim> origin{};
+    ScanBounds bounds;
+  } scan;
 
   std::size_t size() const { return rho.size(); }
   bool thermal() const { return !temperature.empty(); }
