@@ -280,8 +280,7 @@ public:
     for (int r = 0; r < count_; ++r)
       candidates += ranges_[r].end - ranges_[r].begin;
     out.reserve(candidates + kListSlack);
-    // (a whole number, so that the distance loops below stay free of branches)
-    const std::uint32_t any_partner = fluid_partners_only ? 0u : 1u;
+    const std::uint32_t any_partner = fluid_partners_only ? 0u : 1u; // (no branch per candidate)
     const std::uint8_t* kind = s_.kind.data();
     std::size_t n = 0;
     std::uint32_t* js = out.j.data();
@@ -299,24 +298,6 @@ public:
       for (int d = 0; d < Dim; ++d)
         periodic_image = periodic_image || ranges_[r].shift[d] != 0.0;
     const bool in_float = float_scan && !periodic_image; // (a periodic image: in double)
-    // The exact test of a range, in double (the partner's kind is tested as the range is
-    // listed: in the loop, widened to 64-bit lanes, it cost more than it saved).
-    const auto exact_test = [&](const auto& range, std::uint32_t begin, std::size_t length,
-                                std::size_t self, std::uint32_t* flags) {
-      double shifted[Dim];
-      const double* candidate_x[Dim];
-      for (int d = 0; d < Dim; ++d)
-        shifted[d] = xi[d] - range.shift[d], candidate_x[d] = x[d] + begin;
-#pragma omp simd
-      for (std::size_t c = 0; c < length; ++c) {
-        double r2 = 0.0;
-        for (int d = 0; d < Dim; ++d) {
-          const double dx = shifted[d] - candidate_x[d][c];
-          r2 += dx * dx;
-        }
-        flags[c] = (r2 < support2_) & (r2 >= 1e-18) & (c != self);
-      }
-    };
     for (int r = 0; r < count_; ++r) {
       const auto& range = ranges_[r];
       const std::uint32_t begin = range.begin;
@@ -336,7 +317,7 @@ public:
             candidate_x[d] = scan->x[d].data() + begin;
             exact_shifted[d] = xi[d] - range.shift[d], exact_x[d] = x[d] + begin;
           }
-          // (the double test as exact_test makes it, for one candidate)
+          // (the double test below, for one candidate)
           const auto exact = [&](std::uint32_t c) {
             double r2 = 0.0;
             for (int d = 0; d < Dim; ++d) {
@@ -352,8 +333,21 @@ public:
           continue;
         }
       }
-      // ...or in double...
-      exact_test(range, begin, length, self, keep);
+      // ...or in double (the partner's kind is tested as the range is listed: inside this
+      // loop, widened to 64-bit lanes, it cost more than it saved)...
+      double shifted[Dim];
+      const double* candidate_x[Dim]; // offset pointers: the compiler sees contiguous loads
+      for (int d = 0; d < Dim; ++d)
+        shifted[d] = xi[d] - range.shift[d], candidate_x[d] = x[d] + begin;
+#pragma omp simd
+      for (std::size_t c = 0; c < length; ++c) {
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          const double dx = shifted[d] - candidate_x[d][c];
+          r2 += dx * dx;
+        }
+        keep[c] = (r2 < support2_) & (r2 >= 1e-18) & (c != self);
+      }
       // ...then the kept ones listed one after another (the range only where a periodic
       // image shifts it)...
       const std::uint8_t* kind_c = kind + begin;
