@@ -209,6 +209,60 @@ TEST_CASE("Bubble gas: a coating run is bit-identical on 1 and 2 threads",
     CHECK(files[1][k] == files[2][k]);
 }
 
+TEST_CASE("Bubble gas: a coating run restarted from its checkpoint is the uninterrupted run",
+          "[coating][restart][quick]") {
+  // The census's state (grid fields, each node's bubble, the bubbles and the gas's accounts,
+  // the background pressure) is in the checkpoint: 60 steps of the coarse layer from 220 C,
+  // run whole and as 25 + 35 with --restart, end with the same checkpoint and text outputs.
+  const auto dir = test_support::temp_dir("coating_restart");
+  const std::string sets = "--set spacing=5e-5 --set coating.nucleation.radius=8e-5 "
+                           "--set time.output_interval=2" +
+                           kFrom220C;
+  std::map<std::string, std::vector<std::string>> files;
+  for (const char* name : {"whole", "split"}) {
+    const auto g = test_support::run(kGen + " '" + case_file("coating_expansion_2d").string() +
+                                     "' -o '" + (dir / name).string() + "' " + sets);
+    REQUIRE(g.status == 0);
+  }
+  const auto solve = [&](const char* name, const std::string& args) {
+    const auto r =
+        test_support::run(kSph + " '" + (dir / name).string() + "' --quiet --threads 1 " + args);
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    return r.output;
+  };
+  solve("whole", "--steps 60");
+  solve("split", "--steps 25");
+  // A checkpoint whose census grid is not the run's (bubble_gas.grid edited since) is refused
+  // with one line, and nothing is cut; restored, the same checkpoint continues.
+  const fs::path params = dir / "split" / "params.yaml";
+  const std::string text = test_support::read_file(params);
+  const auto at = text.find("grid: 0.5,");
+  REQUIRE(at != std::string::npos);
+  test_support::write_file(params, text.substr(0, at) + "grid: 0.25," + text.substr(at + 10));
+  const std::string diagnostics = test_support::read_file(dir / "split" / "diagnostics.csv");
+  const auto refused =
+      test_support::run(kSph + " '" + (dir / "split").string() + "' --quiet --restart");
+  CHECK(refused.status == 2);
+  CHECK_THAT(refused.output,
+             ContainsSubstring("state.bin: checkpoint has a bubble-gas grid of 80 columns"));
+  CHECK(test_support::read_file(dir / "split" / "diagnostics.csv") == diagnostics);
+  test_support::write_file(params, text);
+  CHECK_THAT(solve("split", "--steps 35 --restart"), ContainsSubstring("restarting at step 25"));
+  for (const char* name : {"whole", "split"})
+    for (const char* file :
+         {"checkpoint/state.bin", "diagnostics.csv", "bubbles.csv", "bubble_events.csv"})
+      files[name].push_back(test_support::read_file(dir / name / file));
+  REQUIRE(files["whole"].size() == 4);
+  CHECK(files["whole"][0].size() > 100000);
+  CHECK(read_columns(dir / "whole" / "bubbles.csv").at("bubble").size() > 18 * 2);
+  for (std::size_t k = 0; k < 4; ++k)
+    CHECK(files["whole"][k] == files["split"][k]);
+  // The gas went on being made after the restart.
+  const auto d = read_columns(dir / "split" / "diagnostics.csv");
+  CHECK(last_number(d.at("gas_converted_kg")) > std::stod(d.at("gas_converted_kg").at(25)));
+}
+
 TEST_CASE("Bubble gas: the census's volume of a void at rest is its lattice area",
           "[coating][quick]") {
   const auto dir = test_support::temp_dir("coating_census");

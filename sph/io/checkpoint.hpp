@@ -3,10 +3,11 @@
 // start-of-step copies; a continuation from here is bit-identical to an uninterrupted run).
 //
 // Layout: the magic (format version), dimension, particle count, clock and counters, the
-// sizes the text outputs had, the PVD list, the insertion states, every particle array in
-// use, then a CRC-32 of all of it (checkpoint_stream.hpp). The reader checks every field
-// and every index the outputs use before it returns, so a corrupt or foreign checkpoint is
-// one InputError naming the file, never a crash or a silently wrong continuation.
+// sizes the text outputs had, the PVD list, the insertion states, the bubble gas's census
+// (empty without one), every particle array in use, then a CRC-32 of all of it
+// (checkpoint_stream.hpp). The reader checks every field and every index the outputs use before it
+// returns, so a corrupt or foreign checkpoint is one InputError naming the file, never a crash or a
+// silently wrong continuation.
 #pragma once
 
 #include "sph/io/checkpoint_stream.hpp"
@@ -22,7 +23,7 @@
 
 namespace intusph {
 
-inline constexpr std::uint64_t kCheckpointMagic = 0x34504b4348505349ULL; // "ISPHCKP4"
+inline constexpr std::uint64_t kCheckpointMagic = 0x35504b4348505349ULL; // "ISPHCKP5"
 
 // The driver's state besides the particles. The member types are the file's field types.
 struct CheckpointClock {
@@ -37,6 +38,7 @@ struct CheckpointClock {
 // back to these, so rows of an interrupted continuation are not repeated.
 struct CheckpointOutputSizes {
   std::uint64_t diagnostics = 0, dt = 0, energy = 0, log = 0, bubble = 0;
+  std::uint64_t bubbles = 0, bubble_events = 0; // a bubble-gas run's bubbles.csv, events
 };
 
 struct Checkpoint {
@@ -45,6 +47,7 @@ struct Checkpoint {
   std::vector<std::pair<double, std::string>> pvd; // snapshot time, file name
   std::int64_t next_id = 0;
   std::vector<std::string> insertion_states; // one per gas insertion, serialised
+  std::string bubble_gas;                    // BubbleGas::serialised(), empty without bubble gas
 };
 
 // What the run being restarted says the checkpoint must hold.
@@ -52,6 +55,7 @@ struct CheckpointExpectation {
   std::size_t particles = 0;      // particles the run starts with
   bool may_grow = false;          // gas insertion only ever adds particles
   std::size_t insertions = 0;     // gas insertions of the run
+  bool bubble_gas = false;        // the run has bubble gas (its census must be there)
   std::size_t phases = 0;         // phases of the run
   std::int32_t largest_limit = 0; // largest DtLimit value
   // One rank's piece of a distributed run's checkpoint: any particle count, ids unique and
@@ -76,7 +80,8 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c,
     out.put(k.time), out.put(k.dt), out.put(k.step), out.put(k.nstep_dbc), out.put(k.ngrab),
         out.put(k.grab_energy), out.put(k.next_dt), out.put(k.next_limit);
     const CheckpointOutputSizes& z = c.sizes;
-    out.put(z.diagnostics), out.put(z.dt), out.put(z.energy), out.put(z.log), out.put(z.bubble);
+    out.put(z.diagnostics), out.put(z.dt), out.put(z.energy), out.put(z.log), out.put(z.bubble),
+        out.put(z.bubbles), out.put(z.bubble_events);
     out.put(static_cast<std::uint64_t>(c.pvd.size()));
     for (const auto& [t, name] : c.pvd) {
       out.put(t);
@@ -85,6 +90,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c,
     out.put(c.next_id);
     for (const auto& state : c.insertion_states)
       out.put_string(state);
+    out.put_string(c.bubble_gas);
     s.for_each_array([&](const auto& a) { out.bytes(a.data(), a.size() * sizeof(a[0])); });
     if (!out.finish()) {
       std::error_code ec;
@@ -108,7 +114,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const CheckpointEx
   std::int32_t dim = 0, real_bytes = 0;
   in.get(magic);
   if (magic != kCheckpointMagic)
-    in.fail("is not one of this intusph version (format ISPHCKP4 expected)");
+    in.fail("is not one of this intusph version (format ISPHCKP5 expected)");
   in.get(dim), in.get(real_bytes), in.get(n);
   if (real_bytes == 4 || real_bytes == 8)
     if (real_bytes != static_cast<std::int32_t>(sizeof(Real)))
@@ -127,7 +133,8 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const CheckpointEx
     in.fail("is corrupt (clock or counters out of range)");
   CheckpointOutputSizes& z = c.sizes;
   std::uint64_t entries = 0;
-  in.get(z.diagnostics), in.get(z.dt), in.get(z.energy), in.get(z.log), in.get(z.bubble);
+  in.get(z.diagnostics), in.get(z.dt), in.get(z.energy), in.get(z.log), in.get(z.bubble),
+      in.get(z.bubbles), in.get(z.bubble_events);
   in.get(entries);
   if (entries > in.remaining() / (sizeof(double) + sizeof(std::uint32_t)))
     in.fail("is corrupt (its snapshot list is longer than the file)");
@@ -145,6 +152,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const CheckpointEx
     in.fail("is corrupt (the next particle id is below the particle count)");
   for (std::size_t e = 0; e < expect.insertions; ++e)
     c.insertion_states.push_back(in.get_string(1 << 16));
+  c.bubble_gas = in.get_string(in.remaining());
+  if (c.bubble_gas.empty() == expect.bubble_gas)
+    in.fail(expect.bubble_gas ? "holds no bubble gas (it is not this run's)"
+                              : "holds bubble gas, which this run has not (it is not this run's)");
   // The arrays in use, n entries each: their total must be exactly what is left.
   std::uint64_t bytes_per_particle = 0;
   s.for_each_array([&](const auto& a) {

@@ -555,9 +555,13 @@ template <int Dim, class Real> CheckpointOutputSizes RunOutputs<Dim, Real>::size
   const auto sphysics_size = [&](const char* name) {
     return selection_.sphysics ? size_or_zero(sphysics_dir() / name) : std::uint64_t{0};
   };
-  return {size_or_zero(run_path() / "diagnostics.csv"), sphysics_size("DT"),
-          sphysics_size("ENERGY"), sphysics_size("sph.out"),
-          size_or_zero(run_path() / "bubble.csv")};
+  return {size_or_zero(run_path() / "diagnostics.csv"),
+          sphysics_size("DT"),
+          sphysics_size("ENERGY"),
+          sphysics_size("sph.out"),
+          size_or_zero(run_path() / "bubble.csv"),
+          size_or_zero(run_path() / "bubbles.csv"),
+          size_or_zero(run_path() / "bubble_events.csv")};
 }
 
 // A file shorter than the checkpoint says was changed since, and is refused rather than
@@ -570,6 +574,9 @@ void RunOutputs<Dim, Real>::resume(const CheckpointOutputSizes& sizes,
   std::vector<std::pair<fs::path, std::uint64_t>> outputs = {
       {run_path() / "bubble.csv", sizes.bubble},
       {run_path() / "diagnostics.csv", sizes.diagnostics}};
+  if (coating_)
+    outputs.insert(outputs.end(), {{run_path() / "bubbles.csv", sizes.bubbles},
+                                   {run_path() / "bubble_events.csv", sizes.bubble_events}});
   if (selection_.sphysics)
     outputs.insert(outputs.end(), {{sphysics_dir() / "DT", sizes.dt},
                                    {sphysics_dir() / "ENERGY", sizes.energy},

@@ -44,6 +44,7 @@
 #pragma once
 
 #include "materials/xy_table.hpp"
+#include "sph/io/byte_record.hpp"
 #include "sph/io/params.hpp"
 #include "sph/physics/particle_state.hpp"
 
@@ -72,6 +73,7 @@ struct BubbleRecord {
   std::array<double, 3> centroid{0, 0, 0}; // solver axes
   double previous_volume = -1;             // at the previous census (-1: none)
 };
+static_assert(sizeof(BubbleRecord) == 11 * 8, "no padding: checkpointed as its bytes");
 
 struct BubbleEvent {
   double time = 0;
@@ -234,6 +236,7 @@ public:
     measure_bubbles(s, kernel);
     measure_thickness();
     if (thickness0_ < 0) thickness0_ = thickness_;
+    expansion_max_ = std::max(expansion_max_, expansion_ratio());
     for (auto& b : bubbles_)
       if (b.previous_volume > 0 && t > census_time_) {
         const double rate = std::fabs(b.volume - b.previous_volume) / (t - census_time_);
@@ -303,6 +306,84 @@ public:
   }
   const std::vector<std::int32_t>& node_labels() const {
     return label_;
+  }
+  // The largest E any census has seen (1 at t = 0).
+  double expansion_ratio_max() const {
+    return expansion_max_;
+  }
+
+  // For the checkpoint: what the last census left for the steps after it (the grid's colour,
+  // labels and nearest voids, which the traction reads until the next census; each node's
+  // bubble, which the next census matches against; the bubbles, the ledger, the counters and
+  // the background pressure), as raw bytes, so that a restart continues bit for bit.
+  std::string serialised() const {
+    ByteRecordWriter out;
+    out.put(static_cast<std::int64_t>(n_[Dim - 1]));
+    out.put(static_cast<std::uint64_t>(lateral_));
+    out.put_vector(colour_), out.put_vector(label_), out.put_vector(nearest_),
+        out.put_vector(distance_), out.put_vector(owner_), out.put_vector(bubbles_);
+    out.put(ledger_), out.put(next_id_), out.put(static_cast<std::int64_t>(censuses_)),
+        out.put(static_cast<std::int64_t>(coalescences_)),
+        out.put(static_cast<std::int64_t>(bursts_));
+    out.put(census_time_), out.put(now_), out.put(thickness_), out.put(thickness0_),
+        out.put(expansion_max_), out.put(dt_limit_), out.put(background_), out.put(ghost_scale_);
+    out.put(static_cast<std::uint8_t>(first_census_));
+    return out.text();
+  }
+
+  // Restores what serialised() wrote. Returns what is wrong with it, to follow "checkpoint "
+  // in a message ("" when it was taken): a record of another grid width, or fields that do
+  // not fit together (the state is then unchanged).
+  std::string restore(const std::string& bytes) {
+    ByteRecordReader in(bytes);
+    std::int64_t height = 0, censuses = 0, coalescences = 0, bursts = 0;
+    std::uint64_t lateral = 0;
+    std::uint8_t first = 0;
+    std::vector<double> colour;
+    std::vector<std::int32_t> label, nearest, distance;
+    std::vector<std::int64_t> owner;
+    std::vector<BubbleRecord> bubbles;
+    GasLedger ledger;
+    std::int64_t next_id = 0;
+    double census_time = 0, now = 0, thickness = 0, thickness0 = 0, expansion_max = 0, dt_limit = 0,
+           background = 0, ghost_scale = 0;
+    const bool read = in.get(height) && in.get(lateral) && in.get_vector(colour) &&
+                      in.get_vector(label) && in.get_vector(nearest) && in.get_vector(distance) &&
+                      in.get_vector(owner) && in.get_vector(bubbles) && in.get(ledger) &&
+                      in.get(next_id) && in.get(censuses) && in.get(coalescences) &&
+                      in.get(bursts) && in.get(census_time) && in.get(now) && in.get(thickness) &&
+                      in.get(thickness0) && in.get(expansion_max) && in.get(dt_limit) &&
+                      in.get(background) && in.get(ghost_scale) && in.get(first) && in.used_up();
+    if (!read) return "has a truncated bubble-gas record (or one of another intusph version)";
+    if (lateral != lateral_)
+      return "has a bubble-gas grid of " + std::to_string(lateral) +
+             " columns; this run's bubble_gas.grid gives " + std::to_string(lateral_) +
+             " (the case was changed after the checkpoint)";
+    const std::size_t nodes = colour.size();
+    const auto bubble_count = static_cast<std::int32_t>(bubbles.size());
+    bool fits = height >= 1 && nodes == lateral_ * static_cast<std::size_t>(height) &&
+                label.size() == nodes && nearest.size() == nodes && distance.size() == nodes &&
+                owner.size() == nodes && censuses >= 1 && next_id >= 1 && coalescences >= 0 &&
+                bursts >= 0 && std::isfinite(background) && std::isfinite(ghost_scale) &&
+                ghost_scale > 0 && thickness0 > 0;
+    for (std::size_t k = 0; fits && k < nodes; ++k)
+      fits = label[k] >= -1 && label[k] <= bubble_count && nearest[k] >= -1 &&
+             nearest[k] <= bubble_count && distance[k] >= -1 && owner[k] >= -1 &&
+             owner[k] < next_id && std::isfinite(colour[k]);
+    for (std::size_t b = 0; fits && b < bubbles.size(); ++b)
+      fits = bubbles[b].id >= 1 && bubbles[b].id < next_id && bubbles[b].volume > 0 &&
+             std::isfinite(bubbles[b].gas_mass);
+    if (!fits) return "is corrupt (its bubble gas: grid fields or bubbles out of range)";
+    n_[Dim - 1] = static_cast<long>(height);
+    colour_ = std::move(colour), label_ = std::move(label), nearest_ = std::move(nearest);
+    distance_ = std::move(distance), owner_ = std::move(owner), bubbles_ = std::move(bubbles);
+    ledger_ = ledger, next_id_ = next_id, censuses_ = static_cast<long>(censuses);
+    coalescences_ = static_cast<long>(coalescences), bursts_ = static_cast<long>(bursts);
+    census_time_ = census_time, now_ = now, thickness_ = thickness, thickness0_ = thickness0;
+    expansion_max_ = expansion_max, dt_limit_ = dt_limit, background_ = background;
+    ghost_scale_ = ghost_scale, first_census_ = first != 0;
+    events_.clear();
+    return "";
   }
 
 private:
@@ -980,7 +1061,7 @@ private:
   GasLedger ledger_;
   std::int64_t next_id_ = 1;
   long censuses_ = 0, coalescences_ = 0, bursts_ = 0;
-  double census_time_ = 0, now_ = 0, thickness_ = 0, thickness0_ = -1;
+  double census_time_ = 0, now_ = 0, thickness_ = 0, thickness0_ = -1, expansion_max_ = 1.0;
   double dt_limit_ = 1e300;
 };
 

@@ -192,7 +192,6 @@ private:
   // The census on the step's final state; its volume-rate limit shortens the next step.
   void bubble_census(double t) {
     pipeline_.visit_kernel([&](const auto& kernel) { gas_->census(s_, kernel, t); });
-    expansion_max_ = std::max(expansion_max_, gas_->expansion_ratio());
     if (const double change = gas_->follow_bubbles(); change != 0) {
       phases_.phase.front().background_pressure = gas_->background();
       for (std::size_t i = 0; i < s_.size(); ++i)
@@ -227,10 +226,10 @@ private:
                   "%ld, \"gas_kg\": {\"initial\": %.9g, \"nucleated\": %.9g, \"converted\": "
                   "%.9g, \"in_bubbles\": %.9g, \"vented\": %.9g, \"collapsed\": %.9g, "
                   "\"balance_error\": %.3g}},\n",
-                  gas_->expansion_ratio(), expansion_max_, gas_->ghost_scale(), gas_->background(),
-                  gas_->thickness(), gas_->bubbles().size(), gas_->coalescences(), gas_->bursts(),
-                  g.initial, g.nucleated, g.converted, g.in_bubbles, g.vented, g.collapsed,
-                  g.error());
+                  gas_->expansion_ratio(), gas_->expansion_ratio_max(), gas_->ghost_scale(),
+                  gas_->background(), gas_->thickness(), gas_->bubbles().size(),
+                  gas_->coalescences(), gas_->bursts(), g.initial, g.nucleated, g.converted,
+                  g.in_bubbles, g.vented, g.collapsed, g.error());
     return text;
   }
 
@@ -362,6 +361,7 @@ private:
     c.pvd = outputs_.pvd();
     c.next_id = next_id_;
     c.insertion_states = insertions_.serialised();
+    if (gas_) c.bubble_gas = gas_->serialised();
     write_run_checkpoint<Dim>(outputs_.run_path(), c, s_, world_);
   }
 
@@ -372,6 +372,7 @@ private:
     expect.particles = s_.size();
     expect.may_grow = !prm_.insertions.empty();
     expect.insertions = insertions_.states().size();
+    expect.bubble_gas = gas_ != nullptr;
     expect.phases = prm_.phases.size();
     expect.largest_limit = static_cast<std::int32_t>(kLargestDtLimit);
     Checkpoint c = read_run_checkpoint<Dim>(outputs_.run_path(), expect, s_,
@@ -381,8 +382,15 @@ private:
     schedule_.restore(c.clock.ngrab, c.clock.grab_energy);
     next_dt_ = c.clock.next_dt, next_limit_ = static_cast<DtLimit>(c.clock.next_limit);
     next_id_ = c.next_id;
-    insertions_.restore(c.insertion_states,
-                        (outputs_.run_path() / "checkpoint" / "state.bin").string());
+    const std::string file = (outputs_.run_path() / "checkpoint" / "state.bin").string();
+    insertions_.restore(c.insertion_states, file);
+    if (gas_) {
+      // The census's state, and the melt's background pressure as it had followed the bubbles
+      // (the particles' pressures already carry it).
+      if (const std::string wrong = gas_->restore(c.bubble_gas); !wrong.empty())
+        throw InputError(file + ": checkpoint " + wrong);
+      phases_.phase.front().background_pressure = gas_->background();
+    }
     outputs_.resume(c.sizes, std::move(c.pvd));
   }
 
@@ -405,7 +413,6 @@ private:
   const MpiWorld& world_ = MpiWorld::get();
   std::unique_ptr<DomainExchange<Dim, Real>> exchange_;
   std::unique_ptr<BubbleGas<Dim, Real>> gas_;
-  double expansion_max_ = 1.0;
   std::size_t global_particles_ = 0;
   std::array<double, Dim> gravity_{};
   ShiftingScratch shifting_scratch_;
@@ -432,10 +439,6 @@ template <int Dim, class Real> RunSummary Simulation<Dim, Real>::run() {
     throw InputError(opt_.run_dir +
                      ": thermal runs, the implicit viscous step and the bubble gas run on one "
                      "process (not yet under mpirun: their solves and census are not distributed)");
-  if (gas_ && opt_.restart)
-    throw InputError(opt_.run_dir +
-                     ": a bubble-gas run cannot be continued with --restart yet (its bubbles' "
-                     "gas is not in the checkpoint); run it again from the start");
   if (opt_.restart) read_checkpoint();
   // Every rank holds the whole set here; a distributed run keeps each rank's slab.
   global_particles_ = s_.size();
