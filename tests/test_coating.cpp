@@ -263,6 +263,44 @@ TEST_CASE("Bubble gas: a coating run restarted from its checkpoint is the uninte
   CHECK(last_number(d.at("gas_converted_kg")) > std::stod(d.at("gas_converted_kg").at(25)));
 }
 
+TEST_CASE("The implicit viscous step's aggregation preconditioner: Jacobi's solution in fewer "
+          "iterations",
+          "[coating][viscosity][quick]") {
+  // The coarse layer from 220 C, 60 steps, with each preconditioner: the solves stop at the same
+  // relative residual (1e-8), so the runs agree to far below it, while the two-level
+  // preconditioner needs a fraction of Jacobi's iterations (measured: 2,895 against 12,818; in
+  // the shipped layer near its tear 60 against 2,213 a solve).
+  const auto dir = test_support::temp_dir("coating_preconditioner");
+  std::map<std::string, std::map<std::string, std::vector<std::string>>> runs;
+  for (const char* pc : {"jacobi", "aggregation"}) {
+    const fs::path run = dir / pc;
+    const auto r = generate_and_run(case_file("coating_expansion_2d"), run,
+                                    "--set spacing=5e-5 --set coating.nucleation.radius=8e-5 "
+                                    "--set implicit_viscosity.preconditioner=" +
+                                        std::string(pc) + kFrom220C,
+                                    "--steps 60 --threads 1");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    runs[pc] = read_columns(run / "diagnostics.csv");
+  }
+  const auto total = [&](const char* pc) {
+    double sum = 0;
+    for (const auto& v : runs[pc].at("cg_iterations_viscous"))
+      sum += std::stod(v);
+    return sum;
+  };
+  INFO("iterations: Jacobi " << total("jacobi") << ", aggregation " << total("aggregation"));
+  CHECK(total("jacobi") > 1000);
+  CHECK(total("aggregation") < 0.5 * total("jacobi"));
+  for (const char* column : {"time_s", "max_speed_m_s", "p_min_Pa", "p_max_Pa", "expansion_ratio",
+                             "gas_in_bubbles_kg"}) {
+    const double a = last_number(runs["jacobi"].at(column)),
+                 b = last_number(runs["aggregation"].at(column));
+    INFO(column << ": Jacobi " << a << ", aggregation " << b);
+    CHECK(std::fabs(a - b) <= 1e-6 * std::fabs(a));
+  }
+}
+
 TEST_CASE("Bubble gas: the census's volume of a void at rest is its lattice area",
           "[coating][quick]") {
   const auto dir = test_support::temp_dir("coating_census");

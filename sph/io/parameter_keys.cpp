@@ -422,6 +422,9 @@ std::vector<SchemaKey> build_schema() {
       "relative residual of each velocity component's CG solve", [](Params& p) -> double& { return p.implicit_viscosity.tolerance; }));
   s.push_back(integer<int>("implicit_viscosity.max_iterations", B, 0, "-", closed(1, 1e7), 5000,
       "CG iterations before the run stops (exit 3)", [](Params& p) -> int& { return p.implicit_viscosity.max_iterations; }));
+  s.push_back(choice<bool>("implicit_viscosity.preconditioner", B, 0, {{false, "jacobi"}, {true, "aggregation"}}, false,
+      "CG's preconditioner: two-level smoothed aggregation (a few times fewer iterations in a creeping melt) or Jacobi",
+      [](Params& p) -> bool& { return p.implicit_viscosity.aggregation; }));
   s.push_back(boolean("implicit_viscosity.renormalised", B, true,
       "the laminar operator's lattice renormalisation (SPHysics's form is 3.7 % weak at h = 1.3 dx); false: exactly the explicit operator",
       [](Params& p) -> bool& { return p.implicit_viscosity.renormalised; }));

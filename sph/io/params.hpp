@@ -230,6 +230,8 @@ struct Params {
     // The laminar operator renormalised as conduction's is (heat_conduction.hpp): SPHysics's
     // form is 3.7 % weak on a lattice at h = 1.3 dx. Off: exactly the explicit path's operator.
     bool renormalised = true;
+    // CG's preconditioner: two-level smoothed aggregation (true) or Jacobi.
+    bool aggregation = false;
   } implicit_viscosity;
 
   // The bubble-pressure model of a coating's gas (sph/physics/bubble_gas.hpp): the gas is

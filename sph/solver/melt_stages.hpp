@@ -161,6 +161,21 @@ public:
       walls_ += s.kind[i] == kFixedBoundary || s.kind[i] == kMovingBoundary;
     }
     const PairLaplacianSystem A(weights_, weights_.viscous, mass_, fixed_, extra_, dt);
+    const double tolerance = prm_.implicit_viscosity.tolerance;
+    const int most = prm_.implicit_viscosity.max_iterations;
+    if (prm_.implicit_viscosity.aggregation) {
+      ImplicitSolver<AggregationPreconditioner> solver(A, tolerance, most);
+      return solve_velocity_components(s, A, solver, dt, from, gravity);
+    }
+    ImplicitSolver<JacobiPreconditioner> solver(A, tolerance, most);
+    return solve_velocity_components(s, A, solver, dt, from, gravity);
+  }
+
+  template <class Solver>
+  std::string solve_velocity_components(State& s, const PairLaplacianSystem& A, Solver& solver,
+                                        double dt, Guess from,
+                                        const std::array<double, Dim>& gravity) {
+    const std::size_t n = s.size();
     for (int d = 0; d < Dim; ++d) {
       Eigen::VectorXd star(static_cast<Eigen::Index>(n)), x(static_cast<Eigen::Index>(n));
       for (std::size_t i = 0; i < n; ++i) {
@@ -171,8 +186,7 @@ public:
                                             : remembered_[d][i];
       }
       const Eigen::VectorXd b = A.right_hand_side(star, {});
-      const SolveReport r = solve_implicit(A, b, x, prm_.implicit_viscosity.tolerance,
-                                           prm_.implicit_viscosity.max_iterations);
+      const SolveReport r = solver.solve(b, x);
       viscous_iterations_ += r.iterations, step_viscous_ += r.iterations;
       if (!r.converged || !x.allFinite()) {
         char text[256];
