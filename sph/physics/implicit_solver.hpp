@@ -291,7 +291,6 @@ public:
     return z;
   }
   Eigen::ComputationInfo info() const { return info_; }
-  int coarse_size() const { return coarse_size_; }
 
 private:
   RowMatrix matrix_, prolongation_, restriction_;
