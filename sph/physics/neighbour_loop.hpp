@@ -223,6 +223,26 @@ scan_range_in_float(const float* const* candidate_x, const float* shifted,
 inline constexpr bool kFloatScan = false;
 #endif
 
+// The float scan positions written by a loop of their own, for a pass that runs before the
+// rates pass (which writes them with its zeroing): returns the positions, or null where the
+// scan does not run in float (no AVX2), for Neighbours::gather.
+template <int Dim, class Real>
+const typename ParticleState<Dim, Real>::ScanPositions*
+write_scan_positions(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, double support) {
+  if constexpr (!kFloatScan) {
+    return nullptr;
+  } else {
+    begin_scan_positions(s, cells);
+    double largest_offset = 0.0;
+    const std::size_t n = s.size();
+#pragma omp parallel for schedule(static) reduction(max : largest_offset)
+    for (std::size_t i = 0; i < n; ++i)
+      largest_offset = std::max(largest_offset, write_scan_position(s, i));
+    finish_scan_positions(s, cells, support, largest_offset);
+    return &s.scan;
+  }
+}
+
 template <int Dim, class Real = double> class Neighbours {
 public:
   Neighbours(const ParticleState<Dim, Real>& s,

@@ -74,16 +74,24 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
   scratch.dv.assign(n * Dim, 0.0);
   scratch.drho.assign(n, 0.0);
 
+  // Both passes list each particle's neighbours with the vectorised scan (in float in 3-D,
+  // from positions written here: the step has moved the particles since the rates pass), in
+  // the order, and with the separations, of a candidate-by-candidate sweep.
+  const auto* scan = Dim == 3 ? write_scan_positions(s, cells, 2.0 * h) : nullptr;
   // Pass 1: concentration of fluid particles (boundary particles count as C = 1).
   for_each_particle<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
     if (s.kind[i] != kFluid) return;
     double sum = s.mass[i] / s.rho[i] * w0, divergence = 0;
-    neighbours.for_each([&](std::uint32_t j, const Real*, Real r2) {
+    thread_local PairList<Dim, Real> pairs;
+    neighbours.gather(pairs, false, scan);
+    for (std::size_t k = 0; k < pairs.n; ++k) {
+      const std::uint32_t j = pairs.j[k];
+      const Real r2 = pairs.r2[k];
       const double r = std::sqrt(r2), volume = s.mass[j] / s.rho[j];
       sum += volume * kernel.w(r);
       if (counts_for_divergence<Dim>(s, i, j))
         divergence += divergence_of_position_term(volume, kernel.grad_factor(r), r2);
-    });
+    }
     scratch.concentration[i] = sum;
     scratch.divergence[i] = divergence;
   });
@@ -94,7 +102,14 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
   for_each_particle<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
     if (s.kind[i] != kFluid) return;
     double grad_c[Dim] = {}, grad_own[Dim] = {}, grad_rho[Dim] = {}, grad_v[Dim][Dim] = {};
-    neighbours.for_each([&](std::uint32_t j, const Real* dx, Real r2) {
+    thread_local PairList<Dim, Real> pairs;
+    neighbours.gather(pairs, false, scan);
+    for (std::size_t k = 0; k < pairs.n; ++k) {
+      const std::uint32_t j = pairs.j[k];
+      const Real r2 = pairs.r2[k];
+      Real dx[Dim];
+      for (int d = 0; d < Dim; ++d)
+        dx[d] = pairs.dx[d][k];
       const double f = s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2));
       const double dc = gradient_sum ? 1.0 : scratch.concentration[j] - scratch.concentration[i];
       const bool own = s.kind[j] == kFluid && s.phase[j] == s.phase[i];
@@ -107,7 +122,7 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
             grad_v[b][a] += (s.v[b][j] - s.v[b][i]) * f * dx[a];
         }
       }
-    });
+    }
     double speed2 = 0;
     for (int d = 0; d < Dim; ++d)
       speed2 += s.v[d][i] * s.v[d][i];

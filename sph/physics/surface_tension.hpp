@@ -73,6 +73,9 @@ template <int Dim, class Kernel, class Real>
 void compute_surface_stress_pair_once(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
                                       const Kernel& kernel,
                                       const std::vector<SurfaceTensionTerm>& pairs, bool wu_form) {
+  // (the rates pass writes the float scan positions after this one: written here too, in 3-D,
+  // where the scan runs in float, rates_scan_in_float)
+  const auto* scan = Dim == 3 ? write_scan_positions(s, cells, 2.0 * kernel.h) : nullptr;
   const double support2 = 4.0 * kernel.h * kernel.h;
   const double tiny = 1e-6 / kernel.h;
   const double d_inv = wu_form ? 1.0 : 1.0 / Dim;
@@ -123,30 +126,33 @@ void compute_surface_stress_pair_once(ParticleState<Dim, Real>& s, const CellLis
         const int pi = s.phase[i];
         const double rho_i = s.rho[i], V_i = s.mass[i] / rho_i;
         double grad_i[8][Dim] = {};
-        neighbours.for_each_if([&](std::uint32_t j) { return (terms_i | terms_of[j]) != 0; },
-                               [&](std::uint32_t j, const Real* dx, Real r2) {
-                                 const unsigned terms_j = terms_of[j];
-                                 const int pj = s.phase[j];
-                                 const double rho_j = s.rho[j], V_j = s.mass[j] / rho_j;
-                                 const double F = kernel.grad_factor(std::sqrt(r2));
-                                 for (std::size_t t = 0; t < n_terms; ++t) {
-                                   const bool to_i = terms_i >> t & 1u, to_j = terms_j >> t & 1u;
-                                   if (!(to_i || to_j) || !in_term(t, pi) || !in_term(t, pj))
-                                     continue;
-                                   const double colour_i = pi == pairs[t].phase_b ? 1.0 : 0.0;
-                                   const double colour_j = pj == pairs[t].phase_b ? 1.0 : 0.0;
-                                   const double c_ij =
-                                       (rho_j * colour_i + rho_i * colour_j) / (rho_i + rho_j);
-                                   const double w = (V_i * V_i + V_j * V_j) * c_ij * F;
-                                   double* g_j =
-                                       gradients.data() + (std::size_t{j} * n_terms + t) * Dim;
-                                   for (int d = 0; d < Dim; ++d) {
-                                     if (to_i) grad_i[t][d] += w / V_i * dx[d];
-                                     if (to_j)
-                                       g_j[d] -= w / V_j * dx[d]; // (no other thread reaches j)
-                                   }
-                                 }
-                               });
+        thread_local PairList<Dim, Real> listed; // (the vectorised scan's list)
+        neighbours.gather(listed, false, scan);
+        for (std::size_t k = 0; k < listed.n; ++k) {
+          const std::uint32_t j = listed.j[k];
+          const unsigned terms_j = terms_of[j];
+          if ((terms_i | terms_j) == 0) continue;
+          const Real r2 = listed.r2[k];
+          Real dx[Dim];
+          for (int d = 0; d < Dim; ++d)
+            dx[d] = listed.dx[d][k];
+          const int pj = s.phase[j];
+          const double rho_j = s.rho[j], V_j = s.mass[j] / rho_j;
+          const double F = kernel.grad_factor(std::sqrt(r2));
+          for (std::size_t t = 0; t < n_terms; ++t) {
+            const bool to_i = terms_i >> t & 1u, to_j = terms_j >> t & 1u;
+            if (!(to_i || to_j) || !in_term(t, pi) || !in_term(t, pj)) continue;
+            const double colour_i = pi == pairs[t].phase_b ? 1.0 : 0.0;
+            const double colour_j = pj == pairs[t].phase_b ? 1.0 : 0.0;
+            const double c_ij = (rho_j * colour_i + rho_i * colour_j) / (rho_i + rho_j);
+            const double w = (V_i * V_i + V_j * V_j) * c_ij * F;
+            double* g_j = gradients.data() + (std::size_t{j} * n_terms + t) * Dim;
+            for (int d = 0; d < Dim; ++d) {
+              if (to_i) grad_i[t][d] += w / V_i * dx[d];
+              if (to_j) g_j[d] -= w / V_j * dx[d]; // (no other thread reaches j)
+            }
+          }
+        }
         double* g_i = gradients.data() + std::size_t{i} * n_terms * Dim;
         for (std::size_t t = 0; t < n_terms; ++t)
           for (int d = 0; d < Dim; ++d)

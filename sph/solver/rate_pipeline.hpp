@@ -194,7 +194,8 @@ private:
     const RateSummary rates = compute_rates<Dim, K, V, C, Corrected>(
         s, cells, kernel, phases_, with_xsph(), conduction_, conduction_geometry_);
     if (!tension_.empty() || prm_.no_penetration_xi > 0)
-      add_interface_forces<Dim, K, Corrected>(s, cells, kernel, prm_.no_penetration_xi);
+      add_interface_forces<Dim, K, Corrected>(s, cells, kernel, prm_.no_penetration_xi,
+                                              rates_scan_positions<Dim, Real>(s));
     if (summation)
       for (std::size_t i = 0; i < s.size(); ++i)
         if (s.kind[i] == kFluid) s.drho[i] = 0.0; // density is summed, not integrated
