@@ -520,3 +520,128 @@ TEST_CASE("The pair-once schedule covers every cell once and orders tiles that s
     CHECK(shared > 0);
   }
 }
+
+// The pair-once shifting and interface forces add each pair to both sides; here their sums are
+// set against a direct sum over every pair, written out from 5.68-5.69 (and the Taylor
+// gradients), 5.64 and 5.86, on a jittered two-phase lattice with a wall row, random
+// velocities, densities and surface stresses. Only the order of the sums differs: 1e-10.
+TEST_CASE("Pair-once shifting sums and interface forces equal a direct sum over every pair",
+          "[shifting][interface][quick]") {
+  const int n = 24;
+  const double dx = 1.0 / n, h = 1.3 * dx, support2 = 4.0 * h * h;
+  ParticleState<2> s = lattice(n, 0.2, 5);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (auto& component : s.surface_stress)
+    component.assign(s.size(), 0.0);
+  s.on_interface.assign(s.size(), 0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double rx = s.x[0][i] - 0.5, ry = s.x[1][i] - 0.55;
+    s.phase[i] = rx * rx + ry * ry < 0.2 * 0.2 ? 1 : 0; // a gas disc in the water
+    s.rho[i] = (s.phase[i] == 1 ? 1.9 : 1000.0) * (1.0 + 0.01 * u(rng));
+    s.mass[i] = (s.phase[i] == 1 ? 1.9 : 1000.0) * dx * dx;
+    s.kind[i] = s.x[1][i] < dx ? kFixedBoundary : kFluid; // the bottom row a wall
+    s.v[0][i] = u(rng), s.v[1][i] = u(rng);
+    s.p[i] = 0.0, s.cs[i] = 10.0;
+    s.on_interface[i] = u(rng) > 0.0;
+    for (auto& component : s.surface_stress)
+      component[i] = s.on_interface[i] ? u(rng) : 0.0;
+  }
+  Phase water, gas;
+  water.B = gas.B = 1e5;
+  water.rho0 = 1000.0, gas.rho0 = 1.9;
+  PhaseTable phases({water, gas});
+  CellList<2> cells;
+  cells.configure(2 * h, {false, false}, {0, 0}, {1, 1});
+  cells.rebuild(s);
+  const kernels::Wendland<2> kernel(h);
+  const std::size_t count = s.size();
+  const auto volume = [&](std::size_t i) { return s.mass[i] / s.rho[i]; };
+  const auto pairs_of = [&](std::size_t i, auto&& f) {
+    for (std::size_t j = 0; j < count; ++j) {
+      const double d[2] = {s.x[0][i] - s.x[0][j], s.x[1][i] - s.x[1][j]};
+      const double r2 = d[0] * d[0] + d[1] * d[1];
+      if (j != i && r2 < support2 && r2 >= 1e-18) f(j, d, r2);
+    }
+  };
+
+  SECTION("shifting: C, the divergence of position and the four gradients") {
+    Params::Shifting options;
+    options.taylor_correction = true;
+    ShiftingScratch scratch;
+    const ParticleState<2> before = s;
+    shift_particles<2>(s, cells, kernel, phases, options, 1e-4, scratch,
+                       free_surface_threshold(2, 0));
+    s = before;
+    int checked = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      if (s.kind[i] != kFluid) continue;
+      double c = volume(i) * kernel.w(0.0), divergence = 0.0;
+      pairs_of(i, [&](std::size_t j, const double*, double r2) {
+        c += volume(j) * kernel.w(std::sqrt(r2));
+        if (s.kind[j] != kFluid || s.phase[j] == s.phase[i])
+          divergence -= volume(j) * kernel.grad_factor(std::sqrt(r2)) * r2;
+      });
+      CHECK(scratch.concentration[i] == Catch::Approx(c).epsilon(1e-10));
+      CHECK(scratch.divergence[i] == Catch::Approx(divergence).epsilon(1e-10).margin(1e-10));
+      // grad C, grad C_own, grad rho, grad v ([b][a]): 3 Dim + Dim^2 per particle
+      double g[10] = {};
+      pairs_of(i, [&](std::size_t j, const double* d, double r2) {
+        const double f = volume(j) * kernel.grad_factor(std::sqrt(r2));
+        const bool own = s.kind[j] == kFluid && s.phase[j] == s.phase[i];
+        for (int a = 0; a < 2; ++a) {
+          g[a] += (scratch.concentration[j] - scratch.concentration[i]) * f * d[a];
+          if (own || s.kind[j] != kFluid) g[2 + a] += f * d[a];
+          if (own) {
+            g[4 + a] += (s.rho[j] - s.rho[i]) * f * d[a];
+            for (int b = 0; b < 2; ++b)
+              g[6 + b * 2 + a] += (s.v[b][j] - s.v[b][i]) * f * d[a];
+          }
+        }
+      });
+      for (int k = 0; k < 10; ++k)
+        CHECK(scratch.gradients[i * 10 + static_cast<std::size_t>(k)] ==
+              Catch::Approx(g[k]).epsilon(1e-10).margin(1e-9 * (std::fabs(g[k]) + 1e-3)));
+      ++checked;
+    }
+    CHECK(checked > 400);
+  }
+
+  SECTION("interface forces: 5.64 and 5.86 on the fluid particles of mixed cells") {
+    const double xi = 1e-6;
+    for (int d = 0; d < 2; ++d)
+      s.acc[d].assign(count, 0.0);
+    add_interface_forces<2, kernels::Wendland<2>, false>(s, cells, kernel, xi);
+    int received = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      // the gather form's rule: fluid, in a cell whose neighbourhood holds two phases (the
+      // rebuild sorted the particles by cell)
+      long cell = 0;
+      for (long c = 0; c < cells.total_cells(); ++c)
+        if (i >= cells.cell_begin(c) && i < cells.cell_end(c)) cell = c;
+      const bool mixed = std::popcount(cells.neighbourhood_phases(cell)) > 1;
+      double acc[2] = {};
+      if (s.kind[i] == kFluid && mixed) {
+        ++received;
+        pairs_of(i, [&](std::size_t j, const double* d, double r2) {
+          if (s.on_interface[i] || s.on_interface[j]) {
+            const double F = kernel.grad_factor(std::sqrt(r2));
+            for (int a = 0; a < 2; ++a)
+              for (int b = 0; b < 2; ++b)
+                acc[a] += s.mass[j] / (s.rho[i] * s.rho[j]) *
+                          (s.surface_stress[a * 2 + b][i] + s.surface_stress[a * 2 + b][j]) * F *
+                          d[b];
+          }
+          if (s.phase[j] != s.phase[i] && r2 < h * h) {
+            const double pd2 = h * h / r2, pd4 = pd2 * pd2;
+            for (int a = 0; a < 2; ++a)
+              acc[a] += xi * (pd4 * pd2 - pd4) / (r2 * s.mass[i]) * d[a];
+          }
+        });
+      }
+      for (int a = 0; a < 2; ++a)
+        CHECK(s.acc[a][i] == Catch::Approx(acc[a]).epsilon(1e-10).margin(1e-10));
+    }
+    CHECK(received > 100);
+  }
+}

@@ -30,6 +30,13 @@
 // shifting survives, normal shifting is cut to a tenth, so melt particles do not cross
 // into the gas or off a free surface. Gas particles shift by the bulk form everywhere, as
 // the thesis does, so the bubble's gas fills it evenly.
+//
+// Every sum is over pairs, so each pair is met once (for_each_particle_forward, the
+// interaction pass's tile sweep) and adds to both sides that are fluid particles: C and the
+// divergence are symmetric in (i, j) with V_j on i's side and V_i on j's, and the
+// difference-form gradients are too (grad_j W_ji = -grad_i W_ij, (C_i - C_j) for
+// (C_j - C_i)), while the sum form's term changes sign. The sums arrive in the sweep's fixed
+// order, so shifting is the same for any number of threads and ranks.
 #pragma once
 
 #include "sph/io/params.hpp"
@@ -53,6 +60,7 @@ struct ShiftingScratch {
   std::vector<double> shift;      // Dim per particle
   std::vector<double> dv;         // Dim per particle
   std::vector<double> drho;
+  std::vector<double> gradients; // per particle: grad C, grad C_own, grad rho, grad v
 };
 
 template <int Dim, class Kernel, class Real>
@@ -74,55 +82,100 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
   scratch.dv.assign(n * Dim, 0.0);
   scratch.drho.assign(n, 0.0);
 
-  // Both passes list each particle's neighbours with the vectorised scan (in float in 3-D,
-  // from positions written here: the step has moved the particles since the rates pass), in
-  // the order, and with the separations, of a candidate-by-candidate sweep.
+  // Both passes list each particle's pairs with the vectorised scan (in float in 3-D, from
+  // positions written here: the step has moved the particles since the rates pass); a boundary
+  // particle's pairs are its fluid neighbours only (two boundary particles add to neither).
   const auto* scan = Dim == 3 ? write_scan_positions(s, cells, 2.0 * h) : nullptr;
-  // Pass 1: concentration of fluid particles (boundary particles count as C = 1).
-  for_each_particle<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
-    if (s.kind[i] != kFluid) return;
-    double sum = s.mass[i] / s.rho[i] * w0, divergence = 0;
+  const auto volume = [&](std::uint32_t i) { return double(s.mass[i]) / double(s.rho[i]); };
+  // Pass 1: concentration of fluid particles (boundary particles count as C = 1), self term
+  // first, and the own-phase divergence of position.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.kind[i] == kFluid)
+      scratch.concentration[i] = volume(static_cast<std::uint32_t>(i)) * w0,
+      scratch.divergence[i] = 0.0;
+  for_each_particle_forward<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
+    const bool fluid_i = s.kind[i] == kFluid;
+    const double volume_i = volume(i);
+    double sum = 0.0, divergence = 0.0;
     thread_local PairList<Dim, Real> pairs;
-    neighbours.gather(pairs, false, scan);
+    neighbours.gather(pairs, !fluid_i, scan);
     for (std::size_t k = 0; k < pairs.n; ++k) {
       const std::uint32_t j = pairs.j[k];
       const Real r2 = pairs.r2[k];
-      const double r = std::sqrt(r2), volume = s.mass[j] / s.rho[j];
-      sum += volume * kernel.w(r);
-      if (counts_for_divergence<Dim>(s, i, j))
-        divergence += divergence_of_position_term(volume, kernel.grad_factor(r), r2);
+      const double r = std::sqrt(r2), volume_j = volume(j);
+      const double w = kernel.w(r), F = kernel.grad_factor(r);
+      if (fluid_i) {
+        sum += volume_j * w;
+        if (counts_for_divergence<Dim>(s, i, j))
+          divergence += divergence_of_position_term(volume_j, F, r2);
+      }
+      if (s.kind[j] == kFluid) { // (no other thread reaches j)
+        scratch.concentration[j] += volume_i * w;
+        if (counts_for_divergence<Dim>(s, j, i))
+          scratch.divergence[j] += divergence_of_position_term(volume_i, F, r2);
+      }
     }
-    scratch.concentration[i] = sum;
-    scratch.divergence[i] = divergence;
+    if (fluid_i) scratch.concentration[i] += sum, scratch.divergence[i] += divergence;
   });
 
   // (a distributed run refreshes its ghosts' concentrations here: pass 2 reads them)
   if (between_passes) between_passes(scratch.concentration);
-  // Pass 2: gradients of C (and of v, rho for the Taylor correction), then the shift.
-  for_each_particle<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
-    if (s.kind[i] != kFluid) return;
-    double grad_c[Dim] = {}, grad_own[Dim] = {}, grad_rho[Dim] = {}, grad_v[Dim][Dim] = {};
+  // Pass 2: gradients of C (and of v, rho for the Taylor correction), then the shift. Each
+  // particle's gradients: grad C, grad C_own, grad rho, then grad v (Dim x Dim, [b][a]).
+  constexpr std::size_t kC = 0, kOwn = Dim, kRho = 2 * Dim, kV = 3 * Dim,
+                        kStride = 3 * Dim + Dim * Dim;
+  scratch.gradients.assign(n * kStride, 0.0);
+  for_each_particle_forward<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
+    const bool fluid_i = s.kind[i] == kFluid;
+    const int phase_i = s.phase[i];
+    const double volume_i = volume(i), c_i = scratch.concentration[i];
+    double local[kStride] = {};
     thread_local PairList<Dim, Real> pairs;
-    neighbours.gather(pairs, false, scan);
+    neighbours.gather(pairs, !fluid_i, scan);
     for (std::size_t k = 0; k < pairs.n; ++k) {
       const std::uint32_t j = pairs.j[k];
-      const Real r2 = pairs.r2[k];
-      Real dx[Dim];
-      for (int d = 0; d < Dim; ++d)
-        dx[d] = pairs.dx[d][k];
-      const double f = s.mass[j] / s.rho[j] * kernel.grad_factor(std::sqrt(r2));
-      const double dc = gradient_sum ? 1.0 : scratch.concentration[j] - scratch.concentration[i];
-      const bool own = s.kind[j] == kFluid && s.phase[j] == s.phase[i];
+      const bool fluid_j = s.kind[j] == kFluid;
+      const double F = kernel.grad_factor(std::sqrt(pairs.r2[k]));
+      const double c_ij = scratch.concentration[j] - c_i; // (C_j - C_i)
+      const bool own = fluid_i && fluid_j && s.phase[j] == phase_i;
+      const double f_i = volume(j) * F, f_j = volume_i * F; // with grad_i W = F dx
+      // j's terms have grad_j W_ji = -F dx: the difference form's (C_i - C_j) turns them back
+      // to i's sign, the sum form's 1 does not.
+      const double dc_i = gradient_sum ? 1.0 : c_ij, dc_j = gradient_sum ? -1.0 : c_ij;
+      double* g_j = scratch.gradients.data() + std::size_t{j} * kStride; // (no other thread)
       for (int a = 0; a < Dim; ++a) {
-        grad_c[a] += dc * f * dx[a];
-        if (own || s.kind[j] != kFluid) grad_own[a] += f * dx[a];
-        if (taylor && own) {
-          grad_rho[a] += (s.rho[j] - s.rho[i]) * f * dx[a];
-          for (int b = 0; b < Dim; ++b)
-            grad_v[b][a] += (s.v[b][j] - s.v[b][i]) * f * dx[a];
+        const double dx = pairs.dx[a][k];
+        if (fluid_i) {
+          local[kC + a] += dc_i * f_i * dx;
+          if (own || !fluid_j) local[kOwn + a] += f_i * dx;
+        }
+        if (fluid_j) {
+          g_j[kC + a] += dc_j * f_j * dx;
+          if (own || !fluid_i) g_j[kOwn + a] -= f_j * dx;
+        }
+        if (taylor && own) { // (the differences, like C's, keep i's sign on both sides)
+          const double drho = double(s.rho[j]) - double(s.rho[i]);
+          local[kRho + a] += drho * f_i * dx, g_j[kRho + a] += drho * f_j * dx;
+          for (int b = 0; b < Dim; ++b) {
+            const double dv = double(s.v[b][j]) - double(s.v[b][i]);
+            local[kV + b * Dim + a] += dv * f_i * dx, g_j[kV + b * Dim + a] += dv * f_j * dx;
+          }
         }
       }
     }
+    double* g_i = scratch.gradients.data() + std::size_t{i} * kStride;
+    for (std::size_t k = 0; k < kStride; ++k)
+      g_i[k] += local[k];
+  });
+
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s.kind[i] != kFluid) continue;
+    const double* g = scratch.gradients.data() + i * kStride;
+    double grad_c[Dim], grad_own[Dim];
+    for (int d = 0; d < Dim; ++d)
+      grad_c[d] = g[kC + d], grad_own[d] = g[kOwn + d];
     double speed2 = 0;
     for (int d = 0; d < Dim; ++d)
       speed2 += s.v[d][i] * s.v[d][i];
@@ -150,12 +203,12 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
     for (int a = 0; a < Dim; ++a) {
       scratch.shift[i * Dim + a] = shift[a];
       if (taylor) {
-        scratch.drho[i] += grad_rho[a] * shift[a];
+        scratch.drho[i] += g[kRho + a] * shift[a];
         for (int b = 0; b < Dim; ++b)
-          scratch.dv[i * Dim + b] += grad_v[b][a] * shift[a];
+          scratch.dv[i * Dim + b] += g[kV + b * Dim + a] * shift[a];
       }
     }
-  });
+  }
 
   for (std::size_t i = 0; i < n; ++i) {
     if (s.kind[i] != kFluid) continue;
