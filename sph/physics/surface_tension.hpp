@@ -137,14 +137,19 @@ void compute_surface_stress_pair_once(ParticleState<Dim, Real>& s, const CellLis
           for (int d = 0; d < Dim; ++d)
             dx[d] = listed.dx[d][k];
           const int pj = s.phase[j];
-          const double rho_j = s.rho[j], V_j = s.mass[j] / rho_j;
-          const double F = kernel.grad_factor(std::sqrt(r2));
+          const double rho_j = s.rho[j];
+          double V_j = 0.0, F = 0.0; // (found at the first term that needs them)
           for (std::size_t t = 0; t < n_terms; ++t) {
             const bool to_i = terms_i >> t & 1u, to_j = terms_j >> t & 1u;
             if (!(to_i || to_j) || !in_term(t, pi) || !in_term(t, pj)) continue;
-            const double colour_i = pi == pairs[t].phase_b ? 1.0 : 0.0;
-            const double colour_j = pj == pairs[t].phase_b ? 1.0 : 0.0;
-            const double c_ij = (rho_j * colour_i + rho_i * colour_j) / (rho_i + rho_j);
+            const bool colour_i = pi == pairs[t].phase_b, colour_j = pj == pairs[t].phase_b;
+            // Both colours 0: c_ij is 0 and the pair adds nothing (skipping it leaves every sum's
+            // bits as they were); both 1: c_ij is (rho_j + rho_i) / (rho_i + rho_j), exactly 1.
+            if (!colour_i && !colour_j) continue;
+            const double c_ij = colour_i && colour_j ? 1.0
+                                : colour_i           ? rho_j / (rho_i + rho_j)
+                                                     : rho_i / (rho_i + rho_j);
+            if (F == 0.0) V_j = s.mass[j] / rho_j, F = kernel.grad_factor(std::sqrt(r2));
             const double w = (V_i * V_i + V_j * V_j) * c_ij * F;
             double* g_j = gradients.data() + (std::size_t{j} * n_terms + t) * Dim;
             for (int d = 0; d < Dim; ++d) {
