@@ -32,9 +32,10 @@
 
 namespace intusph {
 
-// 5.64's and 5.86's terms of the pair (i, j), dx = x_i - x_j: on i, to_i += m_j w T + c dx / m_i,
-// and on j (antisymmetric), to_j -= m_i w T + c dx / m_j, with T = (Phi_i + Phi_j) . F dx,
-// w = 1 / (rho_i rho_j) and c 5.86's factor, where the pair carries each.
+// 5.64's and 5.86's parts of the pair (i, j), dx = x_i - x_j: stress = w T, with
+// T = (Phi_i + Phi_j) . F dx and w = 1 / (rho_i rho_j), and repulsion = c, 5.86's factor, each
+// where the pair carries it. i gains m_j w T + c dx / m_i, and j (antisymmetric) loses
+// m_i w T + c dx / m_j.
 struct InterfacePair {
   bool stressed, repelled;
 };
