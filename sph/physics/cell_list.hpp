@@ -212,6 +212,16 @@ public:
     return mask;
   }
 
+  // out[c] = neighbourhood_phases(c) for every cell, by the separable dilation below (Dim x
+  // kSpan visits a cell, not kSpan^Dim).
+  void neighbourhood_phases_of_every_cell(std::vector<std::uint64_t>& out) const {
+    out.resize(static_cast<std::size_t>(total_cells_));
+#pragma omp parallel for schedule(static)
+    for (long c = 0; c < total_cells_; ++c)
+      out[static_cast<std::size_t>(c)] = cell_phases_[static_cast<std::size_t>(c)];
+    dilate_over_neighbours(out);
+  }
+
   // values[c] replaced, for every cell c, by the OR of values over c's neighbour cells (the
   // cells visit_neighbour_cells visits: kReach either side along each axis, wrapping across
   // a periodic axis). Separable: kSpan cells along one axis at a time, so a pass pays

@@ -105,14 +105,12 @@ struct RateSummary {
   std::size_t pair_count = 0; // interacting pairs counted from both sides
 };
 
-// Whether compute_rates writes the state's float scan positions (an AVX2 build, in 3-D: a 2-D
-// range holds about 10 candidates, too few for vectors of 8 to gain), and so the positions a
-// pass right after it, before anything moves, may scan with: null where it does not.
-template <int Dim> inline constexpr bool rates_scan_in_float = kFloatScan&& Dim == 3;
+// The float scan positions compute_rates has written (kScanInFloat), for a pass right after it,
+// before anything moves: null where it writes none.
 template <int Dim, class Real>
 const typename ParticleState<Dim, Real>::ScanPositions*
 rates_scan_positions(const ParticleState<Dim, Real>& s) {
-  if constexpr (rates_scan_in_float<Dim>)
+  if constexpr (kScanInFloat<Dim>)
     return &s.scan;
   else
     return nullptr;
@@ -157,8 +155,7 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
   if (conduction) conduction->packed.resize(n);
   // The candidate scan's float positions (neighbour_loop.hpp, scan_bounds), written here
   // with the sums' zeroing, so they are current for this pass and cost no extra loop.
-  // (rates_scan_in_float: 2-D measured level with the double scan.)
-  constexpr bool float_scan = rates_scan_in_float<Dim>;
+  constexpr bool float_scan = kScanInFloat<Dim>;
   double largest_offset = 0.0;
   if constexpr (float_scan) begin_scan_positions(s, cells);
 #pragma omp parallel for schedule(static) reduction(max : largest_offset)

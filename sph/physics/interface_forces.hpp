@@ -32,28 +32,29 @@
 
 namespace intusph {
 
-// 5.64's and 5.86's parts of the pair (i, j), dx = x_i - x_j: stress = w T, with
-// T = (Phi_i + Phi_j) . F dx and w = 1 / (rho_i rho_j), and repulsion = c, 5.86's factor, each
-// where the pair carries it. i gains m_j w T + c dx / m_i, and j (antisymmetric) loses
-// m_i w T + c dx / m_j.
+// 5.64's and 5.86's parts of the pair (i, j), dx = x_i - x_j, each where the pair carries it:
+// stress = w (Phi_i + Phi_j) . grad W, with w = 1 / (rho_i rho_j) and grad W = F dx (L_i F dx
+// with kernel correction), and repulsion = 5.86's factor c. i gains m_j stress + c dx / m_i;
+// without correction j (antisymmetric) loses m_i stress + c dx / m_j.
 struct InterfacePair {
   bool stressed, repelled;
 };
-template <int Dim, class Kernel, class Real>
-inline InterfacePair interface_pair_terms(const ParticleState<Dim, Real>& s, const Kernel& kernel,
-                                          std::uint32_t i, std::uint32_t j, const Real* dx, Real r2,
-                                          bool tension, double no_penetration_xi, double* stress,
-                                          double& repulsion) {
+template <int Dim, bool Corrected, class Kernel, class Real>
+inline InterfacePair
+interface_pair_terms(const ParticleState<Dim, Real>& s, const Kernel& kernel, const Real* L,
+                     std::uint32_t i, std::uint32_t j, const Real* dx, Real r2, bool tension,
+                     double no_penetration_xi, double* stress, double& repulsion) {
   const double h2 = kernel.h * kernel.h;
   const bool stressed = tension && (s.on_interface[i] || s.on_interface[j]);
   const bool repelled = no_penetration_xi > 0 && s.phase[j] != s.phase[i] && r2 < h2;
   if (stressed) {
-    const Real F = kernel.grad_factor(std::sqrt(r2));
+    Real grad[Dim];
+    kernel_gradient<Dim, Corrected>(L, kernel.grad_factor(std::sqrt(r2)), dx, grad);
     const double w = 1.0 / (double(s.rho[i]) * double(s.rho[j]));
     for (int a = 0; a < Dim; ++a) {
       double sum = 0.0;
       for (int b = 0; b < Dim; ++b)
-        sum += (s.surface_stress[a * Dim + b][i] + s.surface_stress[a * Dim + b][j]) * (F * dx[b]);
+        sum += (s.surface_stress[a * Dim + b][i] + s.surface_stress[a * Dim + b][j]) * grad[b];
       stress[a] = w * sum;
     }
   }
@@ -64,146 +65,117 @@ inline InterfacePair interface_pair_terms(const ParticleState<Dim, Real>& s, con
   return {stressed, repelled};
 }
 
-template <int Dim, class Kernel, class Real>
-void add_interface_forces_pair_once(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
-                                    const Kernel& kernel, double no_penetration_xi,
-                                    const typename ParticleState<Dim, Real>::ScanPositions* scan) {
-  const bool tension = !s.surface_stress[0].empty();
-  const std::size_t n = s.size();
+// Which cells are mixed (their neighbourhood holds two phases), and which particles receive the
+// terms: the fluid particles of mixed cells.
+template <int Dim, class Real>
+void mark_interface_receivers(const ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
+                              std::vector<std::uint64_t>& phases, std::vector<std::uint8_t>& mixed,
+                              std::vector<std::uint8_t>& receives) {
   const long total_cells = cells.total_cells();
-  // The calling thread's buffers, named by references (the loops' threads must all see these).
-  static thread_local std::vector<std::uint8_t> owns_buffer, receives_buffer;
-  static thread_local std::vector<std::uint64_t> phases_buffer;
-  static thread_local std::vector<double> sums_buffer;
-  std::vector<std::uint8_t>& owns = owns_buffer;         // per cell
-  std::vector<std::uint64_t>& phases = phases_buffer;    // per cell
-  std::vector<std::uint8_t>& receives = receives_buffer; // per particle
-  std::vector<double>& sums = sums_buffer;               // Dim per particle
-  owns.resize(static_cast<std::size_t>(total_cells));
-  phases.resize(static_cast<std::size_t>(total_cells));
-  receives.resize(n);
-  sums.assign(n * Dim, 0.0);
-#pragma omp parallel for schedule(static)
-  for (long c = 0; c < total_cells; ++c)
-    phases[static_cast<std::size_t>(c)] = cells.phases_in(c);
-  cells.dilate_over_neighbours(phases); // each cell's neighbourhood (neighbourhood_phases)
+  cells.neighbourhood_phases_of_every_cell(phases);
+  mixed.resize(static_cast<std::size_t>(total_cells));
+  receives.resize(s.size());
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < total_cells; ++c) {
-    const bool mixed = std::popcount(phases[static_cast<std::size_t>(c)]) > 1;
-    owns[static_cast<std::size_t>(c)] = mixed;
+    const bool two = std::popcount(phases[static_cast<std::size_t>(c)]) > 1;
+    mixed[static_cast<std::size_t>(c)] = two;
     for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i)
-      receives[i] = mixed && s.kind[i] == kFluid;
+      receives[i] = two && s.kind[i] == kFluid;
   }
-  cells.dilate_over_neighbours(owns); // a cell owns pairs with the particles next to it
-  const double support2 = 4.0 * kernel.h * kernel.h;
-  for_each_particle_forward_where<Dim>(
-      cells, s, support2, [&](long c) { return owns[static_cast<std::size_t>(c)] != 0; },
-      [&](std::uint32_t i, const auto& neighbours) {
-        const bool to_i = receives[i] != 0, stressed_i = tension && s.on_interface[i];
-        const int phase_i = s.phase[i];
-        const double mass_i = s.mass[i];
-        thread_local PairList<Dim, Real> pairs;
-        neighbours.gather(pairs, false, scan);
-        double acc[Dim] = {};
-        for (std::size_t k = 0; k < pairs.n; ++k) {
-          const std::uint32_t j = pairs.j[k];
-          const bool to_j = receives[j] != 0;
-          if (!(to_i || to_j)) continue;
-          if (!(stressed_i || (tension && s.on_interface[j]) ||
-                (no_penetration_xi > 0 && s.phase[j] != phase_i)))
-            continue;
-          Real dx[Dim];
-          for (int d = 0; d < Dim; ++d)
-            dx[d] = pairs.dx[d][k];
-          double stress[Dim], repulsion = 0.0;
-          const InterfacePair acts = interface_pair_terms<Dim>(
-              s, kernel, i, j, dx, pairs.r2[k], tension, no_penetration_xi, stress, repulsion);
-          const double mass_j = s.mass[j];
-          double* sum_j = sums.data() + std::size_t{j} * Dim; // (no other thread reaches j)
-          for (int d = 0; d < Dim; ++d) {
-            double on_i = 0.0, on_j = 0.0;
-            if (acts.stressed) on_i += mass_j * stress[d], on_j -= mass_i * stress[d];
-            if (acts.repelled)
-              on_i += repulsion * dx[d] / mass_i, on_j -= repulsion * dx[d] / mass_j;
-            if (to_i) acc[d] += on_i;
-            if (to_j) sum_j[d] += on_j;
-          }
-        }
-        double* sum_i = sums.data() + std::size_t{i} * Dim;
-        for (int d = 0; d < Dim; ++d)
-          sum_i[d] += acc[d];
-      });
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (receives[i])
-      for (int d = 0; d < Dim; ++d)
-        s.acc[d][i] += sums[i * Dim + d];
 }
 
 template <int Dim, class Kernel, bool Corrected, class Real>
 void add_interface_forces(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
                           const Kernel& kernel, double no_penetration_xi,
                           const typename ParticleState<Dim, Real>::ScanPositions* scan = nullptr) {
-  if constexpr (!Corrected) {
-    add_interface_forces_pair_once<Dim>(s, cells, kernel, no_penetration_xi, scan);
-    return;
-  }
   const bool tension = !s.surface_stress[0].empty();
-  const double h = kernel.h, h2 = h * h;
-  const auto mixed = [&](long c) { return std::popcount(cells.neighbourhood_phases(c)) > 1; };
-  for_each_particle_where<Dim>(
-      cells, s, 4.0 * h2, mixed,
-      [&](std::uint32_t i, const auto& neighbours) {
-        if (s.kind[i] != kFluid) return;
-        const int phase_i = s.phase[i];
-        const double rho_i = s.rho[i], mass_i = s.mass[i];
-        const bool stressed_i = tension && s.on_interface[i];
-        Real L[Dim * Dim];
-        if constexpr (Corrected)
-          for (int k = 0; k < Dim * Dim; ++k)
-            L[k] = s.correction[k][i];
-        double acc[Dim] = {};
-        // The pairs that can carry a force: a flag test on the listed neighbours.
-        const auto acts = [&](std::uint32_t j) {
-          return stressed_i || (tension && s.on_interface[j]) ||
-                 (no_penetration_xi > 0 && s.phase[j] != phase_i);
-        };
-        thread_local PairList<Dim, Real> pairs;
-        neighbours.gather(pairs, false, scan);
-        for (std::size_t k = 0; k < pairs.n; ++k) {
-          const std::uint32_t j = pairs.j[k];
-          if (!acts(j)) continue;
-          const Real r2 = pairs.r2[k];
-          Real dx[Dim];
+  const std::size_t n = s.size();
+  const double support2 = 4.0 * kernel.h * kernel.h;
+  // The calling thread's buffers, named by references (the loops' threads must all see these).
+  static thread_local std::vector<std::uint8_t> cells_buffer, receives_buffer;
+  static thread_local std::vector<std::uint64_t> phases_buffer;
+  static thread_local std::vector<double> sums_buffer;
+  std::vector<std::uint8_t>& wanted = cells_buffer;      // per cell
+  std::vector<std::uint8_t>& receives = receives_buffer; // per particle
+  mark_interface_receivers(s, cells, phases_buffer, wanted, receives);
+  // The terms of i's listed pairs that carry any, where i or j receives.
+  const auto each_pair = [&](std::uint32_t i, const auto& neighbours, auto&& add) {
+    Real L[Dim * Dim] = {};
+    if constexpr (Corrected)
+      for (int k = 0; k < Dim * Dim; ++k)
+        L[k] = s.correction[k][i];
+    const bool to_i = receives[i] != 0;
+    thread_local PairList<Dim, Real> pairs;
+    neighbours.gather(pairs, false, scan);
+    for (std::size_t k = 0; k < pairs.n; ++k) {
+      const std::uint32_t j = pairs.j[k];
+      if (!to_i && !receives[j]) continue;
+      Real dx[Dim];
+      for (int d = 0; d < Dim; ++d)
+        dx[d] = pairs.dx[d][k];
+      double stress[Dim], repulsion = 0.0;
+      const InterfacePair acts = interface_pair_terms<Dim, Corrected>(
+          s, kernel, L, i, j, dx, pairs.r2[k], tension, no_penetration_xi, stress, repulsion);
+      if (acts.stressed || acts.repelled) add(j, dx, acts, stress, repulsion);
+    }
+  };
+
+  if constexpr (Corrected) {
+    // L_i grad W and L_j grad W differ: every receiving particle gathers its own.
+    for_each_particle_where<Dim>(
+        cells, s, support2, [&](long c) { return wanted[static_cast<std::size_t>(c)] != 0; },
+        [&](std::uint32_t i, const auto& neighbours) {
+          if (!receives[i]) return;
+          const double mass_i = s.mass[i];
+          double acc[Dim] = {};
+          each_pair(i, neighbours,
+                    [&](std::uint32_t j, const Real* dx, InterfacePair acts, const double* stress,
+                        double repulsion) {
+                      for (int d = 0; d < Dim; ++d) {
+                        if (acts.stressed) acc[d] += s.mass[j] * stress[d];
+                        if (acts.repelled) acc[d] += repulsion * dx[d] / mass_i;
+                      }
+                    });
           for (int d = 0; d < Dim; ++d)
-            dx[d] = pairs.dx[d][k];
-          const bool stressed = stressed_i || (tension && s.on_interface[j]);
-          const bool repel = no_penetration_xi > 0 && s.phase[j] != phase_i && r2 < h2;
-          if (!stressed && !repel) continue;
-          if (stressed) {
-            const Real F = kernel.grad_factor(std::sqrt(r2));
-            Real grad[Dim];
-            kernel_gradient<Dim, Corrected>(L, F, dx, grad);
-            const double w = s.mass[j] / (rho_i * s.rho[j]);
-            for (int a = 0; a < Dim; ++a) {
-              double sum = 0.0;
-              for (int b = 0; b < Dim; ++b)
-                sum +=
-                    (s.surface_stress[a * Dim + b][i] + s.surface_stress[a * Dim + b][j]) * grad[b];
-              acc[a] += w * sum;
-            }
-          }
-          if (repel) {
-            const double pd2 = h2 / r2, pd4 = pd2 * pd2;
-            const double f = no_penetration_xi * (pd4 * pd2 - pd4) / (r2 * mass_i);
-            for (int d = 0; d < Dim; ++d)
-              acc[d] += f * dx[d];
-          }
-        }
+            s.acc[d][i] += acc[d];
+        },
+        [](std::uint32_t) {});
+  } else {
+    // Pair-once over the cells that own a pair with a mixed cell, the sums in double.
+    std::vector<double>& sums = sums_buffer; // Dim per particle
+    sums.assign(n * Dim, 0.0);
+    cells.dilate_over_neighbours(wanted); // a cell owns pairs with the particles next to it
+    for_each_particle_forward_where<Dim>(
+        cells, s, support2, [&](long c) { return wanted[static_cast<std::size_t>(c)] != 0; },
+        [&](std::uint32_t i, const auto& neighbours) {
+          const bool to_i = receives[i] != 0;
+          const double mass_i = s.mass[i];
+          double acc[Dim] = {};
+          each_pair(i, neighbours,
+                    [&](std::uint32_t j, const Real* dx, InterfacePair acts, const double* stress,
+                        double repulsion) {
+                      const bool to_j = receives[j] != 0;
+                      const double mass_j = s.mass[j];
+                      double* sum_j = sums.data() + std::size_t{j} * Dim; // (no other thread)
+                      for (int d = 0; d < Dim; ++d) {
+                        double on_i = 0.0, on_j = 0.0;
+                        if (acts.stressed) on_i += mass_j * stress[d], on_j -= mass_i * stress[d];
+                        if (acts.repelled)
+                          on_i += repulsion * dx[d] / mass_i, on_j -= repulsion * dx[d] / mass_j;
+                        if (to_i) acc[d] += on_i;
+                        if (to_j) sum_j[d] += on_j;
+                      }
+                    });
+          double* sum_i = sums.data() + std::size_t{i} * Dim;
+          for (int d = 0; d < Dim; ++d)
+            sum_i[d] += acc[d];
+        });
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (receives[i])
         for (int d = 0; d < Dim; ++d)
-          s.acc[d][i] += acc[d];
-      },
-      [](std::uint32_t) {});
+          s.acc[d][i] += sums[i * Dim + d];
+  }
 }
 
 } // namespace intusph

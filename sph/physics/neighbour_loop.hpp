@@ -223,13 +223,17 @@ scan_range_in_float(const float* const* candidate_x, const float* shifted,
 inline constexpr bool kFloatScan = false;
 #endif
 
+// Where the passes scan in float: an AVX2 build, in 3-D (a 2-D range holds about 10
+// candidates, too few for vectors of 8 to gain; measured level with the double scan).
+template <int Dim> inline constexpr bool kScanInFloat = kFloatScan&& Dim == 3;
+
 // The float scan positions written by a loop of their own, for a pass that runs before the
 // rates pass (which writes them with its zeroing): returns the positions, or null where the
-// scan does not run in float (no AVX2), for Neighbours::gather.
+// scan does not run in float (kScanInFloat), for Neighbours::gather.
 template <int Dim, class Real>
 const typename ParticleState<Dim, Real>::ScanPositions*
 write_scan_positions(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, double support) {
-  if constexpr (!kFloatScan) {
+  if constexpr (!kScanInFloat<Dim>) {
     return nullptr;
   } else {
     begin_scan_positions(s, cells);

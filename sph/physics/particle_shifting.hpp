@@ -85,7 +85,7 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
   // Both passes list each particle's pairs with the vectorised scan (in float in 3-D, from
   // positions written here: the step has moved the particles since the rates pass); a boundary
   // particle's pairs are its fluid neighbours only (two boundary particles add to neither).
-  const auto* scan = Dim == 3 ? write_scan_positions(s, cells, 2.0 * h) : nullptr;
+  const auto* scan = write_scan_positions(s, cells, 2.0 * h);
   const auto volume = [&](std::uint32_t i) { return double(s.mass[i]) / double(s.rho[i]); };
   // Pass 1: concentration of fluid particles (boundary particles count as C = 1), self term
   // first, and the own-phase divergence of position.

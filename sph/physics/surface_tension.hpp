@@ -73,9 +73,8 @@ template <int Dim, class Kernel, class Real>
 void compute_surface_stress_pair_once(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
                                       const Kernel& kernel,
                                       const std::vector<SurfaceTensionTerm>& pairs, bool wu_form) {
-  // (the rates pass writes the float scan positions after this one: written here too, in 3-D,
-  // where the scan runs in float, rates_scan_in_float)
-  const auto* scan = Dim == 3 ? write_scan_positions(s, cells, 2.0 * kernel.h) : nullptr;
+  // (the rates pass writes the float scan positions after this one: written here too)
+  const auto* scan = write_scan_positions(s, cells, 2.0 * kernel.h);
   const double support2 = 4.0 * kernel.h * kernel.h;
   const double tiny = 1e-6 / kernel.h;
   const double d_inv = wu_form ? 1.0 : 1.0 / Dim;
@@ -92,12 +91,8 @@ void compute_surface_stress_pair_once(ParticleState<Dim, Real>& s, const CellLis
   std::vector<double>& gradients = gradients_buffer; // n_terms x Dim per particle
   terms_of.assign(n, 0);
   owns.resize(static_cast<std::size_t>(total_cells));
-  phases.resize(static_cast<std::size_t>(total_cells));
   gradients.assign(n * n_terms * Dim, 0.0);
-#pragma omp parallel for schedule(static)
-  for (long c = 0; c < total_cells; ++c)
-    phases[static_cast<std::size_t>(c)] = cells.phases_in(c);
-  cells.dilate_over_neighbours(phases); // each cell's neighbourhood
+  cells.neighbourhood_phases_of_every_cell(phases);
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < total_cells; ++c) {
     const std::uint64_t seen = phases[static_cast<std::size_t>(c)];
@@ -139,6 +134,7 @@ void compute_surface_stress_pair_once(ParticleState<Dim, Real>& s, const CellLis
           const int pj = s.phase[j];
           const double rho_j = s.rho[j];
           double V_j = 0.0, F = 0.0; // (found at the first term that needs them)
+          bool weighed = false;
           for (std::size_t t = 0; t < n_terms; ++t) {
             const bool to_i = terms_i >> t & 1u, to_j = terms_j >> t & 1u;
             if (!(to_i || to_j) || !in_term(t, pi) || !in_term(t, pj)) continue;
@@ -149,7 +145,8 @@ void compute_surface_stress_pair_once(ParticleState<Dim, Real>& s, const CellLis
             const double c_ij = colour_i && colour_j ? 1.0
                                 : colour_i           ? rho_j / (rho_i + rho_j)
                                                      : rho_i / (rho_i + rho_j);
-            if (F == 0.0) V_j = s.mass[j] / rho_j, F = kernel.grad_factor(std::sqrt(r2));
+            if (!weighed)
+              V_j = s.mass[j] / rho_j, F = kernel.grad_factor(std::sqrt(r2)), weighed = true;
             const double w = (V_i * V_i + V_j * V_j) * c_ij * F;
             double* g_j = gradients.data() + (std::size_t{j} * n_terms + t) * Dim;
             for (int d = 0; d < Dim; ++d) {
