@@ -15,7 +15,8 @@ add_executable(intusph_tests
   test_multiphase.cpp
   test_schema.cpp
   test_thermal_melt.cpp
-  test_coating.cpp)
+  test_coating.cpp
+  test_support.cpp)
 target_link_libraries(intusph_tests PRIVATE intusph_gen intusph_solver intusph_analytic Catch2::Catch2WithMain)
 target_compile_definitions(intusph_tests PRIVATE
   INTUSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

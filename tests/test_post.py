@@ -5,6 +5,7 @@ import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -33,6 +34,14 @@ class PostTests(unittest.TestCase):
         cls.drop = os.path.join(cls.tmp, "drop")
         run(os.path.join(BIN, "intusph-gen"), os.path.join(SOURCE, "cases", "static_drop_water_water_2d_dxR025", "case.yaml"), "-o", cls.drop)
         run(os.path.join(BIN, "intusph-sph"), cls.drop, "--quiet")
+
+    @classmethod
+    def tearDownClass(cls):
+        # The scratch runs go with the tests (INTUSPH_KEEP_TEST_DIRS=1 keeps them for a look).
+        if os.environ.get("INTUSPH_KEEP_TEST_DIRS"):
+            print(f"test folder kept: {cls.tmp}", file=sys.stderr)
+        else:
+            shutil.rmtree(cls.tmp, ignore_errors=True)
 
     def rows(self, path):
         with open(path) as f:

@@ -1,6 +1,7 @@
 // Helpers shared by the test files: temporary directories and running a tool binary.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -9,14 +10,25 @@
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 namespace test_support {
+
+// The folders temp_dir made in this process. The listener in test_support.cpp removes them when
+// the run ends with every test passed, and keeps (and names) them when one failed or where
+// INTUSPH_KEEP_TEST_DIRS is set.
+inline std::vector<std::filesystem::path>& made_temp_dirs() {
+  static std::vector<std::filesystem::path> dirs;
+  return dirs;
+}
 
 inline std::filesystem::path temp_dir(const std::string& tag) {
   auto dir = std::filesystem::temp_directory_path() /
              ("intusph-test-" + tag + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  auto& made = made_temp_dirs();
+  if (std::find(made.begin(), made.end(), dir) == made.end()) made.push_back(dir);
   return dir;
 }
 
