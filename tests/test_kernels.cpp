@@ -644,4 +644,39 @@ TEST_CASE("Pair-once shifting sums and interface forces equal a direct sum over 
     }
     CHECK(received > 100);
   }
+
+  SECTION("interface forces in the rates pass's sweep: the pass of their own's sums, bit for bit") {
+    // The solver adds the terms from the rates pass's own pair lists (fluid partners only for a
+    // wall particle): the same pairs, met in the same order, so every bit is the same.
+    const double xi = 1e-6;
+    using Rates = kernels::Wendland<2>;
+    // Half the wall of the gas phase: wall-water pairs then carry 5.86 to the water.
+    for (std::size_t i = 0; i < count; ++i)
+      if (s.kind[i] != kFluid && s.x[0][i] < 0.5) s.phase[i] = 1;
+    cells.rebuild(s);
+    ParticleState<2> without = s, separate = s, fused = s;
+    compute_rates<2, Rates, ViscosityModel::Artificial, ContinuityForm::Multiphase, false>(
+        without, cells, kernel, phases, true);
+    compute_rates<2, Rates, ViscosityModel::Artificial, ContinuityForm::Multiphase, false>(
+        separate, cells, kernel, phases, true);
+    add_interface_forces<2, Rates, false>(separate, cells, kernel, xi);
+    const InterfaceSweep<2, double> sweep = begin_interface_sweep(fused, cells, xi);
+    compute_rates<2, Rates, ViscosityModel::Artificial, ContinuityForm::Multiphase, false>(
+        fused, cells, kernel, phases, true,
+        static_cast<const ConductionConstants<double>*>(nullptr), false, &sweep);
+    finish_interface_sweep(fused, sweep);
+    int differ = 0, changed = 0;
+    for (std::size_t i = 0; i < count; ++i)
+      for (int a = 0; a < 2; ++a) {
+        differ += fused.acc[a][i] != separate.acc[a][i];
+        changed += fused.acc[a][i] != without.acc[a][i];
+      }
+    CHECK(differ == 0);
+    CHECK(changed > 200);       // (the terms reach the particles near the disc and the wall)
+    int other_rates_differ = 0; // (the rest of the pass is untouched)
+    for (std::size_t i = 0; i < count; ++i)
+      other_rates_differ +=
+          fused.drho[i] != separate.drho[i] || fused.xsph[0][i] != separate.xsph[0][i];
+    CHECK(other_rates_differ == 0);
+  }
 }

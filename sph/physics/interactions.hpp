@@ -21,6 +21,7 @@
 
 #include "sph/physics/cell_list.hpp"
 #include "sph/physics/heat_conduction.hpp"
+#include "sph/physics/interface_forces.hpp"
 #include "sph/physics/kernel_correction.hpp"
 #include "sph/physics/kernels.hpp"
 #include "sph/physics/neighbour_loop.hpp"
@@ -116,8 +117,11 @@ rates_scan_positions(const ParticleState<Dim, Real>& s) {
     return nullptr;
 }
 
-// The interface terms (surface tension 5.64, no-penetration 5.86) are added afterwards by
-// add_interface_forces (interface_forces.hpp), over the cells where phases meet.
+// The interface terms (surface tension 5.64, no-penetration 5.86), where phases meet: without
+// kernel correction, `interface` (begin_interface_sweep, interface_forces.hpp) has them added
+// in this sweep, from each pair list the pass has made anyway (the caller then adds them to acc
+// with finish_interface_sweep); the sums are those of add_interface_forces' pass of its own,
+// bit for bit (the same pairs, met in the same order). With correction, that pass.
 //
 // Two sweeps share the pair physics below. Without kernel correction every pair is met once
 // (for_each_particle_forward) and its terms go to both particles: the momentum terms are
@@ -130,7 +134,8 @@ template <int Dim, class Kernel, ViscosityModel Visc, ContinuityForm Cont, bool 
 RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
                           const Kernel& kernel, const PhaseTable& phases, bool with_xsph,
                           const ConductionConstants<Real>* conduction = nullptr,
-                          bool conduction_geometry = false) {
+                          bool conduction_geometry = false,
+                          const InterfaceSweep<Dim, Real>* interface = nullptr) {
   const Real h = kernel.h;
   const double support2 = 4.0 * kernel.h * kernel.h;
   const Real eta2 = Real(0.01) * h * h;
@@ -402,6 +407,8 @@ RateSummary compute_rates(ParticleState<Dim, Real>& s, const CellList<Dim>& cell
       conduction_geometry_pairs<Dim, pair_once>(
           s, i, pairs, kernel, nv.mass.data(), nv.rho.data(), nv.fluid.data(), conducting_js,
           class_js, conducting_i, class_i, static_cast<Real>(conduction->phases), with_div);
+    if constexpr (pair_once)
+      if (interface && interface->owner[i]) interface->add_pairs(s, kernel, i, pairs);
     // i's own share, after whatever earlier cells gave it.
     drho_of[i] += drho;
     visc_rate_of[i] = std::max(visc_rate_of[i], visc_rate);

@@ -8,18 +8,18 @@
 //         different phases closer than h (gas against wall particles included: walls
 //         carry the boundary phase).
 //
-// A pass of its own after the interaction pass, for the fluid particles of the cells whose
-// neighbourhood holds more than one phase only ("mixed"), so the bulk of each phase pays
-// nothing for them (the benchmark's surface-tension rows measure what is left). Both terms
-// are antisymmetric in (i, j) where grad W is (no kernel correction): j's term is i's with
-// m_i for m_j, negated. So each pair is met once (for_each_particle_forward_where, over the
-// cells that own a pair with a mixed cell) and adds to each side that is a fluid particle of
-// a mixed cell, the sums collected in double and added to acc at the end; with kernel
-// correction L_i grad W and L_j grad W differ and every particle gathers its own. Either way
-// the sums arrive in a fixed order: the same for any number of threads. The neighbours are
-// listed by the rates pass's vectorised scan (Neighbours::gather, in float from `scan` where
-// the rates pass has just written it: the positions have not moved since), then filtered by
-// phase and stress.
+// For the fluid particles of the cells whose neighbourhood holds more than one phase only
+// ("mixed"), so the bulk of each phase pays nothing for them (the benchmark's surface-tension
+// rows measure what is left). Both terms are antisymmetric in (i, j) where grad W is (no
+// kernel correction): j's term is i's with m_i for m_j, negated. So each pair is met once and
+// adds to each side that is a fluid particle of a mixed cell, the sums collected in double and
+// added to acc at the end. The solver has the rates pass do it in its own pair-once sweep, on
+// the pairs it has listed (InterfaceSweep, compute_rates' `interface`): no sweep and no listing
+// of their own. add_interface_forces is the same as a pass of its own after the rates pass
+// (for_each_particle_forward_where over the cells that own a pair with a mixed cell, the
+// pairs listed by the rates pass's vectorised scan, in float from `scan`); with kernel
+// correction L_i grad W and L_j grad W differ and every receiving particle gathers its own
+// there. Either way the sums arrive in a fixed order: the same for any number of threads.
 #pragma once
 
 #include "sph/physics/cell_list.hpp"
@@ -84,97 +84,159 @@ void mark_interface_receivers(const ParticleState<Dim, Real>& s, const CellList<
   }
 }
 
-template <int Dim, class Kernel, bool Corrected, class Real>
-void add_interface_forces(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
-                          const Kernel& kernel, double no_penetration_xi,
-                          const typename ParticleState<Dim, Real>::ScanPositions* scan = nullptr) {
-  const bool tension = !s.surface_stress[0].empty();
-  const std::size_t n = s.size();
-  const double support2 = 4.0 * kernel.h * kernel.h;
-  // The calling thread's buffers, named by references (the loops' threads must all see these).
-  static thread_local std::vector<std::uint8_t> cells_buffer, receives_buffer;
-  static thread_local std::vector<std::uint64_t> phases_buffer;
-  static thread_local std::vector<double> sums_buffer;
-  std::vector<std::uint8_t>& wanted = cells_buffer;      // per cell
-  std::vector<std::uint8_t>& receives = receives_buffer; // per particle
-  mark_interface_receivers(s, cells, phases_buffer, wanted, receives);
-  // The terms of i's listed pairs that carry any, where i or j receives.
-  const auto each_pair = [&](std::uint32_t i, const auto& neighbours, auto&& add) {
-    Real L[Dim * Dim] = {};
-    if constexpr (Corrected)
-      for (int k = 0; k < Dim * Dim; ++k)
-        L[k] = s.correction[k][i];
+// The pair-once terms' working set for one evaluation (no kernel correction): which particles
+// receive, which particles' cells own a pair with a mixed cell (only their pairs can carry a
+// term to a receiver), and the sums, in double, Dim per particle. begin_interface_sweep fills
+// it; add_pairs(i, pairs) adds the terms of i's forward pairs (i's own after j's, as they are
+// met); finish_interface_sweep adds the sums to acc. The rates pass calls add_pairs on its own
+// pair lists (compute_rates' `interface`), so the terms cost no sweep and no listing of their
+// own; add_interface_forces below is the same as a pass of its own.
+template <int Dim, class Real> struct InterfaceSweep {
+  bool tension = false;
+  double no_penetration_xi = 0.0;
+  const std::uint8_t* receives = nullptr;     // per particle
+  const std::uint8_t* owner = nullptr;        // per particle: its cell owns pairs with a mixed cell
+  const std::uint8_t* owning_cells = nullptr; // per cell: the same
+  double* sums = nullptr;                     // Dim per particle
+
+  // i's forward pairs as a pair-once sweep lists them (every partner, or only the fluid ones:
+  // a pair with no fluid side has no receiver either way); no other thread reaches j.
+  template <class Kernel>
+  void add_pairs(const ParticleState<Dim, Real>& s, const Kernel& kernel, std::uint32_t i,
+                 const PairList<Dim, Real>& pairs) const {
     const bool to_i = receives[i] != 0;
-    thread_local PairList<Dim, Real> pairs;
-    neighbours.gather(pairs, false, scan);
+    const double mass_i = s.mass[i];
+    double acc[Dim] = {};
     for (std::size_t k = 0; k < pairs.n; ++k) {
       const std::uint32_t j = pairs.j[k];
-      if (!to_i && !receives[j]) continue;
+      const bool to_j = receives[j] != 0;
+      if (!to_i && !to_j) continue;
       Real dx[Dim];
       for (int d = 0; d < Dim; ++d)
         dx[d] = pairs.dx[d][k];
       double stress[Dim], repulsion = 0.0;
-      const InterfacePair acts = interface_pair_terms<Dim, Corrected>(
-          s, kernel, L, i, j, dx, pairs.r2[k], tension, no_penetration_xi, stress, repulsion);
-      if (acts.stressed || acts.repelled) add(j, dx, acts, stress, repulsion);
+      const InterfacePair acts = interface_pair_terms<Dim, false>(
+          s, kernel, static_cast<const Real*>(nullptr), i, j, dx, pairs.r2[k], tension,
+          no_penetration_xi, stress, repulsion);
+      if (!acts.stressed && !acts.repelled) continue;
+      const double mass_j = s.mass[j];
+      double* sum_j = sums + std::size_t{j} * Dim;
+      for (int d = 0; d < Dim; ++d) {
+        double on_i = 0.0, on_j = 0.0;
+        if (acts.stressed) on_i += mass_j * stress[d], on_j -= mass_i * stress[d];
+        if (acts.repelled) on_i += repulsion * dx[d] / mass_i, on_j -= repulsion * dx[d] / mass_j;
+        if (to_i) acc[d] += on_i;
+        if (to_j) sum_j[d] += on_j;
+      }
     }
-  };
+    double* sum_i = sums + std::size_t{i} * Dim;
+    for (int d = 0; d < Dim; ++d)
+      sum_i[d] += acc[d];
+  }
+};
 
-  if constexpr (Corrected) {
+// The receivers, the owners and zeroed sums, in the calling thread's buffers (valid until its
+// next call).
+template <int Dim, class Real>
+InterfaceSweep<Dim, Real> begin_interface_sweep(const ParticleState<Dim, Real>& s,
+                                                const CellList<Dim>& cells,
+                                                double no_penetration_xi) {
+  // (named by references: the loops' threads must all see the calling thread's buffers)
+  static thread_local std::vector<std::uint8_t> cells_buffer, receives_buffer, owner_buffer;
+  static thread_local std::vector<std::uint64_t> phases_buffer;
+  static thread_local std::vector<double> sums_buffer;
+  std::vector<std::uint8_t>& owning = cells_buffer;
+  std::vector<std::uint8_t>& owner = owner_buffer;
+  std::vector<double>& sums = sums_buffer;
+  mark_interface_receivers(s, cells, phases_buffer, owning, receives_buffer);
+  cells.dilate_over_neighbours(owning); // a cell owns pairs with the particles next to it
+  const std::size_t n = s.size();
+  owner.resize(n);
+  sums.resize(n * Dim);
+  const long total_cells = cells.total_cells();
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < total_cells; ++c) {
+    const std::uint8_t owns = owning[static_cast<std::size_t>(c)];
+    for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
+      owner[i] = owns;
+      for (int d = 0; d < Dim; ++d)
+        sums[std::size_t{i} * Dim + d] = 0.0;
+    }
+  }
+  InterfaceSweep<Dim, Real> sweep;
+  sweep.tension = !s.surface_stress[0].empty();
+  sweep.no_penetration_xi = no_penetration_xi;
+  sweep.receives = receives_buffer.data();
+  sweep.owner = owner.data();
+  sweep.owning_cells = owning.data();
+  sweep.sums = sums.data();
+  return sweep;
+}
+
+template <int Dim, class Real>
+void finish_interface_sweep(ParticleState<Dim, Real>& s, const InterfaceSweep<Dim, Real>& sweep) {
+  const std::size_t n = s.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (sweep.receives[i])
+      for (int d = 0; d < Dim; ++d)
+        s.acc[d][i] += sweep.sums[i * Dim + d];
+}
+
+// The terms as a pass of their own, after the rates pass (its float scan positions in `scan`).
+template <int Dim, class Kernel, bool Corrected, class Real>
+void add_interface_forces(ParticleState<Dim, Real>& s, const CellList<Dim>& cells,
+                          const Kernel& kernel, double no_penetration_xi,
+                          const typename ParticleState<Dim, Real>::ScanPositions* scan = nullptr) {
+  const double support2 = 4.0 * kernel.h * kernel.h;
+  if constexpr (!Corrected) {
+    // Pair-once over the cells that own a pair with a mixed cell.
+    const InterfaceSweep<Dim, Real> sweep = begin_interface_sweep(s, cells, no_penetration_xi);
+    for_each_particle_forward_where<Dim>(
+        cells, s, support2,
+        [&](long c) { return sweep.owning_cells[static_cast<std::size_t>(c)] != 0; },
+        [&](std::uint32_t i, const auto& neighbours) {
+          thread_local PairList<Dim, Real> pairs;
+          neighbours.gather(pairs, false, scan);
+          sweep.add_pairs(s, kernel, i, pairs);
+        });
+    finish_interface_sweep(s, sweep);
+  } else {
     // L_i grad W and L_j grad W differ: every receiving particle gathers its own.
+    const bool tension = !s.surface_stress[0].empty();
+    static thread_local std::vector<std::uint8_t> cells_buffer, receives_buffer;
+    static thread_local std::vector<std::uint64_t> phases_buffer;
+    std::vector<std::uint8_t>& wanted = cells_buffer;      // per cell
+    std::vector<std::uint8_t>& receives = receives_buffer; // per particle
+    mark_interface_receivers(s, cells, phases_buffer, wanted, receives);
     for_each_particle_where<Dim>(
         cells, s, support2, [&](long c) { return wanted[static_cast<std::size_t>(c)] != 0; },
         [&](std::uint32_t i, const auto& neighbours) {
           if (!receives[i]) return;
+          Real L[Dim * Dim];
+          for (int k = 0; k < Dim * Dim; ++k)
+            L[k] = s.correction[k][i];
           const double mass_i = s.mass[i];
           double acc[Dim] = {};
-          each_pair(i, neighbours,
-                    [&](std::uint32_t j, const Real* dx, InterfacePair acts, const double* stress,
-                        double repulsion) {
-                      for (int d = 0; d < Dim; ++d) {
-                        if (acts.stressed) acc[d] += s.mass[j] * stress[d];
-                        if (acts.repelled) acc[d] += repulsion * dx[d] / mass_i;
-                      }
-                    });
+          thread_local PairList<Dim, Real> pairs;
+          neighbours.gather(pairs, false, scan);
+          for (std::size_t k = 0; k < pairs.n; ++k) {
+            const std::uint32_t j = pairs.j[k];
+            Real dx[Dim];
+            for (int d = 0; d < Dim; ++d)
+              dx[d] = pairs.dx[d][k];
+            double stress[Dim], repulsion = 0.0;
+            const InterfacePair acts = interface_pair_terms<Dim, true>(
+                s, kernel, L, i, j, dx, pairs.r2[k], tension, no_penetration_xi, stress, repulsion);
+            for (int d = 0; d < Dim; ++d) {
+              if (acts.stressed) acc[d] += s.mass[j] * stress[d];
+              if (acts.repelled) acc[d] += repulsion * dx[d] / mass_i;
+            }
+          }
           for (int d = 0; d < Dim; ++d)
             s.acc[d][i] += acc[d];
         },
         [](std::uint32_t) {});
-  } else {
-    // Pair-once over the cells that own a pair with a mixed cell, the sums in double.
-    std::vector<double>& sums = sums_buffer; // Dim per particle
-    sums.assign(n * Dim, 0.0);
-    cells.dilate_over_neighbours(wanted); // a cell owns pairs with the particles next to it
-    for_each_particle_forward_where<Dim>(
-        cells, s, support2, [&](long c) { return wanted[static_cast<std::size_t>(c)] != 0; },
-        [&](std::uint32_t i, const auto& neighbours) {
-          const bool to_i = receives[i] != 0;
-          const double mass_i = s.mass[i];
-          double acc[Dim] = {};
-          each_pair(i, neighbours,
-                    [&](std::uint32_t j, const Real* dx, InterfacePair acts, const double* stress,
-                        double repulsion) {
-                      const bool to_j = receives[j] != 0;
-                      const double mass_j = s.mass[j];
-                      double* sum_j = sums.data() + std::size_t{j} * Dim; // (no other thread)
-                      for (int d = 0; d < Dim; ++d) {
-                        double on_i = 0.0, on_j = 0.0;
-                        if (acts.stressed) on_i += mass_j * stress[d], on_j -= mass_i * stress[d];
-                        if (acts.repelled)
-                          on_i += repulsion * dx[d] / mass_i, on_j -= repulsion * dx[d] / mass_j;
-                        if (to_i) acc[d] += on_i;
-                        if (to_j) sum_j[d] += on_j;
-                      }
-                    });
-          double* sum_i = sums.data() + std::size_t{i} * Dim;
-          for (int d = 0; d < Dim; ++d)
-            sum_i[d] += acc[d];
-        });
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      if (receives[i])
-        for (int d = 0; d < Dim; ++d)
-          s.acc[d][i] += sums[i * Dim + d];
   }
 }
 
