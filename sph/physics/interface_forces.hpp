@@ -74,7 +74,7 @@ void mark_interface_receivers(const ParticleState<Dim, Real>& s, const CellList<
   const long total_cells = cells.total_cells();
   cells.neighbourhood_phases_of_every_cell(phases);
   mixed.resize(static_cast<std::size_t>(total_cells));
-  receives.resize(s.size());
+  receives.assign(s.size(), 0); // (a particle in no cell, an inactive one, receives nothing)
 #pragma omp parallel for schedule(static)
   for (long c = 0; c < total_cells; ++c) {
     const bool two = std::popcount(phases[static_cast<std::size_t>(c)]) > 1;
@@ -152,17 +152,12 @@ InterfaceSweep<Dim, Real> begin_interface_sweep(const ParticleState<Dim, Real>& 
   cells.dilate_over_neighbours(owning); // a cell owns pairs with the particles next to it
   const std::size_t n = s.size();
   owner.resize(n);
-  sums.resize(n * Dim);
+  sums.assign(n * Dim, 0.0);
   const long total_cells = cells.total_cells();
 #pragma omp parallel for schedule(static)
-  for (long c = 0; c < total_cells; ++c) {
-    const std::uint8_t owns = owning[static_cast<std::size_t>(c)];
-    for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i) {
-      owner[i] = owns;
-      for (int d = 0; d < Dim; ++d)
-        sums[std::size_t{i} * Dim + d] = 0.0;
-    }
-  }
+  for (long c = 0; c < total_cells; ++c)
+    for (std::uint32_t i = cells.cell_begin(c); i < cells.cell_end(c); ++i)
+      owner[i] = owning[static_cast<std::size_t>(c)];
   InterfaceSweep<Dim, Real> sweep;
   sweep.tension = !s.surface_stress[0].empty();
   sweep.no_penetration_xi = no_penetration_xi;

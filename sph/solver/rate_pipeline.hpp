@@ -194,12 +194,13 @@ private:
     // The interface terms: in the rates pass's sweep where it is pair-once, a pass of their
     // own after it with kernel correction.
     const bool interface = !tension_.empty() || prm_.no_penetration_xi > 0;
+    const bool in_rates_sweep = interface && !Corrected;
     InterfaceSweep<Dim, Real> sweep;
-    if (interface && !Corrected) sweep = begin_interface_sweep(s, cells, prm_.no_penetration_xi);
+    if (in_rates_sweep) sweep = begin_interface_sweep(s, cells, prm_.no_penetration_xi);
     const RateSummary rates = compute_rates<Dim, K, V, C, Corrected>(
         s, cells, kernel, phases_, with_xsph(), conduction_, conduction_geometry_,
-        interface && !Corrected ? &sweep : nullptr);
-    if (interface && !Corrected) finish_interface_sweep(s, sweep);
+        in_rates_sweep ? &sweep : nullptr);
+    if (in_rates_sweep) finish_interface_sweep(s, sweep);
     if (interface && Corrected)
       add_interface_forces<Dim, K, Corrected>(s, cells, kernel, prm_.no_penetration_xi,
                                               rates_scan_positions<Dim, Real>(s));
