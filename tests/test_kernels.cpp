@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <type_traits>
 
 using namespace intusph;
 
@@ -525,6 +526,115 @@ TEST_CASE("The pair-once schedule covers every cell once and orders tiles that s
 // set against a direct sum over every pair, written out from 5.68-5.69 (and the Taylor
 // gradients), 5.64 and 5.86, on a jittered two-phase lattice with a wall row, random
 // velocities, densities and surface stresses. Only the order of the sums differs: 1e-10.
+// The 3-D shifting runs its pair terms vectorised (kShiftingSimd), each lane with partial
+// sums; it must still equal the direct sum over every pair, in both gradient forms, with walls
+// and a second phase, and in float.
+namespace {
+template <class Real> void check_shifting_3d(bool gradient_sum) {
+  const int n = 14;
+  const double dx = 1.0 / n, h = 1.3 * dx, support2 = 4.0 * h * h;
+  ParticleState<3, Real> s;
+  s.resize(static_cast<std::size_t>(n * n * n));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      for (int c = 0; c < n; ++c) {
+        const std::size_t i = static_cast<std::size_t>((a * n + b) * n + c);
+        const double x[3] = {(a + 0.5 + 0.2 * u(rng)) * dx, (b + 0.5 + 0.2 * u(rng)) * dx,
+                             (c + 0.5 + 0.2 * u(rng)) * dx};
+        for (int d = 0; d < 3; ++d)
+          s.x[d][i] = x[d], s.v[d][i] = Real(u(rng));
+        const double rx = x[0] - 0.5, ry = x[1] - 0.5, rz = x[2] - 0.55;
+        s.phase[i] = rx * rx + ry * ry + rz * rz < 0.25 * 0.25 ? 1 : 0; // a gas ball
+        s.rho[i] = Real((s.phase[i] == 1 ? 1.9 : 1000.0) * (1.0 + 0.01 * u(rng)));
+        s.mass[i] = Real((s.phase[i] == 1 ? 1.9 : 1000.0) * dx * dx * dx);
+        s.kind[i] = c == 0 ? kFixedBoundary : kFluid; // the bottom layer a wall
+        s.p[i] = 0, s.cs[i] = 10;
+        s.id[i] = static_cast<std::int64_t>(i);
+      }
+  Phase water, gas;
+  water.B = gas.B = 1e5;
+  water.rho0 = 1000.0, gas.rho0 = 1.9;
+  PhaseTable phases({water, gas});
+  CellList<3> cells;
+  cells.configure(2 * h, {false, false, false}, {0, 0, 0}, {1, 1, 1});
+  cells.rebuild(s);
+  const kernels::Wendland<3, Real> kernel{Real(h)};
+  Params::Shifting options;
+  options.taylor_correction = true;
+  options.gradient_sum = gradient_sum;
+  ShiftingScratch scratch;
+  const ParticleState<3, Real> before = s;
+  shift_particles<3>(s, cells, kernel, phases, options, 1e-4, scratch,
+                     free_surface_threshold(3, 0));
+  s = before;
+  const std::size_t count = s.size();
+  const auto volume = [&](std::size_t i) { return double(s.mass[i]) / double(s.rho[i]); };
+  const auto pairs_of = [&](std::size_t i, auto&& f) {
+    for (std::size_t j = 0; j < count; ++j) {
+      double d[3], r2 = 0;
+      for (int a = 0; a < 3; ++a)
+        d[a] = s.x[a][i] - s.x[a][j], r2 += d[a] * d[a];
+      if (j != i && r2 < support2 && r2 >= 1e-18) f(j, d, r2);
+    }
+  };
+  // float separations and kernel values: agreement to float's precision
+  const double tolerance = std::is_same_v<Real, float> ? 2e-5 : 1e-10;
+  int checked = 0, taylor_pairs = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (s.kind[i] != kFluid) continue;
+    double c = volume(i) * double(kernel.w(0)), divergence = 0.0;
+    pairs_of(i, [&](std::size_t j, const double*, double r2) {
+      const double r = std::sqrt(r2);
+      c += volume(j) * double(kernel.w(Real(r)));
+      if (s.kind[j] != kFluid || s.phase[j] == s.phase[i])
+        divergence -= volume(j) * double(kernel.grad_factor(Real(r))) * r2;
+    });
+    CHECK(scratch.concentration[i] == Catch::Approx(c).epsilon(tolerance));
+    CHECK(scratch.divergence[i] == Catch::Approx(divergence).epsilon(tolerance).margin(tolerance));
+    double g[18] = {}, scale[18] = {}; // grad C, grad C_own, grad rho, grad v ([b][a])
+    pairs_of(i, [&](std::size_t j, const double* d, double r2) {
+      const double f = volume(j) * double(kernel.grad_factor(Real(std::sqrt(r2))));
+      const bool own = s.kind[j] == kFluid && s.phase[j] == s.phase[i];
+      const double dc = gradient_sum ? 1.0 : scratch.concentration[j] - scratch.concentration[i];
+      taylor_pairs += own;
+      for (int a = 0; a < 3; ++a) {
+        g[a] += dc * f * d[a], scale[a] += std::fabs(dc * f * d[a]);
+        if (own || s.kind[j] != kFluid) g[3 + a] += f * d[a], scale[3 + a] += std::fabs(f * d[a]);
+        if (own) {
+          const double drho = double(s.rho[j]) - double(s.rho[i]);
+          g[6 + a] += drho * f * d[a], scale[6 + a] += std::fabs(drho * f * d[a]);
+          for (int b = 0; b < 3; ++b) {
+            const double dv = double(s.v[b][j]) - double(s.v[b][i]);
+            g[9 + b * 3 + a] += dv * f * d[a], scale[9 + b * 3 + a] += std::fabs(dv * f * d[a]);
+          }
+        }
+      }
+    });
+    for (int k = 0; k < 18; ++k) // (relative to the sum of the terms' magnitudes)
+      CHECK(scratch.gradients[i * 18 + static_cast<std::size_t>(k)] ==
+            Catch::Approx(g[k]).margin(tolerance * (scale[k] + 1e-12)));
+    ++checked;
+  }
+  CHECK(checked > 2000);
+  CHECK(taylor_pairs > 50000);
+}
+} // namespace
+
+TEST_CASE("Shifting in 3-D, its pair terms vectorised, equals a direct sum over every pair",
+          "[shifting][quick]") {
+  SECTION("difference form, double") {
+    check_shifting_3d<double>(false);
+  }
+  SECTION("sum form, double") {
+    check_shifting_3d<double>(true);
+  }
+  SECTION("difference form, float") {
+    check_shifting_3d<float>(false);
+  }
+}
+
 TEST_CASE("Pair-once shifting sums and interface forces equal a direct sum over every pair",
           "[shifting][interface][quick]") {
   const int n = 24;

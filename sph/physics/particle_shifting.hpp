@@ -63,6 +63,42 @@ struct ShiftingScratch {
   std::vector<double> gradients; // per particle: grad C, grad C_own, grad rho, grad v
 };
 
+// Where the pair terms run vectorised: 3-D. A 2-D particle owns about 10 pairs, too few for
+// vectors to gain; there the chunks run in pair order, as the scalar loop did.
+template <int Dim> inline constexpr bool kShiftingSimd = Dim == 3;
+
+// What shifting's passes read of each pair's neighbour, copied in pair order (one per thread,
+// reused; it grows to the largest neighbour count and then never allocates). fluid and
+// same_phase are 1 or 0.
+template <int Dim> struct ShiftingNeighbourValues {
+  std::vector<double> mass, rho, fluid, same_phase, concentration, v[Dim];
+  template <class Real>
+  void fill(const ParticleState<Dim, Real>& s, const std::uint32_t* js, std::size_t count,
+            std::int32_t phase_i, bool with_gradient_values,
+            const double* concentration_of = nullptr) {
+    if (mass.size() < count) {
+      const std::size_t grown = std::max(count, 2 * mass.size());
+      for (auto* a : {&mass, &rho, &fluid, &same_phase, &concentration})
+        a->resize(grown);
+      for (int d = 0; d < Dim; ++d)
+        v[d].resize(grown);
+    }
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::uint32_t j = js[k];
+      mass[k] = double(s.mass[j]), rho[k] = double(s.rho[j]);
+      fluid[k] = s.kind[j] == kFluid ? 1.0 : 0.0;
+      same_phase[k] = s.phase[j] == phase_i ? 1.0 : 0.0;
+    }
+    if (with_gradient_values)
+      for (std::size_t k = 0; k < count; ++k) {
+        const std::uint32_t j = js[k];
+        concentration[k] = concentration_of[j];
+        for (int d = 0; d < Dim; ++d)
+          v[d][k] = double(s.v[d][j]);
+      }
+  }
+};
+
 template <int Dim, class Kernel, class Real>
 void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, const Kernel& kernel,
                      const PhaseTable& phases, const Params::Shifting& options, double dt,
@@ -85,6 +121,12 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
   // Both passes list each particle's pairs with the vectorised scan (in float in 3-D, from
   // positions written here: the step has moved the particles since the rates pass); a boundary
   // particle's pairs are its fluid neighbours only (two boundary particles add to neither).
+  // What a pass reads of the neighbours is copied next to each other in pair order, and the
+  // pair terms run in chunks: in 3-D vectorised (kShiftingSimd), each lane keeping partial
+  // sums combined in a fixed order; the far side's terms are kept per chunk on the stack and
+  // added to j in pair order after the chunk.
+  constexpr bool simd = kShiftingSimd<Dim>;
+  constexpr std::size_t kChunk = 64;
   const auto* scan = write_scan_positions(s, cells, 2.0 * h);
   const auto volume = [&](std::uint32_t i) { return double(s.mass[i]) / double(s.rho[i]); };
   // Pass 1: concentration of fluid particles (boundary particles count as C = 1), self term
@@ -97,23 +139,46 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
   for_each_particle_forward<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
     const bool fluid_i = s.kind[i] == kFluid;
     const double volume_i = volume(i);
-    double sum = 0.0, divergence = 0.0;
     thread_local PairList<Dim, Real> pairs;
+    thread_local ShiftingNeighbourValues<Dim> nv;
     neighbours.gather(pairs, !fluid_i, scan);
-    for (std::size_t k = 0; k < pairs.n; ++k) {
-      const std::uint32_t j = pairs.j[k];
-      const Real r2 = pairs.r2[k];
-      const double r = std::sqrt(r2), volume_j = volume(j);
-      const double w = kernel.w(r), F = kernel.grad_factor(r);
-      if (fluid_i) {
-        sum += volume_j * w;
-        if (counts_for_divergence<Dim>(s, i, j))
-          divergence += divergence_of_position_term(volume_j, F, r2);
-      }
-      if (s.kind[j] == kFluid) { // (no other thread reaches j)
-        scratch.concentration[j] += volume_i * w;
-        if (counts_for_divergence<Dim>(s, j, i))
-          scratch.divergence[j] += divergence_of_position_term(volume_i, F, r2);
+    nv.fill(s, pairs.j.data(), pairs.n, s.phase[i], false);
+    const Real* pair_r2 = pairs.r2.data();
+    const double *mass_j = nv.mass.data(), *rho_j = nv.rho.data(), *fluid_j = nv.fluid.data(),
+                 *same_j = nv.same_phase.data();
+    double sum = 0.0, divergence = 0.0;
+    for (std::size_t first = 0; first < pairs.n; first += kChunk) {
+      const std::size_t last = std::min(pairs.n, first + kChunk);
+      double far_w[kChunk], far_F[kChunk];
+      // (counts_for_divergence: j a wall particle, or of i's phase)
+      const auto pair = [&](std::size_t k, double& sum_i, double& divergence_i) {
+        const Real r2 = pair_r2[k];
+        const double r = std::sqrt(r2), volume_j = mass_j[k] / rho_j[k];
+        const double w = kernel.w(r), F = kernel.grad_factor(r);
+        if (fluid_i) {
+          sum_i += volume_j * w;
+          if (fluid_j[k] == 0.0 || same_j[k] != 0.0)
+            divergence_i += divergence_of_position_term(volume_j, F, r2);
+        }
+        far_w[k - first] = w, far_F[k - first] = F;
+      };
+      const auto far_side = [&](std::size_t k) {
+        if (fluid_j[k] == 0.0) return;
+        const std::uint32_t j = pairs.j[k]; // (no other thread reaches j)
+        scratch.concentration[j] += volume_i * far_w[k - first];
+        if (!fluid_i || same_j[k] != 0.0) // counts_for_divergence(j, i)
+          scratch.divergence[j] +=
+              divergence_of_position_term(volume_i, far_F[k - first], pair_r2[k]);
+      };
+      if constexpr (simd) {
+#pragma omp simd reduction(+ : sum, divergence)
+        for (std::size_t k = first; k < last; ++k)
+          pair(k, sum, divergence);
+        for (std::size_t k = first; k < last; ++k)
+          far_side(k);
+      } else { // (one loop, as the scalar pass always was: the same sums, bit for bit)
+        for (std::size_t k = first; k < last; ++k)
+          pair(k, sum, divergence), far_side(k);
       }
     }
     if (fluid_i) scratch.concentration[i] += sum, scratch.divergence[i] += divergence;
@@ -128,45 +193,112 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
   scratch.gradients.assign(n * kStride, 0.0);
   for_each_particle_forward<Dim>(cells, s, support2, [&](std::uint32_t i, const auto& neighbours) {
     const bool fluid_i = s.kind[i] == kFluid;
-    const int phase_i = s.phase[i];
-    const double volume_i = volume(i), c_i = scratch.concentration[i];
-    double local[kStride] = {};
+    const double volume_i = volume(i), c_i = scratch.concentration[i], rho_i = double(s.rho[i]);
+    // (a double, tested in the loop: a select on a bool keeps the loop scalar)
+    const double sum_form = gradient_sum ? 1.0 : 0.0;
+    const double i_weight = fluid_i ? 1.0 : 0.0;
+    double v_i[Dim];
+    for (int b = 0; b < Dim; ++b)
+      v_i[b] = double(s.v[b][i]);
+    // i's sums: grad C and grad C_own, then grad rho and grad v (arrays of their own, which
+    // the vectoriser keeps per lane)
+    double gradient_sums[2 * Dim] = {}, taylor_sums[Dim + Dim * Dim] = {};
     thread_local PairList<Dim, Real> pairs;
+    thread_local ShiftingNeighbourValues<Dim> nv;
     neighbours.gather(pairs, !fluid_i, scan);
-    for (std::size_t k = 0; k < pairs.n; ++k) {
-      const std::uint32_t j = pairs.j[k];
-      const bool fluid_j = s.kind[j] == kFluid;
-      const double F = kernel.grad_factor(std::sqrt(pairs.r2[k]));
-      const double c_ij = scratch.concentration[j] - c_i; // (C_j - C_i)
-      const bool own = fluid_i && fluid_j && s.phase[j] == phase_i;
-      const double f_i = volume(j) * F, f_j = volume_i * F; // with grad_i W = F dx
-      // j's terms have grad_j W_ji = -F dx: the difference form's (C_i - C_j) turns them back
-      // to i's sign, the sum form's 1 does not.
-      const double dc_i = gradient_sum ? 1.0 : c_ij, dc_j = gradient_sum ? -1.0 : c_ij;
-      double* g_j = scratch.gradients.data() + std::size_t{j} * kStride; // (no other thread)
-      for (int a = 0; a < Dim; ++a) {
-        const double dx = pairs.dx[a][k];
-        if (fluid_i) {
-          local[kC + a] += dc_i * f_i * dx;
-          if (own || !fluid_j) local[kOwn + a] += f_i * dx;
+    nv.fill(s, pairs.j.data(), pairs.n, s.phase[i], true, scratch.concentration.data());
+    const Real* pair_r2 = pairs.r2.data();
+    const Real* pair_dx[Dim];
+    for (int a = 0; a < Dim; ++a)
+      pair_dx[a] = pairs.dx[a].data();
+    const double *mass_j = nv.mass.data(), *rho_j = nv.rho.data(), *fluid_j = nv.fluid.data(),
+                 *same_j = nv.same_phase.data(), *c_j = nv.concentration.data();
+    const double* v_j[Dim];
+    for (int b = 0; b < Dim; ++b)
+      v_j[b] = nv.v[b].data();
+    for (std::size_t first = 0; first < pairs.n; first += kChunk) {
+      const std::size_t last = std::min(pairs.n, first + kChunk);
+      // j's terms without their dx (added to j with it, below), and i's kernel factor for the
+      // Taylor gradients' loop.
+      double far_c[kChunk], far_f[kChunk], near_f[kChunk], far_rho[kChunk], far_v[Dim][kChunk];
+      const auto concentration_pair = [&](std::size_t k, double(&sums)[2 * Dim]) {
+        const double F = kernel.grad_factor(std::sqrt(pair_r2[k]));
+        const double c_ij = c_j[k] - c_i; // (C_j - C_i)
+        const bool fluid = fluid_j[k] != 0.0, own = fluid_i & fluid & (same_j[k] != 0.0);
+        // grad_i W = F dx; i's terms weighted 0 for a wall i (exactly: times 1 or 0, not a branch
+        // around the loop, which would keep it scalar)
+        const double f_i = mass_j[k] / rho_j[k] * F * i_weight, f_j = volume_i * F;
+        // j's terms have grad_j W_ji = -F dx: the difference form's (C_i - C_j) turns them back
+        // to i's sign, the sum form's 1 does not.
+        const double dc_i = sum_form > 0.0 ? 1.0 : c_ij, dc_j = sum_form > 0.0 ? -1.0 : c_ij;
+        for (int a = 0; a < Dim; ++a) {
+          const double dx = pair_dx[a][k];
+          sums[kC + a] += dc_i * f_i * dx;
+          if (own | !fluid) sums[kOwn + a] += f_i * dx;
         }
-        if (fluid_j) {
-          g_j[kC + a] += dc_j * f_j * dx;
-          if (own || !fluid_i) g_j[kOwn + a] -= f_j * dx;
-        }
-        if (taylor && own) { // (the differences, like C's, keep i's sign on both sides)
-          const double drho = double(s.rho[j]) - double(s.rho[i]);
-          local[kRho + a] += drho * f_i * dx, g_j[kRho + a] += drho * f_j * dx;
-          for (int b = 0; b < Dim; ++b) {
-            const double dv = double(s.v[b][j]) - double(s.v[b][i]);
-            local[kV + b * Dim + a] += dv * f_i * dx, g_j[kV + b * Dim + a] += dv * f_j * dx;
+        far_c[k - first] = dc_j * f_j, far_f[k - first] = f_j, near_f[k - first] = f_i;
+      };
+      // The Taylor gradients over i's own phase (the differences, like C's, keep i's sign on
+      // both sides).
+      const auto taylor_pair = [&](std::size_t k, double(&sums)[Dim + Dim * Dim]) {
+        const bool own = (fluid_j[k] != 0.0) & (same_j[k] != 0.0);
+        const double f_i = near_f[k - first], f_j = far_f[k - first];
+        const double drho = rho_j[k] - rho_i;
+        double dv[Dim];
+        for (int b = 0; b < Dim; ++b)
+          dv[b] = v_j[b][k] - v_i[b];
+        if (own) // (sums from grad rho on: grad rho, then grad v)
+          for (int a = 0; a < Dim; ++a) {
+            const double dx = pair_dx[a][k];
+            sums[a] += drho * f_i * dx;
+            for (int b = 0; b < Dim; ++b)
+              sums[Dim + b * Dim + a] += dv[b] * f_i * dx;
           }
+        far_rho[k - first] = drho * f_j;
+        for (int b = 0; b < Dim; ++b)
+          far_v[b][k - first] = dv[b] * f_j;
+      };
+      const bool with_taylor = taylor && fluid_i; // (own pairs need a fluid i)
+      const auto far_side = [&](std::size_t k) {
+        if (fluid_j[k] == 0.0) return;
+        const std::uint32_t j = pairs.j[k];
+        double* g_j = scratch.gradients.data() + std::size_t{j} * kStride; // (no other thread)
+        const bool own = fluid_i && same_j[k] != 0.0;
+        for (int a = 0; a < Dim; ++a) {
+          const double dx = pair_dx[a][k];
+          g_j[kC + a] += far_c[k - first] * dx;
+          if (own || !fluid_i) g_j[kOwn + a] -= far_f[k - first] * dx;
+          if (with_taylor && own) {
+            g_j[kRho + a] += far_rho[k - first] * dx;
+            for (int b = 0; b < Dim; ++b)
+              g_j[kV + b * Dim + a] += far_v[b][k - first] * dx;
+          }
+        }
+      };
+      if constexpr (simd) {
+#pragma omp simd reduction(+ : gradient_sums)
+        for (std::size_t k = first; k < last; ++k)
+          concentration_pair(k, gradient_sums);
+        if (with_taylor) {
+#pragma omp simd reduction(+ : taylor_sums)
+          for (std::size_t k = first; k < last; ++k)
+            taylor_pair(k, taylor_sums);
+        }
+        for (std::size_t k = first; k < last; ++k)
+          far_side(k);
+      } else { // (one loop, as the scalar pass always was: the same sums, bit for bit)
+        for (std::size_t k = first; k < last; ++k) {
+          concentration_pair(k, gradient_sums);
+          if (with_taylor) taylor_pair(k, taylor_sums);
+          far_side(k);
         }
       }
     }
     double* g_i = scratch.gradients.data() + std::size_t{i} * kStride;
-    for (std::size_t k = 0; k < kStride; ++k)
-      g_i[k] += local[k];
+    for (std::size_t k = 0; k < 2 * Dim; ++k)
+      g_i[k] += gradient_sums[k];
+    for (std::size_t k = 0; k < Dim + Dim * Dim; ++k)
+      g_i[kRho + k] += taylor_sums[k];
   });
 
 #pragma omp parallel for schedule(static)
