@@ -18,10 +18,14 @@ namespace intusph {
 
 // The pair term of 5.71 and the neighbours it sums over: shared by the output field below and
 // the shifting's surface test (particle_shifting.hpp), so the two cannot drift apart.
+// (the rule from the partner's two flags, for a pass that has copied them next to each other)
+inline bool counts_for_divergence(bool partner_is_wall, bool same_phase) {
+  return partner_is_wall || same_phase;
+}
 template <int Dim, class Real>
 inline bool counts_for_divergence(const ParticleState<Dim, Real>& s, std::uint32_t i,
                                   std::uint32_t j) {
-  return s.kind[j] != kFluid || s.phase[j] == s.phase[i];
+  return counts_for_divergence(s.kind[j] != kFluid, s.phase[j] == s.phase[i]);
 }
 inline double divergence_of_position_term(double volume_j, double grad_factor, double r2) {
   return -volume_j * grad_factor * r2;

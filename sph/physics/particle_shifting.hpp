@@ -150,14 +150,13 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
     for (std::size_t first = 0; first < pairs.n; first += kChunk) {
       const std::size_t last = std::min(pairs.n, first + kChunk);
       double far_w[kChunk], far_F[kChunk];
-      // (counts_for_divergence: j a wall particle, or of i's phase)
       const auto pair = [&](std::size_t k, double& sum_i, double& divergence_i) {
         const Real r2 = pair_r2[k];
         const double r = std::sqrt(r2), volume_j = mass_j[k] / rho_j[k];
         const double w = kernel.w(r), F = kernel.grad_factor(r);
         if (fluid_i) {
           sum_i += volume_j * w;
-          if (fluid_j[k] == 0.0 || same_j[k] != 0.0)
+          if (counts_for_divergence(fluid_j[k] == 0.0, same_j[k] != 0.0))
             divergence_i += divergence_of_position_term(volume_j, F, r2);
         }
         far_w[k - first] = w, far_F[k - first] = F;
@@ -166,7 +165,7 @@ void shift_particles(ParticleState<Dim, Real>& s, const CellList<Dim>& cells, co
         if (fluid_j[k] == 0.0) return;
         const std::uint32_t j = pairs.j[k]; // (no other thread reaches j)
         scratch.concentration[j] += volume_i * far_w[k - first];
-        if (!fluid_i || same_j[k] != 0.0) // counts_for_divergence(j, i)
+        if (counts_for_divergence(!fluid_i, same_j[k] != 0.0)) // (i is j's partner)
           scratch.divergence[j] +=
               divergence_of_position_term(volume_i, far_F[k - first], pair_r2[k]);
       };
